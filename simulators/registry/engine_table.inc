@@ -10,6 +10,7 @@
 //
 //           function returning the EngineInfo
 PTDOE_ENGINE(ptdoe::janssen::engine_info)
+PTDOE_ENGINE(ptdoe::compaction_mc::engine_info)
 PTDOE_ENGINE(ptdoe::dem_spreading::engine_info)
 PTDOE_ENGINE(ptdoe::dem::bed_engine_info)
 PTDOE_ENGINE(ptdoe::dem::repose_engine_info)

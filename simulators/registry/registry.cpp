@@ -1,6 +1,7 @@
 #include "registry.hpp"
 
 namespace ptdoe::janssen { sim::EngineInfo engine_info(); }
+namespace ptdoe::compaction_mc { sim::EngineInfo engine_info(); }
 namespace ptdoe::dem_spreading { sim::EngineInfo engine_info(); }
 namespace ptdoe::dem {
 sim::EngineInfo bed_engine_info();

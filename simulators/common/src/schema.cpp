@@ -332,6 +332,12 @@ const std::string& ParameterSet::text(const std::string& key) const {
   return it->second;
 }
 
+const std::vector<double>& ParameterSet::list(const std::string& key) const {
+  static const std::vector<double> kEmpty;
+  const auto it = lists_.find(key);
+  return it == lists_.end() ? kEmpty : it->second;
+}
+
 namespace {
 
 void resolve_into(const Field& schema, const YAML::Node& node, const std::string& prefix,
@@ -341,6 +347,16 @@ void resolve_into(const Field& schema, const YAML::Node& node, const std::string
     const YAML::Node value = node.IsDefined() && node.IsMap() ? node[field.name] : YAML::Node();
     if (field.type == FieldType::Object) {
       resolve_into(field, value, key + ".", out);
+      continue;
+    }
+    if (field.type == FieldType::List && is_numeric(field.item.front())) {
+      std::vector<double> values;
+      if (value.IsDefined() && value.IsSequence()) {
+        for (const auto& element : value) {
+          if (auto number = read_number(field.item.front(), element).value) values.push_back(*number);
+        }
+      }
+      out.set_list(key, std::move(values));
       continue;
     }
     if (field.type == FieldType::List || field.type == FieldType::Any) continue;

@@ -48,6 +48,7 @@ const std::vector<Unit>& unit_table() {
       {"MN", Dimension::Force, 1e6},
       {"lbf", Dimension::Force, kPoundForce},
       {"tf", Dimension::Force, kTonneForce},
+      {"tonf", Dimension::Force, 2240.0 * kPoundForce},  // long (British) ton-force, the thesis's "ton"
       {"kg", Dimension::Mass, 1.0},
       {"g", Dimension::Mass, 1e-3},
       {"mg", Dimension::Mass, 1e-6},

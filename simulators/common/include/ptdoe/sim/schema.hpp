@@ -130,10 +130,14 @@ class ParameterSet {
   const std::string& text(const std::string& key) const;
   const std::map<std::string, double>& numbers() const { return numbers_; }
   const std::map<std::string, std::string>& texts() const { return texts_; }
+  // Lists of numbers (a tabulated curve); SI; empty when the key was not given.
+  void set_list(const std::string& key, std::vector<double> values) { lists_[key] = std::move(values); }
+  const std::vector<double>& list(const std::string& key) const;
 
  private:
   std::map<std::string, double> numbers_;
   std::map<std::string, std::string> texts_;
+  std::map<std::string, std::vector<double>> lists_;
 };
 
 // Defaults of `schema` overridden by the values in `node` (which check_object has accepted).

@@ -1,0 +1,433 @@
+#include "ptdoe/compaction_mc/transmission.hpp"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <omp.h>
+
+namespace ptdoe::compaction_mc {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::uint64_t splitmix64(std::uint64_t& x) {
+  std::uint64_t z = (x += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+
+Vec3 forward_hemisphere(Random& random) {
+  const double c = random.uniform();
+  const double phi = 2.0 * kPi * random.uniform();
+  const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
+  return {s * std::cos(phi), s * std::sin(phi), c};
+}
+
+// Smallest over largest pivot of an LU factorisation: a cheap stand-in for the reciprocal
+// condition number (exactly zero for a singular matrix, tiny for a nearly singular one).
+template <typename Matrix>
+double pivot_ratio(const Matrix& lu) {
+  const auto d = lu.diagonal().cwiseAbs();
+  const double largest = d.maxCoeff();
+  return largest > 0.0 ? d.minCoeff() / largest : 0.0;
+}
+
+}  // namespace
+
+Random::Random(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t x = seed ^ (0xd1b54a32d192ed03ULL * (stream + 1));
+  for (auto& word : s_) word = splitmix64(x);
+}
+
+std::uint64_t Random::next() {
+  const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
+  const std::uint64_t t = s_[1] << 17;
+  s_[2] ^= s_[0];
+  s_[3] ^= s_[1];
+  s_[1] ^= s_[2];
+  s_[0] ^= s_[3];
+  s_[2] ^= t;
+  s_[3] = rotl(s_[3], 45);
+  return result;
+}
+
+ContactSet sphere_contacts(double radius, Random& random) {
+  ContactSet set;
+  set.count = 3;
+  for (int j = 0; j < 3; ++j) {
+    set.normal[j] = forward_hemisphere(random);
+    // The input contact is the pole at -R e_z from the centre.
+    set.position[j] = radius * (set.normal[j] + Vec3::UnitZ());
+  }
+  return set;
+}
+
+ContactSet irregular_contacts(const SectionSampler& sampler, Random& random) {
+  ContactSet set;
+  set.count = 6;
+  for (int j = 0; j < 6; ++j) {
+    double axial = 0.0;
+    double radial = 0.0;
+    do {  // the thesis's GENERATOR redraws until 0 < alpha <= 45 degrees
+      axial = sampler.axial(random.uniform(), random.uniform());
+      radial = sampler.radial(random.uniform(), random.uniform());
+    } while (!(axial > 0.0) || radial > axial);
+    const double beta = 2.0 * kPi * random.uniform();
+    set.position[j] = Vec3(radial * std::cos(beta), radial * std::sin(beta), axial);
+    set.normal[j] = forward_hemisphere(random);
+  }
+  return set;
+}
+
+Balance solve_balance(ContactSet& contacts, TensileContacts tensile, double singular_below) {
+  Balance balance;
+  if (contacts.count == 3) {
+    Eigen::Matrix3d a;
+    for (int j = 0; j < 3; ++j) a.col(j) = contacts.normal[j];
+    const Eigen::PartialPivLU<Eigen::Matrix3d> lu(a);
+    balance.reciprocal_condition = pivot_ratio(lu.matrixLU());
+    if (!(balance.reciprocal_condition >= singular_below)) return balance;
+    const Vec3 f = lu.solve(Vec3::UnitZ());
+    for (int j = 0; j < 3; ++j) balance.force[j] = f[j];
+  } else if (contacts.count == 6) {
+    using Matrix6 = Eigen::Matrix<double, 6, 6>;
+    using Vector6 = Eigen::Matrix<double, 6, 1>;
+    Matrix6 a;
+    for (int j = 0; j < 6; ++j) {
+      a.block<3, 1>(0, j) = contacts.normal[j];
+      a.block<3, 1>(3, j) = contacts.position[j].cross(contacts.normal[j]);
+    }
+    const Eigen::PartialPivLU<Matrix6> lu(a);
+    balance.reciprocal_condition = pivot_ratio(lu.matrixLU());
+    if (!(balance.reciprocal_condition >= singular_below)) return balance;
+    Vector6 rhs = Vector6::Zero();
+    rhs[2] = 1.0;
+    const Vector6 f = lu.solve(rhs);
+    for (int j = 0; j < 6; ++j) balance.force[j] = f[j];
+  } else {
+    throw std::invalid_argument("a contact set has 3 or 6 contacts");
+  }
+  balance.solved = true;
+  for (int j = 0; j < contacts.count; ++j) {
+    if (balance.force[j] < 0.0) {
+      balance.tensile = true;
+      if (tensile == TensileContacts::Reverse) {
+        balance.force[j] = -balance.force[j];
+        contacts.normal[j] = -contacts.normal[j];
+      }
+    }
+  }
+  return balance;
+}
+
+Eigen::Matrix3d particle_frame(const Vec3& direction) {
+  // gamma = polar angle of the direction, psi = its azimuth; their sines and cosines follow from
+  // the direction's components without trigonometric calls.
+  const double rho = std::hypot(direction.x(), direction.y());
+  const double cg = std::clamp(direction.z(), -1.0, 1.0), sg = rho;
+  const double cp = rho > 0.0 ? direction.x() / rho : 1.0, sp = rho > 0.0 ? direction.y() / rho : 0.0;
+  Eigen::Matrix3d frame;
+  frame << cg * cp, -sp, sg * cp,
+           cg * sp,  cp, sg * sp,
+           -sg,     0.0, cg;
+  return frame;
+}
+
+double surface_spacing(double mean_diameter, double voidage) {
+  if (!(voidage >= 0.0 && voidage < 1.0)) throw std::invalid_argument("voidage must lie in [0, 1)");
+  return mean_diameter / (1.0 - voidage);  // 2 r / (1 - e), appendix 3.3
+}
+
+std::vector<Eigen::Vector2d> surface_particles(double diameter, double spacing) {
+  std::vector<Eigen::Vector2d> sites;
+  const double radius = 0.5 * diameter;
+  const int n = static_cast<int>(std::floor(radius / spacing));
+  for (int i = -n; i <= n; ++i) {
+    for (int j = -n; j <= n; ++j) {
+      const Eigen::Vector2d site(i * spacing, j * spacing);
+      if (site.norm() < radius) sites.push_back(site);
+    }
+  }
+  if (sites.empty()) sites.emplace_back(0.0, 0.0);
+  return sites;
+}
+
+void Tally::resize(const WalkSettings& settings, int batches) {
+  const auto slices = static_cast<std::size_t>(settings.profile_slices);
+  wall_absorbed.assign(slices, 0.0);
+  wall_normal.assign(slices, 0.0);
+  plane_net_crossings.assign(slices, 0.0);
+  grid_nr = std::max(1, static_cast<int>(std::ceil(0.5 * settings.diameter / settings.grid_dr - 1e-9)));
+  grid_nz = std::max(1, static_cast<int>(std::ceil(settings.height / settings.grid_dz - 1e-9)));
+  const auto cells = static_cast<std::size_t>((grid_nr + 1) * (grid_nz + 1));
+  vertical_r.assign(cells, 0.0);
+  vertical_z.assign(cells, 0.0);
+  horizontal_r.assign(cells, 0.0);
+  horizontal_z.assign(cells, 0.0);
+  batch_walks.assign(static_cast<std::size_t>(batches), 0.0);
+  batch_bottom.assign(static_cast<std::size_t>(batches), 0.0);
+  batch_wall.assign(static_cast<std::size_t>(batches), 0.0);
+  smallest_force = HUGE_VAL;
+}
+
+void Tally::add(const Tally& o) {
+  auto add_all = [](std::vector<double>& a, const std::vector<double>& b) {
+    if (a.empty()) a.assign(b.size(), 0.0);
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) a[i] += b[i];
+  };
+  walks += o.walks;
+  steps += o.steps;
+  bottom += o.bottom;
+  wall += o.wall;
+  top += o.top;
+  abandoned += o.abandoned;
+  top_returns += o.top_returns;
+  deposited += o.deposited;
+  injected += o.injected;
+  rejected_sets += o.rejected_sets;
+  singular_sets += o.singular_sets;
+  tensile_contacts += o.tensile_contacts;
+  bottom_load += o.bottom_load;
+  top_load += o.top_load;
+  add_all(wall_absorbed, o.wall_absorbed);
+  add_all(wall_normal, o.wall_normal);
+  add_all(plane_net_crossings, o.plane_net_crossings);
+  grid_nr = o.grid_nr;
+  grid_nz = o.grid_nz;
+  add_all(vertical_r, o.vertical_r);
+  add_all(vertical_z, o.vertical_z);
+  add_all(horizontal_r, o.horizontal_r);
+  add_all(horizontal_z, o.horizontal_z);
+  spread_sq += o.spread_sq;
+  underflowed += o.underflowed;
+  underflow_depth_sum += o.underflow_depth_sum;
+  underflow_steps_sum += o.underflow_steps_sum;
+  smallest_force = std::min(smallest_force, o.smallest_force);
+  add_all(batch_walks, o.batch_walks);
+  add_all(batch_bottom, o.batch_bottom);
+  add_all(batch_wall, o.batch_wall);
+}
+
+namespace {
+
+struct Walker {
+  const WalkSettings& settings;
+  const SectionSampler* sampler;
+  const std::vector<Eigen::Vector2d>& sites;
+  std::uint64_t seed;
+  int batches;
+
+  int slice_of(double z) const {
+    const int k = static_cast<int>(z / settings.height * settings.profile_slices);
+    return std::clamp(k, 0, settings.profile_slices - 1);
+  }
+
+  // Crossings of the force-diagram grid lines and of the profile planes between two points.
+  void record_crossings(const Vec3& from, const Vec3& to, const Vec3& force, double weight, Tally& t) const {
+    const double r0 = std::hypot(from.x(), from.y());
+    const double r1 = std::hypot(to.x(), to.y());
+    const Eigen::Vector2d radial_dir = r1 > 0.0 ? Eigen::Vector2d(to.x() / r1, to.y() / r1) : Eigen::Vector2d(1.0, 0.0);
+    const double fr = force.x() * radial_dir.x() + force.y() * radial_dir.y();
+    const double fz = force.z();
+    const int nr = t.grid_nr, nz = t.grid_nz;
+    auto clamp_r = [&](double r) { return std::clamp(static_cast<int>(r / settings.grid_dr), 0, nr); };
+    auto clamp_z = [&](double z) { return std::clamp(static_cast<int>(std::floor(z / settings.grid_dz)), -1, nz); };
+    const int i0 = clamp_r(r0), i1 = clamp_r(r1);
+    const int k0 = clamp_z(from.z()), k1 = clamp_z(to.z());
+    const Vec3 mid = 0.5 * (from + to);
+    const int k_mid = std::clamp(static_cast<int>(mid.z() / settings.grid_dz), 0, nz);
+    const int i_mid = std::clamp(static_cast<int>(std::hypot(mid.x(), mid.y()) / settings.grid_dr), 0, nr);
+    const int stride = nz + 1;
+    if (i1 != i0) {  // cylinders r = i dr crossed, outward positive
+      const int sign = i1 > i0 ? 1 : -1;
+      for (int i = std::min(i0, i1) + 1; i <= std::max(i0, i1); ++i) {
+        t.vertical_r[static_cast<std::size_t>(i * stride + k_mid)] += sign * weight * fr;
+        t.vertical_z[static_cast<std::size_t>(i * stride + k_mid)] += sign * weight * fz;
+      }
+    }
+    if (k1 != k0) {  // planes z = k dz crossed, downward positive
+      const int sign = k1 > k0 ? 1 : -1;
+      for (int k = std::max(0, std::min(k0, k1) + 1); k <= std::min(nz, std::max(k0, k1)); ++k) {
+        t.horizontal_r[static_cast<std::size_t>(i_mid * stride + k)] += sign * weight * fr;
+        t.horizontal_z[static_cast<std::size_t>(i_mid * stride + k)] += sign * weight * fz;
+      }
+    }
+    // Profile planes k = 1..slices at z = k H / slices.
+    const double per = settings.profile_slices / settings.height;
+    const int p0 = static_cast<int>(std::floor(from.z() * per));
+    const int p1 = static_cast<int>(std::floor(to.z() * per));
+    if (p1 != p0) {
+      const int sign = p1 > p0 ? 1 : -1;
+      for (int k = std::max(1, std::min(p0, p1) + 1); k <= std::min(settings.profile_slices, std::max(p0, p1)); ++k) {
+        t.plane_net_crossings[static_cast<std::size_t>(k - 1)] += sign * weight;
+      }
+    }
+  }
+
+  void walk(long index, Tally& t) const {
+    Random random(seed, static_cast<std::uint64_t>(index));
+    const Eigen::Vector2d start = sites[static_cast<std::size_t>(index % static_cast<long>(sites.size()))];
+    Vec3 position(start.x(), start.y(), 0.0);
+    Vec3 direction = Vec3::UnitZ();
+    const bool faithful = settings.mode == Mode::Faithful;
+    double magnitude = faithful ? settings.faithful_start : 1.0;
+    const double radius = 0.5 * settings.diameter;
+    bool underflowed = false;
+    const auto batch = static_cast<std::size_t>(index % batches);
+    t.walks += 1;
+    t.injected += magnitude;
+    t.batch_walks[batch] += 1.0;
+    for (long step = 0;; ++step) {
+      if (step >= settings.max_steps) {
+        t.abandoned += 1;
+        break;
+      }
+      ContactSet contacts;
+      Balance balance;
+      for (int attempt = 0;; ++attempt) {
+        if (attempt > 100000) throw std::runtime_error("no admissible contact set in 100000 draws");
+        if (settings.model == ContactModel::Sphere) {
+          const double d = settings.d_min + (settings.d_max - settings.d_min) * random.uniform();
+          contacts = sphere_contacts(0.5 * d, random);
+        } else {
+          contacts = irregular_contacts(*sampler, random);
+        }
+        balance = solve_balance(contacts, settings.tensile);
+        if (!balance.solved) {
+          t.singular_sets += 1;
+          t.rejected_sets += 1;
+          continue;
+        }
+        if (balance.tensile) {
+          t.tensile_contacts += 1;
+          if (settings.tensile == TensileContacts::Resample) {
+            t.rejected_sets += 1;
+            continue;
+          }
+        }
+        break;
+      }
+      // Which contact carries the walk on.
+      int chosen = contacts.count - 1;  // faithful: the thesis always follows the last one
+      if (!faithful) {
+        double total = 0.0;
+        for (int j = 0; j < contacts.count; ++j) total += balance.force[j];
+        double u = random.uniform() * total;
+        for (chosen = 0; chosen < contacts.count - 1; ++chosen) {
+          u -= balance.force[chosen];
+          if (u < 0.0) break;
+        }
+      } else {
+        magnitude *= balance.force[chosen];
+        t.smallest_force = std::min(t.smallest_force, magnitude);
+      }
+      const Eigen::Matrix3d frame = particle_frame(direction);
+      Vec3 next = position + frame * contacts.position[chosen];
+      direction = (frame * contacts.normal[chosen]).normalized();
+      t.steps += 1;
+      if (faithful && !underflowed && magnitude < DBL_MIN) {
+        underflowed = true;
+        t.underflowed += 1;
+        t.underflow_depth_sum += std::clamp(next.z(), 0.0, settings.height);
+        t.underflow_steps_sum += step + 1;
+      }
+      record_crossings(position, next, direction, magnitude, t);
+      position = next;
+      if (position.z() >= settings.height) {
+        t.bottom += 1;
+        t.batch_bottom[batch] += 1.0;
+        t.bottom_load += magnitude;
+        t.deposited += magnitude;
+        t.spread_sq += (position.head<2>() - start).squaredNorm();
+        break;
+      }
+      if (position.z() <= 0.0 && settings.top_reflects) {
+        t.top_returns += 1;
+        position.z() = 0.0;  // re-enters where it arrived (no crossing goes unrecorded)
+        direction = Vec3::UnitZ();
+      } else if (position.z() <= 0.0) {
+        t.top += 1;
+        t.top_load += magnitude;
+        t.deposited += magnitude;
+        break;
+      }
+      const double r = std::hypot(position.x(), position.y());
+      if (r >= radius) {
+        const Eigen::Vector2d out(position.x() / r, position.y() / r);
+        const double normal = direction.x() * out.x() + direction.y() * out.y();
+        const int slice = slice_of(position.z());
+        t.wall_normal[static_cast<std::size_t>(slice)] += magnitude * std::abs(normal);
+        // Wall friction holds the quantum when mu |F_n| covers its axial part; otherwise it slides
+        // off the wall back into the powder (radial part reversed, position mirrored inside).
+        const double axial = std::abs(direction.z());
+        const double hold = axial > 0.0 ? settings.wall_friction * std::abs(normal) / axial : 1.0;
+        if (random.uniform() < hold) {
+          t.wall += 1;
+          t.batch_wall[batch] += 1.0;
+          t.wall_absorbed[static_cast<std::size_t>(slice)] += magnitude;
+          t.deposited += magnitude;
+          break;
+        }
+        const double mirrored = std::max(0.0, 2.0 * radius - r);
+        position.x() = out.x() * mirrored;
+        position.y() = out.y() * mirrored;
+        if (normal > 0.0) {
+          direction.x() -= 2.0 * normal * out.x();
+          direction.y() -= 2.0 * normal * out.y();
+        }
+      }
+    }
+  }
+};
+
+}  // namespace
+
+Tally run_walks(const WalkSettings& settings, const SectionSampler* sampler, std::uint64_t seed, long first,
+                long count, int threads, int batches) {
+  if (settings.model == ContactModel::Irregular && sampler == nullptr) {
+    throw std::invalid_argument("the irregular contact model needs a section sampler");
+  }
+  const double spacing = settings.surface_spacing > 0.0 ? settings.surface_spacing : settings.mean_diameter;
+  const std::vector<Eigen::Vector2d> sites = surface_particles(settings.diameter, spacing);
+  const Walker walker{settings, sampler, sites, seed, batches};
+
+  // Fixed chunks reduced in order, a block at a time: the sums are the same for any thread count.
+  constexpr long kChunk = 512;
+  const long chunks = (count + kChunk - 1) / kChunk;
+  threads = std::max(1, threads);
+  const long block = 8L * threads;
+  Tally total;
+  total.resize(settings, batches);
+  std::vector<Tally> partial(static_cast<std::size_t>(block));
+  std::exception_ptr failure;
+  for (long block_start = 0; block_start < chunks; block_start += block) {
+    const long in_block = std::min(block, chunks - block_start);
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+    for (long c = 0; c < in_block; ++c) {
+      Tally& t = partial[static_cast<std::size_t>(c)];
+      t = Tally{};
+      t.resize(settings, batches);
+      try {
+        const long begin = (block_start + c) * kChunk;
+        const long end = std::min(count, begin + kChunk);
+        for (long i = begin; i < end; ++i) walker.walk(first + i, t);
+      } catch (...) {
+#pragma omp critical
+        failure = std::current_exception();
+      }
+    }
+    if (failure) std::rethrow_exception(failure);
+    for (long c = 0; c < in_block; ++c) total.add(partial[static_cast<std::size_t>(c)]);
+  }
+  return total;
+}
+
+}  // namespace ptdoe::compaction_mc
