@@ -1,1 +1,196 @@
+#include "ptdoe/compaction_mc/transmission.hpp"
+
+#include <cmath>
+
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+
+#include "ptdoe/compaction_mc/profiles.hpp"
+
+namespace ptdoe::compaction_mc {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The equilibrium residual of a solved set: sum f n - e_z and sum f (r x n).
+double residual(const ContactSet& c, const Balance& b) {
+  Vec3 force = -Vec3::UnitZ();
+  Vec3 moment = Vec3::Zero();
+  for (int j = 0; j < c.count; ++j) {
+    force += b.force[j] * c.normal[j];
+    moment += b.force[j] * c.position[j].cross(c.normal[j]);
+  }
+  return std::max(force.norm(), c.count == 6 ? moment.norm() / 250e-6 : 0.0);
+}
+
+// Three contacts at polar angle theta, 120 degrees apart: each carries 1 / (3 cos theta).
+TEST(Balance, SymmetricTripodOfASphere) {
+  const double theta = 0.6;
+  ContactSet set;
+  set.count = 3;
+  for (int j = 0; j < 3; ++j) {
+    const double phi = 2.0 * kPi * j / 3.0;
+    set.normal[j] = Vec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+    set.position[j] = 1e-4 * (set.normal[j] + Vec3::UnitZ());
+  }
+  const Balance b = solve_balance(set, TensileContacts::Resample);
+  ASSERT_TRUE(b.solved);
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(b.force[j], 1.0 / (3.0 * std::cos(theta)), 1e-14);
+}
+
+// Random irregular sets: force and moment balance hold to round-off after the solve and after
+// reversing tensile contacts (f n is unchanged when both signs flip); all forces end compressive.
+TEST(Balance, RandomSetsAreInEquilibriumAndCompressive) {
+  const CumulativeCurve feret = uniform_size_curve(200e-6, 300e-6);
+  const SectionSampler sampler(feret, sphere_chord_curve(feret));
+  Random random(7, 0);
+  int tensile = 0;
+  for (int i = 0; i < 2000; ++i) {
+    ContactSet set = irregular_contacts(sampler, random);
+    const Balance b = solve_balance(set, TensileContacts::Reverse);
+    if (!b.solved) continue;
+    tensile += b.tensile ? 1 : 0;
+    // 1e-9: the systems are solved with partial pivoting; pivot ratios down to 1e-12 are admitted.
+    EXPECT_LT(residual(set, b), 1e-9);
+    for (int j = 0; j < 6; ++j) EXPECT_GE(b.force[j], 0.0);
+  }
+  EXPECT_GT(tensile, 1000);  // most random sets need a tensile contact (about 97 % of them)
+}
+
+TEST(Balance, SingularSetIsReported) {
+  ContactSet set;
+  set.count = 3;
+  for (int j = 0; j < 3; ++j) {
+    set.normal[j] = Vec3(0.6, 0.0, 0.8);  // three parallel normals
+    set.position[j] = Vec3::Zero();
+  }
+  EXPECT_FALSE(solve_balance(set, TensileContacts::Reverse).solved);
+}
+
+// The frame is a rotation taking e_z to the direction, with its y axis in the die's XY plane and
+// the thesis's combined formulas (section 3.4) for x', y', z'.
+TEST(ParticleFrame, MatchesTheThesisRotations) {
+  for (double gamma : {0.0, 0.3, 1.2, 2.5, kPi}) {
+    for (double psi : {-2.0, 0.0, 0.7, 3.0}) {
+      const Vec3 d(std::sin(gamma) * std::cos(psi), std::sin(gamma) * std::sin(psi), std::cos(gamma));
+      const Eigen::Matrix3d f = particle_frame(d);
+      EXPECT_NEAR((f * Vec3::UnitZ() - d).norm(), 0.0, 1e-12);
+      EXPECT_NEAR((f.transpose() * f - Eigen::Matrix3d::Identity()).norm(), 0.0, 1e-12);
+      EXPECT_NEAR(f(2, 1), 0.0, 1e-15);
+      if (std::sin(gamma) > 1e-9) {
+        const Vec3 p(0.3, -0.2, 0.5);  // x2, y2, z2
+        const Vec3 expected(
+            p.x() * std::cos(gamma) * std::cos(psi) - p.y() * std::sin(psi) + p.z() * std::sin(gamma) * std::cos(psi),
+            p.x() * std::cos(gamma) * std::sin(psi) + p.y() * std::cos(psi) + p.z() * std::sin(gamma) * std::sin(psi),
+            -p.x() * std::sin(gamma) + p.z() * std::cos(gamma));
+        EXPECT_NEAR((f * p - expected).norm(), 0.0, 1e-12);
+      }
+    }
+  }
+}
+
+TEST(SurfaceParticles, SpacingFromVoidage) {
+  EXPECT_NEAR(surface_spacing(250e-6, 0.5), 500e-6, 1e-18);
+  // A 1 inch punch with 0.5 mm spacing: about pi R^2 / s^2 = 2027 sites.
+  const auto sites = surface_particles(0.0254, 500e-6);
+  EXPECT_NEAR(static_cast<double>(sites.size()), kPi * 0.0127 * 0.0127 / (500e-6 * 500e-6), 40.0);
+}
+
+WalkSettings small_die(double height_to_diameter, double mu) {
+  WalkSettings s;
+  s.diameter = 0.005;
+  s.height = height_to_diameter * s.diameter;
+  s.wall_friction = mu;
+  s.model = ContactModel::Sphere;
+  s.tensile = TensileContacts::Resample;
+  s.surface_spacing = surface_spacing(250e-6, 0.5);
+  s.profile_slices = 10;
+  return s;
+}
+
+// Every quantum ends at the bottom or the wall, each with its whole weight: the boundary sums
+// equal the input exactly, and for every depth the net crossings equal the quanta ending below.
+TEST(Walks, StableModeConservesTheLoadExactly) {
+  for (double hd : {0.1, 0.5, 1.0}) {
+    const WalkSettings s = small_die(hd, 0.3);
+    const Tally t = run_walks(s, nullptr, 11, 0, 3000, 1);
+    const Summary m = summarise(t, s);
+    EXPECT_EQ(t.bottom + t.wall + t.top + t.abandoned, t.walks);
+    EXPECT_EQ(t.abandoned, 0);
+    EXPECT_LE(m.conservation_error, 1e-12) << hd;
+    EXPECT_LE(m.subsystem_balance_error, 1e-12) << hd;
+    EXPECT_NEAR(m.bottom_fraction + m.friction_loss_fraction, 1.0, 1e-12);
+  }
+}
+
+// Without wall friction nothing can hold load at the wall: all of it reaches the bottom punch,
+// as Janssen's p(H) = p0 exp(-4 mu beta H / D) gives for mu = 0.
+TEST(Walks, FrictionlessWallPassesTheWholeLoad) {
+  const WalkSettings s = small_die(0.3, 0.0);
+  const Summary m = summarise(run_walks(s, nullptr, 3, 0, 2000, 1), s);
+  EXPECT_DOUBLE_EQ(m.bottom_fraction, 1.0);
+  EXPECT_DOUBLE_EQ(m.friction_loss_fraction, 0.0);
+}
+
+// The trends the thesis reports (section 7.1): more wall friction and a taller compact transmit
+// less. Differences are many standard errors apart (checked in the assertion).
+TEST(Walks, LessTransmittedWithFrictionAndHeight) {
+  auto bottom = [](double hd, double mu) {
+    const WalkSettings s = small_die(hd, mu);
+    return summarise(run_walks(s, nullptr, 5, 0, 4000, 1), s);
+  };
+  const Summary low = bottom(0.3, 0.1), high = bottom(0.3, 0.5), tall = bottom(0.9, 0.1);
+  EXPECT_GT(low.bottom_fraction - high.bottom_fraction, 5.0 * std::hypot(low.bottom_fraction_error, high.bottom_fraction_error));
+  EXPECT_GT(low.bottom_fraction - tall.bottom_fraction, 5.0 * std::hypot(low.bottom_fraction_error, tall.bottom_fraction_error));
+}
+
+// The batch standard error agrees with the binomial sqrt(p (1 - p) / N): 16 batches estimate a
+// standard deviation to about 18 %, so 40 % is a 2-sigma band.
+TEST(Walks, BatchErrorMatchesBinomial) {
+  const WalkSettings s = small_die(0.5, 0.3);
+  const Tally t = run_walks(s, nullptr, 9, 0, 8000, 1);
+  const Summary m = summarise(t, s);
+  const double binomial = std::sqrt(m.bottom_fraction * (1.0 - m.bottom_fraction) / static_cast<double>(t.walks));
+  EXPECT_NEAR(m.bottom_fraction_error, binomial, 0.4 * binomial);
+}
+
+// Walk i draws from its own stream: 1 and 2 threads give the same bits, and a run split in two
+// (walks 0..n/2 then n/2..n) adds up to the whole.
+TEST(Walks, IndependentOfThreadsAndSplitting) {
+  WalkSettings s = small_die(0.5, 0.2);
+  s.model = ContactModel::Irregular;
+  s.tensile = TensileContacts::Reverse;
+  const CumulativeCurve feret = uniform_size_curve(200e-6, 300e-6);
+  const SectionSampler sampler(feret, sphere_chord_curve(feret));
+  const Tally one = run_walks(s, &sampler, 21, 0, 3000, 1);
+  const Tally two = run_walks(s, &sampler, 21, 0, 3000, 2);
+  Tally split = run_walks(s, &sampler, 21, 0, 1536, 2);
+  split.add(run_walks(s, &sampler, 21, 1536, 1464, 1));
+  EXPECT_EQ(two.steps, one.steps);
+  EXPECT_EQ(two.bottom, one.bottom);
+  EXPECT_EQ(two.wall_normal, one.wall_normal);  // bit for bit: the same chunks summed in the same order
+  EXPECT_EQ(two.vertical_r, one.vertical_r);
+  // Split runs visit the same walks; their float sums are grouped differently (1e-12 relative).
+  EXPECT_EQ(split.steps, one.steps);
+  EXPECT_EQ(split.bottom, one.bottom);
+  for (std::size_t i = 0; i < one.wall_normal.size(); ++i) {
+    EXPECT_NEAR(split.wall_normal[i], one.wall_normal[i], 1e-12 * std::abs(one.wall_normal[i]));
+  }
+}
+
+// The thesis's scheme carries the followed force in plain numbers: it decays along the walk
+// (1e50 to 1e-70 in about 350 particles in the thesis) and, in a deep enough die, underflows, so
+// the boundaries receive almost nothing of what was put in.
+TEST(Walks, FaithfulModeLosesTheForce) {
+  WalkSettings s = small_die(3.0, 0.0);  // frictionless walls: every walk runs to the bottom
+  s.mode = Mode::Faithful;
+  const Tally t = run_walks(s, nullptr, 4, 0, 300, 1);
+  const Summary m = summarise(t, s);
+  EXPECT_GT(m.underflow_fraction, 0.1);
+  EXPECT_GT(m.underflow_depth, 0.0);
+  EXPECT_GT(m.conservation_error, 0.5);
+  EXPECT_LT(t.smallest_force, 1e-300);
+}
+
+}  // namespace
+}  // namespace ptdoe::compaction_mc
