@@ -671,20 +671,36 @@ std::string resolve_text(const Plan& plan, bool trials_only) {
   }
   out << YAML::EndMap;
   }
-  out << YAML::Key << "scene" << YAML::Value << YAML::BeginMap;
+  // The scene as nested mappings again (the parameter set holds dotted keys such as
+  // "particles.d_min"), so that the stored plan reads back like the user's.
+  YAML::Node scene(YAML::NodeType::Map);
+  auto slot = [&scene](const std::string& dotted) {
+    std::vector<YAML::Node> path{scene};
+    std::size_t begin = 0;
+    for (std::size_t dot = dotted.find('.'); dot != std::string::npos; dot = dotted.find('.', begin)) {
+      path.push_back(path.back()[dotted.substr(begin, dot - begin)]);
+      begin = dot + 1;
+    }
+    return path.back()[dotted.substr(begin)];
+  };
   for (const auto& key : sim::numeric_parameter_keys(plan.engine->scene)) {
     if (plan.factor(key) != nullptr || !plan.base_parameters.has(key)) continue;
     const Field* field = sim::find_parameter(plan.engine->scene, key);
-    out << YAML::Key << key << YAML::Value << sim::show_value(*field, plan.base_parameters.number(key));
+    slot(key) = sim::show_value(*field, plan.base_parameters.number(key));
   }
-  for (const auto& [key, text] : plan.base_parameters.texts()) out << YAML::Key << key << YAML::Value << text;
+  for (const auto& [key, text] : plan.base_parameters.texts()) slot(key) = text;
   for (const auto& [key, value] : plan.base_parameters.numbers()) {
     const Field* field = sim::find_parameter(plan.engine->scene, key);
-    if (field != nullptr && field->type == sim::FieldType::Boolean) {
-      out << YAML::Key << key << YAML::Value << (value != 0.0);
-    }
+    if (field != nullptr && field->type == sim::FieldType::Boolean) slot(key) = value != 0.0;
   }
-  out << YAML::EndMap;
+  for (const auto& [key, values] : plan.base_parameters.lists()) {
+    const Field* field = sim::find_parameter(plan.engine->scene, key);
+    if (field == nullptr || values.empty()) continue;
+    YAML::Node list = slot(key);
+    for (double v : values) list.push_back(sim::show_value(field->item.front(), v));
+    list.SetStyle(YAML::EmitterStyle::Flow);
+  }
+  out << YAML::Key << "scene" << YAML::Value << scene;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -7,7 +7,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(ptdoe_compaction_mc PUBLIC ptdoe::sim Eigen3::Eigen PRIVATE ptdoe::janssen fmt::fmt OpenMP::OpenMP_CXX)
 
 ptdoe_add_test(compaction_mc_tests SOURCES tests/contact_statistics_test.cpp tests/transmission_test.cpp
-               tests/engine_test.cpp LIBS ptdoe::compaction_mc ptdoe::janssen)
+               tests/engine_test.cpp tests/stress_test.cpp LIBS ptdoe::compaction_mc ptdoe::janssen)
 
 # Benchmark (not a test): walks per second, run time against error, the seed case's curves.
 add_executable(compaction_mc_bench bench/mc_bench.cpp)

@@ -1,25 +1,213 @@
+// compaction_mc_bench [OUT_DIR] [--quick]: the figures issue 6 asks of compaction.mc, written to
+// OUT_DIR/report.md and report.html with gnuplot plots:
+//  1. walks per second on 1 and 2 threads at the seed case (1 inch die, 0.4 inch compact);
+//  2. the stable mode's conservation error next to the faithful mode's underflow depth, H/D = 0.4..20;
+//  3. run time against the statistical error of the bottom fraction for growing walk counts;
+//  4. the seed case's three curves (side-wall pressure, transmitted pressure, friction loss) with
+//     the Janssen/Unckel closed form beside them.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
 #include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
 #include "ptdoe/compaction_mc/engine.hpp"
+#include "ptdoe/janssen/janssen.hpp"
+#include "ptdoe/reports/document.hpp"
+
 using namespace ptdoe::compaction_mc;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kInch = 0.0254;
+constexpr double kTon = 2240.0 * 4.4482216152605;
+constexpr double kPi = 3.14159265358979323846;
+
+struct Setup {
+  WalkSettings settings;
+  CumulativeCurve feret = uniform_size_curve(200e-6, 300e-6);
+  CumulativeCurve filament = sphere_chord_curve(feret);
+};
+
+Setup seed_case(double height_to_diameter, double voidage, Mode mode) {
+  Setup s;
+  s.settings.diameter = kInch;
+  s.settings.height = height_to_diameter * kInch;
+  s.settings.wall_friction = 0.15;
+  s.settings.mode = mode;
+  s.settings.surface_spacing = surface_spacing(250e-6, voidage);
+  s.settings.profile_slices = 20;
+  return s;
+}
+
+struct Timed {
+  Tally tally;
+  Summary summary;
+  double seconds = 0.0;
+};
+
+Timed run(const Setup& s, long walks, int threads, std::uint64_t seed = 1) {
+  const SectionSampler sampler(s.feret, s.filament);
+  const auto t0 = std::chrono::steady_clock::now();
+  Timed out;
+  out.tally = run_walks(s.settings, &sampler, seed, 0, walks, threads);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.summary = summarise(out.tally, s.settings);
+  return out;
+}
+
+void plot(const fs::path& dir, const std::string& name, const std::string& xlabel, const std::string& ylabel,
+          const std::vector<std::pair<std::string, std::vector<std::pair<double, double>>>>& series, bool logxy = false) {
+  const fs::path data = dir / (name + ".dat");
+  std::ofstream out(data);
+  for (const auto& [title, points] : series) {
+    out << "# " << title << '\n';
+    for (const auto& [x, y] : points) out << x << ' ' << y << '\n';
+    out << "\n\n";
+  }
+  out.close();
+  std::string script = fmt::format(
+      "set terminal svg size 640,420 font 'Helvetica,12'; set output '{}'; set xlabel '{}'; set ylabel '{}'; "
+      "set key outside bottom center horizontal; set grid; {}plot ",
+      (dir / (name + ".svg")).string(), xlabel, ylabel, logxy ? "set logscale xy; " : "");
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    script += fmt::format("{}'{}' index {} with linespoints title '{}'", i ? ", " : "", data.string(), i, series[i].first);
+  }
+  FILE* gp = popen("gnuplot", "w");
+  if (gp == nullptr) throw std::runtime_error("gnuplot not found");
+  std::fputs(script.c_str(), gp);
+  std::fputs("\n", gp);
+  pclose(gp);
+}
+
+std::string g(double v, int digits = 4) { return std::isfinite(v) ? fmt::format("{:.{}g}", v, digits) : "-"; }
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  WalkSettings s;
-  s.model = argc > 1 && std::string(argv[1]) == "sphere" ? ContactModel::Sphere : ContactModel::Irregular;
-  s.mode = argc > 2 && std::string(argv[2]) == "faithful" ? Mode::Faithful : Mode::Stable;
-  long walks = argc > 3 ? std::atol(argv[3]) : 10000;
-  s.height = argc > 4 ? std::atof(argv[4]) * s.diameter : s.height;
-  s.wall_friction = argc > 5 ? std::atof(argv[5]) : 0.15;
-  auto feret = uniform_size_curve(200e-6, 300e-6);
-  auto fil = sphere_chord_curve(feret);
-  SectionSampler sampler(feret, fil);
-  s.surface_spacing = surface_spacing(250e-6, 0.53);
-  s.tensile = s.model == ContactModel::Sphere ? TensileContacts::Resample : TensileContacts::Reverse;
-  auto t0 = std::chrono::steady_clock::now();
-  s.top_reflects = !(argc > 6 && std::string(argv[6]) == "absorb");
-  Tally t = run_walks(s, &sampler, 1, 0, walks, 1);
-  double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  Summary m = summarise(t, s);
-  std::printf("walks %ld  %.3g walks/s  steps/walk %.1f  bottom %.4f +- %.4f wall %.4f top %.4f aband %.4f cons %.3g sub %.3g spread %.2f d  rej %ld sing %ld tens %ld returns %.2f underflow %.3f at %.4g m (%g steps)\n",
-    t.walks, walks/sec, m.mean_steps, m.bottom_fraction, m.bottom_fraction_error, m.friction_loss_fraction, m.top_fraction, m.abandoned_fraction, m.conservation_error, m.subsystem_balance_error, m.lateral_spread/250e-6, t.rejected_sets, t.singular_sets, t.tensile_contacts, double(t.top_returns)/t.walks, m.underflow_fraction, m.underflow_depth, m.underflow_steps);
+  const fs::path dir = argc > 1 && argv[1][0] != '-' ? fs::path(argv[1]) : fs::path("runs/compaction_mc_bench");
+  bool quick = false;
+  for (int i = 1; i < argc; ++i) quick = quick || std::string(argv[i]) == "--quick";
+  fs::create_directories(dir);
+  ptdoe::reports::Document doc;
+  doc.heading(1, "compaction.mc: speed, numerical stability and the seed case");
+  doc.paragraph("Iron powder 200-300 um (uniform by number; filament curve from the chord law of spheres), "
+                "1 inch die, wall friction 0.15, irregular contact model, top punch reflecting.");
+
+  // 1. Speed.
+  const long speed_walks = quick ? 2000 : 20000;
+  std::vector<std::vector<std::string>> speed_rows;
+  double one_thread = 0.0;
+  for (int threads : {1, 2}) {
+    for (bool reflect : {true, false}) {
+      Setup s = seed_case(0.4, 0.53, Mode::Stable);
+      s.settings.top_reflects = reflect;
+      const Timed t = run(s, speed_walks, threads);
+      const double rate = static_cast<double>(t.tally.walks) / t.seconds;
+      if (threads == 1 && reflect) one_thread = rate;
+      speed_rows.push_back({std::to_string(threads), reflect ? "reflect" : "absorb (thesis)", g(t.summary.mean_steps),
+                            g(rate), g(rate * 60.0 / 1e6, 3), g(static_cast<double>(t.tally.steps) / t.seconds / 1e6, 3),
+                            threads == 2 && reflect ? g(rate / one_thread, 3) : ""});
+      std::cout << fmt::format("speed: {} thread(s), top {}: {:.0f} walks/s, {:.1f} particles/walk\n", threads,
+                               reflect ? "reflect" : "absorb", rate, t.summary.mean_steps);
+    }
+  }
+  doc.heading(2, "Walks per second (seed case, H = 0.4 inch)");
+  doc.table({"threads", "top punch", "particles/walk", "walks/s", "M walks/min", "M particles/s", "x 1 thread"}, speed_rows);
+
+  // 2. Stability: stable conservation against faithful underflow.
+  std::vector<std::vector<std::string>> stability_rows;
+  for (double hd : {0.4, 2.0, 5.0, 20.0}) {
+    const long walks = quick ? 300 : 2000;
+    const Timed stable = run(seed_case(hd, 0.53, Mode::Stable), walks, 2);
+    const Timed faithful = run(seed_case(hd, 0.53, Mode::Faithful), walks, 2);
+    stability_rows.push_back({g(hd, 3), g(stable.summary.conservation_error, 3), g(stable.summary.subsystem_balance_error, 3),
+                              g(stable.summary.bottom_fraction), g(faithful.summary.conservation_error, 3),
+                              g(100.0 * faithful.summary.underflow_fraction, 3),
+                              std::isfinite(faithful.summary.underflow_depth) ? g(faithful.summary.underflow_depth * 1e3, 3) : "none",
+                              g(faithful.summary.underflow_steps, 4), g(faithful.tally.smallest_force, 3)});
+    std::cout << fmt::format("H/D {}: stable conservation {:.2g}, faithful {:.3g}, underflow {:.1f}% at {:.3g} mm\n", hd,
+                             stable.summary.conservation_error, faithful.summary.conservation_error,
+                             100.0 * faithful.summary.underflow_fraction, faithful.summary.underflow_depth * 1e3);
+  }
+  doc.heading(2, "Conservation (stable) against underflow (faithful)");
+  doc.paragraph("Conservation error: |load at the boundaries - load put in| / load put in. Sub-system balance: the "
+                "worst depth at which the net load crossing a plane differs from the load that ended below it. "
+                "Faithful: the thesis's scheme, the followed force carried in plain doubles from 1e50.");
+  doc.table({"H/D", "stable conservation", "stable sub-system balance", "stable bottom fraction", "faithful conservation",
+             "faithful walks underflowed %", "mean underflow depth mm", "particles to underflow", "smallest force"},
+            stability_rows);
+
+  // 3. Run time against error.
+  std::vector<std::vector<std::string>> error_rows;
+  std::vector<std::pair<double, double>> error_points;
+  const long largest = quick ? 4000 : 64000;
+  for (long walks = 1000; walks <= largest; walks *= 4) {
+    const Timed t = run(seed_case(0.4, 0.53, Mode::Stable), walks, 2, 17);
+    error_rows.push_back({std::to_string(walks), g(t.seconds, 3), g(t.summary.bottom_fraction),
+                          g(t.summary.bottom_fraction_error, 3), g(t.summary.friction_loss_error, 3)});
+    error_points.emplace_back(t.seconds, t.summary.bottom_fraction_error);
+    std::cout << fmt::format("{} walks: {:.2f} s, bottom {:.4f} +- {:.4f}\n", walks, t.seconds, t.summary.bottom_fraction,
+                             t.summary.bottom_fraction_error);
+  }
+  doc.heading(2, "Run time against error (2 threads)");
+  doc.table({"walks", "seconds", "bottom fraction", "standard error", "friction-loss standard error"}, error_rows);
+  plot(dir, "time_vs_error", "wall time, s", "standard error of the bottom fraction", {{"seed case", error_points}}, true);
+  doc.figure("time_vs_error.svg", "Standard error (16 batches) of the bottom fraction against wall time; the error falls as 1/sqrt(walks).");
+
+  // 4. The seed case's curves.
+  const long walks = quick ? 1000 : 8000;
+  struct Load { double tons, voidage; };
+  std::vector<std::pair<std::string, std::vector<std::pair<double, double>>>> wall_series, transmitted_series, loss_series;
+  std::vector<std::vector<std::string>> seed_rows;
+  const double beta = ptdoe::janssen::unckel_stress_ratio(0.15, 0.25);
+  for (const Load load : {Load{2.0, 0.53}, Load{4.0, 0.50}, Load{6.5, 0.472}}) {
+    const Setup s = seed_case(0.4, load.voidage, Mode::Stable);
+    const Timed t = run(s, walks, 2);
+    const double p0 = load.tons * kTon / (kPi * 0.25 * kInch * kInch);
+    std::vector<std::pair<double, double>> wall;
+    const int slices = s.settings.profile_slices;
+    for (int k = 0; k < slices; ++k) {
+      wall.emplace_back((k + 0.5) * s.settings.height / slices / kInch, p0 * t.summary.profile.wall_pressure[k] / 1e6);
+    }
+    wall_series.push_back({fmt::format("{} tons", load.tons), wall});
+    seed_rows.push_back({g(load.tons, 3), g(load.voidage, 3), g(p0 / 1e6), g(t.summary.bottom_fraction),
+                         g(t.summary.friction_loss_fraction), g(p0 * wall_pressure_at(t.summary, s.settings, 0.5 * s.settings.height) / 1e6),
+                         g(beta * p0 * std::exp(-4.0 * 0.15 * beta * 0.2) / 1e6), g(t.summary.lateral_spread / 250e-6, 3)});
+  }
+  doc.heading(2, "Seed case: 2, 4 and 6.5 tons on a 0.4 inch compact (voidage from Table 5.1)");
+  doc.table({"tons", "voidage", "applied MPa", "bottom fraction", "friction loss", "side-wall MPa at mid-height",
+             "Janssen side-wall MPa at mid-height", "lateral spread (diameters)"},
+            seed_rows);
+  plot(dir, "side_wall_pressure", "depth, inch", "side-wall pressure, MPa", wall_series);
+  doc.figure("side_wall_pressure.svg", "Side-wall pressure against depth (thesis Figure 5.10's quantity).");
+  for (double hd : {0.4, 1.0, 2.0}) {
+    const Setup s = seed_case(hd, 0.53, Mode::Stable);
+    const Timed t = run(s, walks, 2);
+    std::vector<std::pair<double, double>> transmitted{{0.0, 100.0}}, loss{{0.0, 0.0}}, janssen{{0.0, 100.0}};
+    for (std::size_t k = 0; k < t.summary.profile.depth.size(); ++k) {
+      const double z = t.summary.profile.depth[k];
+      transmitted.emplace_back(z / kInch, 100.0 * t.summary.profile.transmitted[k]);
+      loss.emplace_back(z / kInch, 100.0 * t.summary.profile.friction_loss[k]);
+      janssen.emplace_back(z / kInch, 100.0 * std::exp(-4.0 * 0.15 * beta * z / kInch));
+    }
+    transmitted_series.push_back({fmt::format("H/D = {}", hd), transmitted});
+    loss_series.push_back({fmt::format("H/D = {}", hd), loss});
+    if (hd == 2.0) transmitted_series.push_back({"Janssen/Unckel (mu 0.15, mu_i 0.25)", janssen});
+  }
+  plot(dir, "transmitted_pressure", "depth, inch", "% of applied pressure transmitted", transmitted_series);
+  doc.figure("transmitted_pressure.svg", "Percentage of the applied pressure transmitted against depth (thesis Figure 5.8).");
+  plot(dir, "friction_loss", "depth, inch", "wall friction loss, % of applied force", loss_series);
+  doc.figure("friction_loss.svg", "Friction loss at the wall against depth (thesis Figure 5.9).");
+
+  std::ofstream(dir / "report.md") << doc.markdown();
+  std::ofstream(dir / "report.html") << doc.html("compaction.mc benchmark", dir);
+  std::cout << "wrote " << (dir / "report.md").string() << " and report.html\n";
+  return 0;
 }

@@ -62,6 +62,12 @@ Scene scene_from(const sim::ParameterSet& p) {
   s.profile_slices = static_cast<int>(p.integer("profile_slices"));
   s.grid_dr = p.number("grid.dr");
   s.grid_dz = p.number("grid.dz");
+  const double cells = (std::ceil(0.5 * s.diameter / s.grid_dr) + 1.0) * (std::ceil(s.height / s.grid_dz) + 1.0);
+  if (cells > 4e6) {
+    throw sim::InvalidParameters(fmt::format(
+        "grid.dr = {:.4g} mm and grid.dz = {:.4g} mm give {:.3g} force-diagram cells over the die (at most 4e6); "
+        "use a coarser grid", s.grid_dr * 1e3, s.grid_dz * 1e3, cells));
+  }
   scene.voidage = p.number("voidage");
   s.surface_spacing = surface_spacing(s.mean_diameter, scene.voidage);
   if (s.mean_diameter >= 0.5 * s.diameter) {

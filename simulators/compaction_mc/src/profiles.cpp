@@ -28,7 +28,10 @@ std::pair<double, double> batch_error(const std::vector<double>& numerator, cons
 
 Summary summarise(const Tally& t, const WalkSettings& settings) {
   Summary s;
-  const double in = t.injected;
+  // Stable quanta keep their weight, so fractions are of the load put in. The faithful scheme's
+  // carried force drifts by orders of magnitude, so, as the thesis did (section 3.6.2), its
+  // diagram is normalised by what arrived at the boundaries.
+  const double in = settings.mode == Mode::Faithful ? t.deposited : t.injected;
   const double walks = static_cast<double>(std::max(1L, t.walks));
   s.bottom_fraction = t.bottom_load / in;
   s.top_fraction = t.top_load / in;
@@ -36,7 +39,7 @@ Summary summarise(const Tally& t, const WalkSettings& settings) {
   double wall_total = 0.0;
   for (double w : t.wall_absorbed) wall_total += w;
   s.friction_loss_fraction = wall_total / in;
-  s.conservation_error = std::abs((t.bottom_load + t.top_load + wall_total) - in) / in;
+  s.conservation_error = std::abs((t.bottom_load + t.top_load + wall_total) - t.injected) / t.injected;
   if (settings.mode == Mode::Stable) {
     s.bottom_fraction_error = batch_error(t.batch_bottom, t.batch_walks).second;
     s.friction_loss_error = batch_error(t.batch_wall, t.batch_walks).second;

@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include <Eigen/Geometry>
-#include <Eigen/LU>
 #include <omp.h>
 
 namespace ptdoe::compaction_mc {
@@ -24,20 +23,58 @@ std::uint64_t splitmix64(std::uint64_t& x) {
 
 std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
 
-Vec3 forward_hemisphere(Random& random) {
-  const double c = random.uniform();
-  const double phi = 2.0 * kPi * random.uniform();
-  const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
-  return {s * std::cos(phi), s * std::sin(phi), c};
+// A uniformly distributed direction in the plane, by rejection from the square (no trigonometry).
+Eigen::Vector2d unit_circle(Random& random) {
+  for (;;) {
+    const double x = 2.0 * random.uniform() - 1.0;
+    const double y = 2.0 * random.uniform() - 1.0;
+    const double r2 = x * x + y * y;
+    if (r2 > 1e-12 && r2 <= 1.0) {
+      const double inv = 1.0 / std::sqrt(r2);
+      return {x * inv, y * inv};
+    }
+  }
 }
 
-// Smallest over largest pivot of an LU factorisation: a cheap stand-in for the reciprocal
-// condition number (exactly zero for a singular matrix, tiny for a nearly singular one).
-template <typename Matrix>
-double pivot_ratio(const Matrix& lu) {
-  const auto d = lu.diagonal().cwiseAbs();
-  const double largest = d.maxCoeff();
-  return largest > 0.0 ? d.minCoeff() / largest : 0.0;
+// Isotropic over the hemisphere around +z: cos(theta) uniform (the polar CDF 1 - cos theta).
+Vec3 forward_hemisphere(Random& random) {
+  const double c = random.uniform();
+  const double s = std::sqrt(std::max(0.0, 1.0 - c * c));
+  const Eigen::Vector2d azimuth = unit_circle(random);
+  return {s * azimuth.x(), s * azimuth.y(), c};
+}
+
+// Gaussian elimination with partial pivoting on a fixed-size system (the compiler unrolls it);
+// returns the smallest-to-largest pivot ratio, 0 for an exactly singular matrix.
+template <int N>
+double solve_pivoting(double (&a)[N][N], double (&b)[N]) {
+  double smallest = HUGE_VAL, largest = 0.0;
+  for (int k = 0; k < N; ++k) {
+    int pivot = k;
+    for (int i = k + 1; i < N; ++i) {
+      if (std::abs(a[i][k]) > std::abs(a[pivot][k])) pivot = i;
+    }
+    if (pivot != k) {
+      for (int j = k; j < N; ++j) std::swap(a[k][j], a[pivot][j]);
+      std::swap(b[k], b[pivot]);
+    }
+    const double p = a[k][k];
+    smallest = std::min(smallest, std::abs(p));
+    largest = std::max(largest, std::abs(p));
+    if (p == 0.0) return 0.0;
+    const double inv = 1.0 / p;
+    for (int i = k + 1; i < N; ++i) {
+      const double m = a[i][k] * inv;
+      for (int j = k + 1; j < N; ++j) a[i][j] -= m * a[k][j];
+      b[i] -= m * b[k];
+    }
+  }
+  for (int k = N - 1; k >= 0; --k) {
+    double sum = b[k];
+    for (int j = k + 1; j < N; ++j) sum -= a[k][j] * b[j];
+    b[k] = sum / a[k][k];
+  }
+  return largest > 0.0 ? smallest / largest : 0.0;
 }
 
 }  // namespace
@@ -80,8 +117,8 @@ ContactSet irregular_contacts(const SectionSampler& sampler, Random& random) {
       axial = sampler.axial(random.uniform(), random.uniform());
       radial = sampler.radial(random.uniform(), random.uniform());
     } while (!(axial > 0.0) || radial > axial);
-    const double beta = 2.0 * kPi * random.uniform();
-    set.position[j] = Vec3(radial * std::cos(beta), radial * std::sin(beta), axial);
+    const Eigen::Vector2d beta = unit_circle(random);  // azimuth uniform
+    set.position[j] = Vec3(radial * beta.x(), radial * beta.y(), axial);
     set.normal[j] = forward_hemisphere(random);
   }
   return set;
@@ -90,28 +127,28 @@ ContactSet irregular_contacts(const SectionSampler& sampler, Random& random) {
 Balance solve_balance(ContactSet& contacts, TensileContacts tensile, double singular_below) {
   Balance balance;
   if (contacts.count == 3) {
-    Eigen::Matrix3d a;
-    for (int j = 0; j < 3; ++j) a.col(j) = contacts.normal[j];
-    const Eigen::PartialPivLU<Eigen::Matrix3d> lu(a);
-    balance.reciprocal_condition = pivot_ratio(lu.matrixLU());
-    if (!(balance.reciprocal_condition >= singular_below)) return balance;
-    const Vec3 f = lu.solve(Vec3::UnitZ());
-    for (int j = 0; j < 3; ++j) balance.force[j] = f[j];
-  } else if (contacts.count == 6) {
-    using Matrix6 = Eigen::Matrix<double, 6, 6>;
-    using Vector6 = Eigen::Matrix<double, 6, 1>;
-    Matrix6 a;
-    for (int j = 0; j < 6; ++j) {
-      a.block<3, 1>(0, j) = contacts.normal[j];
-      a.block<3, 1>(3, j) = contacts.position[j].cross(contacts.normal[j]);
+    double a[3][3];
+    double b[3] = {0.0, 0.0, 1.0};
+    for (int j = 0; j < 3; ++j) {
+      for (int i = 0; i < 3; ++i) a[i][j] = contacts.normal[j][i];
     }
-    const Eigen::PartialPivLU<Matrix6> lu(a);
-    balance.reciprocal_condition = pivot_ratio(lu.matrixLU());
+    balance.reciprocal_condition = solve_pivoting<3>(a, b);
     if (!(balance.reciprocal_condition >= singular_below)) return balance;
-    Vector6 rhs = Vector6::Zero();
-    rhs[2] = 1.0;
-    const Vector6 f = lu.solve(rhs);
-    for (int j = 0; j < 6; ++j) balance.force[j] = f[j];
+    for (int j = 0; j < 3; ++j) balance.force[j] = b[j];
+  } else if (contacts.count == 6) {
+    double a[6][6];
+    double b[6] = {0.0, 0.0, 1.0, 0.0, 0.0, 0.0};
+    for (int j = 0; j < 6; ++j) {
+      const Vec3& n = contacts.normal[j];
+      const Vec3 m = contacts.position[j].cross(n);
+      for (int i = 0; i < 3; ++i) {
+        a[i][j] = n[i];
+        a[i + 3][j] = m[i];
+      }
+    }
+    balance.reciprocal_condition = solve_pivoting<6>(a, b);
+    if (!(balance.reciprocal_condition >= singular_below)) return balance;
+    for (int j = 0; j < 6; ++j) balance.force[j] = b[j];
   } else {
     throw std::invalid_argument("a contact set has 3 or 6 contacts");
   }
@@ -218,6 +255,58 @@ void Tally::add(const Tally& o) {
 
 namespace {
 
+// One particle passed: where the followed contact lies from the input contact, the direction of
+// the force it transmits, and (faithful mode) that force per unit input.
+struct Transmission {
+  Vec3 offset;
+  Vec3 direction;
+  double force = 1.0;
+};
+
+Transmission transmit(const WalkSettings& settings, const SectionSampler* sampler, const Vec3& direction,
+                      Random& random, Tally& t) {
+  ContactSet contacts;
+  Balance balance;
+  for (int attempt = 0;; ++attempt) {
+    if (attempt > 100000) throw std::runtime_error("no admissible contact set in 100000 draws");
+    if (settings.model == ContactModel::Sphere) {
+      const double d = settings.d_min + (settings.d_max - settings.d_min) * random.uniform();
+      contacts = sphere_contacts(0.5 * d, random);
+    } else {
+      contacts = irregular_contacts(*sampler, random);
+    }
+    balance = solve_balance(contacts, settings.tensile);
+    if (!balance.solved) {
+      t.singular_sets += 1;
+      t.rejected_sets += 1;
+      continue;
+    }
+    if (balance.tensile) {
+      t.tensile_contacts += 1;
+      if (settings.tensile == TensileContacts::Resample) {
+        t.rejected_sets += 1;
+        continue;
+      }
+    }
+    break;
+  }
+  int chosen = contacts.count - 1;  // faithful: the thesis always follows the last one
+  if (settings.mode == Mode::Stable) {
+    // Stable: a contact is followed with probability equal to its share of the transmitted force,
+    // so the quantum keeps its weight.
+    double total = 0.0;
+    for (int j = 0; j < contacts.count; ++j) total += balance.force[j];
+    double u = random.uniform() * total;
+    for (chosen = 0; chosen < contacts.count - 1; ++chosen) {
+      u -= balance.force[chosen];
+      if (u < 0.0) break;
+    }
+  }
+  const Eigen::Matrix3d frame = particle_frame(direction);
+  return {frame * contacts.position[chosen], (frame * contacts.normal[chosen]).normalized(),
+          balance.force[chosen]};
+}
+
 struct Walker {
   const WalkSettings& settings;
   const SectionSampler* sampler;
@@ -232,8 +321,8 @@ struct Walker {
 
   // Crossings of the force-diagram grid lines and of the profile planes between two points.
   void record_crossings(const Vec3& from, const Vec3& to, const Vec3& force, double weight, Tally& t) const {
-    const double r0 = std::hypot(from.x(), from.y());
-    const double r1 = std::hypot(to.x(), to.y());
+    const double r0 = std::sqrt(from.x() * from.x() + from.y() * from.y());
+    const double r1 = std::sqrt(to.x() * to.x() + to.y() * to.y());
     const Eigen::Vector2d radial_dir = r1 > 0.0 ? Eigen::Vector2d(to.x() / r1, to.y() / r1) : Eigen::Vector2d(1.0, 0.0);
     const double fr = force.x() * radial_dir.x() + force.y() * radial_dir.y();
     const double fz = force.z();
@@ -244,7 +333,7 @@ struct Walker {
     const int k0 = clamp_z(from.z()), k1 = clamp_z(to.z());
     const Vec3 mid = 0.5 * (from + to);
     const int k_mid = std::clamp(static_cast<int>(mid.z() / settings.grid_dz), 0, nz);
-    const int i_mid = std::clamp(static_cast<int>(std::hypot(mid.x(), mid.y()) / settings.grid_dr), 0, nr);
+    const int i_mid = std::clamp(static_cast<int>(std::sqrt(mid.x() * mid.x() + mid.y() * mid.y()) / settings.grid_dr), 0, nr);
     const int stride = nz + 1;
     if (i1 != i0) {  // cylinders r = i dr crossed, outward positive
       const int sign = i1 > i0 ? 1 : -1;
@@ -290,48 +379,13 @@ struct Walker {
         t.abandoned += 1;
         break;
       }
-      ContactSet contacts;
-      Balance balance;
-      for (int attempt = 0;; ++attempt) {
-        if (attempt > 100000) throw std::runtime_error("no admissible contact set in 100000 draws");
-        if (settings.model == ContactModel::Sphere) {
-          const double d = settings.d_min + (settings.d_max - settings.d_min) * random.uniform();
-          contacts = sphere_contacts(0.5 * d, random);
-        } else {
-          contacts = irregular_contacts(*sampler, random);
-        }
-        balance = solve_balance(contacts, settings.tensile);
-        if (!balance.solved) {
-          t.singular_sets += 1;
-          t.rejected_sets += 1;
-          continue;
-        }
-        if (balance.tensile) {
-          t.tensile_contacts += 1;
-          if (settings.tensile == TensileContacts::Resample) {
-            t.rejected_sets += 1;
-            continue;
-          }
-        }
-        break;
-      }
-      // Which contact carries the walk on.
-      int chosen = contacts.count - 1;  // faithful: the thesis always follows the last one
-      if (!faithful) {
-        double total = 0.0;
-        for (int j = 0; j < contacts.count; ++j) total += balance.force[j];
-        double u = random.uniform() * total;
-        for (chosen = 0; chosen < contacts.count - 1; ++chosen) {
-          u -= balance.force[chosen];
-          if (u < 0.0) break;
-        }
-      } else {
-        magnitude *= balance.force[chosen];
+      const Transmission step_out = transmit(settings, sampler, direction, random, t);
+      if (faithful) {
+        magnitude *= step_out.force;
         t.smallest_force = std::min(t.smallest_force, magnitude);
       }
-      const Eigen::Matrix3d frame = particle_frame(direction);
-      Vec3 next = position + frame * contacts.position[chosen];
-      direction = (frame * contacts.normal[chosen]).normalized();
+      Vec3 next = position + step_out.offset;
+      direction = step_out.direction;
       t.steps += 1;
       if (faithful && !underflowed && magnitude < DBL_MIN) {
         underflowed = true;
@@ -359,7 +413,7 @@ struct Walker {
         t.deposited += magnitude;
         break;
       }
-      const double r = std::hypot(position.x(), position.y());
+      const double r = std::sqrt(position.x() * position.x() + position.y() * position.y());
       if (r >= radius) {
         const Eigen::Vector2d out(position.x() / r, position.y() / r);
         const double normal = direction.x() * out.x() + direction.y() * out.y();
@@ -403,7 +457,7 @@ Tally run_walks(const WalkSettings& settings, const SectionSampler* sampler, std
   constexpr long kChunk = 512;
   const long chunks = (count + kChunk - 1) / kChunk;
   threads = std::max(1, threads);
-  const long block = 8L * threads;
+  const long block = 2L * threads;  // partial tallies held at once (each carries the force diagram)
   Tally total;
   total.resize(settings, batches);
   std::vector<Tally> partial(static_cast<std::size_t>(block));
@@ -428,6 +482,95 @@ Tally run_walks(const WalkSettings& settings, const SectionSampler* sampler, std
     for (long c = 0; c < in_block; ++c) total.add(partial[static_cast<std::size_t>(c)]);
   }
   return total;
+}
+
+SubsystemDiagram run_point_load(const WalkSettings& settings, const SectionSampler* sampler, int nr, int nz,
+                                std::uint64_t seed, long walks, int threads) {
+  if (settings.model == ContactModel::Irregular && sampler == nullptr) {
+    throw std::invalid_argument("the irregular contact model needs a section sampler");
+  }
+  if (nr < 1 || nz < 1) throw std::invalid_argument("a sub-system diagram needs nr, nz >= 1");
+  SubsystemDiagram diagram;
+  diagram.nr = nr;
+  diagram.nz = nz;
+  diagram.dr = settings.grid_dr;
+  diagram.dz = settings.grid_dz;
+  diagram.walks = walks;
+  const auto cells = static_cast<std::size_t>(nr * nz);
+  constexpr long kChunk = 256;
+  const long chunks = (walks + kChunk - 1) / kChunk;
+  std::vector<std::vector<double>> bottom(static_cast<std::size_t>(chunks), std::vector<double>(cells, 0.0));
+  std::vector<std::vector<double>> side(static_cast<std::size_t>(chunks), std::vector<double>(cells, 0.0));
+  std::vector<long> unfinished(static_cast<std::size_t>(chunks), 0);
+  std::exception_ptr failure;
+#pragma omp parallel for num_threads(std::max(1, threads)) schedule(dynamic, 1)
+  for (long c = 0; c < chunks; ++c) {
+    Tally counters;  // contact-set counters only
+    auto& b_out = bottom[static_cast<std::size_t>(c)];
+    auto& s_out = side[static_cast<std::size_t>(c)];
+    try {
+      for (long i = c * kChunk; i < std::min(walks, (c + 1) * kChunk); ++i) {
+        Random random(seed, static_cast<std::uint64_t>(i));
+        Vec3 position = Vec3::Zero();
+        Vec3 direction = Vec3::UnitZ();
+        int ir = 0, iz = 0;  // furthest radial and depth line reached so far
+        long step = 0;
+        for (; step < settings.max_steps && ir < nr && iz < nz; ++step) {
+          const Transmission t = transmit(settings, sampler, direction, random, counters);
+          Vec3 next = position + t.offset;
+          direction = t.direction;
+          if (next.z() <= 0.0) {  // the top punch sends it down again
+            next.z() = 0.0;
+            direction = Vec3::UnitZ();
+          }
+          const double r0 = std::sqrt(position.x() * position.x() + position.y() * position.y());
+          const double r1 = std::sqrt(next.x() * next.x() + next.y() * next.y());
+          const int ir_new = std::max(ir, std::min(nr, static_cast<int>(r1 / diagram.dr)));
+          const int iz_new = std::max(iz, std::min(nz, static_cast<int>(next.z() / diagram.dz)));
+          if (ir_new > ir || iz_new > iz) {
+            // Sub-systems (a, b) not left before (a > ir, b > iz) and left now (a <= ir_new or
+            // b <= iz_new); when both lines are passed in this step, the earlier along it decides.
+            for (int a = ir + 1; a <= nr; ++a) {
+              const bool past_r = a <= ir_new;
+              const int b_last = past_r ? nz : iz_new;
+              for (int b = iz + 1; b <= b_last; ++b) {
+                const bool past_z = b <= iz_new;
+                bool through_side = past_r;
+                if (past_r && past_z) {
+                  const double tr = (a * diagram.dr - r0) / (r1 - r0);
+                  const double tz = (b * diagram.dz - position.z()) / (next.z() - position.z());
+                  through_side = tr < tz;
+                }
+                (through_side ? s_out : b_out)[static_cast<std::size_t>((a - 1) * nz + (b - 1))] += 1.0;
+              }
+            }
+            ir = ir_new;
+            iz = iz_new;
+          }
+          position = next;
+        }
+        if (ir < nr && iz < nz) unfinished[static_cast<std::size_t>(c)] += 1;
+      }
+    } catch (...) {
+#pragma omp critical
+      failure = std::current_exception();
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+  diagram.bottom_exit.assign(cells, 0.0);
+  diagram.side_exit.assign(cells, 0.0);
+  for (long c = 0; c < chunks; ++c) {
+    for (std::size_t k = 0; k < cells; ++k) {
+      diagram.bottom_exit[k] += bottom[static_cast<std::size_t>(c)][k];
+      diagram.side_exit[k] += side[static_cast<std::size_t>(c)][k];
+    }
+    diagram.unfinished += unfinished[static_cast<std::size_t>(c)];
+  }
+  for (std::size_t k = 0; k < cells; ++k) {
+    diagram.bottom_exit[k] /= static_cast<double>(walks);
+    diagram.side_exit[k] /= static_cast<double>(walks);
+  }
+  return diagram;
 }
 
 }  // namespace ptdoe::compaction_mc

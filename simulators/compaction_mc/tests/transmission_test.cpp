@@ -194,3 +194,38 @@ TEST(Walks, FaithfulModeLosesTheForce) {
 
 }  // namespace
 }  // namespace ptdoe::compaction_mc
+
+namespace ptdoe::compaction_mc {
+namespace {
+
+// Every walk leaves every sub-system, through its bottom or its side; a wider system passes more
+// to its bottom, a deeper one less. And one sub-system is the same die as run_walks with a wall
+// that holds every quantum touching it (same walks, same streams): the two bottom fractions agree
+// but for walks passing both lines in one step, decided differently (1 % allowed).
+TEST(PointLoad, SubsystemsFromOneSetOfWalks) {
+  WalkSettings s;
+  s.model = ContactModel::Sphere;
+  s.tensile = TensileContacts::Resample;
+  s.grid_dr = 0.5e-3;
+  s.grid_dz = 0.5e-3;
+  const int nr = 6, nz = 6;
+  const SubsystemDiagram d = run_point_load(s, nullptr, nr, nz, 13, 4000, 2);
+  EXPECT_EQ(d.unfinished, 0);
+  for (int a = 1; a <= nr; ++a) {
+    for (int b = 1; b <= nz; ++b) {
+      EXPECT_NEAR(d.bottom(a, b) + d.side(a, b), 1.0, 1e-12);
+      if (a > 1) EXPECT_GE(d.bottom(a, b), d.bottom(a - 1, b));
+      if (b > 1) EXPECT_LE(d.bottom(a, b), d.bottom(a, b - 1));
+    }
+  }
+  WalkSettings die = s;
+  die.diameter = 2.0 * 4 * s.grid_dr;
+  die.height = 3 * s.grid_dz;
+  die.wall_friction = 1e12;
+  die.surface_spacing = die.diameter;  // one surface particle, on the axis
+  const Summary m = summarise(run_walks(die, nullptr, 13, 0, 4000, 2), die);
+  EXPECT_NEAR(m.bottom_fraction, d.bottom(4, 3), 0.01);
+}
+
+}  // namespace
+}  // namespace ptdoe::compaction_mc

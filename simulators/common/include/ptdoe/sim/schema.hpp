@@ -133,6 +133,7 @@ class ParameterSet {
   // Lists of numbers (a tabulated curve); SI; empty when the key was not given.
   void set_list(const std::string& key, std::vector<double> values) { lists_[key] = std::move(values); }
   const std::vector<double>& list(const std::string& key) const;
+  const std::map<std::string, std::vector<double>>& lists() const { return lists_; }
 
  private:
   std::map<std::string, double> numbers_;

@@ -16,6 +16,8 @@ struct DepthProfile {
   std::vector<double> wall_pressure;     // side-wall pressure / applied pressure, in the slice
 };
 
+// Fractions are of the load put in (stable) or, for the faithful scheme, of the force that arrived
+// at the boundaries (the thesis's first normalisation).
 struct Summary {
   double bottom_fraction = 0.0;
   double bottom_fraction_error = 0.0;    // standard error from the batches
@@ -33,7 +35,6 @@ struct Summary {
   DepthProfile profile;
 };
 
-// `slice_wall_pressure_ratio(k)` is the side-wall pressure over the applied pressure in slice k.
 Summary summarise(const Tally& tally, const WalkSettings& settings);
 
 // Linear interpolation of the wall-pressure profile at a depth (slice centres).

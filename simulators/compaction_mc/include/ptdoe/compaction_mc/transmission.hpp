@@ -53,12 +53,12 @@ struct Balance {
   std::array<double, 6> force{};  // magnitudes per unit input force (after any reversal, >= 0)
   bool solved = false;            // false: singular or near-singular system
   bool tensile = false;           // some contact needed tension (before reversal)
-  double reciprocal_condition = 0.0;  // pivot ratio of the LU factorisation
+  double reciprocal_condition = 0.0;  // smallest over largest pivot of the elimination
 };
 
 // Solves the equilibrium of a frictionless particle loaded by a unit force along z' at the origin:
 // sum f_j n_j = e_z and sum f_j (r_j x n_j) = 0 (moments about the input contact); for three
-// concurrent contacts the force balance alone. Partial-pivot LU; a smallest-to-largest pivot
+// concurrent contacts the force balance alone. Gaussian elimination with partial pivoting; a smallest-to-largest pivot
 // ratio below `singular_below` counts as singular (and the set is drawn again). With Reverse, negative forces flip their normals.
 Balance solve_balance(ContactSet& contacts, TensileContacts tensile, double singular_below = 1e-12);
 
@@ -132,6 +132,24 @@ struct Tally {
 // Runs walks [first, first + count) of the run `seed` on `threads` threads.
 Tally run_walks(const WalkSettings& settings, const SectionSampler* sampler, std::uint64_t seed, long first,
                 long count, int threads, int batches = 16);
+
+// The thesis's single-particle force diagram (Figure 5.7) and its sub-systems (Appendix 3.2): walks
+// from one surface particle at r = 0 in powder without a wall. For every sub-system, a cylinder of
+// radius a dr and depth b dz (a = 1..nr, b = 1..nz), the walk's first exit is recorded as through
+// its bottom or its side, so one set of walks answers every smaller system, which is what the
+// thesis's four-index labels F(I, X, Z, J) achieve; the top punch reflects.
+struct SubsystemDiagram {
+  int nr = 0, nz = 0;
+  double dr = 0.0, dz = 0.0;
+  long walks = 0;
+  long unfinished = 0;             // walks still inside the largest system after max_steps
+  std::vector<double> bottom_exit; // [(a-1) * nz + (b-1)]: fraction leaving (a, b) through its bottom
+  std::vector<double> side_exit;   // ... through its side
+  double bottom(int a, int b) const { return bottom_exit[static_cast<std::size_t>((a - 1) * nz + (b - 1))]; }
+  double side(int a, int b) const { return side_exit[static_cast<std::size_t>((a - 1) * nz + (b - 1))]; }
+};
+SubsystemDiagram run_point_load(const WalkSettings& settings, const SectionSampler* sampler, int nr, int nz,
+                                std::uint64_t seed, long walks, int threads);
 
 // Start position of walk i: the surface particles on a square lattice of spacing s inside the
 // punch (appendix 3.3: neighbours 2r / (1 - voidage) apart), visited in turn.
