@@ -257,3 +257,44 @@ TEST_F(Cli, InterruptStopsCleanlyAndSaysHowToResume) {
 }
 
 }  // namespace
+
+namespace {
+
+// The Monte Carlo plan runs end to end (fewer walks than the committed plan, same factors), its
+// stored plan reads back with the nested scene, the analysis runs on it unchanged, and the
+// curves are kept in the store.
+TEST_F(Cli, MonteCarloPlanRunsAndAnalyses) {
+  std::ifstream in(source("plans/compaction_mc_l9.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string plan = text.str();
+  const auto at = plan.find("walks: 3000");
+  ASSERT_NE(at, std::string::npos);
+  plan.replace(at, 11, "walks: 300");
+  const fs::path file = write("mc.yaml", plan);
+  const fs::path out = dir_ / "run";
+  const Result run = doe("run " + file.string() + " -o " + out.string());
+  ASSERT_EQ(run.status, 0) << run.output;
+  const Result exported = doe("export " + out.string() + " --csv");
+  ASSERT_EQ(exported.status, 0) << exported.output;
+  const auto bottom = column(exported.output, "bottom_fraction");
+  const auto loss = column(exported.output, "friction_loss_fraction");
+  ASSERT_EQ(bottom.size(), 9u);
+  for (std::size_t i = 0; i < 9; ++i) {
+    // Every quantum ends at the bottom or the wall: the two fractions add up to one.
+    EXPECT_NEAR(std::stod(bottom[i]) + std::stod(loss[i]), 1.0, 1e-9);
+  }
+  const Result analysis = doe("analyze " + out.string());
+  ASSERT_EQ(analysis.status, 0) << analysis.output;
+  EXPECT_NE(analysis.output.find("height"), std::string::npos);
+  // The depth profile of trial 1 is an artifact in the HDF5 store.
+  const std::string dump = "h5ls -r " + (out / "results.h5").string() + " 2>&1";
+  FILE* pipe = popen(dump.c_str(), "r");
+  std::string listing;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) listing += buffer;
+  pclose(pipe);
+  EXPECT_NE(listing.find("depth_profile"), std::string::npos) << listing;
+}
+
+}  // namespace
