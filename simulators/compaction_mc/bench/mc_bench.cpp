@@ -1,4 +1,4 @@
-// compaction_mc_bench [OUT_DIR] [--quick]: the figures issue 6 asks of compaction.mc, written to
+// compaction_mc_bench [OUT_DIR] [--quick] [--max-walks N]: the figures issue 6 asks of compaction.mc, written to
 // OUT_DIR/report.md and report.html with gnuplot plots:
 //  1. walks per second on 1 and 2 threads at the seed case (1 inch die, 0.4 inch compact);
 //  2. the stable mode's conservation error next to the faithful mode's underflow depth, H/D = 0.4..20;
@@ -77,7 +77,8 @@ void plot(const fs::path& dir, const std::string& name, const std::string& xlabe
       "set key outside bottom center horizontal; set grid; {}plot ",
       (dir / (name + ".svg")).string(), xlabel, ylabel, logxy ? "set logscale xy; " : "");
   for (std::size_t i = 0; i < series.size(); ++i) {
-    script += fmt::format("{}'{}' index {} with linespoints title '{}'", i ? ", " : "", data.string(), i, series[i].first);
+    // Double-quoted title: the labels carry apostrophes ("the thesis's walk").
+    script += fmt::format("{}'{}' index {} with linespoints title \"{}\"", i ? ", " : "", data.string(), i, series[i].first);
   }
   FILE* gp = popen("gnuplot", "w");
   if (gp == nullptr) throw std::runtime_error("gnuplot not found");
@@ -93,7 +94,12 @@ std::string g(double v, int digits = 4) { return std::isfinite(v) ? fmt::format(
 int main(int argc, char** argv) {
   const fs::path dir = argc > 1 && argv[1][0] != '-' ? fs::path(argv[1]) : fs::path("runs/compaction_mc_bench");
   bool quick = false;
-  for (int i = 1; i < argc; ++i) quick = quick || std::string(argv[i]) == "--quick";
+  long max_reflect = 100000, max_absorb = 1000000;  // --max-walks N: the largest thesis-walk count
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    quick = quick || a == "--quick";
+    if (a == "--max-walks" && i + 1 < argc) max_absorb = std::atol(argv[++i]);
+  }
   fs::create_directories(dir);
   ptdoe::reports::Document doc;
   doc.heading(1, "compaction.mc: speed, numerical stability and the seed case");
@@ -144,21 +150,27 @@ int main(int argc, char** argv) {
              "faithful walks underflowed %", "mean underflow depth mm", "particles to underflow", "smallest force"},
             stability_rows);
 
-  // 3. Run time against error.
+  // 3. Run time against error, for the default (reflecting punch) and the thesis's walk.
   std::vector<std::vector<std::string>> error_rows;
-  std::vector<std::pair<double, double>> error_points;
-  const long largest = quick ? 4000 : 64000;
-  for (long walks = 1000; walks <= largest; walks *= 4) {
-    const Timed t = run(seed_case(0.4, 0.53, Mode::Stable), walks, 2, 17);
-    error_rows.push_back({std::to_string(walks), g(t.seconds, 3), g(t.summary.bottom_fraction),
-                          g(t.summary.bottom_fraction_error, 3), g(t.summary.friction_loss_error, 3)});
-    error_points.emplace_back(t.seconds, t.summary.bottom_fraction_error);
-    std::cout << fmt::format("{} walks: {:.2f} s, bottom {:.4f} +- {:.4f}\n", walks, t.seconds, t.summary.bottom_fraction,
-                             t.summary.bottom_fraction_error);
+  std::vector<std::pair<std::string, std::vector<std::pair<double, double>>>> error_series;
+  for (bool reflect : {true, false}) {
+    std::vector<std::pair<double, double>> points;
+    const long largest = quick ? 4000 : (reflect ? max_reflect : max_absorb);
+    for (long walks = 1000; walks <= largest; walks *= 10) {
+      Setup s = seed_case(0.4, 0.53, Mode::Stable);
+      s.settings.top_reflects = reflect;
+      const Timed t = run(s, walks, 2, 17);
+      error_rows.push_back({reflect ? "reflect" : "absorb", std::to_string(walks), g(t.seconds, 3), g(t.summary.bottom_fraction),
+                            g(t.summary.bottom_fraction_error, 3), g(t.summary.friction_loss_error, 3)});
+      points.emplace_back(t.seconds, t.summary.bottom_fraction_error);
+      std::cout << fmt::format("top {}: {} walks: {:.2f} s, bottom {:.4f} +- {:.4f}\n", reflect ? "reflect" : "absorb", walks,
+                               t.seconds, t.summary.bottom_fraction, t.summary.bottom_fraction_error);
+    }
+    error_series.push_back({reflect ? "top punch reflects (default)" : "top absorbs (thesis's walk)", points});
   }
   doc.heading(2, "Run time against error (2 threads)");
-  doc.table({"walks", "seconds", "bottom fraction", "standard error", "friction-loss standard error"}, error_rows);
-  plot(dir, "time_vs_error", "wall time, s", "standard error of the bottom fraction", {{"seed case", error_points}}, true);
+  doc.table({"top punch", "walks", "seconds", "bottom fraction", "standard error", "friction-loss standard error"}, error_rows);
+  plot(dir, "time_vs_error", "wall time, s", "standard error of the bottom fraction", error_series, true);
   doc.figure("time_vs_error.svg", "Standard error (16 batches) of the bottom fraction against wall time; the error falls as 1/sqrt(walks).");
 
   // 4. The seed case's curves.
@@ -205,6 +217,28 @@ int main(int argc, char** argv) {
   doc.figure("transmitted_pressure.svg", "Percentage of the applied pressure transmitted against depth (thesis Figure 5.8).");
   plot(dir, "friction_loss", "depth, inch", "wall friction loss, % of applied force", loss_series);
   doc.figure("friction_loss.svg", "Friction loss at the wall against depth (thesis Figure 5.9).");
+
+  // 5. The single-particle force diagram and its sub-systems (thesis Figure 5.7, Appendix 3.2).
+  {
+    Setup s = seed_case(0.4, 0.53, Mode::Stable);
+    const SectionSampler sampler(s.feret, s.filament);
+    const int nr = 10, nz = 7;  // 0.2 inch by 0.7 inch in the thesis's 0.02 x 0.1 inch grid
+    const SubsystemDiagram d = run_point_load(s.settings, &sampler, nr, nz, 3, quick ? 1000 : 20000, 2);
+    std::vector<std::string> header{"depth (inch) \\ radius (inch)"};
+    for (int a = 1; a <= nr; ++a) header.push_back(g(a * 0.02, 2));
+    std::vector<std::vector<std::string>> rows;
+    for (int b = 1; b <= nz; ++b) {
+      std::vector<std::string> row{g(b * 0.1, 2)};
+      for (int a = 1; a <= nr; ++a) row.push_back(g(d.bottom(a, b), 3));
+      rows.push_back(row);
+    }
+    doc.heading(2, "Force from one surface particle: the sub-systems of one set of walks");
+    doc.paragraph(fmt::format(
+        "Fraction of the force put in by one particle at r = 0 that leaves the cylinder of the given radius "
+        "and depth through its bottom ({} walks, no die wall; {} walks still inside the largest system).",
+        d.walks, d.unfinished));
+    doc.table(header, rows);
+  }
 
   std::ofstream(dir / "report.md") << doc.markdown();
   std::ofstream(dir / "report.html") << doc.html("compaction.mc benchmark", dir);
