@@ -52,11 +52,15 @@ struct Timed {
   double seconds = 0.0;
 };
 
-Timed run(const Setup& s, long walks, int threads, std::uint64_t seed = 1) {
+// With `pooled`, the particle responses come from a pool of 2^20 drawn first (its time included).
+Timed run(const Setup& s, long walks, int threads, std::uint64_t seed = 1, bool pooled = true, double* pool_seconds = nullptr) {
   const SectionSampler sampler(s.feret, s.filament);
   const auto t0 = std::chrono::steady_clock::now();
   Timed out;
-  out.tally = run_walks(s.settings, &sampler, seed, 0, walks, threads);
+  std::unique_ptr<ParticlePool> pool;
+  if (pooled) pool = std::make_unique<ParticlePool>(draw_particle_pool(s.settings, &sampler, seed, 1L << 20, threads));
+  if (pool_seconds != nullptr) *pool_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.tally = run_walks(s.settings, &sampler, seed, 0, walks, threads, 16, pool.get());
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.summary = summarise(out.tally, s.settings);
   return out;
@@ -94,7 +98,7 @@ std::string g(double v, int digits = 4) { return std::isfinite(v) ? fmt::format(
 int main(int argc, char** argv) {
   const fs::path dir = argc > 1 && argv[1][0] != '-' ? fs::path(argv[1]) : fs::path("runs/compaction_mc_bench");
   bool quick = false;
-  long max_reflect = 100000, max_absorb = 1000000;  // --max-walks N: the largest thesis-walk count
+  long max_reflect = 1000000, max_absorb = 10000000;  // --max-walks N: the largest thesis-walk count
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     quick = quick || a == "--quick";
@@ -109,28 +113,38 @@ int main(int argc, char** argv) {
   // 1. Speed.
   const long speed_walks = quick ? 2000 : 20000;
   std::vector<std::vector<std::string>> speed_rows;
-  double one_thread = 0.0;
-  for (int threads : {1, 2}) {
+  for (bool pooled : {false, true}) {
     for (bool reflect : {true, false}) {
-      Setup s = seed_case(0.4, 0.53, Mode::Stable);
-      s.settings.top_reflects = reflect;
-      const Timed t = run(s, speed_walks, threads);
-      const double rate = static_cast<double>(t.tally.walks) / t.seconds;
-      if (threads == 1 && reflect) one_thread = rate;
-      speed_rows.push_back({std::to_string(threads), reflect ? "reflect" : "absorb (thesis)", g(t.summary.mean_steps),
-                            g(rate), g(rate * 60.0 / 1e6, 3), g(static_cast<double>(t.tally.steps) / t.seconds / 1e6, 3),
-                            threads == 2 && reflect ? g(rate / one_thread, 3) : ""});
-      std::cout << fmt::format("speed: {} thread(s), top {}: {:.0f} walks/s, {:.1f} particles/walk\n", threads,
-                               reflect ? "reflect" : "absorb", rate, t.summary.mean_steps);
+      double one_thread = 0.0;
+      for (int threads : {1, 2}) {
+        Setup s = seed_case(0.4, 0.53, Mode::Stable);
+        s.settings.top_reflects = reflect;
+        const long walks = pooled ? 10 * speed_walks : speed_walks;
+        double pool_seconds = 0.0;
+        const Timed t = run(s, walks, threads, 1, pooled, &pool_seconds);
+        const double rate = static_cast<double>(t.tally.walks) / t.seconds;  // pool drawing included
+        if (threads == 1) one_thread = rate;
+        speed_rows.push_back({pooled ? "pool of 2^20" : "every particle", reflect ? "reflect" : "absorb (thesis)",
+                              std::to_string(threads), std::to_string(walks), g(t.summary.mean_steps), g(rate),
+                              g(rate * 60.0 / 1e6, 3), pooled ? g(pool_seconds, 3) : "",
+                              threads == 2 ? g(rate / one_thread, 3) : ""});
+        std::cout << fmt::format("speed: {}, top {}, {} thread(s): {:.0f} walks/s, {:.1f} particles/walk\n",
+                                 pooled ? "pool" : "direct", reflect ? "reflect" : "absorb", threads, rate,
+                                 t.summary.mean_steps);
+      }
     }
   }
   doc.heading(2, "Walks per second (seed case, H = 0.4 inch)");
-  doc.table({"threads", "top punch", "particles/walk", "walks/s", "M walks/min", "M particles/s", "x 1 thread"}, speed_rows);
+  doc.paragraph("Rates include drawing the pool. A pooled particle is a look-up and a rotation; a drawn one is six "
+                "contacts and a 6 x 6 elimination.");
+  doc.table({"particle responses", "top punch", "threads", "walks", "particles/walk", "walks/s", "M walks/min",
+             "pool drawn in s", "x 1 thread"},
+            speed_rows);
 
   // 2. Stability: stable conservation against faithful underflow.
   std::vector<std::vector<std::string>> stability_rows;
   for (double hd : {0.4, 2.0, 5.0, 20.0}) {
-    const long walks = quick ? 300 : 2000;
+    const long walks = quick ? 300 : 20000;
     const Timed stable = run(seed_case(hd, 0.53, Mode::Stable), walks, 2);
     const Timed faithful = run(seed_case(hd, 0.53, Mode::Faithful), walks, 2);
     stability_rows.push_back({g(hd, 3), g(stable.summary.conservation_error, 3), g(stable.summary.subsystem_balance_error, 3),
@@ -155,7 +169,7 @@ int main(int argc, char** argv) {
   std::vector<std::pair<std::string, std::vector<std::pair<double, double>>>> error_series;
   for (bool reflect : {true, false}) {
     std::vector<std::pair<double, double>> points;
-    const long largest = quick ? 4000 : (reflect ? max_reflect : max_absorb);
+    const long largest = quick ? 4000 : (reflect ? max_reflect : max_absorb);  // pooled responses
     for (long walks = 1000; walks <= largest; walks *= 10) {
       Setup s = seed_case(0.4, 0.53, Mode::Stable);
       s.settings.top_reflects = reflect;
@@ -174,7 +188,7 @@ int main(int argc, char** argv) {
   doc.figure("time_vs_error.svg", "Standard error (16 batches) of the bottom fraction against wall time; the error falls as 1/sqrt(walks).");
 
   // 4. The seed case's curves.
-  const long walks = quick ? 1000 : 8000;
+  const long walks = quick ? 1000 : 100000;
   struct Load { double tons, voidage; };
   std::vector<std::pair<std::string, std::vector<std::pair<double, double>>>> wall_series, transmitted_series, loss_series;
   std::vector<std::vector<std::string>> seed_rows;
@@ -223,7 +237,8 @@ int main(int argc, char** argv) {
     Setup s = seed_case(0.4, 0.53, Mode::Stable);
     const SectionSampler sampler(s.feret, s.filament);
     const int nr = 10, nz = 7;  // 0.2 inch by 0.7 inch in the thesis's 0.02 x 0.1 inch grid
-    const SubsystemDiagram d = run_point_load(s.settings, &sampler, nr, nz, 3, quick ? 1000 : 20000, 2);
+    const ParticlePool pool = draw_particle_pool(s.settings, &sampler, 3, 1L << 20, 2);
+    const SubsystemDiagram d = run_point_load(s.settings, &sampler, nr, nz, 3, quick ? 1000 : 100000, 2, &pool);
     std::vector<std::string> header{"depth (inch) \\ radius (inch)"};
     for (int a = 1; a <= nr; ++a) header.push_back(g(a * 0.02, 2));
     std::vector<std::vector<std::string>> rows;

@@ -80,6 +80,7 @@ Scene scene_from(const sim::ParameterSet& p) {
   scene.target_error = p.number("target_error");
   scene.max_walks = p.integer("max_walks");
   scene.threads = static_cast<int>(p.integer("threads"));
+  scene.particle_pool = p.integer("particle_pool");
   return scene;
 }
 
@@ -91,13 +92,21 @@ RunResult run_scene(const Scene& scene, std::uint64_t seed, const sim::TrialCont
   }
   RunResult result;
   result.tally.resize(scene.settings, 16);
+  std::unique_ptr<ParticlePool> pool;
+  if (scene.particle_pool > 0) {
+    pool = std::make_unique<ParticlePool>(
+        draw_particle_pool(scene.settings, sampler.get(), seed, scene.particle_pool, scene.threads));
+    result.tally.rejected_sets += pool->rejected_sets;
+    result.tally.singular_sets += pool->singular_sets;
+    result.tally.tensile_contacts += pool->tensile_contacts;
+  }
   long done = 0;
   long next = scene.target_error > 0.0 ? std::min<long>(scene.walks, 4096) : scene.walks;
   // Rounds of walks; the walk index continues, so more walks only add to the same sequence.
   constexpr long kRound = 1L << 16;
   while (done < next) {
     const long count = std::min(next - done, kRound);
-    result.tally.add(run_walks(scene.settings, sampler.get(), seed, done, count, scene.threads));
+    result.tally.add(run_walks(scene.settings, sampler.get(), seed, done, count, scene.threads, 16, pool.get()));
     done += count;
     if (context != nullptr) context->throw_if_cancelled();
     if (done == next && scene.target_error > 0.0) {
@@ -265,6 +274,11 @@ sim::EngineInfo engine_info() {
       real_field("target_error", "stop when the standard error of bottom_fraction is at most this (0: run `walks`)")
           .at_least(0.0).at_most(1.0).def(0.0),
       integer_field("max_walks", "upper limit on walks when aiming at target_error").at_least(1).at_most(1e10).def(1e7),
+      integer_field("particle_pool",
+                    "particle responses drawn in advance, from which the walks pick (each particle's response "
+                    "is independent of the walk, so this only replaces the model's distribution by a "
+                    "million-sample copy of it, about ten times faster per particle); 0 draws contacts at every particle")
+          .at_least(0).at_most(1e8).def(1048576.0),
       integer_field("max_steps", "particles a walk may pass before it is abandoned (counted)").at_least(1).at_most(1e9).def(1e6),
       integer_field("profile_slices", "depth slices of the profiles").at_least(1).at_most(100000).def(40.0),
       object_field("grid", {

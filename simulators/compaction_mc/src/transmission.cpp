@@ -168,7 +168,7 @@ Balance solve_balance(ContactSet& contacts, TensileContacts tensile, double sing
 Eigen::Matrix3d particle_frame(const Vec3& direction) {
   // gamma = polar angle of the direction, psi = its azimuth; their sines and cosines follow from
   // the direction's components without trigonometric calls.
-  const double rho = std::hypot(direction.x(), direction.y());
+  const double rho = std::sqrt(direction.x() * direction.x() + direction.y() * direction.y());
   const double cg = std::clamp(direction.z(), -1.0, 1.0), sg = rho;
   const double cp = rho > 0.0 ? direction.x() / rho : 1.0, sp = rho > 0.0 ? direction.y() / rho : 0.0;
   Eigen::Matrix3d frame;
@@ -263,8 +263,60 @@ struct Transmission {
   double force = 1.0;
 };
 
-Transmission transmit(const WalkSettings& settings, const SectionSampler* sampler, const Vec3& direction,
-                      Random& random, Tally& t) {
+// The response of one particle in its own frame (offset of the followed contact from the input
+// contact, the direction of its force, that force per unit input).
+struct LocalResponse {
+  Vec3 offset;
+  Vec3 direction;
+  double force = 1.0;
+};
+
+LocalResponse draw_response(const WalkSettings& settings, const SectionSampler* sampler, Random& random, Tally& t);
+
+// Picks pool entries a few particles ahead, so that their cache lines are on the way from memory
+// while the current particles are handled (a pool of 2^20 responses is 32 MB).
+class PoolCursor {
+ public:
+  PoolCursor(const ParticlePool* pool, Random& random) : pool_(pool) {
+    if (pool_ == nullptr) return;
+    for (auto& k : upcoming_) {
+      k = pick(random);
+      __builtin_prefetch(&pool_->responses[k]);
+    }
+  }
+  const ParticlePool::Response& next(Random& random) {
+    const std::size_t k = upcoming_[head_];
+    upcoming_[head_] = pick(random);
+    __builtin_prefetch(&pool_->responses[upcoming_[head_]]);
+    head_ = (head_ + 1) % kAhead;
+    return pool_->responses[k];
+  }
+
+ private:
+  static constexpr std::size_t kAhead = 8;
+  std::size_t pick(Random& random) const {
+    const auto n = pool_->size();
+    return std::min(n - 1, static_cast<std::size_t>(random.uniform() * static_cast<double>(n)));
+  }
+  const ParticlePool* pool_;
+  std::array<std::size_t, kAhead> upcoming_{};
+  std::size_t head_ = 0;
+};
+
+Transmission transmit(const WalkSettings& settings, const SectionSampler* sampler, const ParticlePool* pool,
+                      PoolCursor& cursor, const Vec3& direction, Random& random, Tally& t) {
+  const Eigen::Matrix3d frame = particle_frame(direction);
+  if (pool != nullptr) {
+    const ParticlePool::Response& r = cursor.next(random);
+    const Vec3 offset(r.offset[0], r.offset[1], r.offset[2]);
+    const Vec3 local(r.direction[0], r.direction[1], r.direction[2]);
+    return {frame * offset, (frame * local).normalized(), r.force};
+  }
+  const LocalResponse r = draw_response(settings, sampler, random, t);
+  return {frame * r.offset, (frame * r.direction).normalized(), r.force};
+}
+
+LocalResponse draw_response(const WalkSettings& settings, const SectionSampler* sampler, Random& random, Tally& t) {
   ContactSet contacts;
   Balance balance;
   for (int attempt = 0;; ++attempt) {
@@ -302,14 +354,13 @@ Transmission transmit(const WalkSettings& settings, const SectionSampler* sample
       if (u < 0.0) break;
     }
   }
-  const Eigen::Matrix3d frame = particle_frame(direction);
-  return {frame * contacts.position[chosen], (frame * contacts.normal[chosen]).normalized(),
-          balance.force[chosen]};
+  return {contacts.position[chosen], contacts.normal[chosen], balance.force[chosen]};
 }
 
 struct Walker {
   const WalkSettings& settings;
   const SectionSampler* sampler;
+  const ParticlePool* pool;
   const std::vector<Eigen::Vector2d>& sites;
   std::uint64_t seed;
   int batches;
@@ -320,33 +371,36 @@ struct Walker {
   }
 
   // Crossings of the force-diagram grid lines and of the profile planes between two points.
-  void record_crossings(const Vec3& from, const Vec3& to, const Vec3& force, double weight, Tally& t) const {
-    const double r0 = std::sqrt(from.x() * from.x() + from.y() * from.y());
-    const double r1 = std::sqrt(to.x() * to.x() + to.y() * to.y());
-    const Eigen::Vector2d radial_dir = r1 > 0.0 ? Eigen::Vector2d(to.x() / r1, to.y() / r1) : Eigen::Vector2d(1.0, 0.0);
-    const double fr = force.x() * radial_dir.x() + force.y() * radial_dir.y();
-    const double fz = force.z();
+  // Crossings of the force-diagram grid lines and of the profile planes between two points at
+  // radii r0 and r1. Most steps cross nothing, so the directions are worked out only on a crossing.
+  void record_crossings(const Vec3& from, const Vec3& to, double r0, double r1, const Vec3& force, double weight,
+                        Tally& t) const {
     const int nr = t.grid_nr, nz = t.grid_nz;
-    auto clamp_r = [&](double r) { return std::clamp(static_cast<int>(r / settings.grid_dr), 0, nr); };
-    auto clamp_z = [&](double z) { return std::clamp(static_cast<int>(std::floor(z / settings.grid_dz)), -1, nz); };
+    const double inv_dr = 1.0 / settings.grid_dr, inv_dz = 1.0 / settings.grid_dz;
+    auto clamp_r = [&](double r) { return std::min(static_cast<int>(r * inv_dr), nr); };
+    auto clamp_z = [&](double z) { return std::clamp(static_cast<int>(std::floor(z * inv_dz)), -1, nz); };
     const int i0 = clamp_r(r0), i1 = clamp_r(r1);
     const int k0 = clamp_z(from.z()), k1 = clamp_z(to.z());
-    const Vec3 mid = 0.5 * (from + to);
-    const int k_mid = std::clamp(static_cast<int>(mid.z() / settings.grid_dz), 0, nz);
-    const int i_mid = std::clamp(static_cast<int>(std::sqrt(mid.x() * mid.x() + mid.y() * mid.y()) / settings.grid_dr), 0, nr);
-    const int stride = nz + 1;
-    if (i1 != i0) {  // cylinders r = i dr crossed, outward positive
-      const int sign = i1 > i0 ? 1 : -1;
-      for (int i = std::min(i0, i1) + 1; i <= std::max(i0, i1); ++i) {
-        t.vertical_r[static_cast<std::size_t>(i * stride + k_mid)] += sign * weight * fr;
-        t.vertical_z[static_cast<std::size_t>(i * stride + k_mid)] += sign * weight * fz;
+    if (i1 != i0 || k1 != k0) {
+      const double fr = r1 > 0.0 ? (force.x() * to.x() + force.y() * to.y()) / r1 : force.x();
+      const double fz = force.z();
+      const Vec3 mid = 0.5 * (from + to);
+      const int k_mid = std::clamp(static_cast<int>(mid.z() * inv_dz), 0, nz);
+      const int i_mid = std::min(static_cast<int>(std::sqrt(mid.x() * mid.x() + mid.y() * mid.y()) * inv_dr), nr);
+      const int stride = nz + 1;
+      if (i1 != i0) {  // cylinders r = i dr crossed, outward positive
+        const int sign = i1 > i0 ? 1 : -1;
+        for (int i = std::min(i0, i1) + 1; i <= std::max(i0, i1); ++i) {
+          t.vertical_r[static_cast<std::size_t>(i * stride + k_mid)] += sign * weight * fr;
+          t.vertical_z[static_cast<std::size_t>(i * stride + k_mid)] += sign * weight * fz;
+        }
       }
-    }
-    if (k1 != k0) {  // planes z = k dz crossed, downward positive
-      const int sign = k1 > k0 ? 1 : -1;
-      for (int k = std::max(0, std::min(k0, k1) + 1); k <= std::min(nz, std::max(k0, k1)); ++k) {
-        t.horizontal_r[static_cast<std::size_t>(i_mid * stride + k)] += sign * weight * fr;
-        t.horizontal_z[static_cast<std::size_t>(i_mid * stride + k)] += sign * weight * fz;
+      if (k1 != k0) {  // planes z = k dz crossed, downward positive
+        const int sign = k1 > k0 ? 1 : -1;
+        for (int k = std::max(0, std::min(k0, k1) + 1); k <= std::min(nz, std::max(k0, k1)); ++k) {
+          t.horizontal_r[static_cast<std::size_t>(i_mid * stride + k)] += sign * weight * fr;
+          t.horizontal_z[static_cast<std::size_t>(i_mid * stride + k)] += sign * weight * fz;
+        }
       }
     }
     // Profile planes k = 1..slices at z = k H / slices.
@@ -361,10 +415,13 @@ struct Walker {
     }
   }
 
+
   void walk(long index, Tally& t) const {
     Random random(seed, static_cast<std::uint64_t>(index));
+    PoolCursor cursor(pool, random);
     const Eigen::Vector2d start = sites[static_cast<std::size_t>(index % static_cast<long>(sites.size()))];
     Vec3 position(start.x(), start.y(), 0.0);
+    double r_here = start.norm();
     Vec3 direction = Vec3::UnitZ();
     const bool faithful = settings.mode == Mode::Faithful;
     double magnitude = faithful ? settings.faithful_start : 1.0;
@@ -379,7 +436,7 @@ struct Walker {
         t.abandoned += 1;
         break;
       }
-      const Transmission step_out = transmit(settings, sampler, direction, random, t);
+      const Transmission step_out = transmit(settings, sampler, pool, cursor, direction, random, t);
       if (faithful) {
         magnitude *= step_out.force;
         t.smallest_force = std::min(t.smallest_force, magnitude);
@@ -393,8 +450,10 @@ struct Walker {
         t.underflow_depth_sum += std::clamp(next.z(), 0.0, settings.height);
         t.underflow_steps_sum += step + 1;
       }
-      record_crossings(position, next, direction, magnitude, t);
+      const double r_next = std::sqrt(next.x() * next.x() + next.y() * next.y());
+      record_crossings(position, next, r_here, r_next, direction, magnitude, t);
       position = next;
+      r_here = r_next;
       if (position.z() >= settings.height) {
         t.bottom += 1;
         t.batch_bottom[batch] += 1.0;
@@ -413,7 +472,7 @@ struct Walker {
         t.deposited += magnitude;
         break;
       }
-      const double r = std::sqrt(position.x() * position.x() + position.y() * position.y());
+      const double r = r_here;
       if (r >= radius) {
         const Eigen::Vector2d out(position.x() / r, position.y() / r);
         const double normal = direction.x() * out.x() + direction.y() * out.y();
@@ -433,6 +492,7 @@ struct Walker {
         const double mirrored = std::max(0.0, 2.0 * radius - r);
         position.x() = out.x() * mirrored;
         position.y() = out.y() * mirrored;
+        r_here = mirrored;
         if (normal > 0.0) {
           direction.x() -= 2.0 * normal * out.x();
           direction.y() -= 2.0 * normal * out.y();
@@ -444,14 +504,55 @@ struct Walker {
 
 }  // namespace
 
+ParticlePool draw_particle_pool(const WalkSettings& settings, const SectionSampler* sampler, std::uint64_t seed,
+                                long size, int threads) {
+  if (settings.model == ContactModel::Irregular && sampler == nullptr) {
+    throw std::invalid_argument("the irregular contact model needs a section sampler");
+  }
+  ParticlePool pool;
+  const auto n = static_cast<std::size_t>(std::max(1L, size));
+  pool.responses.resize(n);
+  constexpr long kChunk = 4096;
+  const long chunks = (static_cast<long>(n) + kChunk - 1) / kChunk;
+  std::vector<Tally> counters(static_cast<std::size_t>(chunks));
+  std::exception_ptr failure;
+  // Streams far from the walks' (which use the walk index).
+  constexpr std::uint64_t kPoolStreams = 1ULL << 62;
+#pragma omp parallel for num_threads(std::max(1, threads)) schedule(dynamic, 1)
+  for (long c = 0; c < chunks; ++c) {
+    try {
+      Random random(seed, kPoolStreams + static_cast<std::uint64_t>(c));
+      for (long i = c * kChunk; i < std::min(static_cast<long>(n), (c + 1) * kChunk); ++i) {
+        const LocalResponse r = draw_response(settings, sampler, random, counters[static_cast<std::size_t>(c)]);
+        auto& e = pool.responses[static_cast<std::size_t>(i)];
+        for (int d = 0; d < 3; ++d) {
+          e.offset[d] = static_cast<float>(r.offset[d]);
+          e.direction[d] = static_cast<float>(r.direction[d]);
+        }
+        e.force = static_cast<float>(r.force);
+      }
+    } catch (...) {
+#pragma omp critical
+      failure = std::current_exception();
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+  for (const Tally& t : counters) {
+    pool.rejected_sets += t.rejected_sets;
+    pool.singular_sets += t.singular_sets;
+    pool.tensile_contacts += t.tensile_contacts;
+  }
+  return pool;
+}
+
 Tally run_walks(const WalkSettings& settings, const SectionSampler* sampler, std::uint64_t seed, long first,
-                long count, int threads, int batches) {
+                long count, int threads, int batches, const ParticlePool* pool) {
   if (settings.model == ContactModel::Irregular && sampler == nullptr) {
     throw std::invalid_argument("the irregular contact model needs a section sampler");
   }
   const double spacing = settings.surface_spacing > 0.0 ? settings.surface_spacing : settings.mean_diameter;
   const std::vector<Eigen::Vector2d> sites = surface_particles(settings.diameter, spacing);
-  const Walker walker{settings, sampler, sites, seed, batches};
+  const Walker walker{settings, sampler, pool, sites, seed, batches};
 
   // Fixed chunks reduced in order, a block at a time: the sums are the same for any thread count.
   constexpr long kChunk = 512;
@@ -485,7 +586,7 @@ Tally run_walks(const WalkSettings& settings, const SectionSampler* sampler, std
 }
 
 SubsystemDiagram run_point_load(const WalkSettings& settings, const SectionSampler* sampler, int nr, int nz,
-                                std::uint64_t seed, long walks, int threads) {
+                                std::uint64_t seed, long walks, int threads, const ParticlePool* pool) {
   if (settings.model == ContactModel::Irregular && sampler == nullptr) {
     throw std::invalid_argument("the irregular contact model needs a section sampler");
   }
@@ -511,12 +612,13 @@ SubsystemDiagram run_point_load(const WalkSettings& settings, const SectionSampl
     try {
       for (long i = c * kChunk; i < std::min(walks, (c + 1) * kChunk); ++i) {
         Random random(seed, static_cast<std::uint64_t>(i));
+        PoolCursor cursor(pool, random);
         Vec3 position = Vec3::Zero();
         Vec3 direction = Vec3::UnitZ();
         int ir = 0, iz = 0;  // furthest radial and depth line reached so far
         long step = 0;
         for (; step < settings.max_steps && ir < nr && iz < nz; ++step) {
-          const Transmission t = transmit(settings, sampler, direction, random, counters);
+          const Transmission t = transmit(settings, sampler, pool, cursor, direction, random, counters);
           Vec3 next = position + t.offset;
           direction = t.direction;
           if (next.z() <= 0.0) {  // the top punch sends it down again

@@ -229,3 +229,35 @@ TEST(PointLoad, SubsystemsFromOneSetOfWalks) {
 
 }  // namespace
 }  // namespace ptdoe::compaction_mc
+
+namespace ptdoe::compaction_mc {
+namespace {
+
+// Walks picking particle responses from a pool agree with walks drawing every particle, within
+// the statistical error (4 combined standard errors), for both contact models; the pool's draw
+// is the same function a walk uses, so this checks the sampling, not a second model.
+TEST(ParticlePool, AgreesWithDrawingEveryParticle) {
+  const CumulativeCurve feret = uniform_size_curve(200e-6, 300e-6);
+  const SectionSampler sampler(feret, sphere_chord_curve(feret));
+  for (ContactModel model : {ContactModel::Sphere, ContactModel::Irregular}) {
+    WalkSettings s;
+    s.diameter = 3e-3;
+    s.height = 1e-3;
+    s.wall_friction = 0.2;
+    s.model = model;
+    s.tensile = model == ContactModel::Sphere ? TensileContacts::Resample : TensileContacts::Reverse;
+    s.surface_spacing = surface_spacing(250e-6, 0.5);
+    const ParticlePool pool = draw_particle_pool(s, &sampler, 2, 1 << 18, 2);
+    EXPECT_EQ(pool.size(), 1u << 18);
+    if (model == ContactModel::Irregular) EXPECT_GT(pool.tensile_contacts, (1 << 18) / 2);
+    const Summary direct = summarise(run_walks(s, &sampler, 40, 0, 20000, 2), s);
+    const Summary pooled = summarise(run_walks(s, &sampler, 41, 0, 20000, 2, 16, &pool), s);
+    const double sigma = std::hypot(direct.bottom_fraction_error, pooled.bottom_fraction_error);
+    EXPECT_NEAR(pooled.bottom_fraction, direct.bottom_fraction, 4.0 * sigma);
+    EXPECT_NEAR(pooled.mean_steps, direct.mean_steps, 0.05 * direct.mean_steps);
+    EXPECT_LE(pooled.conservation_error, 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace ptdoe::compaction_mc

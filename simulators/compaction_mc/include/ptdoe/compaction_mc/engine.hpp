@@ -20,6 +20,7 @@ struct Scene {
   long walks = 0;
   double target_error = 0.0;
   long max_walks = 0;
+  long particle_pool = 0;  // pre-drawn particle responses (0: draw at every particle)
   int threads = 1;
 };
 Scene scene_from(const sim::ParameterSet& parameters);

@@ -129,9 +129,32 @@ struct Tally {
   void add(const Tally& other);  // other's walks follow this one's
 };
 
-// Runs walks [first, first + count) of the run `seed` on `threads` threads.
+// What one particle does to the force passing it does not depend on where the walk is: the
+// contacts are drawn in the particle's own frame, independently for every particle. So the
+// responses (followed contact's offset and normal in that frame, and its force per unit input)
+// can be drawn once, exactly as a walk would draw them, and walks then pick from the pool: a
+// particle costs a table look-up and a rotation instead of a contact draw and a 6 x 6 solve.
+// With a million responses the pool's distribution differs from the model's by about 1e-3 in any
+// probability, below the statistical error of any practical walk count (a test compares the two).
+struct ParticlePool {
+  // Two responses per cache line (single precision: 1e-7 of a particle size is far below anything
+  // the walks resolve, and the direction is normalised again after the rotation).
+  struct alignas(32) Response {
+    float offset[3];
+    float direction[3];
+    float force;
+  };
+  std::vector<Response> responses;
+  long rejected_sets = 0, singular_sets = 0, tensile_contacts = 0;  // while drawing the pool
+  std::size_t size() const { return responses.size(); }
+};
+ParticlePool draw_particle_pool(const WalkSettings& settings, const SectionSampler* sampler, std::uint64_t seed,
+                                long size, int threads);
+
+// Runs walks [first, first + count) of the run `seed` on `threads` threads; with a pool, the
+// particles' responses come from it.
 Tally run_walks(const WalkSettings& settings, const SectionSampler* sampler, std::uint64_t seed, long first,
-                long count, int threads, int batches = 16);
+                long count, int threads, int batches = 16, const ParticlePool* pool = nullptr);
 
 // The thesis's single-particle force diagram (Figure 5.7) and its sub-systems (Appendix 3.2): walks
 // from one surface particle at r = 0 in powder without a wall. For every sub-system, a cylinder of
@@ -149,7 +172,7 @@ struct SubsystemDiagram {
   double side(int a, int b) const { return side_exit[static_cast<std::size_t>((a - 1) * nz + (b - 1))]; }
 };
 SubsystemDiagram run_point_load(const WalkSettings& settings, const SectionSampler* sampler, int nr, int nz,
-                                std::uint64_t seed, long walks, int threads);
+                                std::uint64_t seed, long walks, int threads, const ParticlePool* pool = nullptr);
 
 // Start position of walk i: the surface particles on a square lattice of spacing s inside the
 // punch (appendix 3.3: neighbours 2r / (1 - voidage) apart), visited in turn.
