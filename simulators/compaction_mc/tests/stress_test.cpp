@@ -48,7 +48,7 @@ TEST(Stress, ProportionsAndFrictions) {
       const Summary m = summarise(t, s);
       const std::string label = "H/D " + std::to_string(hd) + " mu " + std::to_string(mu);
       expect_sound(m, t, label);
-      if (mu == 0.0) EXPECT_DOUBLE_EQ(m.bottom_fraction, 1.0) << label;
+      if (mu == 0.0) { EXPECT_DOUBLE_EQ(m.bottom_fraction, 1.0) << label; }
       EXPECT_LE(m.bottom_fraction, previous + 4.0 * std::hypot(m.bottom_fraction_error, previous_error) + 1e-12) << label;
       previous = m.bottom_fraction;
       previous_error = std::isfinite(m.bottom_fraction_error) ? m.bottom_fraction_error : 0.0;

@@ -214,8 +214,8 @@ TEST(PointLoad, SubsystemsFromOneSetOfWalks) {
   for (int a = 1; a <= nr; ++a) {
     for (int b = 1; b <= nz; ++b) {
       EXPECT_NEAR(d.bottom(a, b) + d.side(a, b), 1.0, 1e-12);
-      if (a > 1) EXPECT_GE(d.bottom(a, b), d.bottom(a - 1, b));
-      if (b > 1) EXPECT_LE(d.bottom(a, b), d.bottom(a, b - 1));
+      if (a > 1) { EXPECT_GE(d.bottom(a, b), d.bottom(a - 1, b)); }
+      if (b > 1) { EXPECT_LE(d.bottom(a, b), d.bottom(a, b - 1)); }
     }
   }
   WalkSettings die = s;
@@ -249,7 +249,7 @@ TEST(ParticlePool, AgreesWithDrawingEveryParticle) {
     s.surface_spacing = surface_spacing(250e-6, 0.5);
     const ParticlePool pool = draw_particle_pool(s, &sampler, 2, 1 << 18, 2);
     EXPECT_EQ(pool.size(), 1u << 18);
-    if (model == ContactModel::Irregular) EXPECT_GT(pool.tensile_contacts, (1 << 18) / 2);
+    if (model == ContactModel::Irregular) { EXPECT_GT(pool.tensile_contacts, (1 << 18) / 2); }
     const Summary direct = summarise(run_walks(s, &sampler, 40, 0, 20000, 2), s);
     const Summary pooled = summarise(run_walks(s, &sampler, 41, 0, 20000, 2, 16, &pool), s);
     const double sigma = std::hypot(direct.bottom_fraction_error, pooled.bottom_fraction_error);
