@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <omp.h>
+#include <sys/mman.h>
 
 namespace ptdoe::compaction_mc {
 
@@ -78,6 +79,17 @@ double solve_pivoting(double (&a)[N][N], double (&b)[N]) {
 }
 
 }  // namespace
+
+void* allocate_huge(std::size_t bytes) {
+  constexpr std::size_t kHuge = 2u << 20;
+  const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
+  void* p = std::aligned_alloc(kHuge, std::max(rounded, kHuge));
+  if (p == nullptr) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+  madvise(p, rounded, MADV_HUGEPAGE);  // a hint; without it the table still works
+#endif
+  return p;
+}
 
 Random::Random(std::uint64_t seed, std::uint64_t stream) {
   std::uint64_t x = seed ^ (0xd1b54a32d192ed03ULL * (stream + 1));

@@ -141,6 +141,54 @@ TEST(Engine, SlidingThenRollingDecelerations) {
   EXPECT_NEAR(engine.particles().wy[0] * r, engine.particles().vx[0], 0.01 * engine.particles().vx[0]);
 }
 
+// Static friction across a large size ratio: a big sphere resting on two small spheres that stand
+// on the floor. Each small sphere carries two contact forces (its weight is negligible), so they
+// are collinear, along the line joining its floor and upper contact points; that line leans
+// (45 deg - alpha/2) from the normals, alpha being the elevation of the big sphere's centre seen
+// from the small one's. The pile stands if mu >= tan(45 deg - alpha/2) and the small spheres are
+// squeezed out otherwise. Checked at size ratios 10, 30 and 100 with mu 8 % below and above the
+// threshold (rolling friction off), with both integrators: the synchronised one and plain
+// velocity Verlet (which, with a half-step-late velocity in the friction law, is reported to stick
+// spuriously at large size ratios; in this quasi-static pile the two agree).
+TEST(Engine, BigSphereOnTwoSmallOnesStandsOrSlidesAtTheStaticThreshold) {
+  struct Case { double ratio, alpha_deg; };
+  for (const Case c : {Case{10, 60}, Case{30, 72}, Case{100, 80}}) {
+    const double alpha = c.alpha_deg * kPi / 180.0;
+    const double threshold = std::tan(kPi / 4.0 - alpha / 2.0);
+    for (Integrator integrator : {Integrator::Synchronized, Integrator::VelocityVerlet}) {
+      for (double factor : {0.92, 1.08}) {
+        const double r = 10e-6, big = c.ratio * r, mu = factor * threshold;
+        EngineSettings settings;
+        settings.time_step = 0.2 * rayleigh_time(r, kAlumina);
+        settings.integrator = integrator;
+        settings.diagnostics_every = 0;
+        Engine engine = make_engine(settings, 0.0, mu, 0.0);
+        engine.add_wall(Wall::plane({0, 0, 0}, {0, 0, 1}));
+        const double d = (big + r) * std::cos(alpha), z_big = r + (big + r) * std::sin(alpha);
+        ASSERT_GT(z_big, big);  // the big sphere clears the floor
+        engine.add_particle({-d, 0, r}, r, 0);
+        engine.add_particle({d, 0, r}, r, 0);
+        engine.add_particle({0, 0, z_big}, big, 0);
+        engine.run(std::lround(5e-3 / settings.time_step));
+        const auto& p = engine.particles();
+        double drop = 0.0, spread = 0.0;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+          if (p.radius[i] > 2.0 * r) drop = z_big - p.z[i];
+          else spread = std::max(spread, std::abs(p.x[i]) - d);
+        }
+        const std::string label = "ratio " + std::to_string(c.ratio) + " mu/threshold " + std::to_string(factor) +
+                                  (integrator == Integrator::Synchronized ? " synchronized" : " plain VV");
+        if (factor < 1.0) {
+          EXPECT_GT(spread, 2.0 * r) << label;  // squeezed out
+        } else {
+          EXPECT_LT(spread, 0.2 * r) << label;  // stands (elastic creep only)
+          EXPECT_LT(drop, 0.1 * r) << label;
+        }
+      }
+    }
+  }
+}
+
 // Free fall in still air reaches the Schiller-Naumann terminal velocity (within 1%).
 TEST(Engine, FreeFallInAirReachesTerminalVelocity) {
   const double r = 37.5e-6, g = 9.81;

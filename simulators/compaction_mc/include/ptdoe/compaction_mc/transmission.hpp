@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstdlib>
 #include <vector>
 
 #include <Eigen/Core>
@@ -136,6 +137,25 @@ struct Tally {
 // particle costs a table look-up and a rotation instead of a contact draw and a 6 x 6 solve.
 // With a million responses the pool's distribution differs from the model's by about 1e-3 in any
 // probability, below the statistical error of any practical walk count (a test compares the two).
+// Memory for large tables read at random: aligned to 2 MB and offered to the kernel for huge
+// pages, so that a random read does not also miss the TLB (Linux; elsewhere a plain allocation).
+template <typename T>
+struct HugePageAllocator {
+  using value_type = T;
+  HugePageAllocator() = default;
+  template <typename U>
+  HugePageAllocator(const HugePageAllocator<U>&) {}
+  T* allocate(std::size_t n);
+  void deallocate(T* p, std::size_t) { std::free(p); }
+  template <typename U>
+  bool operator==(const HugePageAllocator<U>&) const { return true; }
+};
+void* allocate_huge(std::size_t bytes);
+template <typename T>
+T* HugePageAllocator<T>::allocate(std::size_t n) {
+  return static_cast<T*>(allocate_huge(n * sizeof(T)));
+}
+
 struct ParticlePool {
   // Two responses per cache line (single precision: 1e-7 of a particle size is far below anything
   // the walks resolve, and the direction is normalised again after the rotation).
@@ -144,7 +164,7 @@ struct ParticlePool {
     float direction[3];
     float force;
   };
-  std::vector<Response> responses;
+  std::vector<Response, HugePageAllocator<Response>> responses;
   long rejected_sets = 0, singular_sets = 0, tensile_contacts = 0;  // while drawing the pool
   std::size_t size() const { return responses.size(); }
 };
