@@ -315,15 +315,38 @@ class PoolCursor {
   std::size_t head_ = 0;
 };
 
+// The particle frame of `direction` (particle_frame's columns x', y', z' = direction) applied to
+// two local vectors at once, written out: this is the innermost operation of every walk.
+struct Rotated {
+  Vec3 a, b;
+};
+inline Rotated rotate_pair(const Vec3& d, const float* a, const float* b) {
+  const double rho2 = d.x() * d.x() + d.y() * d.y();
+  double cp = 1.0, sp = 0.0, sg = 0.0;
+  if (rho2 > 0.0) {
+    sg = std::sqrt(rho2);
+    const double inv = 1.0 / sg;
+    cp = d.x() * inv;
+    sp = d.y() * inv;
+  }
+  const double cg = d.z();
+  auto apply = [&](const float* v) {
+    const double x = v[0], y = v[1], z = v[2];
+    return Vec3(cg * cp * x - sp * y + sg * cp * z, cg * sp * x + cp * y + sg * sp * z, -sg * x + cg * z);
+  };
+  return {apply(a), apply(b)};
+}
+
 Transmission transmit(const WalkSettings& settings, const SectionSampler* sampler, const ParticlePool* pool,
-                      PoolCursor& cursor, const Vec3& direction, Random& random, Tally& t) {
-  const Eigen::Matrix3d frame = particle_frame(direction);
+                      PoolCursor& cursor, const Vec3& direction, Random& random, Tally& t, bool renormalise = true) {
   if (pool != nullptr) {
     const ParticlePool::Response& r = cursor.next(random);
-    const Vec3 offset(r.offset[0], r.offset[1], r.offset[2]);
-    const Vec3 local(r.direction[0], r.direction[1], r.direction[2]);
-    return {frame * offset, (frame * local).normalized(), r.force};
+    const Rotated q = rotate_pair(direction, r.offset, r.direction);
+    // The table holds unit vectors in single precision, so the length drifts by about 1e-7 a
+    // particle; renormalising every few particles keeps it at 1 to 1e-6 off the critical path.
+    return {q.a, renormalise ? Vec3(q.b * (1.0 / std::sqrt(q.b.squaredNorm()))) : q.b, r.force};
   }
+  const Eigen::Matrix3d frame = particle_frame(direction);
   const LocalResponse r = draw_response(settings, sampler, random, t);
   return {frame * r.offset, (frame * r.direction).normalized(), r.force};
 }
@@ -448,7 +471,7 @@ struct Walker {
         t.abandoned += 1;
         break;
       }
-      const Transmission step_out = transmit(settings, sampler, pool, cursor, direction, random, t);
+      const Transmission step_out = transmit(settings, sampler, pool, cursor, direction, random, t, step % 8 == 0);
       if (faithful) {
         magnitude *= step_out.force;
         t.smallest_force = std::min(t.smallest_force, magnitude);
@@ -570,7 +593,12 @@ Tally run_walks(const WalkSettings& settings, const SectionSampler* sampler, std
   constexpr long kChunk = 512;
   const long chunks = (count + kChunk - 1) / kChunk;
   threads = std::max(1, threads);
-  const long block = 2L * threads;  // partial tallies held at once (each carries the force diagram)
+  // Partial tallies held at once: enough chunks per parallel region that walks of very different
+  // lengths even out between the threads, but within 256 MB (each tally carries the force diagram).
+  const double tally_bytes = 8.0 * (4.0 * (std::ceil(0.5 * settings.diameter / settings.grid_dr) + 1.0) *
+                                        (std::ceil(settings.height / settings.grid_dz) + 1.0) +
+                                    4.0 * settings.profile_slices + 3.0 * batches);
+  const long block = std::clamp(static_cast<long>(256e6 / tally_bytes), 2L * threads, 64L * threads);
   Tally total;
   total.resize(settings, batches);
   std::vector<Tally> partial(static_cast<std::size_t>(block));
@@ -630,7 +658,7 @@ SubsystemDiagram run_point_load(const WalkSettings& settings, const SectionSampl
         int ir = 0, iz = 0;  // furthest radial and depth line reached so far
         long step = 0;
         for (; step < settings.max_steps && ir < nr && iz < nz; ++step) {
-          const Transmission t = transmit(settings, sampler, pool, cursor, direction, random, counters);
+          const Transmission t = transmit(settings, sampler, pool, cursor, direction, random, counters, step % 8 == 0);
           Vec3 next = position + t.offset;
           direction = t.direction;
           if (next.z() <= 0.0) {  // the top punch sends it down again

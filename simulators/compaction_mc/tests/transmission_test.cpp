@@ -259,5 +259,28 @@ TEST(ParticlePool, AgreesWithDrawingEveryParticle) {
   }
 }
 
+// The pool is drawn in fixed chunks with one stream each: any thread count gives the same table,
+// and walks on it the same bits.
+TEST(ParticlePool, IndependentOfThreads) {
+  const CumulativeCurve feret = uniform_size_curve(200e-6, 300e-6);
+  const SectionSampler sampler(feret, sphere_chord_curve(feret));
+  WalkSettings s;
+  s.diameter = 3e-3;
+  s.height = 1e-3;
+  s.wall_friction = 0.2;
+  s.surface_spacing = surface_spacing(250e-6, 0.5);
+  const ParticlePool one = draw_particle_pool(s, &sampler, 6, 50000, 1);
+  const ParticlePool two = draw_particle_pool(s, &sampler, 6, 50000, 2);
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t i = 0; i < one.size(); ++i) {
+    ASSERT_EQ(one.responses[i].force, two.responses[i].force) << i;
+    ASSERT_EQ(one.responses[i].offset[2], two.responses[i].offset[2]) << i;
+  }
+  const Tally a = run_walks(s, &sampler, 8, 0, 4000, 1, 16, &one);
+  const Tally b = run_walks(s, &sampler, 8, 0, 4000, 2, 16, &two);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.wall_normal, b.wall_normal);
+}
+
 }  // namespace
 }  // namespace ptdoe::compaction_mc
