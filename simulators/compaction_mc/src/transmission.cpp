@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
@@ -451,87 +452,126 @@ struct Walker {
   }
 
 
-  void walk(long index, Tally& t) const {
-    Random random(seed, static_cast<std::uint64_t>(index));
-    PoolCursor cursor(pool, random);
-    const Eigen::Vector2d start = sites[static_cast<std::size_t>(index % static_cast<long>(sites.size()))];
-    Vec3 position(start.x(), start.y(), 0.0);
-    double r_here = start.norm();
-    Vec3 direction = Vec3::UnitZ();
-    const bool faithful = settings.mode == Mode::Faithful;
-    double magnitude = faithful ? settings.faithful_start : 1.0;
-    const double radius = 0.5 * settings.diameter;
-    bool underflowed = false;
-    const auto batch = static_cast<std::size_t>(index % batches);
-    t.walks += 1;
-    t.injected += magnitude;
-    t.batch_walks[batch] += 1.0;
-    for (long step = 0;; ++step) {
-      if (step >= settings.max_steps) {
+  // One walk as a state that advances a particle at a time, so that a thread can keep two walks
+  // in flight: their dependency chains (rotation, square roots, divisions) then overlap.
+  class Walk {
+   public:
+    Walk(const Walker& w, long index, Tally& t)
+        : w_(w), random_(w.seed, static_cast<std::uint64_t>(index)), cursor_(w.pool, random_),
+          start_(w.sites[static_cast<std::size_t>(index % static_cast<long>(w.sites.size()))]),
+          position_(start_.x(), start_.y(), 0.0), r_here_(start_.norm()),
+          faithful_(w.settings.mode == Mode::Faithful),
+          magnitude_(faithful_ ? w.settings.faithful_start : 1.0),
+          batch_(static_cast<std::size_t>(index % w.batches)) {
+      t.walks += 1;
+      t.injected += magnitude_;
+      t.batch_walks[batch_] += 1.0;
+    }
+
+    // Passes one particle; false once the quantum has ended at a boundary (or was abandoned).
+    bool advance(Tally& t) {
+      const WalkSettings& settings = w_.settings;
+      if (step_ >= settings.max_steps) {
         t.abandoned += 1;
-        break;
+        return false;
       }
-      const Transmission step_out = transmit(settings, sampler, pool, cursor, direction, random, t, step % 8 == 0);
-      if (faithful) {
-        magnitude *= step_out.force;
-        t.smallest_force = std::min(t.smallest_force, magnitude);
+      const Transmission step_out =
+          transmit(settings, w_.sampler, w_.pool, cursor_, direction_, random_, t, step_ % 8 == 0);
+      if (faithful_) {
+        magnitude_ *= step_out.force;
+        t.smallest_force = std::min(t.smallest_force, magnitude_);
       }
-      Vec3 next = position + step_out.offset;
-      direction = step_out.direction;
+      const Vec3 next = position_ + step_out.offset;
+      direction_ = step_out.direction;
       t.steps += 1;
-      if (faithful && !underflowed && magnitude < DBL_MIN) {
-        underflowed = true;
+      ++step_;
+      if (faithful_ && !underflowed_ && magnitude_ < DBL_MIN) {
+        underflowed_ = true;
         t.underflowed += 1;
         t.underflow_depth_sum += std::clamp(next.z(), 0.0, settings.height);
-        t.underflow_steps_sum += step + 1;
+        t.underflow_steps_sum += step_;
       }
       const double r_next = std::sqrt(next.x() * next.x() + next.y() * next.y());
-      record_crossings(position, next, r_here, r_next, direction, magnitude, t);
-      position = next;
-      r_here = r_next;
-      if (position.z() >= settings.height) {
+      w_.record_crossings(position_, next, r_here_, r_next, direction_, magnitude_, t);
+      position_ = next;
+      r_here_ = r_next;
+      if (position_.z() >= settings.height) {
         t.bottom += 1;
-        t.batch_bottom[batch] += 1.0;
-        t.bottom_load += magnitude;
-        t.deposited += magnitude;
-        t.spread_sq += (position.head<2>() - start).squaredNorm();
-        break;
+        t.batch_bottom[batch_] += 1.0;
+        t.bottom_load += magnitude_;
+        t.deposited += magnitude_;
+        t.spread_sq += (position_.head<2>() - start_).squaredNorm();
+        return false;
       }
-      if (position.z() <= 0.0 && settings.top_reflects) {
+      if (position_.z() <= 0.0 && settings.top_reflects) {
         t.top_returns += 1;
-        position.z() = 0.0;  // re-enters where it arrived (no crossing goes unrecorded)
-        direction = Vec3::UnitZ();
-      } else if (position.z() <= 0.0) {
+        position_.z() = 0.0;  // re-enters where it arrived (no crossing goes unrecorded)
+        direction_ = Vec3::UnitZ();
+      } else if (position_.z() <= 0.0) {
         t.top += 1;
-        t.top_load += magnitude;
-        t.deposited += magnitude;
-        break;
+        t.top_load += magnitude_;
+        t.deposited += magnitude_;
+        return false;
       }
-      const double r = r_here;
-      if (r >= radius) {
-        const Eigen::Vector2d out(position.x() / r, position.y() / r);
-        const double normal = direction.x() * out.x() + direction.y() * out.y();
-        const int slice = slice_of(position.z());
-        t.wall_normal[static_cast<std::size_t>(slice)] += magnitude * std::abs(normal);
+      const double r = r_here_;
+      if (r >= 0.5 * settings.diameter) {
+        const double radius = 0.5 * settings.diameter;
+        const Eigen::Vector2d out(position_.x() / r, position_.y() / r);
+        const double normal = direction_.x() * out.x() + direction_.y() * out.y();
+        const int slice = w_.slice_of(position_.z());
+        t.wall_normal[static_cast<std::size_t>(slice)] += magnitude_ * std::abs(normal);
         // Wall friction holds the quantum when mu |F_n| covers its axial part; otherwise it slides
         // off the wall back into the powder (radial part reversed, position mirrored inside).
-        const double axial = std::abs(direction.z());
+        const double axial = std::abs(direction_.z());
         const double hold = axial > 0.0 ? settings.wall_friction * std::abs(normal) / axial : 1.0;
-        if (random.uniform() < hold) {
+        if (random_.uniform() < hold) {
           t.wall += 1;
-          t.batch_wall[batch] += 1.0;
-          t.wall_absorbed[static_cast<std::size_t>(slice)] += magnitude;
-          t.deposited += magnitude;
-          break;
+          t.batch_wall[batch_] += 1.0;
+          t.wall_absorbed[static_cast<std::size_t>(slice)] += magnitude_;
+          t.deposited += magnitude_;
+          return false;
         }
         const double mirrored = std::max(0.0, 2.0 * radius - r);
-        position.x() = out.x() * mirrored;
-        position.y() = out.y() * mirrored;
-        r_here = mirrored;
+        position_.x() = out.x() * mirrored;
+        position_.y() = out.y() * mirrored;
+        r_here_ = mirrored;
         if (normal > 0.0) {
-          direction.x() -= 2.0 * normal * out.x();
-          direction.y() -= 2.0 * normal * out.y();
+          direction_.x() -= 2.0 * normal * out.x();
+          direction_.y() -= 2.0 * normal * out.y();
         }
+      }
+      return true;
+    }
+
+   private:
+    const Walker& w_;
+    Random random_;
+    PoolCursor cursor_;
+    Eigen::Vector2d start_;
+    Vec3 position_;
+    double r_here_;
+    Vec3 direction_ = Vec3::UnitZ();
+    bool faithful_;
+    double magnitude_;
+    bool underflowed_ = false;
+    std::size_t batch_;
+    long step_ = 0;
+  };
+
+  // Walks [begin, end) of a chunk, two at a time; each new walk starts when a lane frees up, so the
+  // order of the tally's additions depends only on the walks themselves.
+  void walk_range(long begin, long end, Tally& t) const {
+    std::optional<Walk> lanes[2];
+    long next = begin;
+    for (;;) {
+      bool active = false;
+      for (auto& lane : lanes) {
+        if (!lane && next < end) lane.emplace(*this, next++, t);
+        active = active || lane.has_value();
+      }
+      if (!active) return;
+      for (auto& lane : lanes) {
+        if (lane && !lane->advance(t)) lane.reset();
       }
     }
   }
@@ -613,7 +653,7 @@ Tally run_walks(const WalkSettings& settings, const SectionSampler* sampler, std
       try {
         const long begin = (block_start + c) * kChunk;
         const long end = std::min(count, begin + kChunk);
-        for (long i = begin; i < end; ++i) walker.walk(first + i, t);
+        walker.walk_range(first + begin, first + end, t);
       } catch (...) {
 #pragma omp critical
         failure = std::current_exception();
