@@ -32,7 +32,7 @@ scene:
   diameter: 1 in
   applied_load: 4 tonf          # the thesis's middle load (long tons)
   particles: {d_min: 200 um}
-  walks: 3000
+  walks: 20000                  # about 1 s a trial on 2 threads; standard error ~0.003
   threads: 2
 analysis:
   # L9 is saturated by four factors: the voidage (which only spaces the surface particles in this

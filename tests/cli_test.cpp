@@ -268,9 +268,9 @@ TEST_F(Cli, MonteCarloPlanRunsAndAnalyses) {
   std::stringstream text;
   text << in.rdbuf();
   std::string plan = text.str();
-  const auto at = plan.find("walks: 3000");
+  const auto at = plan.find("walks: 20000");
   ASSERT_NE(at, std::string::npos);
-  plan.replace(at, 11, "walks: 300");
+  plan.replace(at, 12, "walks: 300");
   const fs::path file = write("mc.yaml", plan);
   const fs::path out = dir_ / "run";
   const Result run = doe("run " + file.string() + " -o " + out.string());
