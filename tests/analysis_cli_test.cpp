@@ -254,3 +254,36 @@ TEST_F(Analysis, ConfirmRunsTheEngineAtTheOptimum) {
 }
 
 }  // namespace
+
+namespace {
+
+// `doe calibrate` finds the wall friction at which Janssen/Unckel passes 80 % of the load to the
+// bottom of a compact with H/D = 0.5; the closed form checks the answer: exp(-4 mu beta(mu) H/D)
+// = 0.8 to 1e-6 (the bracket is narrowed to 1e-8).
+TEST_F(Analysis, CalibrateFindsTheParameterThatMeetsTheTarget) {
+  const std::string scene = write("janssen.yaml",
+                                  "simulator: compaction.janssen\nscene:\n  height: 10 mm\n  diameter: 20 mm\n"
+                                  "  internal_friction: 0.45\n");
+  const std::string json_path = (dir_ / "calibration.json").string();
+  const Result r = doe("calibrate " + scene + " --parameter wall_friction --response bottom_fraction --target 0.8 "
+                       "--low 0 --high 0.3 --tolerance 1e-8 --json " + json_path);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json result = nlohmann::json::parse(read(json_path));
+  const double mu = result["value"].get<double>();
+  const double beta = ptdoe::janssen::unckel_stress_ratio(mu, 0.45);
+  EXPECT_NEAR(std::exp(-4.0 * mu * beta * 0.5), 0.8, 1e-6);
+  EXPECT_LE(result["runs"].size(), 20u);
+
+  // A target outside the bracket, a parameter or response that does not exist: clear errors.
+  Result bad = doe("calibrate " + scene + " --parameter wall_friction --response bottom_fraction --target 0.5 --low 0 --high 0.1");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.output.find("not bracketed"), std::string::npos) << bad.output;
+  bad = doe("calibrate " + scene + " --parameter wall_frction --response bottom_fraction --target 0.8 --low 0 --high 0.3");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.output.find("did you mean 'wall_friction'"), std::string::npos) << bad.output;
+  bad = doe("calibrate " + scene + " --parameter height --response bottom_fraction --target 0.8 --low 5kg --high 20mm");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.output.find("--low '5kg'"), std::string::npos) << bad.output;
+}
+
+}  // namespace

@@ -92,6 +92,19 @@ int main(int argc, char** argv) {
   simulate->add_option("SCENE", scene_path, "scene file (YAML: simulator, scene, seed)")->required();
   simulate->add_option("--json", json_path, "also write the responses as JSON");
 
+  ptdoe::doe::CalibrateOptions calibration;
+  auto* calibrate = app.add_subcommand("calibrate", "find the scene parameter value at which a response reaches a target");
+  calibrate->add_option("SCENE", calibration.scene_path, "scene file (YAML: simulator, scene, seed)")->required();
+  calibrate->add_option("--parameter", calibration.parameter, "numeric scene key, e.g. contact.work_of_adhesion")->required();
+  calibrate->add_option("--response", calibration.response, "engine response to match")->required();
+  calibrate->add_option("--target", calibration.target, "target value, with a unit where it has one (\"25.8 deg\")")->required();
+  calibrate->add_option("--low", calibration.low, "lower end of the bracket (parameter value, unit allowed)")->required();
+  calibrate->add_option("--high", calibration.high, "upper end of the bracket")->required();
+  calibrate->add_option("--tolerance", calibration.tolerance, "stop when the bracket is this narrow (default 1e-3 of it)");
+  calibrate->add_option("--seeds", calibration.seeds, "runs averaged at every point (seeds from the scene's)")->check(CLI::Range(1, 1000));
+  calibrate->add_option("--max-runs", calibration.max_runs, "most points evaluated")->check(CLI::Range(2, 10000));
+  calibrate->add_option("--json", calibration.json_path, "also write the result and every run as JSON");
+
   std::string layer_csv;
   ptdoe::doe::MetricsOptions metric_options;
   auto* metrics = app.add_subcommand("metrics", "surface metrics of a spread layer (LTD, SCR, Sq, Sa, Ssk, Sku, PD_tr)");
@@ -124,6 +137,10 @@ int main(int argc, char** argv) {
     if (*simulate) {
       install_signal_handlers();
       return ptdoe::doe::command_sim(scene_path, json_path, g_stop, std::cout);
+    }
+    if (*calibrate) {
+      install_signal_handlers();
+      return ptdoe::doe::command_calibrate(calibration, g_stop, std::cout);
     }
     if (*confirm) {
       install_signal_handlers();

@@ -44,5 +44,21 @@ struct MetricsOptions {
 };
 int command_metrics(const std::string& layer_csv, const MetricsOptions& options, const std::string& json_path, std::ostream& out);
 int command_confirm(const std::string& dir, const std::atomic<bool>& stop, std::ostream& out);
+// Finds the value of one scene parameter at which a response reaches a target (the work of
+// adhesion that reproduces a measured angle of repose, say): regula falsi (Illinois) on a bracket
+// whose ends give responses on either side of the target, each point averaged over `seeds` runs.
+// Values are typed with units ("0.05 J/m2", "25.8 deg"); plain numbers are SI.
+struct CalibrateOptions {
+  std::string scene_path;
+  std::string parameter;  // a numeric scene key, dotted ("contact.work_of_adhesion")
+  std::string response;
+  std::string target;
+  std::string low, high;
+  std::string tolerance;  // bracket width at which to stop; default 1e-3 of the initial bracket
+  int seeds = 1;
+  int max_runs = 20;
+  std::string json_path;
+};
+int command_calibrate(const CalibrateOptions& options, const std::atomic<bool>& stop, std::ostream& out);
 
 }  // namespace ptdoe::doe
