@@ -277,7 +277,7 @@ sim::EngineInfo engine_info() {
       integer_field("particle_pool",
                     "particle responses drawn in advance, from which the walks pick (each particle's response "
                     "is independent of the walk, so this only replaces the model's distribution by a "
-                    "million-sample copy of it, about ten times faster per particle); 0 draws contacts at every particle")
+                    "million-sample copy of it, about twelve times faster per particle); 0 draws contacts at every particle")
           .at_least(0).at_most(1e8).def(1048576.0),
       integer_field("max_steps", "particles a walk may pass before it is abandoned (counted)").at_least(1).at_most(1e9).def(1e6),
       integer_field("profile_slices", "depth slices of the profiles").at_least(1).at_most(100000).def(40.0),
