@@ -28,9 +28,20 @@ CumulativeCurve curve_from(const sim::ParameterSet& p, const std::string& prefix
   return curve;
 }
 
+void check_parameters(const sim::ParameterSet& p) {
+  if (p.number("particles.d_max") < p.number("particles.d_min")) {
+    throw sim::InvalidParameters(fmt::format("particles.d_max = {:.4g} um is below particles.d_min = {:.4g} um",
+                                             p.number("particles.d_max") * 1e6, p.number("particles.d_min") * 1e6));
+  }
+  if (p.number("particles.d_max") >= 0.5 * p.number("diameter")) {
+    throw sim::InvalidParameters("particles.d_max must be well below the die radius (diameter / 2)");
+  }
+}
+
 }  // namespace
 
 Scene scene_from(const sim::ParameterSet& p) {
+  check_parameters(p);
   Scene scene;
   WalkSettings& s = scene.settings;
   s.diameter = p.number("diameter");
@@ -45,10 +56,6 @@ Scene scene_from(const sim::ParameterSet& p) {
   s.top_reflects = p.text("top_punch") == "reflect";
   s.d_min = p.number("particles.d_min");
   s.d_max = p.number("particles.d_max");
-  if (s.d_max < s.d_min) {
-    throw sim::InvalidParameters(fmt::format("particles.d_max = {:.4g} um is below particles.d_min = {:.4g} um",
-                                             s.d_max * 1e6, s.d_min * 1e6));
-  }
   const bool measured_feret = !p.list("particles.feret_size").empty() || !p.list("particles.feret_cumulative").empty();
   const bool measured_filament =
       !p.list("particles.filament_size").empty() || !p.list("particles.filament_cumulative").empty();
@@ -62,7 +69,7 @@ Scene scene_from(const sim::ParameterSet& p) {
   s.profile_slices = static_cast<int>(p.integer("profile_slices"));
   s.grid_dr = p.number("grid.dr");
   s.grid_dz = p.number("grid.dz");
-  const double cells = (std::ceil(0.5 * s.diameter / s.grid_dr) + 1.0) * (std::ceil(s.height / s.grid_dz) + 1.0);
+  const double cells = static_cast<double>(s.grid_cells());
   if (cells > 4e6) {
     throw sim::InvalidParameters(fmt::format(
         "grid.dr = {:.4g} mm and grid.dz = {:.4g} mm give {:.3g} force-diagram cells over the die (at most 4e6); "
@@ -202,15 +209,6 @@ class McSimulator final : public sim::Simulator {
   }
 };
 
-void check_parameters(const sim::ParameterSet& p) {
-  if (p.number("particles.d_max") < p.number("particles.d_min")) {
-    throw sim::InvalidParameters(fmt::format("particles.d_max = {:.4g} um is below particles.d_min = {:.4g} um",
-                                             p.number("particles.d_max") * 1e6, p.number("particles.d_min") * 1e6));
-  }
-  if (p.number("particles.d_max") >= 0.5 * p.number("diameter")) {
-    throw sim::InvalidParameters("particles.d_max must be well below the die radius (diameter / 2)");
-  }
-}
 
 }  // namespace
 

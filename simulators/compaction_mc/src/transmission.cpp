@@ -178,16 +178,43 @@ Balance solve_balance(ContactSet& contacts, TensileContacts tensile, double sing
   return balance;
 }
 
+namespace {
+
+// gamma = polar angle of the direction, psi = its azimuth (section 3.4): their sines and cosines
+// follow from the direction's components without trigonometric calls.
+struct FrameAngles {
+  double cg, sg, cp, sp;
+};
+
+inline FrameAngles frame_angles(const Vec3& d) {
+  const double rho2 = d.x() * d.x() + d.y() * d.y();
+  FrameAngles f{d.z(), 0.0, 1.0, 0.0};
+  if (rho2 > 0.0) {
+    f.sg = std::sqrt(rho2);
+    const double inv = 1.0 / f.sg;
+    f.cp = d.x() * inv;
+    f.sp = d.y() * inv;
+  }
+  return f;
+}
+
+// The frame's columns x', y', z' applied to a local vector.
+template <typename Scalar>
+inline Vec3 rotate(const FrameAngles& f, const Scalar* v) {
+  const double x = v[0], y = v[1], z = v[2];
+  return Vec3(f.cg * f.cp * x - f.sp * y + f.sg * f.cp * z, f.cg * f.sp * x + f.cp * y + f.sg * f.sp * z,
+              -f.sg * x + f.cg * z);
+}
+
+}  // namespace
+
 Eigen::Matrix3d particle_frame(const Vec3& direction) {
-  // gamma = polar angle of the direction, psi = its azimuth; their sines and cosines follow from
-  // the direction's components without trigonometric calls.
-  const double rho = std::sqrt(direction.x() * direction.x() + direction.y() * direction.y());
-  const double cg = std::clamp(direction.z(), -1.0, 1.0), sg = rho;
-  const double cp = rho > 0.0 ? direction.x() / rho : 1.0, sp = rho > 0.0 ? direction.y() / rho : 0.0;
+  FrameAngles f = frame_angles(direction);
+  f.cg = std::clamp(f.cg, -1.0, 1.0);
   Eigen::Matrix3d frame;
-  frame << cg * cp, -sp, sg * cp,
-           cg * sp,  cp, sg * sp,
-           -sg,     0.0, cg;
+  frame << f.cg * f.cp, -f.sp, f.sg * f.cp,
+           f.cg * f.sp,  f.cp, f.sg * f.sp,
+           -f.sg,        0.0,  f.cg;
   return frame;
 }
 
@@ -210,14 +237,26 @@ std::vector<Eigen::Vector2d> surface_particles(double diameter, double spacing) 
   return sites;
 }
 
+namespace {
+
+// A line count, capped so that an absurd grid fails the engine's cell limit instead of overflowing.
+int lines_over(double length, double spacing) {
+  return std::max(1, static_cast<int>(std::min(std::ceil(length / spacing - 1e-9), 1e9)));
+}
+
+}  // namespace
+
+int WalkSettings::grid_radial_lines() const { return lines_over(0.5 * diameter, grid_dr); }
+int WalkSettings::grid_axial_lines() const { return lines_over(height, grid_dz); }
+
 void Tally::resize(const WalkSettings& settings, int batches) {
   const auto slices = static_cast<std::size_t>(settings.profile_slices);
   wall_absorbed.assign(slices, 0.0);
   wall_normal.assign(slices, 0.0);
   plane_net_crossings.assign(slices, 0.0);
-  grid_nr = std::max(1, static_cast<int>(std::ceil(0.5 * settings.diameter / settings.grid_dr - 1e-9)));
-  grid_nz = std::max(1, static_cast<int>(std::ceil(settings.height / settings.grid_dz - 1e-9)));
-  const auto cells = static_cast<std::size_t>((grid_nr + 1) * (grid_nz + 1));
+  grid_nr = settings.grid_radial_lines();
+  grid_nz = settings.grid_axial_lines();
+  const std::size_t cells = settings.grid_cells();
   vertical_r.assign(cells, 0.0);
   vertical_z.assign(cells, 0.0);
   horizontal_r.assign(cells, 0.0);
@@ -316,40 +355,19 @@ class PoolCursor {
   std::size_t head_ = 0;
 };
 
-// The particle frame of `direction` (particle_frame's columns x', y', z' = direction) applied to
-// two local vectors at once, written out: this is the innermost operation of every walk.
-struct Rotated {
-  Vec3 a, b;
-};
-inline Rotated rotate_pair(const Vec3& d, const float* a, const float* b) {
-  const double rho2 = d.x() * d.x() + d.y() * d.y();
-  double cp = 1.0, sp = 0.0, sg = 0.0;
-  if (rho2 > 0.0) {
-    sg = std::sqrt(rho2);
-    const double inv = 1.0 / sg;
-    cp = d.x() * inv;
-    sp = d.y() * inv;
-  }
-  const double cg = d.z();
-  auto apply = [&](const float* v) {
-    const double x = v[0], y = v[1], z = v[2];
-    return Vec3(cg * cp * x - sp * y + sg * cp * z, cg * sp * x + cp * y + sg * sp * z, -sg * x + cg * z);
-  };
-  return {apply(a), apply(b)};
-}
-
 Transmission transmit(const WalkSettings& settings, const SectionSampler* sampler, const ParticlePool* pool,
                       PoolCursor& cursor, const Vec3& direction, Random& random, Tally& t, bool renormalise = true) {
+  // The innermost operation of every walk: the particle's response turned into the die frame.
+  const FrameAngles frame = frame_angles(direction);
   if (pool != nullptr) {
     const ParticlePool::Response& r = cursor.next(random);
-    const Rotated q = rotate_pair(direction, r.offset, r.direction);
+    const Vec3 turned = rotate(frame, r.direction);
     // The table holds unit vectors in single precision, so the length drifts by about 1e-7 a
     // particle; renormalising every few particles keeps it at 1 to 1e-6 off the critical path.
-    return {q.a, renormalise ? Vec3(q.b * (1.0 / std::sqrt(q.b.squaredNorm()))) : q.b, r.force};
+    return {rotate(frame, r.offset), renormalise ? Vec3(turned * (1.0 / std::sqrt(turned.squaredNorm()))) : turned, r.force};
   }
-  const Eigen::Matrix3d frame = particle_frame(direction);
   const LocalResponse r = draw_response(settings, sampler, random, t);
-  return {frame * r.offset, (frame * r.direction).normalized(), r.force};
+  return {rotate(frame, r.offset.data()), rotate(frame, r.direction.data()).normalized(), r.force};
 }
 
 LocalResponse draw_response(const WalkSettings& settings, const SectionSampler* sampler, Random& random, Tally& t) {
@@ -577,41 +595,54 @@ struct Walker {
   }
 };
 
+// Runs body(c) for chunks c = 0 .. chunks-1 on `threads` threads (dynamic schedule) and rethrows
+// the first failure once all have stopped: an exception must not leave an OpenMP region.
+template <typename Body>
+void for_each_chunk(long chunks, int threads, Body&& body) {
+  std::exception_ptr failure;
+#pragma omp parallel for num_threads(std::max(1, threads)) schedule(dynamic, 1)
+  for (long c = 0; c < chunks; ++c) {
+    try {
+      body(c);
+    } catch (...) {
+#pragma omp critical(ptdoe_compaction_mc_failure)
+      failure = std::current_exception();
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+}
+
+void require_sampler(const WalkSettings& settings, const SectionSampler* sampler) {
+  if (settings.model == ContactModel::Irregular && sampler == nullptr) {
+    throw std::invalid_argument("the irregular contact model needs a section sampler");
+  }
+}
+
 }  // namespace
 
 ParticlePool draw_particle_pool(const WalkSettings& settings, const SectionSampler* sampler, std::uint64_t seed,
                                 long size, int threads) {
-  if (settings.model == ContactModel::Irregular && sampler == nullptr) {
-    throw std::invalid_argument("the irregular contact model needs a section sampler");
-  }
+  require_sampler(settings, sampler);
   ParticlePool pool;
   const auto n = static_cast<std::size_t>(std::max(1L, size));
   pool.responses.resize(n);
   constexpr long kChunk = 4096;
   const long chunks = (static_cast<long>(n) + kChunk - 1) / kChunk;
   std::vector<Tally> counters(static_cast<std::size_t>(chunks));
-  std::exception_ptr failure;
   // Streams far from the walks' (which use the walk index).
   constexpr std::uint64_t kPoolStreams = 1ULL << 62;
-#pragma omp parallel for num_threads(std::max(1, threads)) schedule(dynamic, 1)
-  for (long c = 0; c < chunks; ++c) {
-    try {
-      Random random(seed, kPoolStreams + static_cast<std::uint64_t>(c));
-      for (long i = c * kChunk; i < std::min(static_cast<long>(n), (c + 1) * kChunk); ++i) {
-        const LocalResponse r = draw_response(settings, sampler, random, counters[static_cast<std::size_t>(c)]);
-        auto& e = pool.responses[static_cast<std::size_t>(i)];
-        for (int d = 0; d < 3; ++d) {
-          e.offset[d] = static_cast<float>(r.offset[d]);
-          e.direction[d] = static_cast<float>(r.direction[d]);
-        }
-        e.force = static_cast<float>(r.force);
+  for_each_chunk(chunks, threads, [&](long c) {
+    Random random(seed, kPoolStreams + static_cast<std::uint64_t>(c));
+    for (long i = c * kChunk; i < std::min(static_cast<long>(n), (c + 1) * kChunk); ++i) {
+      const LocalResponse r = draw_response(settings, sampler, random, counters[static_cast<std::size_t>(c)]);
+      auto& e = pool.responses[static_cast<std::size_t>(i)];
+      for (int d = 0; d < 3; ++d) {
+        e.offset[d] = static_cast<float>(r.offset[d]);
+        e.direction[d] = static_cast<float>(r.direction[d]);
       }
-    } catch (...) {
-#pragma omp critical
-      failure = std::current_exception();
+      e.force = static_cast<float>(r.force);
     }
-  }
-  if (failure) std::rethrow_exception(failure);
+  });
   for (const Tally& t : counters) {
     pool.rejected_sets += t.rejected_sets;
     pool.singular_sets += t.singular_sets;
@@ -622,9 +653,7 @@ ParticlePool draw_particle_pool(const WalkSettings& settings, const SectionSampl
 
 Tally run_walks(const WalkSettings& settings, const SectionSampler* sampler, std::uint64_t seed, long first,
                 long count, int threads, int batches, const ParticlePool* pool) {
-  if (settings.model == ContactModel::Irregular && sampler == nullptr) {
-    throw std::invalid_argument("the irregular contact model needs a section sampler");
-  }
+  require_sampler(settings, sampler);
   const double spacing = settings.surface_spacing > 0.0 ? settings.surface_spacing : settings.mean_diameter;
   const std::vector<Eigen::Vector2d> sites = surface_particles(settings.diameter, spacing);
   const Walker walker{settings, sampler, pool, sites, seed, batches};
@@ -635,31 +664,22 @@ Tally run_walks(const WalkSettings& settings, const SectionSampler* sampler, std
   threads = std::max(1, threads);
   // Partial tallies held at once: enough chunks per parallel region that walks of very different
   // lengths even out between the threads, but within 256 MB (each tally carries the force diagram).
-  const double tally_bytes = 8.0 * (4.0 * (std::ceil(0.5 * settings.diameter / settings.grid_dr) + 1.0) *
-                                        (std::ceil(settings.height / settings.grid_dz) + 1.0) +
-                                    4.0 * settings.profile_slices + 3.0 * batches);
+  const double tally_bytes =
+      8.0 * (4.0 * static_cast<double>(settings.grid_cells()) + 4.0 * settings.profile_slices + 3.0 * batches);
   const long block = std::clamp(static_cast<long>(256e6 / tally_bytes), 2L * threads, 64L * threads);
   Tally total;
   total.resize(settings, batches);
   std::vector<Tally> partial(static_cast<std::size_t>(block));
-  std::exception_ptr failure;
   for (long block_start = 0; block_start < chunks; block_start += block) {
     const long in_block = std::min(block, chunks - block_start);
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-    for (long c = 0; c < in_block; ++c) {
+    for_each_chunk(in_block, threads, [&](long c) {
       Tally& t = partial[static_cast<std::size_t>(c)];
       t = Tally{};
       t.resize(settings, batches);
-      try {
-        const long begin = (block_start + c) * kChunk;
-        const long end = std::min(count, begin + kChunk);
-        walker.walk_range(first + begin, first + end, t);
-      } catch (...) {
-#pragma omp critical
-        failure = std::current_exception();
-      }
-    }
-    if (failure) std::rethrow_exception(failure);
+      const long begin = (block_start + c) * kChunk;
+      const long end = std::min(count, begin + kChunk);
+      walker.walk_range(first + begin, first + end, t);
+    });
     for (long c = 0; c < in_block; ++c) total.add(partial[static_cast<std::size_t>(c)]);
   }
   return total;
@@ -667,9 +687,7 @@ Tally run_walks(const WalkSettings& settings, const SectionSampler* sampler, std
 
 SubsystemDiagram run_point_load(const WalkSettings& settings, const SectionSampler* sampler, int nr, int nz,
                                 std::uint64_t seed, long walks, int threads, const ParticlePool* pool) {
-  if (settings.model == ContactModel::Irregular && sampler == nullptr) {
-    throw std::invalid_argument("the irregular contact model needs a section sampler");
-  }
+  require_sampler(settings, sampler);
   if (nr < 1 || nz < 1) throw std::invalid_argument("a sub-system diagram needs nr, nz >= 1");
   SubsystemDiagram diagram;
   diagram.nr = nr;
@@ -683,62 +701,54 @@ SubsystemDiagram run_point_load(const WalkSettings& settings, const SectionSampl
   std::vector<std::vector<double>> bottom(static_cast<std::size_t>(chunks), std::vector<double>(cells, 0.0));
   std::vector<std::vector<double>> side(static_cast<std::size_t>(chunks), std::vector<double>(cells, 0.0));
   std::vector<long> unfinished(static_cast<std::size_t>(chunks), 0);
-  std::exception_ptr failure;
-#pragma omp parallel for num_threads(std::max(1, threads)) schedule(dynamic, 1)
-  for (long c = 0; c < chunks; ++c) {
+  for_each_chunk(chunks, threads, [&](long c) {
     Tally counters;  // contact-set counters only
     auto& b_out = bottom[static_cast<std::size_t>(c)];
     auto& s_out = side[static_cast<std::size_t>(c)];
-    try {
-      for (long i = c * kChunk; i < std::min(walks, (c + 1) * kChunk); ++i) {
-        Random random(seed, static_cast<std::uint64_t>(i));
-        PoolCursor cursor(pool, random);
-        Vec3 position = Vec3::Zero();
-        Vec3 direction = Vec3::UnitZ();
-        int ir = 0, iz = 0;  // furthest radial and depth line reached so far
-        long step = 0;
-        for (; step < settings.max_steps && ir < nr && iz < nz; ++step) {
-          const Transmission t = transmit(settings, sampler, pool, cursor, direction, random, counters, step % 8 == 0);
-          Vec3 next = position + t.offset;
-          direction = t.direction;
-          if (next.z() <= 0.0) {  // the top punch sends it down again
-            next.z() = 0.0;
-            direction = Vec3::UnitZ();
-          }
-          const double r0 = std::sqrt(position.x() * position.x() + position.y() * position.y());
-          const double r1 = std::sqrt(next.x() * next.x() + next.y() * next.y());
-          const int ir_new = std::max(ir, std::min(nr, static_cast<int>(r1 / diagram.dr)));
-          const int iz_new = std::max(iz, std::min(nz, static_cast<int>(next.z() / diagram.dz)));
-          if (ir_new > ir || iz_new > iz) {
-            // Sub-systems (a, b) not left before (a > ir, b > iz) and left now (a <= ir_new or
-            // b <= iz_new); when both lines are passed in this step, the earlier along it decides.
-            for (int a = ir + 1; a <= nr; ++a) {
-              const bool past_r = a <= ir_new;
-              const int b_last = past_r ? nz : iz_new;
-              for (int b = iz + 1; b <= b_last; ++b) {
-                const bool past_z = b <= iz_new;
-                bool through_side = past_r;
-                if (past_r && past_z) {
-                  const double tr = (a * diagram.dr - r0) / (r1 - r0);
-                  const double tz = (b * diagram.dz - position.z()) / (next.z() - position.z());
-                  through_side = tr < tz;
-                }
-                (through_side ? s_out : b_out)[static_cast<std::size_t>((a - 1) * nz + (b - 1))] += 1.0;
-              }
-            }
-            ir = ir_new;
-            iz = iz_new;
-          }
-          position = next;
+    for (long i = c * kChunk; i < std::min(walks, (c + 1) * kChunk); ++i) {
+      Random random(seed, static_cast<std::uint64_t>(i));
+      PoolCursor cursor(pool, random);
+      Vec3 position = Vec3::Zero();
+      Vec3 direction = Vec3::UnitZ();
+      int ir = 0, iz = 0;  // furthest radial and depth line reached so far
+      long step = 0;
+      for (; step < settings.max_steps && ir < nr && iz < nz; ++step) {
+        const Transmission t = transmit(settings, sampler, pool, cursor, direction, random, counters, step % 8 == 0);
+        Vec3 next = position + t.offset;
+        direction = t.direction;
+        if (next.z() <= 0.0) {  // the top punch sends it down again
+          next.z() = 0.0;
+          direction = Vec3::UnitZ();
         }
-        if (ir < nr && iz < nz) unfinished[static_cast<std::size_t>(c)] += 1;
+        const double r0 = std::sqrt(position.x() * position.x() + position.y() * position.y());
+        const double r1 = std::sqrt(next.x() * next.x() + next.y() * next.y());
+        const int ir_new = std::max(ir, std::min(nr, static_cast<int>(r1 / diagram.dr)));
+        const int iz_new = std::max(iz, std::min(nz, static_cast<int>(next.z() / diagram.dz)));
+        if (ir_new > ir || iz_new > iz) {
+          // Sub-systems (a, b) not left before (a > ir, b > iz) and left now (a <= ir_new or
+          // b <= iz_new); when both lines are passed in this step, the earlier along it decides.
+          for (int a = ir + 1; a <= nr; ++a) {
+            const bool past_r = a <= ir_new;
+            const int b_last = past_r ? nz : iz_new;
+            for (int b = iz + 1; b <= b_last; ++b) {
+              const bool past_z = b <= iz_new;
+              bool through_side = past_r;
+              if (past_r && past_z) {
+                const double tr = (a * diagram.dr - r0) / (r1 - r0);
+                const double tz = (b * diagram.dz - position.z()) / (next.z() - position.z());
+                through_side = tr < tz;
+              }
+              (through_side ? s_out : b_out)[static_cast<std::size_t>((a - 1) * nz + (b - 1))] += 1.0;
+            }
+          }
+          ir = ir_new;
+          iz = iz_new;
+        }
+        position = next;
       }
-    } catch (...) {
-#pragma omp critical
-      failure = std::current_exception();
+      if (ir < nr && iz < nz) unfinished[static_cast<std::size_t>(c)] += 1;
     }
-  }
-  if (failure) std::rethrow_exception(failure);
+  });
   diagram.bottom_exit.assign(cells, 0.0);
   diagram.side_exit.assign(cells, 0.0);
   for (long c = 0; c < chunks; ++c) {

@@ -89,6 +89,13 @@ struct WalkSettings {
   double grid_dr = 0.02 * 0.0254; // force-diagram grid (the thesis: 0.02 x 0.1 inch)
   double grid_dz = 0.1 * 0.0254;
   double surface_spacing = 0.0;   // lattice spacing of the surface particles (appendix 3.3)
+
+  // Cells of the force diagram: radial and axial lines over the die (at least one each).
+  int grid_radial_lines() const;
+  int grid_axial_lines() const;
+  std::size_t grid_cells() const {
+    return static_cast<std::size_t>(grid_radial_lines() + 1) * static_cast<std::size_t>(grid_axial_lines() + 1);
+  }
 };
 
 // Everything the walks leave behind. Fractions are of the applied load (each stable quantum
