@@ -5,7 +5,6 @@
 //  3. run time against the statistical error of the bottom fraction for growing walk counts;
 //  4. the seed case's three curves (side-wall pressure, transmitted pressure, friction loss) with
 //     the Janssen/Unckel closed form beside them.
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -46,24 +45,18 @@ Setup seed_case(double height_to_diameter, double voidage, Mode mode) {
   return s;
 }
 
-struct Timed {
-  Tally tally;
-  Summary summary;
-  double seconds = 0.0;
-};
-
-// With `pooled`, the particle responses come from a pool of 2^20 drawn first (its time included).
-Timed run(const Setup& s, long walks, int threads, std::uint64_t seed = 1, bool pooled = true, double* pool_seconds = nullptr) {
-  const SectionSampler sampler(s.feret, s.filament);
-  const auto t0 = std::chrono::steady_clock::now();
-  Timed out;
-  std::unique_ptr<ParticlePool> pool;
-  if (pooled) pool = std::make_unique<ParticlePool>(draw_particle_pool(s.settings, &sampler, seed, 1L << 20, threads));
-  if (pool_seconds != nullptr) *pool_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  out.tally = run_walks(s.settings, &sampler, seed, 0, walks, threads, 16, pool.get());
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  out.summary = summarise(out.tally, s.settings);
-  return out;
+// The engine's own run (run_scene): with `pooled`, the particle responses come from its pool of
+// 2^20, drawn first; the time includes drawing it.
+RunResult run(const Setup& s, long walks, int threads, std::uint64_t seed = 1, bool pooled = true) {
+  Scene scene;
+  scene.settings = s.settings;
+  scene.feret = s.feret;
+  scene.filament = s.filament;
+  scene.walks = walks;
+  scene.max_walks = walks;
+  scene.particle_pool = pooled ? 1L << 20 : 0;
+  scene.threads = threads;
+  return run_scene(scene, seed);
 }
 
 void plot(const fs::path& dir, const std::string& name, const std::string& xlabel, const std::string& ylabel,
@@ -120,13 +113,12 @@ int main(int argc, char** argv) {
         Setup s = seed_case(0.4, 0.53, Mode::Stable);
         s.settings.top_reflects = reflect;
         const long walks = pooled ? 10 * speed_walks : speed_walks;
-        double pool_seconds = 0.0;
-        const Timed t = run(s, walks, threads, 1, pooled, &pool_seconds);
+        const RunResult t = run(s, walks, threads, 1, pooled);
         const double rate = static_cast<double>(t.tally.walks) / t.seconds;  // pool drawing included
         if (threads == 1) one_thread = rate;
         speed_rows.push_back({pooled ? "pool of 2^20" : "every particle", reflect ? "reflect" : "absorb (thesis)",
                               std::to_string(threads), std::to_string(walks), g(t.summary.mean_steps), g(rate),
-                              g(rate * 60.0 / 1e6, 3), pooled ? g(pool_seconds, 3) : "",
+                              g(rate * 60.0 / 1e6, 3), pooled ? g(t.pool_seconds, 3) : "",
                               threads == 2 ? g(rate / one_thread, 3) : ""});
         std::cout << fmt::format("speed: {}, top {}, {} thread(s): {:.0f} walks/s, {:.1f} particles/walk\n",
                                  pooled ? "pool" : "direct", reflect ? "reflect" : "absorb", threads, rate,
@@ -145,8 +137,8 @@ int main(int argc, char** argv) {
   std::vector<std::vector<std::string>> stability_rows;
   for (double hd : {0.4, 2.0, 5.0, 20.0}) {
     const long walks = quick ? 300 : 20000;
-    const Timed stable = run(seed_case(hd, 0.53, Mode::Stable), walks, 2);
-    const Timed faithful = run(seed_case(hd, 0.53, Mode::Faithful), walks, 2);
+    const RunResult stable = run(seed_case(hd, 0.53, Mode::Stable), walks, 2);
+    const RunResult faithful = run(seed_case(hd, 0.53, Mode::Faithful), walks, 2);
     stability_rows.push_back({g(hd, 3), g(stable.summary.conservation_error, 3), g(stable.summary.subsystem_balance_error, 3),
                               g(stable.summary.bottom_fraction), g(faithful.summary.conservation_error, 3),
                               g(100.0 * faithful.summary.underflow_fraction, 3),
@@ -173,7 +165,7 @@ int main(int argc, char** argv) {
     for (long walks = 1000; walks <= largest; walks *= 10) {
       Setup s = seed_case(0.4, 0.53, Mode::Stable);
       s.settings.top_reflects = reflect;
-      const Timed t = run(s, walks, 2, 17);
+      const RunResult t = run(s, walks, 2, 17);
       error_rows.push_back({reflect ? "reflect" : "absorb", std::to_string(walks), g(t.seconds, 3), g(t.summary.bottom_fraction),
                             g(t.summary.bottom_fraction_error, 3), g(t.summary.friction_loss_error, 3)});
       points.emplace_back(t.seconds, t.summary.bottom_fraction_error);
@@ -195,7 +187,7 @@ int main(int argc, char** argv) {
   const double beta = ptdoe::janssen::unckel_stress_ratio(0.15, 0.25);
   for (const Load load : {Load{2.0, 0.53}, Load{4.0, 0.50}, Load{6.5, 0.472}}) {
     const Setup s = seed_case(0.4, load.voidage, Mode::Stable);
-    const Timed t = run(s, walks, 2);
+    const RunResult t = run(s, walks, 2);
     const double p0 = load.tons * kTon / (kPi * 0.25 * kInch * kInch);
     std::vector<std::pair<double, double>> wall;
     const int slices = s.settings.profile_slices;
@@ -215,7 +207,7 @@ int main(int argc, char** argv) {
   doc.figure("side_wall_pressure.svg", "Side-wall pressure against depth (thesis Figure 5.10's quantity).");
   for (double hd : {0.4, 1.0, 2.0}) {
     const Setup s = seed_case(hd, 0.53, Mode::Stable);
-    const Timed t = run(s, walks, 2);
+    const RunResult t = run(s, walks, 2);
     std::vector<std::pair<double, double>> transmitted{{0.0, 100.0}}, loss{{0.0, 0.0}}, janssen{{0.0, 100.0}};
     for (std::size_t k = 0; k < t.summary.profile.depth.size(); ++k) {
       const double z = t.summary.profile.depth[k];

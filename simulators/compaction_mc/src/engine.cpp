@@ -101,11 +101,13 @@ RunResult run_scene(const Scene& scene, std::uint64_t seed, const sim::TrialCont
   result.tally.resize(scene.settings, 16);
   std::unique_ptr<ParticlePool> pool;
   if (scene.particle_pool > 0) {
+    const auto drawing = std::chrono::steady_clock::now();
     pool = std::make_unique<ParticlePool>(
         draw_particle_pool(scene.settings, sampler.get(), seed, scene.particle_pool, scene.threads));
     result.tally.rejected_sets += pool->rejected_sets;
     result.tally.singular_sets += pool->singular_sets;
     result.tally.tensile_contacts += pool->tensile_contacts;
+    result.pool_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - drawing).count();
   }
   long done = 0;
   long next = scene.target_error > 0.0 ? std::min<long>(scene.walks, 4096) : scene.walks;

@@ -30,7 +30,8 @@ Scene scene_from(const sim::ParameterSet& parameters);
 struct RunResult {
   Tally tally;
   Summary summary;
-  double seconds = 0.0;
+  double seconds = 0.0;       // wall time, drawing the pool included
+  double pool_seconds = 0.0;  // of which drawing the pool
 };
 RunResult run_scene(const Scene& scene, std::uint64_t seed, const sim::TrialContext* context = nullptr);
 
