@@ -211,9 +211,7 @@ int command_schema(const std::string& simulator, std::ostream& out) {
   } else {
     const sim::EngineInfo* info = engines::find(simulator);
     if (info == nullptr) {
-      std::string message = fmt::format("unknown simulator '{}'", simulator);
-      if (auto near = sim::nearest_name(simulator, engines::kinds())) message += fmt::format(" (did you mean '{}'?)", *near);
-      throw std::runtime_error(message + fmt::format("; registered kinds: {}", fmt::join(engines::kinds(), ", ")));
+      throw std::runtime_error(engines::unknown_kind(simulator));
     }
     engines_shown.push_back(info);
   }
@@ -426,9 +424,7 @@ LoadedScene load_scene(const std::string& scene_path) {
   const std::string kind = root["simulator"].Scalar();
   const sim::EngineInfo* engine = engines::find(kind);
   if (engine == nullptr) {
-    std::string message = fmt::format("unknown simulator '{}'", kind);
-    if (auto near = sim::nearest_name(kind, engines::kinds())) message += fmt::format(" (did you mean '{}'?)", *near);
-    d.add(root["simulator"], "simulator", message + fmt::format("; registered kinds: {}", fmt::join(engines::kinds(), ", ")));
+    d.add(root["simulator"], "simulator", engines::unknown_kind(kind));
     throw sim::ValidationError(scene_path, d);
   }
   const YAML::Node scene = root["scene"].IsDefined() ? root["scene"] : YAML::Node(YAML::NodeType::Map);
@@ -493,20 +489,16 @@ int command_calibrate(const CalibrateOptions& options, const std::atomic<bool>& 
   const sim::EngineInfo& engine = *loaded.engine;
   const sim::Field* parameter = sim::find_parameter(engine.scene, options.parameter);
   if (parameter == nullptr || !sim::is_numeric(*parameter)) {
-    std::string message = fmt::format("--parameter '{}' is not a numeric parameter of {}", options.parameter, loaded.kind);
-    if (auto near = sim::nearest_name(options.parameter, sim::numeric_parameter_keys(engine.scene))) {
-      message += fmt::format(" (did you mean '{}'?)", *near);
-    }
-    throw std::runtime_error(message);
+    throw std::runtime_error(fmt::format("--parameter '{}' is not a numeric parameter of {}{}", options.parameter, loaded.kind,
+                                         sim::did_you_mean(options.parameter, sim::numeric_parameter_keys(engine.scene))));
   }
   const auto response = std::find_if(engine.responses.begin(), engine.responses.end(),
                                      [&](const sim::ResponseSpec& r) { return r.name == options.response; });
   if (response == engine.responses.end()) {
     std::vector<std::string> names;
     for (const auto& r : engine.responses) names.push_back(r.name);
-    std::string message = fmt::format("--response '{}' is not a response of {}", options.response, loaded.kind);
-    if (auto near = sim::nearest_name(options.response, names)) message += fmt::format(" (did you mean '{}'?)", *near);
-    throw std::runtime_error(message + fmt::format("; its responses: {}", fmt::join(names, ", ")));
+    throw std::runtime_error(fmt::format("--response '{}' is not a response of {}{}; its responses: {}", options.response,
+                                         loaded.kind, sim::did_you_mean(options.response, names), fmt::join(names, ", ")));
   }
   const sim::Field response_field =
       response->dimension == sim::Dimension::Dimensionless

@@ -178,8 +178,8 @@ void read_factors(const YAML::Node& node, const sim::EngineInfo& engine, const Y
     f.parameter = sim::find_parameter(engine.scene, f.name);
     if (f.parameter == nullptr || !sim::is_numeric(*f.parameter)) {
       std::string message = fmt::format("'{}' is not a numeric parameter of {}", f.name, engine.kind);
-      if (auto near = sim::nearest_name(f.name, candidates)) message += fmt::format(" (did you mean '{}'?)", *near);
-      else message += fmt::format(" (its parameters: {})", fmt::join(candidates, ", "));
+      const std::string hint = sim::did_you_mean(f.name, candidates);
+      message += hint.empty() ? fmt::format(" (its parameters: {})", fmt::join(candidates, ", ")) : hint;
       d.add(entry["name"], path + ".name", message);
       continue;
     }
@@ -320,8 +320,8 @@ void read_responses(const YAML::Node& node, const sim::EngineInfo& engine, Plan&
     }
     if (spec == engine.responses.end()) {
       std::string message = fmt::format("{} has no response '{}'", engine.kind, r.name);
-      if (auto near = sim::nearest_name(r.name, offered)) message += fmt::format(" (did you mean '{}'?)", *near);
-      else message += fmt::format(" (it returns: {}; a derived response needs expr:)", fmt::join(offered, ", "));
+      const std::string hint = sim::did_you_mean(r.name, offered);
+      message += hint.empty() ? fmt::format(" (it returns: {}; a derived response needs expr:)", fmt::join(offered, ", ")) : hint;
       d.add(entry["name"], path + ".name", message);
       continue;
     }
@@ -376,7 +376,7 @@ void read_analysis(const YAML::Node& node, Plan& plan, Diagnostics& d) {
       const std::string name = it->first.Scalar();
       if (std::find(response_names.begin(), response_names.end(), name) == response_names.end()) {
         std::string message = fmt::format("'{}' is not a response of this plan", name);
-        if (auto near = sim::nearest_name(name, response_names)) message += fmt::format(" (did you mean '{}'?)", *near);
+        message += sim::did_you_mean(name, response_names);
         d.add(it->first, "analysis.response_terms." + name, message);
         continue;
       }
@@ -443,7 +443,7 @@ void read_analysis(const YAML::Node& node, Plan& plan, Diagnostics& d) {
       const std::string key = it->first.Scalar();
       if (key != "name" && plan.factor(key) == nullptr) {
         std::string message = fmt::format("'{}' is not a factor", key);
-        if (auto near = sim::nearest_name(key, factor_names)) message += fmt::format(" (did you mean '{}'?)", *near);
+        message += sim::did_you_mean(key, factor_names);
         d.add(it->first, path + "." + key, message);
       }
     }
@@ -510,7 +510,7 @@ void assign(const YAML::Node& root, Plan& plan, Diagnostics& d) {
         std::vector<std::string> names;
         for (const auto& f : plan.factors) names.push_back(f.name);
         std::string message = fmt::format("'{}' is not a factor of this plan", name);
-        if (auto near = sim::nearest_name(name, names)) message += fmt::format(" (did you mean '{}'?)", *near);
+        message += sim::did_you_mean(name, names);
         d.add(pair[side], fmt::format("{}[{}]", path, side), message);
       }
     }
@@ -731,10 +731,7 @@ Plan parse_plan(const std::string& text, const std::string& file) {
   plan.simulator = root["simulator"].Scalar();
   plan.engine = engines::find(plan.simulator);
   if (plan.engine == nullptr) {
-    std::string message = fmt::format("unknown simulator '{}'", plan.simulator);
-    if (auto near = sim::nearest_name(plan.simulator, engines::kinds())) message += fmt::format(" (did you mean '{}'?)", *near);
-    message += fmt::format("; registered kinds: {}", fmt::join(engines::kinds(), ", "));
-    d.add(root["simulator"], "simulator", message);
+    d.add(root["simulator"], "simulator", engines::unknown_kind(plan.simulator));
     throw sim::ValidationError(file, d);
   }
   plan.seed = root["seed"].IsDefined() ? static_cast<std::uint64_t>(number_of(root["seed"])) : 1;
@@ -759,7 +756,7 @@ Plan parse_plan(const std::string& text, const std::string& file) {
     plan.array = find_array(array_name);
     if (plan.array == nullptr) {
       std::string message = fmt::format("unknown array '{}'", array_name);
-      if (auto near = sim::nearest_name(array_name, array_names())) message += fmt::format(" (did you mean '{}'?)", *near);
+      message += sim::did_you_mean(array_name, array_names());
       message += fmt::format("; arrays offered: {}", fmt::join(array_names(), ", "));
       d.add(root["array"], "array", message);
       throw sim::ValidationError(file, d);

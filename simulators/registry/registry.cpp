@@ -1,5 +1,8 @@
 #include "registry.hpp"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 namespace ptdoe::janssen { sim::EngineInfo engine_info(); }
 namespace ptdoe::compaction_mc { sim::EngineInfo engine_info(); }
 namespace ptdoe::dem_spreading { sim::EngineInfo engine_info(); }
@@ -32,6 +35,11 @@ std::vector<std::string> kinds() {
   std::vector<std::string> out;
   for (const auto& info : all()) out.push_back(info.kind);
   return out;
+}
+
+std::string unknown_kind(const std::string& kind) {
+  return fmt::format("unknown simulator '{}'{}; registered kinds: {}", kind, sim::did_you_mean(kind, kinds()),
+                     fmt::join(kinds(), ", "));
 }
 
 }  // namespace ptdoe::engines

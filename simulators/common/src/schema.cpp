@@ -153,7 +153,7 @@ void check_value(const Field& field, const YAML::Node& node, const std::string& 
     if (std::find(choices.begin(), choices.end(), node.Scalar()) == choices.end()) {
       std::string message = fmt::format("'{}' is not one of {}", node.Scalar(),
                                         fmt::join(choices, ", "));
-      if (auto near = nearest_name(node.Scalar(), choices)) message += fmt::format(" (did you mean '{}'?)", *near);
+      message += did_you_mean(node.Scalar(), choices);
       diagnostics.add(node, path, message);
     }
     return;
@@ -230,11 +230,8 @@ void check_object(const Field& schema, const YAML::Node& node, const std::string
     const Field* field = schema.member(key);
     if (field == nullptr) {
       std::string message = fmt::format("unknown key '{}'", key);
-      if (auto near = nearest_name(key, valid)) {
-        message += fmt::format(" (did you mean '{}'?)", *near);
-      } else {
-        message += fmt::format(" (valid keys: {})", join_keys(schema.fields));
-      }
+      const std::string hint = did_you_mean(key, valid);
+      message += hint.empty() ? fmt::format(" (valid keys: {})", join_keys(schema.fields)) : hint;
       diagnostics.add(it->first, key_path, message);
       continue;
     }
@@ -472,6 +469,11 @@ void print_schema(std::ostream& out, const Field& schema, int indent) {
       print_line(out, pad + field.name + ":" + (shown.empty() ? "" : " " + shown), comment_of(field));
     }
   }
+}
+
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates) {
+  const auto near = nearest_name(word, candidates);
+  return near ? fmt::format(" (did you mean '{}'?)", *near) : std::string();
 }
 
 std::optional<std::string> nearest_name(const std::string& word, const std::vector<std::string>& candidates) {

@@ -157,5 +157,7 @@ void print_schema(std::ostream& out, const Field& schema, int indent = 0);
 // The candidate closest to `word` by edit distance, when close enough to be a likely typo.
 std::optional<std::string> nearest_name(const std::string& word,
                                         const std::vector<std::string>& candidates);
+// " (did you mean 'NAME'?)" for the nearest candidate, or "" when none is close.
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
 
 }  // namespace ptdoe::sim
