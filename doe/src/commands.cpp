@@ -70,8 +70,8 @@ void print_table(std::ostream& out, const std::vector<std::vector<std::string>>&
 
 }  // namespace
 
-int command_plan(const std::string& plan_path, bool csv, std::ostream& out) {
-  const Plan plan = load_plan(plan_path);
+int command_plan(const std::string& plan_path, bool csv, std::ostream& out, const std::string& fidelity) {
+  const Plan plan = load_plan(plan_path, fidelity);
   const auto trials = plan.trials();
   if (csv) {
     std::vector<std::string> header = {"trial"};
@@ -129,14 +129,15 @@ int command_plan(const std::string& plan_path, bool csv, std::ostream& out) {
 }
 
 int command_run(const std::string& plan_path, const std::string& dir, const RunOptions& options,
-                const std::atomic<bool>& stop, std::ostream& out) {
-  const Plan plan = load_plan(plan_path);
+                const std::atomic<bool>& stop, std::ostream& out, const std::string& fidelity) {
+  const Plan plan = load_plan(plan_path, fidelity);
   const RunSummary summary = run_plan(plan, dir, options, stop);
   out << fmt::format("{}: {} of {} trial(s) done, {} failed, {} pending; {} run now in {:.2f} s\n",
                      (std::filesystem::path(dir) / ResultStore::kFileName).string(), summary.done, summary.total,
                      summary.failed, summary.pending, summary.ran, summary.wall_time_s);
   if (summary.interrupted) {
-    out << fmt::format("interrupted: finish with  doe run {} -o {} --resume\n", plan_path, dir);
+    out << fmt::format("interrupted: finish with  doe run {} -o {} --resume{}\n", plan_path, dir,
+                       fidelity.empty() ? "" : " --fidelity " + fidelity);
     return kExitInterrupted;
   }
   if (summary.failed > 0) {
@@ -223,6 +224,10 @@ int command_schema(const std::string& simulator, std::ostream& out) {
     if (!info->make) out << "# (not runnable yet: " << info->unavailable_reason << ")\n";
     out << "# Responses:";
     for (const auto& r : info->responses) out << fmt::format("\n#   {} [{}]: {}", r.name, sim::si_symbol(r.dimension), r.doc);
+    if (!info->presets.empty()) {
+      out << "\n# Fidelity presets (scene key `fidelity` or --fidelity; they fill the keys a scene does not set):";
+      for (const auto& preset : info->presets) out << fmt::format("\n#   {}: {}", preset.name, preset.doc);
+    }
     out << "\nscene:\n";
     sim::print_schema(out, info->scene, 2);
   }
@@ -255,7 +260,12 @@ LoadedAnalysis load_analysis(const AnalysisSourceOptions& options) {
   const ResultStore store = ResultStore::open(options.dir);
   // A plan given with a run directory replaces the stored one for the analysis (new model terms,
   // responses or weights), provided its trials are the ones that ran.
-  Plan plan = options.plan.empty() ? stored_plan(store) : load_plan(options.plan);
+  Plan plan = stored_plan(store);
+  if (!options.plan.empty()) {
+    // The run's fidelity carries over to a revised plan (it may have been chosen on the command line).
+    const YAML::Node fidelity = plan.scene["fidelity"];
+    plan = load_plan(options.plan, fidelity.IsDefined() && fidelity.IsScalar() ? fidelity.Scalar() : "");
+  }
   if (plan.hash != store.plan().hash) {
     throw std::runtime_error(fmt::format("{} describes other trials than those in {} (hash {} against {})", options.plan,
                                          store.path().string(), plan.hash, store.plan().hash));
@@ -401,7 +411,7 @@ struct LoadedScene {
   std::uint64_t seed = 1;
 };
 
-LoadedScene load_scene(const std::string& scene_path) {
+LoadedScene load_scene(const std::string& scene_path, const std::string& fidelity) {
   static const sim::Field schema = sim::object_field("scene file", {
       sim::string_field("simulator", "registered engine kind").req(),
       sim::integer_field("seed", "random seed of the run").at_least(0).def(1.0),
@@ -427,7 +437,9 @@ LoadedScene load_scene(const std::string& scene_path) {
     d.add(root["simulator"], "simulator", engines::unknown_kind(kind));
     throw sim::ValidationError(scene_path, d);
   }
-  const YAML::Node scene = root["scene"].IsDefined() ? root["scene"] : YAML::Node(YAML::NodeType::Map);
+  YAML::Node scene = root["scene"].IsDefined() ? root["scene"] : YAML::Node(YAML::NodeType::Map);
+  scene = sim::with_preset(*engine, scene, fidelity, d, "scene");
+  if (!d.empty()) throw sim::ValidationError(scene_path, d);
   sim::check_object(engine->scene, scene, "scene", d);
   if (!d.empty()) throw sim::ValidationError(scene_path, d);
   const sim::ParameterSet parameters = sim::resolve_parameters(engine->scene, scene);
@@ -446,8 +458,9 @@ LoadedScene load_scene(const std::string& scene_path) {
 
 }  // namespace
 
-int command_sim(const std::string& scene_path, const std::string& json_path, const std::atomic<bool>& stop, std::ostream& out) {
-  const LoadedScene loaded = load_scene(scene_path);
+int command_sim(const std::string& scene_path, const std::string& json_path, const std::atomic<bool>& stop, std::ostream& out,
+                const std::string& fidelity) {
+  const LoadedScene loaded = load_scene(scene_path, fidelity);
   const std::string& kind = loaded.kind;
   const sim::EngineInfo* engine = loaded.engine;
   const sim::ParameterSet& parameters = loaded.parameters;
@@ -485,7 +498,7 @@ double value_of(const sim::Field& field, const std::string& text, const std::str
 }  // namespace
 
 int command_calibrate(const CalibrateOptions& options, const std::atomic<bool>& stop, std::ostream& out) {
-  LoadedScene loaded = load_scene(options.scene_path);
+  LoadedScene loaded = load_scene(options.scene_path, options.fidelity);
   const sim::EngineInfo& engine = *loaded.engine;
   const sim::Field* parameter = sim::find_parameter(engine.scene, options.parameter);
   if (parameter == nullptr || !sim::is_numeric(*parameter)) {
@@ -626,6 +639,7 @@ int command_metrics(const std::string& layer_csv, const MetricsOptions& options,
   }
   dem_spreading::MetricSettings settings;
   settings.square = options.square_um * 1e-6;
+  settings.width = options.width_um * 1e-6;
   settings.grid = options.grid_um * 1e-6;
   settings.nominal_thickness = options.h_th_um * 1e-6;
   settings.density = options.density;
@@ -638,14 +652,15 @@ int command_metrics(const std::string& layer_csv, const MetricsOptions& options,
   std::vector<std::vector<std::string>> rows = {{"metric", "value"}};
   for (const auto& [name, value] : values) rows.push_back({name, fmt::format("{:.6g}", value)});
   print_table(out, rows);
-  out << fmt::format("{} particles, layer mass {:.4g} kg, {} x {} nodes in {:.3f} s\n", layer.size(), m.layer_mass, m.nodes_per_side,
-                     m.nodes_per_side, seconds);
+  out << fmt::format("{} particles, layer mass {:.4g} kg, {} x {} nodes in {:.3f} s\n", layer.size(), m.layer_mass, m.nodes_x,
+                     m.nodes_y, seconds);
   if (!json_path.empty()) {
     nlohmann::json json = nlohmann::json::object();
     for (const auto& [name, value] : values) json[name] = value;
     json["particles"] = layer.size();
     json["layer_mass_kg"] = m.layer_mass;
-    json["nodes_per_side"] = m.nodes_per_side;
+    json["nodes_x"] = m.nodes_x;
+    json["nodes_y"] = m.nodes_y;
     std::ofstream file(json_path);
     if (!file) throw std::runtime_error("cannot write " + json_path);
     file << json.dump(2) << '\n';

@@ -42,10 +42,13 @@ int main(int argc, char** argv) {
   bool csv = false;
   ptdoe::doe::RunOptions options;
   bool quiet = false;
+  std::string fidelity;
+  const std::string fidelity_help = "fidelity preset of the engine (quick, standard, fine, ...), replacing the scene's";
 
   auto* plan = app.add_subcommand("plan", "print the design matrix: trial, each factor's level and value");
   plan->add_option("PLAN", plan_path, "plan file (YAML)")->required();
   plan->add_flag("--csv", csv, "comma-separated output");
+  plan->add_option("--fidelity", fidelity, fidelity_help);
 
   auto* run = app.add_subcommand("run", "run every trial, writing DIR/results.h5");
   run->add_option("PLAN", plan_path, "plan file (YAML)")->required();
@@ -54,6 +57,7 @@ int main(int argc, char** argv) {
   run->add_flag("--resume", options.resume, "finish a stopped run: only trials missing from the store are run");
   run->add_flag("--retry-failed", options.retry_failed, "with --resume: run failed trials again");
   run->add_flag("-q,--quiet", quiet, "no progress line");
+  run->add_option("--fidelity", fidelity, fidelity_help);
 
   auto* status = app.add_subcommand("status", "done, failed and pending trials of a run");
   status->add_option("DIR", dir, "run directory (or its results.h5)")->required();
@@ -91,6 +95,7 @@ int main(int argc, char** argv) {
   auto* simulate = app.add_subcommand("sim", "run one scene outside a plan and print its responses");
   simulate->add_option("SCENE", scene_path, "scene file (YAML: simulator, scene, seed)")->required();
   simulate->add_option("--json", json_path, "also write the responses as JSON");
+  simulate->add_option("--fidelity", fidelity, fidelity_help);
 
   ptdoe::doe::CalibrateOptions calibration;
   auto* calibrate = app.add_subcommand("calibrate", "find the scene parameter value at which a response reaches a target");
@@ -104,12 +109,14 @@ int main(int argc, char** argv) {
   calibrate->add_option("--seeds", calibration.seeds, "runs averaged at every point (seeds from the scene's)")->check(CLI::Range(1, 1000));
   calibrate->add_option("--max-runs", calibration.max_runs, "most points evaluated")->check(CLI::Range(2, 10000));
   calibrate->add_option("--json", calibration.json_path, "also write the result and every run as JSON");
+  calibrate->add_option("--fidelity", calibration.fidelity, fidelity_help);
 
   std::string layer_csv;
   ptdoe::doe::MetricsOptions metric_options;
   auto* metrics = app.add_subcommand("metrics", "surface metrics of a spread layer (LTD, SCR, Sq, Sa, Ssk, Sku, PD_tr)");
   metrics->add_option("LAYER", layer_csv, "particle table: id,diameter,x,y,z in metres, sample square centred at the origin")->required();
-  metrics->add_option("--square-um", metric_options.square_um, "side of the sample square [um]")->check(CLI::PositiveNumber);
+  metrics->add_option("--square-um", metric_options.square_um, "side of the sample square [um] (along x for a rectangle)")->check(CLI::PositiveNumber);
+  metrics->add_option("--width-um", metric_options.width_um, "the sample's side along y when it is a rectangle [um]")->check(CLI::PositiveNumber);
   metrics->add_option("--grid-um", metric_options.grid_um, "grid step [um]")->check(CLI::PositiveNumber);
   metrics->add_option("--h-th-um", metric_options.h_th_um, "nominal layer thickness h_th [um]")->check(CLI::PositiveNumber);
   metrics->add_option("--density", metric_options.density, "solid density [kg/m3]")->check(CLI::PositiveNumber);
@@ -118,7 +125,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   try {
-    if (*plan) return ptdoe::doe::command_plan(plan_path, csv, std::cout);
+    if (*plan) return ptdoe::doe::command_plan(plan_path, csv, std::cout, fidelity);
     if (*run) {
       if (options.retry_failed && !options.resume) throw std::runtime_error("--retry-failed needs --resume");
       install_signal_handlers();
@@ -126,7 +133,7 @@ int main(int argc, char** argv) {
         options.progress = &std::cerr;
         options.progress_in_place = isatty(STDERR_FILENO) != 0;
       }
-      return ptdoe::doe::command_run(plan_path, dir, options, g_stop, std::cout);
+      return ptdoe::doe::command_run(plan_path, dir, options, g_stop, std::cout, fidelity);
     }
     if (*status) return ptdoe::doe::command_status(dir, std::cout);
     if (*exporter) return ptdoe::doe::command_export(dir, table, std::cout);
@@ -136,7 +143,7 @@ int main(int argc, char** argv) {
     if (*metrics) return ptdoe::doe::command_metrics(layer_csv, metric_options, json_path, std::cout);
     if (*simulate) {
       install_signal_handlers();
-      return ptdoe::doe::command_sim(scene_path, json_path, g_stop, std::cout);
+      return ptdoe::doe::command_sim(scene_path, json_path, g_stop, std::cout, fidelity);
     }
     if (*calibrate) {
       install_signal_handlers();

@@ -707,7 +707,7 @@ std::string resolve_text(const Plan& plan, bool trials_only) {
 
 }  // namespace
 
-Plan parse_plan(const std::string& text, const std::string& file) {
+Plan parse_plan(const std::string& text, const std::string& file, const std::string& fidelity) {
   Diagnostics d;
   YAML::Node root;
   try {
@@ -738,6 +738,8 @@ Plan parse_plan(const std::string& text, const std::string& file) {
   plan.replicates = root["replicates"].IsDefined() ? static_cast<int>(number_of(root["replicates"])) : 1;
 
   plan.scene = root["scene"].IsDefined() ? root["scene"] : YAML::Node(YAML::NodeType::Map);
+  plan.scene = sim::with_preset(*plan.engine, plan.scene, fidelity, d, "scene");
+  if (!d.empty()) throw sim::ValidationError(file, d);
   sim::check_object(plan.engine->scene, plan.scene, "scene", d);
   read_factors(root["factors"], *plan.engine, plan.scene, plan, d);
   read_responses(root["responses"], *plan.engine, plan, d);
@@ -803,7 +805,7 @@ Plan parse_plan(const std::string& text, const std::string& file) {
   return plan;
 }
 
-Plan load_plan(const std::string& path) {
+Plan load_plan(const std::string& path, const std::string& fidelity) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     Diagnostics d;
@@ -812,7 +814,7 @@ Plan load_plan(const std::string& path) {
   }
   std::stringstream buffer;
   buffer << in.rdbuf();
-  return parse_plan(buffer.str(), path);
+  return parse_plan(buffer.str(), path, fidelity);
 }
 
 }  // namespace ptdoe::doe

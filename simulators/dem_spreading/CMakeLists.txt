@@ -1,8 +1,9 @@
-# ptdoe::dem_spreading — the powder-spreading scene `dem.spreading` (declared; engine to come) and
-# the surface-quality metrics of a spread layer.
-add_library(ptdoe_dem_spreading src/declaration.cpp src/surface_metrics.cpp)
+# ptdoe::dem_spreading — the powder-spreading scene `dem.spreading` on the DEM engine, and the
+# surface-quality metrics of a spread layer.
+add_library(ptdoe_dem_spreading src/spreading_scene.cpp src/surface_metrics.cpp)
 add_library(ptdoe::dem_spreading ALIAS ptdoe_dem_spreading)
 target_include_directories(ptdoe_dem_spreading PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ptdoe_dem_spreading PUBLIC ptdoe::sim)
+target_link_libraries(ptdoe_dem_spreading PUBLIC ptdoe::sim PRIVATE ptdoe::dem fmt::fmt)
 
 ptdoe_add_test(surface_metrics_tests SOURCES tests/surface_metrics_test.cpp LIBS ptdoe::dem_spreading)
+ptdoe_add_test(spreading_tests SOURCES tests/spreading_test.cpp LIBS ptdoe::dem_spreading ptdoe::dem yaml-cpp)

@@ -1,7 +1,23 @@
 #include "ptdoe/sim/simulator.hpp"
 
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
 namespace ptdoe::sim {
 namespace {
+
+// Copies into `target` every key of `source` it lacks; maps present in both are merged.
+void fill_missing(YAML::Node target, const YAML::Node& source) {
+  for (const auto& item : source) {
+    const std::string key = item.first.Scalar();
+    YAML::Node mine = target[key];
+    if (!mine.IsDefined() || mine.IsNull()) {
+      target[key] = YAML::Clone(item.second);
+    } else if (mine.IsMap() && item.second.IsMap()) {
+      fill_missing(mine, item.second);
+    }
+  }
+}
 
 std::uint64_t splitmix64(std::uint64_t x) {
   x += 0x9E3779B97F4A7C15ULL;
@@ -11,6 +27,31 @@ std::uint64_t splitmix64(std::uint64_t x) {
 }
 
 }  // namespace
+
+YAML::Node with_preset(const EngineInfo& engine, const YAML::Node& scene, const std::string& override_name, Diagnostics& d,
+                       const std::string& path) {
+  if (engine.presets.empty()) return scene;
+  YAML::Node out = scene.IsMap() ? YAML::Clone(scene) : YAML::Node(YAML::NodeType::Map);
+  if (!override_name.empty()) out["fidelity"] = override_name;
+  std::string name;
+  if (out["fidelity"].IsDefined() && out["fidelity"].IsScalar()) {
+    name = out["fidelity"].Scalar();
+  } else if (const Field* field = engine.scene.member("fidelity"); field != nullptr && field->default_text) {
+    name = *field->default_text;
+  }
+  std::vector<std::string> names;
+  for (const auto& preset : engine.presets) {
+    names.push_back(preset.name);
+    if (preset.name != name) continue;
+    fill_missing(out, YAML::Load(preset.yaml));
+    return out;
+  }
+  std::string message = fmt::format("unknown fidelity '{}'{}; {} offers:", name, did_you_mean(name, names), engine.kind);
+  for (const auto& n : names) message += " " + n;
+  const YAML::Node written = scene["fidelity"];
+  d.add(override_name.empty() && written.IsDefined() ? written : scene, path + ".fidelity", message);
+  return out;
+}
 
 std::uint64_t trial_seed(std::uint64_t plan_seed, int trial) {
   return splitmix64(splitmix64(plan_seed) ^ static_cast<std::uint64_t>(trial));

@@ -1,6 +1,7 @@
 #include "ptdoe/dem/engine.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -87,10 +88,32 @@ std::size_t Engine::add_particle(Vec3 position, double radius, int material, Vec
   p_.inverse_inertia.push_back(1.0 / (0.4 * mass * radius * radius));
   p_.material.push_back(material);
   p_.id.push_back(next_id_++);
+  p_.frozen.push_back(0);
   for (auto& states : wall_states_) states.emplace_back();
   forces_valid_ = false;
   built_x_.clear();  // force a neighbour build
   return p_.size() - 1;
+}
+
+void Engine::replace_wall(std::size_t wall, Wall replacement) {
+  walls_.at(wall) = std::move(replacement);
+  built_x_.clear();  // force a neighbour build: the wall's candidates may differ
+}
+
+void Engine::set_frozen(const std::vector<unsigned char>& frozen) {
+  if (frozen.size() != p_.size()) throw std::invalid_argument("one frozen flag per particle is needed");
+  for (std::size_t i = 0; i < frozen.size(); ++i) {
+    p_.frozen[i] = frozen[i] ? 1 : 0;
+    if (!p_.frozen[i]) continue;
+    p_.vx[i] = p_.vy[i] = p_.vz[i] = p_.wx[i] = p_.wy[i] = p_.wz[i] = 0.0;
+    if (i < ux_.size()) ux_[i] = uy_[i] = uz_[i] = ox_[i] = oy_[i] = oz_[i] = 0.0;
+  }
+}
+
+std::size_t Engine::frozen_count() const {
+  std::size_t count = 0;
+  for (unsigned char f : p_.frozen) count += f;
+  return count;
 }
 
 std::size_t Engine::add_wall(Wall wall) {
@@ -109,6 +132,10 @@ void Engine::remove_outside() {
   for (std::size_t i = 0; i < n; ++i) {
     const bool inside = p_.x[i] >= lo.x && p_.x[i] <= hi.x && p_.y[i] >= lo.y && p_.y[i] <= hi.y && p_.z[i] >= lo.z && p_.z[i] <= hi.z;
     if (!inside) continue;
+    if (i < crushed_.size() && crushed_[i]) {
+      ++crushed_count_;
+      continue;
+    }
     survivors_[i] = true;
     if (kept != i) {
       for (auto* v : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz, &p_.fx, &p_.fy, &p_.fz, &p_.tx, &p_.ty,
@@ -117,6 +144,7 @@ void Engine::remove_outside() {
       }
       p_.material[kept] = p_.material[i];
       p_.id[kept] = p_.id[i];
+      p_.frozen[kept] = p_.frozen[i];
       for (auto& states : wall_states_) states[kept] = states[i];
     }
     ++kept;
@@ -128,6 +156,7 @@ void Engine::remove_outside() {
   }
   p_.material.resize(kept);
   p_.id.resize(kept);
+  p_.frozen.resize(kept);
   for (auto& states : wall_states_) states.resize(kept);
   // Pair histories refer to old indices; renumber those whose particles both survive.
   std::vector<std::int64_t> new_index(n, -1);
@@ -143,6 +172,7 @@ void Engine::remove_outside() {
     renumbered.push_back(moved);
   }
   pairs_.swap(renumbered);
+  crushed_.clear();
 }
 
 std::vector<std::pair<std::size_t, std::size_t>> Engine::candidate_pairs() const {
@@ -296,7 +326,25 @@ void Engine::build_neighbours() {
     if (k < pairs_.size() && pairs_[k].i == c.i && pairs_[k].j == c.j) c = pairs_[k];
   }
   pairs_.swap(found);
-  // Walls: only particles within reach (radius + skin + tear-off) of a wall are checked each step.
+  built_x_ = p_.x;
+  built_y_ = p_.y;
+  built_z_ = p_.z;
+  ++builds_;
+  timings_.neighbour_s += seconds_since(start);
+  build_wall_candidates();
+}
+
+void Engine::build_wall_candidates() {
+  const auto start = Clock::now();
+  // Within reach: radius + skin + wall skin + the largest tear-off distance. A particle moves at
+  // most half the skin from the pair build, so at most the skin from this build; the wall may move
+  // the wall skin before the next one: the list stays complete in between.
+  double r_max = 0.0;
+  for (double r : p_.radius) r_max = std::max(r_max, r);
+  double tear_off = 0.0;
+  for (const auto& m : models_) tear_off = std::max(tear_off, m.tear_off_factor * std::cbrt(r_max));
+  const double extra = settings_.skin + settings_.wall_skin + tear_off;
+  const std::size_t n = p_.size();
   wall_candidates_.assign(walls_.size(), {});
   built_wall_offset_.clear();
   for (std::size_t w = 0; w < walls_.size(); ++w) {
@@ -306,10 +354,6 @@ void Engine::build_neighbours() {
     }
     built_wall_offset_.push_back(walls_[w].motion().offset(time_));
   }
-  built_x_ = p_.x;
-  built_y_ = p_.y;
-  built_z_ = p_.z;
-  ++builds_;
   timings_.neighbour_s += seconds_since(start);
 }
 
@@ -321,6 +365,8 @@ void Engine::pair_forces() {
   std::vector<double> worst_of(static_cast<std::size_t>(threads), 0.0);
   std::vector<std::size_t> worst_pair_of(static_cast<std::size_t>(threads), 0);
   const long pair_count = static_cast<long>(pairs_.size());
+  wake_.assign(n, 0);
+  if (settings_.remove_crushed && crushed_.size() != n) crushed_.assign(n, 0);
 #pragma omp parallel num_threads(threads)
   {
   const int thread = omp_get_thread_num();
@@ -340,6 +386,7 @@ void Engine::pair_forces() {
     const std::size_t k = static_cast<std::size_t>(kk);
     Contact& c = pairs_[k];
     const std::size_t i = c.i, j = c.j;
+    if (p_.frozen[i] & p_.frozen[j]) continue;  // neither moves: nothing changes, the history is kept
     const double dx = p_.x[j] - p_.x[i], dy = wrap_dy(p_.y[j] - p_.y[i]), dz = p_.z[j] - p_.z[i];
     const double ri = p_.radius[i], rj = p_.radius[j];
     const double sum = ri + rj;
@@ -349,6 +396,16 @@ void Engine::pair_forces() {
     if (dist2 >= sum * sum && !(cohesive && c.attached)) {
       c.sx = c.sy = c.sz = 0.0;
       continue;
+    }
+    if (p_.frozen[i] != p_.frozen[j] && settings_.wake_speed > 0.0) {
+      // A moving or pressing particle touches a resting one: wake it (only ever set to 1, so
+      // threads agree).
+      const std::size_t a = p_.frozen[i] ? j : i;
+      const double v2 = ux_[a] * ux_[a] + uy_[a] * uy_[a] + uz_[a] * uz_[a];
+      const double pressed = sum - std::sqrt(dist2);
+      if (v2 > settings_.wake_speed * settings_.wake_speed || pressed > settings_.wake_overlap_ratio * std::min(ri, rj)) {
+        std::atomic_ref<unsigned char>(wake_[a == i ? j : i]).store(1, std::memory_order_relaxed);
+      }
     }
     const double dist = std::sqrt(dist2);
     const double overlap = sum - dist;
@@ -371,6 +428,10 @@ void Engine::pair_forces() {
       elastic = 4.0 / 3.0 * m.e_star * contact_radius * overlap;  // = 4/3 E* sqrt(R*) delta^1.5
     }
     const double ratio = overlap / std::min(ri, rj);
+    if (ratio > settings_.max_overlap_ratio && settings_.remove_crushed) {
+      std::atomic_ref<unsigned char>(crushed_[ri < rj ? i : j]).store(1, std::memory_order_relaxed);
+      continue;
+    }
     if (ratio > worst) {
       worst = ratio;
       worst_pair = k;
@@ -421,6 +482,9 @@ void Engine::pair_forces() {
   worst_of[static_cast<std::size_t>(thread)] = worst;
   worst_pair_of[static_cast<std::size_t>(thread)] = worst_pair;
   }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (wake_[i]) p_.frozen[i] = 0;
+  }
   // Add the other threads' sums in a fixed order (the same for every run with this many threads).
   for (int t = 1; t < threads; ++t) {
     const double* b = thread_forces_[static_cast<std::size_t>(t)].data();
@@ -450,6 +514,7 @@ void Engine::pair_forces() {
 
 void Engine::wall_forces() {
   const double dt = settings_.time_step;
+  if (settings_.remove_crushed && crushed_.size() != p_.size()) crushed_.assign(p_.size(), 0);
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const Wall& wall = walls_[w];
     const Vec3 wall_velocity = wall.motion().speed(time_);
@@ -461,6 +526,7 @@ void Engine::wall_forces() {
 #pragma omp parallel for num_threads(std::max(1, settings_.threads)) schedule(static)
     for (long kk = 0; kk < count; ++kk) {
       const std::uint32_t i = candidates[static_cast<std::size_t>(kk)];
+      if (p_.frozen[i]) continue;
       const PairModel& m = model(p_.material[i], wall.material);
       const bool cohesive = m.gamma > 0.0;
       const double ri = p_.radius[i];
@@ -488,6 +554,10 @@ void Engine::wall_forces() {
         s.active = true;
         contact_radius = std::sqrt(ri * overlap);
         elastic = 4.0 / 3.0 * m.e_star * contact_radius * overlap;
+      }
+      if (overlap / ri > settings_.max_overlap_ratio && settings_.remove_crushed) {
+        std::atomic_ref<unsigned char>(crushed_[i]).store(1, std::memory_order_relaxed);
+        continue;
       }
       if (overlap / ri > settings_.max_overlap_ratio) {
 #pragma omp critical(ptdoe_dem_wall_failure)
@@ -534,6 +604,7 @@ void Engine::wall_forces() {
     }
     if (!failure.empty()) throw SimulationError(failure);
   }
+  if (settings_.remove_crushed && std::find(crushed_.begin(), crushed_.end(), 1) != crushed_.end()) built_x_.clear();  // remove them next step
 }
 
 void Engine::compute_forces() {
@@ -545,14 +616,17 @@ void Engine::compute_forces() {
     const double dx = p_.x[i] - built_x_[i], dy = wrap_dy(p_.y[i] - built_y_[i]), dz = p_.z[i] - built_z_[i];
     rebuild = dx * dx + dy * dy + dz * dz > limit;
   }
-  // A moving wall counts like a particle: half the skin of travel calls for a new list.
-  for (std::size_t w = 0; !rebuild && w < walls_.size(); ++w) {
-    const Vec3 moved = walls_[w].motion().offset(time_) - built_wall_offset_[w];
-    rebuild = moved.dot(moved) > limit;
-  }
   if (built_wall_offset_.size() != walls_.size()) rebuild = true;
+  // A wall that has moved its skin needs only its candidates anew.
+  bool rebuild_walls = false;
+  const double wall_limit = settings_.wall_skin * settings_.wall_skin;
+  for (std::size_t w = 0; !rebuild && !rebuild_walls && w < walls_.size(); ++w) {
+    const Vec3 moved = walls_[w].motion().offset(time_) - built_wall_offset_[w];
+    rebuild_walls = moved.dot(moved) > wall_limit;
+  }
+  if (rebuild_walls && !rebuild) build_wall_candidates();
   if (rebuild) {
-    if (settings_.remove_outside) {
+    if (settings_.remove_outside || !crushed_.empty()) {
       const std::size_t before = p_.size();
       remove_outside();
       if (p_.size() != before) {
@@ -611,6 +685,10 @@ void Engine::step() {
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (long ii = 0; ii < count; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
+    if (p_.frozen[i]) {
+      ux_[i] = uy_[i] = uz_[i] = ox_[i] = oy_[i] = oz_[i] = 0.0;
+      continue;
+    }
     const double kick = 0.5 * dt * p_.inverse_mass[i];
     const double spin = 0.5 * dt * p_.inverse_inertia[i];
     half_kick(i);
@@ -634,7 +712,7 @@ void Engine::step() {
   const long after = static_cast<long>(p_.size());
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (long ii = 0; ii < after; ++ii) {
-    half_kick(static_cast<std::size_t>(ii));
+    if (!p_.frozen[static_cast<std::size_t>(ii)]) half_kick(static_cast<std::size_t>(ii));
   }
   timings_.integration_s += seconds_since(finish);
   ++step_;
@@ -683,6 +761,7 @@ Diagnostics Engine::diagnostics() const {
   d.time = time_;
   d.particles = p_.size();
   d.neighbour_builds = builds_;
+  d.crushed = crushed_count_;
   for (std::size_t i = 0; i < p_.size(); ++i) {
     const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i];
     const double w2 = p_.wx[i] * p_.wx[i] + p_.wy[i] * p_.wy[i] + p_.wz[i] * p_.wz[i];

@@ -78,6 +78,8 @@ void Engine::save_restart(const fs::path& file) const {
   std::vector<long long> material(p_.material.begin(), p_.material.end()), id(p_.id.begin(), p_.id.end());
   write_matrix(f, "material", H5T_NATIVE_LLONG, material.data(), material.size(), 1);
   write_matrix(f, "id", H5T_NATIVE_LLONG, id.data(), id.size(), 1);
+  std::vector<long long> frozen(p_.frozen.begin(), p_.frozen.end());
+  write_matrix(f, "frozen", H5T_NATIVE_LLONG, frozen.data(), frozen.size(), 1);
   std::vector<long long> pi, pj, attached;
   std::vector<double> sx, sy, sz, ra;
   for (const auto& c : pairs_) {
@@ -147,6 +149,11 @@ void Engine::load_restart(const fs::path& file) {
   const auto id = read_integers(f, "id");
   p_.material.assign(material.begin(), material.end());
   p_.id.assign(id.begin(), id.end());
+  p_.frozen.assign(id.size(), 0);
+  if (has_link(f, "frozen")) {
+    const auto frozen = read_integers(f, "frozen");
+    p_.frozen.assign(frozen.begin(), frozen.end());
+  }
   const auto pi = read_integers(f, "pair_i"), pj = read_integers(f, "pair_j"), attached = read_integers(f, "pair_attached");
   const auto sx = read_doubles(f, "pair_sx"), sy = read_doubles(f, "pair_sy"), sz = read_doubles(f, "pair_sz");
   const auto ra = read_doubles(f, "pair_radius");

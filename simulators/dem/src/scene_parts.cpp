@@ -25,13 +25,14 @@ sim::Field material_fields(const std::string& name, double density, double shear
   }, doc);
 }
 
-sim::Field interaction_fields(const std::string& name, double restitution, double friction, double rolling, const std::string& doc) {
+sim::Field interaction_fields(const std::string& name, double restitution, double friction, double rolling, const std::string& doc,
+                              double work_of_adhesion) {
   return sim::object_field(name, {
       sim::real_field("restitution", "coefficient of restitution").above(0.0).at_most(1.0).def(restitution),
       sim::real_field("friction", "Coulomb friction coefficient").at_least(0.0).at_most(10.0).def(friction),
       sim::real_field("rolling_friction", "rolling friction coefficient (torque = mu_r R* F_n)").at_least(0.0).at_most(1.0).def(rolling),
       sim::quantity_field("work_of_adhesion", Dimension::SurfaceEnergy, "J/m2", "JKR work of adhesion Gamma (0: no cohesion)")
-          .at_least(0.0).at_most(100.0).def(0.0),
+          .at_least(0.0).at_most(100.0).def(work_of_adhesion),
   }, doc);
 }
 

@@ -9,12 +9,14 @@
 namespace ptdoe::dem {
 
 Vec3 WallMotion::offset(double t) const {
-  return velocity * t + amplitude * std::sin(2.0 * std::numbers::pi * frequency * t + phase);
+  const double s = std::max(0.0, t - start);
+  return velocity * s + amplitude * std::sin(2.0 * std::numbers::pi * frequency * s + phase);
 }
 
 Vec3 WallMotion::speed(double t) const {
+  if (t < start) return {};
   const double w = 2.0 * std::numbers::pi * frequency;
-  return velocity + amplitude * (w * std::cos(w * t + phase));
+  return velocity + amplitude * (w * std::cos(w * (t - start) + phase));
 }
 
 Wall Wall::plane(Vec3 point, Vec3 normal) {

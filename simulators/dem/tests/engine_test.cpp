@@ -342,5 +342,70 @@ TEST(Engine, ExcessiveOverlapStopsTheTrialNamingTheParticles) {
   }
 }
 
+// A frozen particle neither falls nor moves when pushed unless waking is on; with waking, a
+// moving particle that touches it sets it free and momentum passes on as in a normal impact.
+TEST(Engine, FrozenParticlesRestUntilAMovingOneTouchesThem) {
+  const double r = 10e-6;
+  for (const double wake : {0.0, 1e-3}) {
+    EngineSettings settings;
+    settings.gravity = {0.0, 0.0, -9.81};
+    settings.time_step = 0.05 * rayleigh_time(r, kAlumina);
+    settings.wake_speed = wake;
+    Engine engine = make_engine(settings, 0.0, 0.34, 0.0);
+    engine.add_particle({0.0, 0.0, 0.0}, r, 0);                    // frozen target
+    engine.add_particle({-2.2 * r, 0.0, 0.0}, r, 0, {0.1, 0.0, 0.0});  // projectile along x
+    engine.set_frozen({1, 0});
+    engine.set_gravity({});
+    for (int s = 0; s < 4000; ++s) engine.step();
+    const auto& p = engine.particles();
+    if (wake == 0.0) {
+      EXPECT_EQ(p.x[0], 0.0);
+      EXPECT_EQ(p.frozen[0], 1);
+      EXPECT_LT(p.vx[1], 0.0);  // it bounced off a fixed sphere
+    } else {
+      EXPECT_EQ(p.frozen[0], 0);
+      // Equal masses, restitution 0.5: the target leaves at (1 + e) / 2 of the approach speed.
+      EXPECT_NEAR(p.vx[0], 0.075, 0.075 * 0.02);
+    }
+  }
+  // Under gravity a frozen particle stays where it is.
+  EngineSettings settings;
+  settings.time_step = 0.05 * rayleigh_time(r, kAlumina);
+  Engine engine = make_engine(settings);
+  engine.add_particle({0.0, 0.0, 1e-3}, r, 0);
+  engine.set_frozen({1});
+  for (int s = 0; s < 1000; ++s) engine.step();
+  EXPECT_EQ(engine.particles().z[0], 1e-3);
+  EXPECT_EQ(engine.frozen_count(), 1u);
+}
+
+// A wall that only moves rebuilds its own candidate list (the pair list stays): a sphere resting
+// under a plate that slides over it at speed keeps its contact throughout, with the overlap of
+// its weight on the plate (Hertz: F = 4/3 E* sqrt(R) delta^1.5).
+TEST(Engine, MovingWallKeepsItsCandidatesWithoutPairRebuilds) {
+  const double r = 20e-6;
+  EngineSettings settings;
+  settings.gravity = {0.0, 0.0, 9.81};  // pressed up against a ceiling
+  settings.time_step = 0.1 * rayleigh_time(r, kAlumina);
+  settings.wall_skin = 3e-6;
+  Engine engine = make_engine(settings, 0.0, 0.0, 0.0);  // frictionless: the plate slides freely over it
+  Wall ceiling = Wall::prism({0, 0, r}, {1, 0, 0}, {0, 0, 1}, {{-1e-3, 0.0}, {1e-3, 0.0}, {1e-3, 1e-4}, {-1e-3, 1e-4}}, -1e-3, 1e-3);
+  ceiling.motion().velocity = {0.5, 0.0, 0.0};
+  engine.add_wall(ceiling);
+  engine.add_particle({0.0, 0.0, 0.0}, r, 0);
+  const long steps = std::lround(1e-3 / 0.5 / settings.time_step);  // the plate moves 1 mm
+  double worst = 0.0;
+  for (long s = 0; s < steps / 2; ++s) engine.step();
+  const double e_star = effective_youngs_modulus(kAlumina, kSteel);
+  const double weight = mass_of(r) * 9.81;
+  const double expected = std::pow(3.0 * weight / (4.0 * e_star * std::sqrt(r)), 2.0 / 3.0);
+  for (long s = steps / 2; s < steps - 10; ++s) {
+    engine.step();
+    worst = std::max(worst, std::abs(engine.particles().z[0] - expected) / expected);  // the overlap is z
+  }
+  EXPECT_LT(worst, 0.05);  // the damped oscillation about equilibrium has died down to a few percent
+  EXPECT_LE(engine.diagnostics().neighbour_builds, 2);  // the sphere never moved half a skin
+}
+
 }  // namespace
 }  // namespace ptdoe::dem

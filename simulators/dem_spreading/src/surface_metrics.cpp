@@ -8,44 +8,48 @@
 namespace ptdoe::dem_spreading {
 namespace {
 
-long nodes_of(const MetricSettings& s) {
-  if (!(s.grid > 0.0) || !(s.square > 0.0)) throw std::invalid_argument("the grid step and the square must be positive");
-  const double cells = s.square / s.grid;
+long nodes_along(double side, double grid) {
+  const double cells = side / grid;
   const long n = std::lround(cells);
-  if (std::abs(cells - static_cast<double>(n)) > 1e-6 * cells) {
-    throw std::invalid_argument("the grid step must divide the side of the square");
+  if (n < 1 || std::abs(cells - static_cast<double>(n)) > 1e-6 * cells) {
+    throw std::invalid_argument("the grid step must divide the sides of the sample");
   }
   return n + 1;
 }
 
 // Trapezoid weight of node (i, j): 1 at corners, 2 on edges, 4 inside (times dx dy / 4).
-double weight(long i, long j, long n) {
-  const bool edge_i = i == 0 || i == n - 1;
-  const bool edge_j = j == 0 || j == n - 1;
+double weight(long i, long j, const GridShape& g) {
+  const bool edge_i = i == 0 || i == g.nx - 1;
+  const bool edge_j = j == 0 || j == g.ny - 1;
   return (edge_i ? 1.0 : 2.0) * (edge_j ? 1.0 : 2.0);
 }
 
 }  // namespace
 
-std::vector<double> height_map(const std::vector<LayerParticle>& particles, const MetricSettings& s, long& n) {
-  n = nodes_of(s);
-  std::vector<double> height(static_cast<std::size_t>(n * n), -1.0);  // -1: no particle over the node
-  const double origin = -0.5 * s.square;
+GridShape grid_shape(const MetricSettings& s) {
+  if (!(s.grid > 0.0) || !(s.square > 0.0) || s.width < 0.0) throw std::invalid_argument("the grid step and the sample's sides must be positive");
+  return {nodes_along(s.square, s.grid), nodes_along(s.side_y(), s.grid)};
+}
+
+std::vector<double> height_map(const std::vector<LayerParticle>& particles, const MetricSettings& s) {
+  const GridShape g = grid_shape(s);
+  std::vector<double> height(g.size(), -1.0);  // -1: no particle over the node
+  const double origin_x = -0.5 * s.square, origin_y = -0.5 * s.side_y();
   for (const auto& p : particles) {
     const double r = 0.5 * p.diameter;
-    const long i0 = std::max(0L, static_cast<long>(std::ceil((p.x - r - origin) / s.grid)));
-    const long i1 = std::min(n - 1, static_cast<long>(std::floor((p.x + r - origin) / s.grid)));
-    const long j0 = std::max(0L, static_cast<long>(std::ceil((p.y - r - origin) / s.grid)));
-    const long j1 = std::min(n - 1, static_cast<long>(std::floor((p.y + r - origin) / s.grid)));
+    const long i0 = std::max(0L, static_cast<long>(std::ceil((p.x - r - origin_x) / s.grid)));
+    const long i1 = std::min(g.nx - 1, static_cast<long>(std::floor((p.x + r - origin_x) / s.grid)));
+    const long j0 = std::max(0L, static_cast<long>(std::ceil((p.y - r - origin_y) / s.grid)));
+    const long j1 = std::min(g.ny - 1, static_cast<long>(std::floor((p.y + r - origin_y) / s.grid)));
     for (long j = j0; j <= j1; ++j) {
-      const double dy = origin + static_cast<double>(j) * s.grid - p.y;
+      const double dy = origin_y + static_cast<double>(j) * s.grid - p.y;
       const double span2 = r * r - dy * dy;
       if (span2 < 0.0) continue;
       for (long i = i0; i <= i1; ++i) {
-        const double dx = origin + static_cast<double>(i) * s.grid - p.x;
+        const double dx = origin_x + static_cast<double>(i) * s.grid - p.x;
         const double h2 = span2 - dx * dx;
         if (h2 < 0.0) continue;
-        double& cell = height[static_cast<std::size_t>(j * n + i)];
+        double& cell = height[static_cast<std::size_t>(j * g.nx + i)];
         cell = std::max(cell, p.z + std::sqrt(h2));
       }
     }
@@ -54,12 +58,12 @@ std::vector<double> height_map(const std::vector<LayerParticle>& particles, cons
 }
 
 std::vector<double> height_map_by_rays(const std::vector<LayerParticle>& particles, const MetricSettings& s) {
-  const long n = nodes_of(s);
-  std::vector<double> height(static_cast<std::size_t>(n * n), -1.0);
-  const double origin = -0.5 * s.square;
-  for (long j = 0; j < n; ++j) {
-    for (long i = 0; i < n; ++i) {
-      const double x = origin + static_cast<double>(i) * s.grid, y = origin + static_cast<double>(j) * s.grid;
+  const GridShape g = grid_shape(s);
+  std::vector<double> height(g.size(), -1.0);
+  const double origin_x = -0.5 * s.square, origin_y = -0.5 * s.side_y();
+  for (long j = 0; j < g.ny; ++j) {
+    for (long i = 0; i < g.nx; ++i) {
+      const double x = origin_x + static_cast<double>(i) * s.grid, y = origin_y + static_cast<double>(j) * s.grid;
       double top = -1.0;
       for (const auto& p : particles) {
         const double r = 0.5 * p.diameter;
@@ -67,22 +71,25 @@ std::vector<double> height_map_by_rays(const std::vector<LayerParticle>& particl
         const double h2 = r * r - (y - p.y) * (y - p.y) - (x - p.x) * (x - p.x);
         if (h2 >= 0.0) top = std::max(top, p.z + std::sqrt(h2));
       }
-      height[static_cast<std::size_t>(j * n + i)] = top;
+      height[static_cast<std::size_t>(j * g.nx + i)] = top;
     }
   }
   return height;
 }
 
-SurfaceMetrics metrics_of(const std::vector<double>& raw, const std::vector<unsigned char>& covered, long n,
+SurfaceMetrics metrics_of(const std::vector<double>& raw, const std::vector<unsigned char>& covered,
                           const std::vector<LayerParticle>& particles, const MetricSettings& s) {
+  const GridShape g = grid_shape(s);
+  if (raw.size() != g.size() || covered.size() != g.size()) throw std::invalid_argument("the height field does not match the grid");
   SurfaceMetrics m;
-  m.nodes_per_side = n;
+  m.nodes_x = g.nx;
+  m.nodes_y = g.ny;
   double weights = 0.0, sum = 0.0;
   long covered_nodes = 0;
-  for (long j = 0; j < n; ++j) {
-    for (long i = 0; i < n; ++i) {
-      const double w = weight(i, j, n);
-      const std::size_t k = static_cast<std::size_t>(j * n + i);
+  for (long j = 0; j < g.ny; ++j) {
+    for (long i = 0; i < g.nx; ++i) {
+      const double w = weight(i, j, g);
+      const std::size_t k = static_cast<std::size_t>(j * g.nx + i);
       weights += w;
       sum += w * raw[k];
       covered_nodes += covered[k];
@@ -90,12 +97,12 @@ SurfaceMetrics metrics_of(const std::vector<double>& raw, const std::vector<unsi
   }
   m.mean_height = sum / weights;
   m.ltd = m.mean_height - s.nominal_thickness;
-  m.scr = static_cast<double>(covered_nodes) / static_cast<double>(n * n);
+  m.scr = static_cast<double>(covered_nodes) / static_cast<double>(g.size());
   double z2 = 0.0, z1 = 0.0, z3 = 0.0, z4 = 0.0;
-  for (long j = 0; j < n; ++j) {
-    for (long i = 0; i < n; ++i) {
-      const double w = weight(i, j, n);
-      const double z = raw[static_cast<std::size_t>(j * n + i)] - m.mean_height;
+  for (long j = 0; j < g.ny; ++j) {
+    for (long i = 0; i < g.nx; ++i) {
+      const double w = weight(i, j, g);
+      const double z = raw[static_cast<std::size_t>(j * g.nx + i)] - m.mean_height;
       z1 += w * std::abs(z);
       z2 += w * z * z;
       z3 += w * z * z * z;
@@ -109,20 +116,19 @@ SurfaceMetrics metrics_of(const std::vector<double>& raw, const std::vector<unsi
   double volume = 0.0;
   for (const auto& p : particles) volume += std::numbers::pi / 6.0 * p.diameter * p.diameter * p.diameter;
   m.layer_mass = s.density * volume;
-  const double area = s.square * s.square;
+  const double area = s.square * s.side_y();
   m.pd_tr = m.mean_height > 0.0 ? volume / (area * m.mean_height) : 0.0;
   return m;
 }
 
 SurfaceMetrics surface_metrics(const std::vector<LayerParticle>& particles, const MetricSettings& s) {
-  long n = 0;
-  std::vector<double> heights = height_map(particles, s, n);
+  std::vector<double> heights = height_map(particles, s);
   std::vector<unsigned char> covered(heights.size());
   for (std::size_t k = 0; k < heights.size(); ++k) {
     covered[k] = heights[k] >= 0.0;
     if (heights[k] < 0.0) heights[k] = 0.0;  // the substrate
   }
-  return metrics_of(heights, covered, n, particles, s);
+  return metrics_of(heights, covered, particles, s);
 }
 
 }  // namespace ptdoe::dem_spreading

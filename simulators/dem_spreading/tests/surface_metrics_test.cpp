@@ -24,7 +24,8 @@ TEST(SurfaceMetrics, SquareLatticeClosedForm) {
   }
   MetricSettings settings;
   const SurfaceMetrics m = surface_metrics(layer, settings);
-  EXPECT_EQ(m.nodes_per_side, 1001);
+  EXPECT_EQ(m.nodes_x, 1001);
+  EXPECT_EQ(m.nodes_y, 1001);
   // The 1 um grid samples each 25 um disc's rim: area-type quantities agree to 0.5%.
   EXPECT_NEAR(m.scr, kPi / 4.0, 0.005 * kPi / 4.0);
   EXPECT_NEAR(m.mean_height, 5.0 * kPi * r / 12.0, 0.005 * 5.0 * kPi * r / 12.0);
@@ -63,14 +64,14 @@ TEST(SurfaceMetrics, RasterisationMatchesRayCasting) {
   std::uniform_real_distribution<double> u(-1.0, 1.0), d(5e-6, 75e-6), z(0.0, 1.0);
   MetricSettings settings;
   settings.square = 2e-4;
+  settings.width = 1.5e-4;  // a rectangle: x and y node counts differ, so a swapped index would show
   settings.grid = 1e-6;
   std::vector<LayerParticle> layer;
   for (int k = 0; k < 300; ++k) {
     const double diameter = d(random);
     layer.push_back({diameter, 1.2e-4 * u(random), 1.2e-4 * u(random), 0.5 * diameter + 5e-5 * z(random)});
   }
-  long n = 0;
-  const auto fast = height_map(layer, settings, n);
+  const auto fast = height_map(layer, settings);
   const auto slow = height_map_by_rays(layer, settings);
   ASSERT_EQ(fast.size(), slow.size());
   for (std::size_t k = 0; k < fast.size(); ++k) ASSERT_NEAR(fast[k], slow[k], 1e-15) << k;
@@ -80,13 +81,30 @@ TEST(SurfaceMetrics, RasterisationMatchesRayCasting) {
     covered[k] = heights[k] >= 0.0;
     heights[k] = std::max(heights[k], 0.0);
   }
-  const SurfaceMetrics reference = metrics_of(heights, covered, n, layer, settings);
+  const SurfaceMetrics reference = metrics_of(heights, covered, layer, settings);
   const SurfaceMetrics m = surface_metrics(layer, settings);
   for (auto [a, b] : {std::pair{m.mean_height, reference.mean_height}, {m.scr, reference.scr}, {m.sq, reference.sq},
                       {m.sa, reference.sa}, {m.ssk, reference.ssk}, {m.sku, reference.sku}, {m.pd_tr, reference.pd_tr}}) {
     EXPECT_NEAR(a, b, 1e-12 * std::abs(b));
   }
   EXPECT_LT(m.ssk, 0.0 + 10.0);  // defined (finite)
+}
+
+// The square lattice over a 1 mm x 0.4 mm rectangle: the same closed forms hold per cell.
+TEST(SurfaceMetrics, SquareLatticeOnARectangle) {
+  const double r = 25e-6;
+  MetricSettings settings;
+  settings.width = 0.4e-3;
+  std::vector<LayerParticle> layer;
+  for (int i = 0; i < 20; ++i) {
+    for (int j = 0; j < 8; ++j) layer.push_back({2 * r, -0.5e-3 + r + 2 * r * i + 0.31e-6, -0.2e-3 + r + 2 * r * j + 0.47e-6, r});
+  }
+  const SurfaceMetrics m = surface_metrics(layer, settings);
+  EXPECT_EQ(m.nodes_x, 1001);
+  EXPECT_EQ(m.nodes_y, 401);
+  EXPECT_NEAR(m.scr, kPi / 4.0, 0.005 * kPi / 4.0);
+  EXPECT_NEAR(m.mean_height, 5.0 * kPi * r / 12.0, 0.005 * 5.0 * kPi * r / 12.0);
+  EXPECT_NEAR(m.pd_tr, 0.8, 0.005 * 0.8);
 }
 
 TEST(SurfaceMetrics, EmptyLayerAndBadGrids) {

@@ -14,9 +14,10 @@ namespace ptdoe::doe {
 inline constexpr int kExitTrialsFailed = 3;  // the run finished but some trials failed
 inline constexpr int kExitInterrupted = 130;
 
-int command_plan(const std::string& plan_path, bool csv, std::ostream& out);
+// `fidelity` (empty: the plan's own) selects an engine's fidelity preset in plan, run, sim and calibrate.
+int command_plan(const std::string& plan_path, bool csv, std::ostream& out, const std::string& fidelity = "");
 int command_run(const std::string& plan_path, const std::string& dir, const RunOptions& options,
-                const std::atomic<bool>& stop, std::ostream& out);
+                const std::atomic<bool>& stop, std::ostream& out, const std::string& fidelity = "");
 int command_status(const std::string& dir, std::ostream& out);
 // CSV (responses in the plan's units), or with `table` an aligned table for reading.
 int command_export(const std::string& dir, bool table, std::ostream& out);
@@ -33,11 +34,13 @@ int command_analyze(const AnalysisSourceOptions& source, const std::string& json
 int command_report(const AnalysisSourceOptions& source, const std::string& out_dir, std::ostream& out);
 // Runs one scene outside a plan: a YAML file with `simulator:`, `scene:` (the schema a plan's
 // scene: follows) and optionally `seed:`; prints the responses and diagnostics.
-int command_sim(const std::string& scene_path, const std::string& json_path, const std::atomic<bool>& stop, std::ostream& out);
+int command_sim(const std::string& scene_path, const std::string& json_path, const std::atomic<bool>& stop, std::ostream& out,
+                const std::string& fidelity = "");
 // Surface metrics of a layer given as a particle table (columns id,diameter,x,y,z in metres, the
 // sample square centred at the origin; every particle belongs to the layer).
 struct MetricsOptions {
   double square_um = 1000.0;
+  double width_um = 0.0;  // the sample's y side when it is a rectangle (0: a square)
   double grid_um = 1.0;
   double h_th_um = 100.0;
   double density = 3820.0;
@@ -58,6 +61,7 @@ struct CalibrateOptions {
   int seeds = 1;
   int max_runs = 20;
   std::string json_path;
+  std::string fidelity;  // empty: the scene's own
 };
 int command_calibrate(const CalibrateOptions& options, const std::atomic<bool>& stop, std::ostream& out);
 

@@ -114,10 +114,11 @@ struct Plan {
 const sim::Field& plan_schema();
 
 // Reads and validates a plan file; throws sim::ValidationError naming file, line and key.
-Plan load_plan(const std::string& path);
+// `fidelity`, when not empty, replaces the scene's `fidelity` (for engines with presets).
+Plan load_plan(const std::string& path, const std::string& fidelity = "");
 
 // The same from text; `file` is used in messages.
-Plan parse_plan(const std::string& text, const std::string& file);
+Plan parse_plan(const std::string& text, const std::string& file, const std::string& fidelity = "");
 
 // 64-bit FNV-1a of a text, as 16 hex digits (a change detector, not a cryptographic hash).
 std::string text_hash(const std::string& text);

@@ -67,10 +67,20 @@ class Simulator {
 };
 
 // What the registry knows of an engine kind.
+// A named set of scene values (a fidelity level): chosen by the scene's `fidelity` key, it fills
+// the keys the scene does not set itself. `yaml` is a mapping shaped like the scene.
+struct ScenePreset {
+  std::string name;
+  std::string doc;
+  std::string yaml;
+};
+
 struct EngineInfo {
   std::string kind;     // the plan's `simulator` value, e.g. "compaction.janssen"
   std::string summary;  // one line for `doe schema`
   Field scene;          // every parameter; each numeric one can be a plan factor
+  // Fidelity presets; when present the scene declares a choice `fidelity` naming one of them.
+  std::vector<ScenePreset> presets;
   std::vector<ResponseSpec> responses;
   // Checks a whole parameter set (combinations the per-key ranges cannot express); throws
   // InvalidParameters with a sentence naming the keys. May be empty.
@@ -80,6 +90,12 @@ struct EngineInfo {
   std::function<std::unique_ptr<Simulator>()> make;
   std::string unavailable_reason;  // why `make` is empty
 };
+
+// The scene with the chosen preset's values under it (explicit keys win, nested maps merged):
+// `override_name`, when not empty, replaces the scene's own `fidelity`. Without presets the scene
+// is returned unchanged. An unknown preset name is reported in `d` at the scene's fidelity key.
+YAML::Node with_preset(const EngineInfo& engine, const YAML::Node& scene, const std::string& override_name, Diagnostics& d,
+                       const std::string& path);
 
 // The per-trial seed: a SplitMix64 mix of the plan seed and the trial number, so that a trial's
 // random stream depends on nothing but these two (not on the thread that runs it).

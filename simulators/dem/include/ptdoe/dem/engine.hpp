@@ -40,8 +40,20 @@ struct EngineSettings {
   double air_density = 1.225;
   double air_viscosity = 1.81e-5;
   double skin = 2e-6;  // Verlet skin; the list is rebuilt when a particle has moved half of it
+  // How far a wall may move before only its candidate list is rebuilt (the pair list does not
+  // depend on walls); candidates are taken within skin + wall_skin. A vibrating blade wants more.
+  double wall_skin = 1e-6;
+  // A frozen particle wakes (is integrated again) when it touches an unfrozen particle faster
+  // than this, or one pressing into it deeper than wake_overlap_ratio of the smaller radius (a
+  // slow squeeze): whatever pushes a resting particle sets it free (0: frozen ones never wake).
+  double wake_speed = 0.0;
+  double wake_overlap_ratio = 0.02;
   Integrator integrator = Integrator::Synchronized;
   double max_overlap_ratio = 0.5;  // overlap / smaller radius beyond which the trial stops
+  // A particle pressed into a wall beyond that bound, or the smaller of two pressed into each
+  // other, is removed (and counted) instead of stopping the trial: a blade sliding over a plate
+  // as high as its gap crushes what it catches there.
+  bool remove_crushed = false;
   // The trial stops when the kinetic energy exceeds this many times a reference: the kinetic energy
   // at the first check plus what gravity could give by a fall across the particles' height extent.
   double runaway_factor = 1e3;
@@ -63,6 +75,9 @@ struct Particles {
   std::vector<double> radius, mass, inverse_mass, inverse_inertia;
   std::vector<int> material;
   std::vector<std::int64_t> id;
+  // Frozen particles are not moved and feel no wall; pairs of two frozen ones are skipped (their
+  // history kept). Scenes freeze settled particles far from anything that moves.
+  std::vector<unsigned char> frozen;
   std::size_t size() const { return x.size(); }
   Vec3 position(std::size_t i) const { return {x[i], y[i], z[i]}; }
   Vec3 velocity(std::size_t i) const { return {vx[i], vy[i], vz[i]}; }
@@ -78,6 +93,7 @@ struct Diagnostics {
   std::size_t wall_contacts = 0;
   std::size_t particles = 0;
   long neighbour_builds = 0;
+  long crushed = 0;  // particles removed for overlapping a wall beyond the bound (remove_crushed)
 };
 
 struct Timings {
@@ -96,6 +112,15 @@ class Engine {
   void run(long steps);
   // Changes the body acceleration between steps (a tilting table, a load ramp).
   void set_gravity(Vec3 gravity) { settings_.gravity = gravity; }
+  // A wall's motion may be set between steps (a blade that starts once the heap has settled);
+  // keep it continuous (WallMotion::start does) or the contacts see a jump.
+  WallMotion& wall_motion(std::size_t wall) { return walls_.at(wall).motion(); }
+  // Swaps a wall's geometry between steps (a blade profile that differs only where no particle
+  // touches it); the neighbour lists are rebuilt at the next step, histories kept.
+  void replace_wall(std::size_t wall, Wall replacement);
+  // Freezes (1) or releases (0) every particle; frozen particles stop (velocities zero).
+  void set_frozen(const std::vector<unsigned char>& frozen);
+  std::size_t frozen_count() const;
 
   double time() const { return time_; }
   long steps() const { return step_; }
@@ -135,6 +160,7 @@ class Engine {
   };
 
   void build_neighbours();
+  void build_wall_candidates();
   void compute_forces();
   void pair_forces();
   void wall_forces();
@@ -170,7 +196,10 @@ class Engine {
   std::int64_t next_id_ = 0;
   double reference_energy_ = -1.0;
   std::vector<bool> survivors_;
-  std::vector<std::vector<double>> thread_forces_;  // per-thread force and torque sums (6 per particle)
+  std::vector<std::vector<double>> thread_forces_;
+  std::vector<unsigned char> wake_;  // frozen particles touched by a fast one during this step
+  std::vector<unsigned char> crushed_;  // particles to remove at the next build (remove_crushed)
+  long crushed_count_ = 0;  // per-thread force and torque sums (6 per particle)
   Timings timings_;
 };
 

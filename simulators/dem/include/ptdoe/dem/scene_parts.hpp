@@ -14,7 +14,8 @@ namespace ptdoe::dem {
 // Fields density, shear_modulus, poisson_ratio under `name`.
 sim::Field material_fields(const std::string& name, double density, double shear, double poisson, const std::string& doc);
 // Fields restitution, friction, rolling_friction, work_of_adhesion under `name`.
-sim::Field interaction_fields(const std::string& name, double restitution, double friction, double rolling, const std::string& doc);
+sim::Field interaction_fields(const std::string& name, double restitution, double friction, double rolling, const std::string& doc,
+                              double work_of_adhesion = 0.0);
 
 // Fields of a powder under `name`: count (default `count`, at least `min_count`), d10, d50, d90,
 // fit (two_quantile | least_squares), d_min, d_max; `extra` fields are appended.

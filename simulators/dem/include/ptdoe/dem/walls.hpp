@@ -13,9 +13,10 @@ namespace ptdoe::dem {
 
 struct WallMotion {
   Vec3 velocity;       // constant translation [m/s]
-  Vec3 amplitude;      // oscillation: offset = velocity t + amplitude sin(2 pi f t + phase)
+  Vec3 amplitude;      // oscillation: offset = velocity s + amplitude sin(2 pi f s + phase), s = t - start
   double frequency = 0.0;
   double phase = 0.0;
+  double start = 0.0;  // the wall rests (at its offset for s = 0) until this time
   Vec3 offset(double t) const;
   Vec3 speed(double t) const;
 };

@@ -3,6 +3,7 @@
 // of the highest sphere top (or the substrate) at the nodes of a square grid over the sample
 // square, then LTD, SCR, Sq, Sa, Ssk, Sku by the trapezoid rule and the true packing density.
 
+#include <cstddef>
 #include <vector>
 
 namespace ptdoe::dem_spreading {
@@ -13,7 +14,9 @@ struct LayerParticle {
 };
 
 struct MetricSettings {
-  double square = 1e-3;       // side of the sample square, centred at the origin
+  double square = 1e-3;       // side of the sample square along x, centred at the origin
+  double width = 0.0;         // its side along y when the sample is a rectangle (0: a square)
+  double side_y() const { return width > 0.0 ? width : square; }
   double grid = 1e-6;         // node spacing
   double nominal_thickness = 100e-6;  // h_th, for LTD
   double density = 3820.0;    // solid density, for the layer mass
@@ -27,18 +30,26 @@ struct SurfaceMetrics {
   double ssk = 0.0, sku = 0.0;
   double pd_tr = 0.0;         // particle volume / (area x mean height) (fraction)
   double layer_mass = 0.0;    // [kg]
-  long nodes_per_side = 0;
+  long nodes_x = 0, nodes_y = 0;  // grid nodes along x and y
 };
 
-// The height field (row-major, nodes_per_side^2 values, row = y index) by rasterising each
-// particle's disc onto the nodes it covers: cost ~ sum of disc areas, not nodes x particles.
-std::vector<double> height_map(const std::vector<LayerParticle>& particles, const MetricSettings& settings, long& nodes_per_side);
+// The grid's node counts; throws std::invalid_argument unless the step divides both sides.
+struct GridShape {
+  long nx = 0, ny = 0;
+  std::size_t size() const { return static_cast<std::size_t>(nx * ny); }
+};
+GridShape grid_shape(const MetricSettings& settings);
+
+// The height field (row-major, nx * ny values, row = y index; -1 where no particle covers a node)
+// by rasterising each particle's disc onto the nodes it covers: cost ~ sum of disc areas, not
+// nodes x particles.
+std::vector<double> height_map(const std::vector<LayerParticle>& particles, const MetricSettings& settings);
 
 // The same by casting one vertical ray per node against every particle (the slow reference).
 std::vector<double> height_map_by_rays(const std::vector<LayerParticle>& particles, const MetricSettings& settings);
 
 // Metrics of a height field; `covered` marks nodes under some particle.
-SurfaceMetrics metrics_of(const std::vector<double>& heights, const std::vector<unsigned char>& covered, long nodes_per_side,
+SurfaceMetrics metrics_of(const std::vector<double>& heights, const std::vector<unsigned char>& covered,
                           const std::vector<LayerParticle>& particles, const MetricSettings& settings);
 
 // Everything at once (rasterised).
