@@ -318,6 +318,49 @@ std::vector<reports::Confirmation> report_confirmations(const Plan& plan, const 
 
 }  // namespace
 
+namespace {
+
+// The layers of the best and the worst trial by the first response with a goal (the paper's
+// Figure 6 shows one such layer), where the engine stores height maps.
+std::vector<reports::HeightMapFigure> report_height_maps(const Plan& plan, const ResultStore& store) {
+  std::vector<reports::HeightMapFigure> out;
+  if (!plan.base_parameters.has("measure.map_step")) return out;
+  const Response* criterion = nullptr;
+  for (const auto& r : plan.responses) {
+    if (r.goal == "smaller" || r.goal == "larger") {
+      criterion = &r;
+      break;
+    }
+  }
+  if (criterion == nullptr) return out;
+  std::vector<std::pair<double, int>> ranked;
+  for (const auto& [trial, record] : store.trials()) {
+    if (record.status != "done") continue;
+    std::vector<double> factors;
+    for (const auto& f : plan.factors) factors.push_back(record.factors.at(f.name));
+    const double value = plan.response_values(record.responses, factors).at(criterion->name);
+    if (std::isfinite(value)) ranked.emplace_back(criterion->goal == "smaller" ? value : -value, trial);
+  }
+  if (ranked.empty()) return out;
+  std::sort(ranked.begin(), ranked.end());
+  std::vector<std::pair<int, std::string>> chosen = {{ranked.front().second, "best"}};
+  if (ranked.size() > 1) chosen.emplace_back(ranked.back().second, "worst");
+  for (const auto& [trial, which] : chosen) {
+    const auto map = store.artifact(trial, "height_map");
+    if (!map || map->shape.size() != 2) continue;
+    reports::HeightMapFigure figure;
+    figure.label = fmt::format("trial {} ({} {})", trial, which, criterion->name);
+    figure.rows = map->shape[0];
+    figure.columns = map->shape[1];
+    figure.step = plan.base_parameters.number("measure.map_step");
+    figure.values = map->values;
+    out.push_back(std::move(figure));
+  }
+  return out;
+}
+
+}  // namespace
+
 int command_report(const AnalysisSourceOptions& source, const std::string& out_dir, std::ostream& out) {
   const LoadedAnalysis loaded = load_analysis(source);
   reports::ReportInput input;
@@ -326,7 +369,11 @@ int command_report(const AnalysisSourceOptions& source, const std::string& out_d
   input.array = loaded.plan.array->name;
   input.source = loaded.source;
   input.analysis = &loaded.analysis;
-  if (!source.dir.empty()) input.confirmations = report_confirmations(loaded.plan, ResultStore::open(source.dir).confirmations());
+  if (!source.dir.empty()) {
+    const ResultStore store = ResultStore::open(source.dir);
+    input.confirmations = report_confirmations(loaded.plan, store.confirmations());
+    input.height_maps = report_height_maps(loaded.plan, store);
+  }
   const reports::ReportFiles files = reports::write_report(input, out_dir);
   out << fmt::format("wrote {} and {} ({} plots)\n", files.markdown.string(), files.html.string(), files.figures);
   return 0;

@@ -40,6 +40,8 @@ const Field& plan_schema() {
       }, "a factor"), "the factors varied by the array").req(),
       sim::list_field("interactions", sim::list_field("pair", sim::string_field("factor", "factor name"), "two factor names"),
                       "two-factor interactions to keep free of confounding, e.g. [[u_tr, f_vib]]"),
+      sim::any_field("interaction_columns",
+                     "written by doe into stored plans: the array columns each interaction occupies (ignored when read)"),
       sim::list_field("responses", sim::object_field("response", {
           sim::string_field("name", "a response the engine returns").req(),
           sim::string_field("unit", "unit to report it in (defaults to SI; a label for a derived response)"),

@@ -298,6 +298,29 @@ std::map<int, TrialRecord> ResultStore::trials() const {
   return out;
 }
 
+std::optional<sim::Artifact> ResultStore::artifact(int trial, const std::string& name) const {
+  silence_hdf5();
+  Handle h5 = checked(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open " + path_.string());
+  Handle trials = open_group(h5.get(), "trials");
+  const std::string group_name = trial_group_name(trial, plan_.trial_count);
+  if (!has_link(trials.get(), group_name)) return std::nullopt;
+  Handle group = open_group(trials.get(), group_name);
+  if (!has_link(group.get(), "artifacts")) return std::nullopt;
+  Handle artifacts = open_group(group.get(), "artifacts");
+  if (!has_link(artifacts.get(), name)) return std::nullopt;
+  Handle set = checked(H5Dopen2(artifacts.get(), name.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + name);
+  Handle space = checked(H5Dget_space(set.get()), H5Sclose, "dataspace of " + name);
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(rank, 0)));
+  H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+  sim::Artifact out;
+  out.name = name;
+  out.shape.assign(dims.begin(), dims.end());
+  out.values = read_doubles(artifacts.get(), name);
+  out.unit = read_string(set.get(), "unit");
+  return out;
+}
+
 std::vector<ConfirmationRecord> ResultStore::confirmations() const {
   silence_hdf5();
   Handle h5 = checked(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open " + path_.string());

@@ -169,6 +169,32 @@ interactions: [[wall_friction, internal_friction], [wall_friction, height], [int
   const Plan plan = parse_plan(two_level, "two.yaml");
   EXPECT_EQ(plan.array->name, "L8(2^7)");
   EXPECT_EQ(plan.interactions.size(), 3u);
+  // The stored (resolved) plan lists the interactions' columns and reads back as the same trials
+  // (export, analyze and confirm re-read it).
+  ASSERT_NE(plan.resolved_text.find("interaction_columns"), std::string::npos);
+  const Plan again = parse_plan(plan.resolved_text, "stored");
+  EXPECT_EQ(again.hash, plan.hash);
+}
+
+// A fidelity preset fills what the scene leaves out; --fidelity replaces the scene's choice, and
+// the stored plan (every key explicit) reads back with the same hash.
+TEST(Plan, FidelityPresetsFillTheSceneAndTravelWithTheStoredPlan) {
+  const std::string text = "simulator: dem.spreading\narray: L9\nfactors:\n  - {name: u_tr, unit: m/s, levels: [0.01, 0.05, 0.1]}\n"
+                           "scene:\n  fidelity: quick\n  sample: {width: 0.3 mm}\n";
+  const Plan quick = parse_plan(text, "q.yaml");
+  EXPECT_DOUBLE_EQ(quick.base_parameters.number("sample.length"), 0.4e-3);  // from the preset
+  EXPECT_DOUBLE_EQ(quick.base_parameters.number("sample.width"), 0.3e-3);   // the scene's own
+  EXPECT_DOUBLE_EQ(quick.base_parameters.number("material.shear_modulus"), 1e6);
+  const Plan standard = parse_plan(text, "q.yaml", "standard");
+  EXPECT_DOUBLE_EQ(standard.base_parameters.number("sample.length"), 1e-3);
+  EXPECT_NE(standard.hash, quick.hash);
+  EXPECT_EQ(parse_plan(quick.resolved_text, "stored").hash, quick.hash);
+  try {
+    parse_plan(text, "q.yaml", "quik");
+    FAIL() << "an unknown fidelity was accepted";
+  } catch (const sim::ValidationError& error) {
+    EXPECT_NE(std::string(error.what()).find("did you mean 'quick'"), std::string::npos) << error.what();
+  }
 }
 
 TEST(Plan, FactorAlsoInSceneIsAnError) {

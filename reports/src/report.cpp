@@ -207,6 +207,28 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
     doc.table(header, rows);
   }
 
+  if (!input.height_maps.empty()) {
+    doc.heading(2, "Layer height maps");
+    doc.paragraph("Height of the layer's surface above the substrate (um) over the sample, seen from above; the blade moved along +x.");
+    for (const auto& m : input.height_maps) {
+      const double width_um = static_cast<double>(m.columns - 1) * m.step * 1e6, depth_um = static_cast<double>(m.rows - 1) * m.step * 1e6;
+      const int pixels_y = std::clamp(static_cast<int>(860.0 * depth_um / std::max(width_um, 1e-9)) + 90, 200, 900);
+      const std::string path = plot.begin("height_map_" + m.label, 960, pixels_y);
+      std::vector<std::vector<std::string>> rows;
+      for (std::size_t j = 0; j < m.rows; ++j) {
+        for (std::size_t i = 0; i < m.columns; ++i) {
+          rows.push_back({num(static_cast<double>(i) * m.step * 1e6 - 0.5 * width_um, 6), num(static_cast<double>(j) * m.step * 1e6 - 0.5 * depth_um, 6),
+                          num(m.values[j * m.columns + i] * 1e6, 4)});
+        }
+      }
+      const std::string data = plot.block(rows);
+      plot.raw() << "set size ratio -1\nset xlabel 'x [um]'\nset ylabel 'y [um]'\nset cblabel 'height [um]'\nset palette rgb 33,13,10\n"
+                 << "unset grid\nset autoscale fix\nplot " << data << " using 1:2:3 with image\n"
+                 << "set size noratio\nset grid\nunset cblabel\nset autoscale\n";
+      doc.figure(path, "Height map: " + m.label);
+    }
+  }
+
   for (const auto& r : a.responses) {
     doc.heading(2, fmt::format("{} [{}], goal {}", r.name, r.unit, r.goal));
     for (const auto& w : r.warnings) doc.paragraph("Warning: " + w);

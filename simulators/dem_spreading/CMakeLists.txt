@@ -7,3 +7,7 @@ target_link_libraries(ptdoe_dem_spreading PUBLIC ptdoe::sim PRIVATE ptdoe::dem f
 
 ptdoe_add_test(surface_metrics_tests SOURCES tests/surface_metrics_test.cpp LIBS ptdoe::dem_spreading)
 ptdoe_add_test(spreading_tests SOURCES tests/spreading_test.cpp LIBS ptdoe::dem_spreading ptdoe::dem yaml-cpp)
+
+# Benchmark (not a test): run time against error over the fidelity presets, and the two heap builds.
+add_executable(spreading_bench bench/spreading_bench.cpp)
+target_link_libraries(spreading_bench PRIVATE ptdoe::dem_spreading ptdoe::reports yaml-cpp fmt::fmt)

@@ -18,6 +18,7 @@
 #include "ptdoe/compaction_mc/engine.hpp"
 #include "ptdoe/janssen/janssen.hpp"
 #include "ptdoe/reports/document.hpp"
+#include "ptdoe/reports/line_plot.hpp"
 
 using namespace ptdoe::compaction_mc;
 namespace fs = std::filesystem;
@@ -60,28 +61,8 @@ RunResult run(const Setup& s, long walks, int threads, std::uint64_t seed = 1, b
 }
 
 void plot(const fs::path& dir, const std::string& name, const std::string& xlabel, const std::string& ylabel,
-          const std::vector<std::pair<std::string, std::vector<std::pair<double, double>>>>& series, bool logxy = false) {
-  const fs::path data = dir / (name + ".dat");
-  std::ofstream out(data);
-  for (const auto& [title, points] : series) {
-    out << "# " << title << '\n';
-    for (const auto& [x, y] : points) out << x << ' ' << y << '\n';
-    out << "\n\n";
-  }
-  out.close();
-  std::string script = fmt::format(
-      "set terminal svg size 640,420 font 'Helvetica,12'; set output '{}'; set xlabel '{}'; set ylabel '{}'; "
-      "set key outside bottom center horizontal; set grid; {}plot ",
-      (dir / (name + ".svg")).string(), xlabel, ylabel, logxy ? "set logscale xy; " : "");
-  for (std::size_t i = 0; i < series.size(); ++i) {
-    // Double-quoted title: the labels carry apostrophes ("the thesis's walk").
-    script += fmt::format("{}'{}' index {} with linespoints title \"{}\"", i ? ", " : "", data.string(), i, series[i].first);
-  }
-  FILE* gp = popen("gnuplot", "w");
-  if (gp == nullptr) throw std::runtime_error("gnuplot not found");
-  std::fputs(script.c_str(), gp);
-  std::fputs("\n", gp);
-  pclose(gp);
+          const ptdoe::reports::Series& series, bool logxy = false) {
+  ptdoe::reports::line_plot(dir, name, xlabel, ylabel, series, logxy);
 }
 
 std::string g(double v, int digits = 4) { return std::isfinite(v) ? fmt::format("{:.{}g}", v, digits) : "-"; }

@@ -264,7 +264,7 @@ void Engine::build_neighbours() {
   const int threads = std::max(1, settings_.threads);
   std::vector<std::vector<Contact>> found_by(static_cast<std::size_t>(threads));
   const long count = static_cast<long>(n);
-#pragma omp parallel num_threads(threads)
+#pragma omp parallel num_threads(threads) if (threads > 1)
   {
   std::vector<Contact>& found = found_by[static_cast<std::size_t>(omp_get_thread_num())];
   found.reserve((pairs_.size() + n) / static_cast<std::size_t>(threads) + 16);
@@ -367,7 +367,7 @@ void Engine::pair_forces() {
   const long pair_count = static_cast<long>(pairs_.size());
   wake_.assign(n, 0);
   if (settings_.remove_crushed && crushed_.size() != n) crushed_.assign(n, 0);
-#pragma omp parallel num_threads(threads)
+#pragma omp parallel num_threads(threads) if (threads > 1)
   {
   const int thread = omp_get_thread_num();
   // Thread 0 adds into the particle arrays directly; the others into their own buffers.
@@ -428,7 +428,7 @@ void Engine::pair_forces() {
       elastic = 4.0 / 3.0 * m.e_star * contact_radius * overlap;  // = 4/3 E* sqrt(R*) delta^1.5
     }
     const double ratio = overlap / std::min(ri, rj);
-    if (ratio > settings_.max_overlap_ratio && settings_.remove_crushed) {
+    if (settings_.remove_crushed && ratio > settings_.crush_overlap_ratio) {
       std::atomic_ref<unsigned char>(crushed_[ri < rj ? i : j]).store(1, std::memory_order_relaxed);
       continue;
     }
@@ -489,7 +489,7 @@ void Engine::pair_forces() {
   for (int t = 1; t < threads; ++t) {
     const double* b = thread_forces_[static_cast<std::size_t>(t)].data();
     const long count = static_cast<long>(n);
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
     for (long ii = 0; ii < count; ++ii) {
       const std::size_t i = static_cast<std::size_t>(ii);
       p_.fx[i] += b[i]; p_.fy[i] += b[n + i]; p_.fz[i] += b[2 * n + i];
@@ -523,7 +523,7 @@ void Engine::wall_forces() {
     const auto& candidates = wall_candidates_[w];
     const long count = static_cast<long>(candidates.size());
     std::string failure;
-#pragma omp parallel for num_threads(std::max(1, settings_.threads)) schedule(static)
+#pragma omp parallel for num_threads(std::max(1, settings_.threads)) schedule(static) if (settings_.threads > 1)
     for (long kk = 0; kk < count; ++kk) {
       const std::uint32_t i = candidates[static_cast<std::size_t>(kk)];
       if (p_.frozen[i]) continue;
@@ -555,7 +555,7 @@ void Engine::wall_forces() {
         contact_radius = std::sqrt(ri * overlap);
         elastic = 4.0 / 3.0 * m.e_star * contact_radius * overlap;
       }
-      if (overlap / ri > settings_.max_overlap_ratio && settings_.remove_crushed) {
+      if (settings_.remove_crushed && overlap / ri > settings_.crush_overlap_ratio) {
         std::atomic_ref<unsigned char>(crushed_[i]).store(1, std::memory_order_relaxed);
         continue;
       }
@@ -682,7 +682,7 @@ void Engine::step() {
   ux_.resize(n); uy_.resize(n); uz_.resize(n); ox_.resize(n); oy_.resize(n); oz_.resize(n);
   const int threads = std::max(1, settings_.threads);
   const long count = static_cast<long>(n);
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
   for (long ii = 0; ii < count; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     if (p_.frozen[i]) {
@@ -710,7 +710,7 @@ void Engine::step() {
   compute_forces();
   const auto finish = Clock::now();
   const long after = static_cast<long>(p_.size());
-#pragma omp parallel for num_threads(threads) schedule(static)
+#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
   for (long ii = 0; ii < after; ++ii) {
     if (!p_.frozen[static_cast<std::size_t>(ii)]) half_kick(static_cast<std::size_t>(ii));
   }

@@ -163,8 +163,11 @@ Heap build_heap(const sim::ParameterSet& p, std::uint64_t seed, const sim::Trial
   settings.period_high_y = 0.5 * g.width;
   settings.remove_outside = true;
   // The blade slides over the far plate with no clearance (both at h_th): what it traps on the
-  // plate's edge is crushed; it is removed and counted rather than ending the trial.
+  // plate's edge is crushed; it is removed and counted rather than ending the trial, and early
+  // (pressed 10 % of its radius deep), before the squeeze stores enough energy to fling its
+  // neighbours out of the layer.
   settings.remove_crushed = true;
+  settings.crush_overlap_ratio = 0.1;
   const double d_max = p.number("powder.d_max");
   // Particles pushed over the far plate are removed once clear of it.
   settings.domain_low = {-0.5 * g.length - g.blade_length - 1e-3, g.periodic ? -1.0 : -0.5 * g.width - g.plate - 1e-3, -1e-3};
@@ -493,7 +496,10 @@ sim::EngineInfo engine_info() {
       sim::integer_field("threads", "threads for the engine (a plan runs trials in parallel already)").at_least(1).at_most(256).def(1.0),
       sim::quantity_field("relax_time", Dimension::Time, "ms", "simulated time after the blade's rear has passed the far end").at_least(0.0).def(1e-3),
       sim::object_field("skip", {
-          sim::boolean_field("freeze", "rest settled particles far from the blade (not integrated, no pair of two resting ones evaluated); a moving particle that touches one wakes it").def(1.0),
+          sim::boolean_field("freeze",
+                             "rest settled particles far from the blade (not integrated, no pair of two resting ones evaluated); a moving "
+                             "particle that touches one, or one pressed into it, wakes it")
+              .def(1.0),
           sim::quantity_field("freeze_distance", Dimension::Length, "um", "distance along x from the blade beyond which particles may rest").above(0.0).def(200e-6),
           sim::quantity_field("freeze_speed", Dimension::Velocity, "mm/s", "particles slower than this may rest").above(0.0).def(1e-3),
           sim::quantity_field("check_interval", Dimension::Time, "ms", "how often resting particles are chosen").above(0.0).def(0.1e-3),

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -89,6 +90,8 @@ class ResultStore {
 
   // Every trial recorded so far, by trial number (artifacts are not loaded).
   std::map<int, TrialRecord> trials() const;
+  // One artifact of a trial (shape, values, unit); nullopt when the trial or the artifact is absent.
+  std::optional<sim::Artifact> artifact(int trial, const std::string& name) const;
 
   // Adds (or replaces) the records in one atomic step.
   void commit(const std::vector<TrialRecord>& records);

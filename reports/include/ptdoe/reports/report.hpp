@@ -21,6 +21,14 @@ struct Confirmation {
   std::string status;  // done | failed: message
 };
 
+// A layer's height field (a trial's `height_map` artifact), drawn as an image.
+struct HeightMapFigure {
+  std::string label;         // "trial 9 (smallest absLTD)"
+  std::size_t rows = 0, columns = 0;  // along y and x
+  double step = 0.0;         // node spacing [m]
+  std::vector<double> values;  // heights [m], row-major
+};
+
 struct ReportInput {
   std::string title;
   std::string simulator;
@@ -28,6 +36,7 @@ struct ReportInput {
   std::string source;  // where the data came from
   const stats::Analysis* analysis = nullptr;
   std::vector<Confirmation> confirmations;
+  std::vector<HeightMapFigure> height_maps;
 };
 
 struct ReportFiles {

@@ -54,6 +54,7 @@ struct EngineSettings {
   // other, is removed (and counted) instead of stopping the trial: a blade sliding over a plate
   // as high as its gap crushes what it catches there.
   bool remove_crushed = false;
+  double crush_overlap_ratio = 0.1;  // with remove_crushed: the overlap / radius at which a particle counts as crushed
   // The trial stops when the kinetic energy exceeds this many times a reference: the kinetic energy
   // at the first check plus what gravity could give by a fall across the particles' height extent.
   double runaway_factor = 1e3;

@@ -1,0 +1,264 @@
+// spreading_bench [OUT_DIR] [--presets quick,standard,fine] [--seeds N] [--geometry strip|paper] [--heaps N]
+//
+// Run time against error for dem.spreading (DESIGN section 10, the paper's Table 7 as the model):
+// the paper's trial 9 (0.01 m/s, 2000 Hz, 5 um, 5 deg) at every fidelity preset over several heap
+// seeds, each response's mean and seed-to-seed scatter, its deviation from the last (finest)
+// preset, and the wall time of a trial; then the two ways of building the heap (the paper's fall
+// from the factory box, and the compact build) compared on the quick preset over `--heaps` seeds.
+// `--geometry strip` (default) gives every preset the quick preset's small periodic strip, so the
+// presets differ in stiffness and step only and the finest still runs in tens of minutes;
+// `--geometry paper` runs each preset as it is (hours a trial for standard and fine).
+// Writes OUT_DIR/report.md, report.html and the plot; two runs at a time (one per core).
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "ptdoe/dem_spreading/spreading.hpp"
+#include "ptdoe/reports/document.hpp"
+#include "ptdoe/reports/line_plot.hpp"
+
+namespace fs = std::filesystem;
+using namespace ptdoe;
+
+namespace {
+
+const char* const kResponses[] = {"LTD", "SCR", "Sq", "PD_tr", "Ssk", "Sku"};
+
+// Plan units: um for lengths, % for fractions.
+double shown(const std::string& name, double si) {
+  if (name == "LTD" || name == "Sq") return si * 1e6;
+  if (name == "SCR" || name == "PD_tr") return si * 100.0;
+  return si;
+}
+
+struct Run {
+  std::map<std::string, double> responses;  // plan units
+  double wall_s = 0.0;
+  double time_step = 0.0;
+  double particles = 0.0;
+  std::string error;
+};
+
+Run run_one(const std::string& preset, const std::string& geometry, const std::string& extra, int seed) {
+  const sim::EngineInfo info = dem_spreading::engine_info();
+  std::string text = fmt::format("u_tr: 0.01\nf_vib: 2000\nA_vib: 5.0e-6\ntheta_rel: {:.17g}\n", 5.0 * M_PI / 180.0);
+  if (geometry == "strip" && preset != "quick") {
+    // The quick preset's geometry and heap, so that only the stiffness and the step differ.
+    text += "sample: {length: 0.4e-3, width: 0.2e-3, periodic_y: true}\nblade: {length: 0.25e-3}\npowder: {dose: 0.25e-3}\n";
+    text += "heap: {build: compact}\nmeasure: {map_step: 2.0e-6}\n";
+  }
+  YAML::Node scene = YAML::Load(text);
+  scene["heap"]["seed"] = seed;
+  if (!extra.empty()) {
+    for (const auto& item : YAML::Load(extra)) {
+      if (item.second.IsMap() && scene[item.first.Scalar()].IsMap()) {
+        for (const auto& inner : item.second) scene[item.first.Scalar()][inner.first.Scalar()] = inner.second;
+      } else {
+        scene[item.first.Scalar()] = item.second;
+      }
+    }
+  }
+  sim::Diagnostics d;
+  scene = sim::with_preset(info, scene, preset, d, "scene");
+  sim::check_object(info.scene, scene, "scene", d);
+  if (!d.empty()) throw std::runtime_error(d.format("bench scene"));
+  const sim::ParameterSet p = sim::resolve_parameters(info.scene, scene);
+  info.check(p);
+  Run run;
+  sim::TrialContext context;
+  context.seed = static_cast<std::uint64_t>(seed);
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    const sim::TrialOutcome out = info.make()->run(p, context);
+    for (const char* name : kResponses) run.responses[name] = shown(name, out.responses.at(name));
+    run.responses["absLTD"] = std::abs(run.responses["LTD"]);
+    run.time_step = out.diagnostics.at("time_step");
+    run.particles = out.diagnostics.at("particles_in_heap");
+  } catch (const std::exception& error) {
+    run.error = error.what();
+  }
+  run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
+// Runs every (preset, seed) two at a time.
+std::vector<Run> run_all(const std::vector<std::pair<std::string, std::string>>& jobs, const std::string& geometry, int seed0, int seeds) {
+  std::vector<Run> out;
+  std::vector<std::future<Run>> running;
+  for (const auto& [preset, extra] : jobs) {
+    for (int s = 0; s < seeds; ++s) {
+      running.push_back(std::async(std::launch::async, run_one, preset, geometry, extra, seed0 + s));
+      if (running.size() == 2) {
+        for (auto& f : running) out.push_back(f.get());
+        running.clear();
+      }
+    }
+  }
+  for (auto& f : running) out.push_back(f.get());
+  return out;
+}
+
+struct Stat {
+  double mean = NAN, sd = NAN;
+};
+
+Stat stat(const std::vector<double>& v) {
+  Stat s;
+  if (v.empty()) return s;
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  s.mean = sum / static_cast<double>(v.size());
+  if (v.size() > 1) {
+    double ss = 0.0;
+    for (double x : v) ss += (x - s.mean) * (x - s.mean);
+    s.sd = std::sqrt(ss / static_cast<double>(v.size() - 1));
+  }
+  return s;
+}
+
+std::string g(double v, int digits = 4) { return std::isfinite(v) ? fmt::format("{:.{}g}", v, digits) : "-"; }
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) out.push_back(item);
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  fs::path dir = "runs/spreading_bench";
+  std::vector<std::string> presets = {"quick", "standard", "fine"};
+  std::string geometry = "strip";
+  int seeds = 2, heaps = 3;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--presets" && i + 1 < argc) presets = split(argv[++i]);
+    else if (a == "--seeds" && i + 1 < argc) seeds = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--heaps" && i + 1 < argc) heaps = std::max(0, std::atoi(argv[++i]));
+    else if (a == "--geometry" && i + 1 < argc) geometry = argv[++i];
+    else if (a[0] != '-') dir = a;
+    else {
+      std::cerr << "usage: spreading_bench [OUT_DIR] [--presets quick,standard,fine] [--seeds N] [--geometry strip|paper] [--heaps N]\n";
+      return 1;
+    }
+  }
+  fs::create_directories(dir);
+  reports::Document doc;
+  doc.heading(1, "dem.spreading: run time against error");
+  doc.paragraph(fmt::format("The paper's trial 9 (u_tr 0.01 m/s, f_vib 2000 Hz, A_vib 5 um, theta_rel 5 deg) at each preset over {} heap "
+                            "seeds; geometry: {}. Two runs at a time on this machine (one per core), so a run's wall time is that of one "
+                            "core shared with one other run. Deviation = preset mean - {} mean; scatter = the standard deviation over seeds.",
+                            seeds, geometry == "strip" ? "every preset on the quick preset's 0.4 x 0.2 mm periodic strip (compact heap)"
+                                                       : "each preset's own",
+                            presets.back()));
+  std::vector<std::pair<std::string, std::string>> jobs;
+  for (const auto& p : presets) jobs.emplace_back(p, "");
+  const std::vector<Run> runs = run_all(jobs, geometry, 1, seeds);
+  std::map<std::string, std::map<std::string, Stat>> stats;
+  std::map<std::string, Stat> wall;
+  std::map<std::string, double> steps;
+  std::vector<std::string> errors;
+  for (std::size_t k = 0; k < presets.size(); ++k) {
+    std::map<std::string, std::vector<double>> values;
+    std::vector<double> walls;
+    for (int s = 0; s < seeds; ++s) {
+      const Run& r = runs[k * static_cast<std::size_t>(seeds) + static_cast<std::size_t>(s)];
+      if (!r.error.empty()) {
+        errors.push_back(fmt::format("{} seed {}: {}", presets[k], s + 1, r.error));
+        continue;
+      }
+      for (const auto& [name, v] : r.responses) values[name].push_back(v);
+      walls.push_back(r.wall_s);
+      steps[presets[k]] = r.time_step;
+    }
+    for (const auto& [name, v] : values) stats[presets[k]][name] = stat(v);
+    wall[presets[k]] = stat(walls);
+  }
+  const std::string finest = presets.back();
+  std::vector<std::string> header = {"preset", "time step [ns]", "wall time / trial [s]"};
+  const std::vector<std::string> shown_names = {"absLTD", "SCR", "Sq", "PD_tr", "Ssk", "Sku"};
+  for (const auto& n : shown_names) header.push_back(n + " (scatter) deviation");
+  std::vector<std::vector<std::string>> rows;
+  reports::Series series;
+  std::map<std::string, std::vector<std::pair<double, double>>> points;
+  for (const auto& p : presets) {
+    std::vector<std::string> row = {p, g(steps[p] * 1e9), g(wall[p].mean)};
+    for (const auto& n : shown_names) {
+      const Stat s = stats[p][n];
+      const double deviation = s.mean - stats[finest][n].mean;
+      row.push_back(fmt::format("{} ({}) {}", g(s.mean), g(s.sd, 2), p == finest ? "-" : fmt::format("{:+.3g}", deviation)));
+      if (p != finest && std::isfinite(deviation) && std::isfinite(wall[p].mean) && n != "Ssk" && n != "Sku" && n != "PD_tr") {
+        points[n].emplace_back(wall[p].mean, std::max(std::abs(deviation), 1e-3));
+      }
+    }
+    rows.push_back(row);
+    std::cout << fmt::format("{:>9}  dt {:>6} ns  wall {:>8} s", p, g(steps[p] * 1e9), g(wall[p].mean));
+    for (const auto& n : shown_names) std::cout << fmt::format("  {} {} ({})", n, g(stats[p][n].mean), g(stats[p][n].sd, 2));
+    std::cout << '\n';
+  }
+  doc.heading(2, "Presets");
+  doc.table(header, rows);
+  for (const auto& [n, pts] : points) series.push_back({n + (n == "SCR" ? " [%]" : " [um]"), pts});
+  if (!series.empty()) {
+    reports::line_plot(dir, "time_vs_error", "wall time per trial [s]", "|deviation from " + finest + "|", series, true);
+    doc.figure("time_vs_error.svg", "Deviation from the finest preset against the wall time of a trial (log-log).");
+  }
+
+  if (heaps > 0) {
+    // The heap built by the paper's fall against the compact build, on the quick preset.
+    const std::vector<Run> heap_runs =
+        run_all({{"quick", "heap: {build: fall, factory_height: 0.6e-3}\n"}, {"quick", "heap: {build: compact}\n"}}, "strip", 101, heaps);
+    doc.heading(2, "Heap: fall from the factory box against the compact build");
+    doc.paragraph(fmt::format("The quick preset over {} heap seeds each: the powder generated in a 0.6 mm box above the plates and dropped "
+                              "(the paper's way), or generated from the substrate up at a solid fraction of 0.3. The difference of the "
+                              "means is given in units of its standard error (pooled scatter).",
+                              heaps));
+    std::vector<std::vector<std::string>> heap_rows;
+    std::map<std::string, std::vector<double>> fall, compact;
+    std::vector<double> fall_wall, compact_wall;
+    for (int s = 0; s < heaps; ++s) {
+      const Run& a = heap_runs[static_cast<std::size_t>(s)];
+      const Run& b = heap_runs[static_cast<std::size_t>(heaps + s)];
+      if (!a.error.empty()) errors.push_back("fall: " + a.error);
+      if (!b.error.empty()) errors.push_back("compact: " + b.error);
+      if (!a.error.empty() || !b.error.empty()) continue;
+      for (const auto& n : shown_names) {
+        fall[n].push_back(a.responses.at(n));
+        compact[n].push_back(b.responses.at(n));
+      }
+      fall_wall.push_back(a.wall_s);
+      compact_wall.push_back(b.wall_s);
+    }
+    for (const auto& n : shown_names) {
+      const Stat f = stat(fall[n]), c = stat(compact[n]);
+      const double se = std::sqrt(0.5 * (f.sd * f.sd + c.sd * c.sd) * 2.0 / std::max(1.0, static_cast<double>(fall[n].size())));
+      heap_rows.push_back({n, fmt::format("{} ({})", g(f.mean), g(f.sd, 2)), fmt::format("{} ({})", g(c.mean), g(c.sd, 2)),
+                           g((f.mean - c.mean) / se, 2)});
+      std::cout << fmt::format("heap {:>6}: fall {} ({})  compact {} ({})  difference / se {}\n", n, g(f.mean), g(f.sd, 2), g(c.mean),
+                               g(c.sd, 2), g((f.mean - c.mean) / se, 2));
+    }
+    heap_rows.push_back({"wall time [s]", g(stat(fall_wall).mean), g(stat(compact_wall).mean), ""});
+    doc.table({"response", "fall: mean (scatter)", "compact: mean (scatter)", "difference / standard error"}, heap_rows);
+  }
+  if (!errors.empty()) {
+    doc.heading(2, "Runs that failed");
+    for (const auto& e : errors) doc.paragraph(e);
+    for (const auto& e : errors) std::cerr << e << '\n';
+  }
+  std::ofstream(dir / "report.md") << doc.markdown();
+  std::ofstream(dir / "report.html") << doc.html("dem.spreading: run time against error", dir);
+  std::cout << "wrote " << (dir / "report.md").string() << " and report.html\n";
+  return errors.empty() ? 0 : 3;
+}
