@@ -407,5 +407,36 @@ TEST(Engine, MovingWallKeepsItsCandidatesWithoutPairRebuilds) {
   EXPECT_LE(engine.diagnostics().neighbour_builds, 2);  // the sphere never moved half a skin
 }
 
+// A sphere squeezed between the floor and a descending plate: the trial stops at the overlap
+// bound, or, with remove_crushed, the sphere is removed (and counted) once pressed 10 % deep while
+// a free sphere beside the plate is kept.
+TEST(Engine, CrushedParticlesStopTheTrialOrAreRemoved) {
+  const double r = 10e-6;
+  for (const bool remove : {false, true}) {
+    EngineSettings settings;
+    settings.gravity = {};
+    settings.time_step = 0.05 * rayleigh_time(r, kAlumina);
+    settings.remove_crushed = remove;
+    Engine engine = make_engine(settings, 0.0, 0.34, 0.0);
+    engine.add_wall(Wall::plane({0, 0, 0}, {0, 0, 1}));
+    Wall plate = Wall::prism({0, 0, 2 * r}, {1, 0, 0}, {0, 0, 1}, {{-2 * r, 0.0}, {2 * r, 0.0}, {2 * r, r}, {-2 * r, r}}, -2 * r, 2 * r);
+    plate.motion().velocity = {0.0, 0.0, -1.0};  // closes the gap at 1 m/s
+    engine.add_wall(plate);
+    engine.add_particle({0.0, 0.0, r}, r, 0);
+    engine.add_particle({10 * r, 0.0, r}, r, 0);  // out of the plate's way
+    auto squeeze = [&] {
+      for (int s = 0; s < 20000; ++s) engine.step();
+    };
+    if (!remove) {
+      EXPECT_THROW(squeeze(), SimulationError);
+      continue;
+    }
+    for (int s = 0; s < 20000 && engine.particles().size() == 2; ++s) engine.step();
+    ASSERT_EQ(engine.particles().size(), 1u);
+    EXPECT_EQ(engine.particles().id[0], 1);
+    EXPECT_EQ(engine.diagnostics().crushed, 1);
+  }
+}
+
 }  // namespace
 }  // namespace ptdoe::dem
