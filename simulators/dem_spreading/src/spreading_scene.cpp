@@ -155,7 +155,6 @@ Heap build_heap(const sim::ParameterSet& p, std::uint64_t seed, const sim::Trial
   settings.time_step = p.number("time_step_fraction") * dem::rayleigh_time(0.5 * p.number("powder.d_min"), particle);
   settings.skin = p.number("skin");
   settings.wall_skin = p.number("wall_skin");
-  settings.wake_speed = p.flag("skip.freeze") ? p.number("skip.freeze_speed") : 0.0;
   settings.air_drag = p.flag("air_drag");
   settings.threads = static_cast<int>(p.integer("threads"));
   settings.periodic_y = g.periodic;
@@ -294,6 +293,8 @@ class SpreadingScene final : public sim::Simulator {
     }
     dem::Engine engine = heap->engine;  // this trial's copy
     const std::size_t in_heap = engine.particles().size();
+    // The resting rule is the trial's own (the heap may have been built for another trial).
+    engine.set_wake_speed(p.flag("skip.freeze") ? p.number("skip.freeze_speed") : 0.0);
 
     // The blade of this trial: its relief, its vibration, its start now.
     const double u = p.number("u_tr"), amplitude = p.number("A_vib"), frequency = p.number("f_vib");

@@ -121,6 +121,7 @@ class Engine {
   void replace_wall(std::size_t wall, Wall replacement);
   // Freezes (1) or releases (0) every particle; frozen particles stop (velocities zero).
   void set_frozen(const std::vector<unsigned char>& frozen);
+  void set_wake_speed(double speed) { settings_.wake_speed = speed; }
   std::size_t frozen_count() const;
 
   double time() const { return time_; }
