@@ -64,7 +64,8 @@ namespace {
 // Keys that only the blade's run depends on: a heap built for one trial serves every trial that
 // differs in these alone.
 bool blade_only(const std::string& key) {
-  static const char* const prefixes[] = {"u_tr", "f_vib", "A_vib", "theta_rel", "blade.flat", "relax_time", "skip.", "measure.", "fidelity"};
+  static const char* const prefixes[] = {"u_tr", "f_vib", "A_vib", "theta_rel", "blade.flat", "relax_time", "skip.freeze", "skip.check_interval", "measure.",
+                                         "fidelity"};
   for (const char* p : prefixes) {
     if (key.rfind(p, 0) == 0) return true;
   }
@@ -160,7 +161,7 @@ Heap build_heap(const sim::ParameterSet& p, std::uint64_t seed, const sim::Trial
   settings.periodic_y = g.periodic;
   settings.period_low_y = -0.5 * g.width;
   settings.period_high_y = 0.5 * g.width;
-  settings.remove_outside = true;
+  settings.remove_outside = true;  // the spill over the far plate (or, without remove_spilled, only strays)
   // The blade slides over the far plate with no clearance (both at h_th): what it traps on the
   // plate's edge is crushed; it is removed and counted rather than ending the trial, and early
   // (pressed 10 % of its radius deep), before the squeeze stores enough energy to fling its
@@ -168,9 +169,11 @@ Heap build_heap(const sim::ParameterSet& p, std::uint64_t seed, const sim::Trial
   settings.remove_crushed = true;
   settings.crush_overlap_ratio = 0.1;
   const double d_max = p.number("powder.d_max");
-  // Particles pushed over the far plate are removed once clear of it.
   settings.domain_low = {-0.5 * g.length - g.blade_length - 1e-3, g.periodic ? -1.0 : -0.5 * g.width - g.plate - 1e-3, -1e-3};
-  settings.domain_high = {0.5 * g.length + g.plate + d_max, g.periodic ? 1.0 : 0.5 * g.width + g.plate + 1e-3,
+  // Particles pushed over the far plate are removed once clear of it (or kept on the substrate
+  // beyond it, as far as the blade goes, without skip.remove_spilled).
+  const double far_end = p.flag("skip.remove_spilled") ? 0.5 * g.length + g.plate + d_max : 0.5 * g.length + g.plate + g.blade_length + 2e-3;
+  settings.domain_high = {far_end, g.periodic ? 1.0 : 0.5 * g.width + g.plate + 1e-3,
                           high.z + g.blade_height + 1e-3};
   const dem::Interaction pp = dem::interaction_of(p, "contact"), pw = dem::interaction_of(p, "wall_contact");
   Heap heap{dem::Engine({particle, steel}, {{pp, pw}, {pw, pw}}, settings)};
@@ -504,6 +507,7 @@ sim::EngineInfo engine_info() {
           sim::quantity_field("freeze_distance", Dimension::Length, "um", "distance along x from the blade beyond which particles may rest").above(0.0).def(200e-6),
           sim::quantity_field("freeze_speed", Dimension::Velocity, "mm/s", "particles slower than this may rest").above(0.0).def(1e-3),
           sim::quantity_field("check_interval", Dimension::Time, "ms", "how often resting particles are chosen").above(0.0).def(0.1e-3),
+          sim::boolean_field("remove_spilled", "remove particles pushed over the far plate once clear of it (off: they stay on the substrate beyond)").def(1.0),
       }, "work the scene does not need"),
       sim::object_field("measure", {
           sim::quantity_field("grid", Dimension::Length, "um", "grid step of the surface metrics").above(0.0).def(1e-6),

@@ -157,35 +157,52 @@ TEST(SpreadingScene, VibrationLessBlade) {
   }
 }
 
-// Resting the settled particles far from the blade must not change the layer beyond what another
-// heap would: over three heaps, the mean of each response with and without it differs by less
-// than three standard errors of that difference (seed-to-seed scatter pooled from both sets).
-// The resting distance is cut to 60 um so that a good part of this short strip does rest.
-TEST(SpreadingScene, RestingFarParticlesKeepsTheResponsesWithinTheSeedScatter) {
+// A skipped piece of work must not change the layer beyond what another heap would: over three
+// heaps, the mean of LTD, SCR and Sq with and without the skip differ by less than three standard
+// errors of that difference (seed-to-seed scatter pooled from both sets). Returns the mean of a
+// diagnostic of the runs with the skip.
+double expect_within_seed_scatter(const std::string& with_skip, const std::string& without, const std::string& diagnostic) {
   const sim::EngineInfo info = engine_info();
   std::map<std::string, std::vector<double>> on, off;
-  double rested = 0.0;
+  double mean_diagnostic = 0.0;
   for (const int seed : {11, 12, 13}) {
     const std::string heap = "heap: {seed: " + std::to_string(seed) + "}\n";
-    const sim::TrialOutcome a = run_scene(tiny_scene(info, heap + "skip: {freeze: true, freeze_distance: 60e-6}\n"), 1);
-    const sim::TrialOutcome b = run_scene(tiny_scene(info, heap + "skip: {freeze: false}\n"), 1);
-    rested += a.diagnostics.at("frozen_fraction") / 3.0;
+    const sim::TrialOutcome a = run_scene(tiny_scene(info, heap + with_skip), 1);
+    const sim::TrialOutcome b = run_scene(tiny_scene(info, heap + without), 1);
+    mean_diagnostic += a.diagnostics.at(diagnostic) / 3.0;
     for (const char* name : {"LTD", "SCR", "Sq"}) {
       on[name].push_back(a.responses.at(name));
       off[name].push_back(b.responses.at(name));
     }
   }
-  EXPECT_GT(rested, 0.05);  // the switch did something
+  auto mean = [](const std::vector<double>& v) { return (v[0] + v[1] + v[2]) / 3.0; };
+  auto var = [&](const std::vector<double>& v) {
+    const double m = mean(v);
+    return ((v[0] - m) * (v[0] - m) + (v[1] - m) * (v[1] - m) + (v[2] - m) * (v[2] - m)) / 2.0;
+  };
   for (const auto& [name, values] : on) {
-    auto mean = [](const std::vector<double>& v) { return (v[0] + v[1] + v[2]) / 3.0; };
-    auto var = [&](const std::vector<double>& v) {
-      const double m = mean(v);
-      return ((v[0] - m) * (v[0] - m) + (v[1] - m) * (v[1] - m) + (v[2] - m) * (v[2] - m)) / 2.0;
-    };
-    const double pooled = 0.5 * (var(values) + var(off[name]));
-    const double error = std::sqrt(pooled * 2.0 / 3.0);
-    EXPECT_LT(std::abs(mean(values) - mean(off[name])), 3.0 * error) << name;
+    const double error = std::sqrt(0.5 * (var(values) + var(off[name])) * 2.0 / 3.0);
+    EXPECT_LT(std::abs(mean(values) - mean(off[name])), 3.0 * error) << name << " with " << with_skip;
   }
+  return mean_diagnostic;
+}
+
+// Resting settled particles far from the blade (the resting distance cut to 60 um so that a good
+// part of this short strip does rest).
+TEST(SpreadingScene, RestingFarParticlesKeepsTheResponsesWithinTheSeedScatter) {
+  const double rested = expect_within_seed_scatter("skip: {freeze: true, freeze_distance: 60e-6}\n", "skip: {freeze: false}\n", "frozen_fraction");
+  EXPECT_GT(rested, 0.05);  // the switch did something
+}
+
+// Removing what is pushed over the far plate against keeping it on the substrate beyond.
+TEST(SpreadingScene, RemovingTheSpillKeepsTheResponsesWithinTheSeedScatter) {
+  const double left = expect_within_seed_scatter("skip: {remove_spilled: true}\n", "skip: {remove_spilled: false}\n", "particles_left");
+  EXPECT_GT(left, 0.0);
+}
+
+// Leaving out the drag of still air (the paper's powder is coarse enough for it not to matter).
+TEST(SpreadingScene, LeavingOutAirDragKeepsTheResponsesWithinTheSeedScatter) {
+  expect_within_seed_scatter("air_drag: false\n", "air_drag: true\n", "particles_in_layer");
 }
 
 }  // namespace
