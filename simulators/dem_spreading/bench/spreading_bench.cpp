@@ -55,7 +55,7 @@ Run run_one(const std::string& preset, const std::string& geometry, const std::s
   if (geometry == "strip" && preset != "quick") {
     // The quick preset's geometry and heap, so that only the stiffness and the step differ.
     text += "sample: {length: 0.4e-3, width: 0.2e-3, periodic_y: true}\nblade: {length: 0.25e-3}\npowder: {dose: 0.25e-3}\n";
-    text += "heap: {build: compact}\nmeasure: {map_step: 2.0e-6}\n";
+    text += "heap: {build: fall, factory_height: 0.6e-3}\nmeasure: {map_step: 2.0e-6}\n";
   }
   YAML::Node scene = YAML::Load(text);
   scene["heap"]["seed"] = seed;
@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
   doc.paragraph(fmt::format("The paper's trial 9 (u_tr 0.01 m/s, f_vib 2000 Hz, A_vib 5 um, theta_rel 5 deg) at each preset over {} heap "
                             "seeds; geometry: {}. Two runs at a time on this machine (one per core), so a run's wall time is that of one "
                             "core shared with one other run. Deviation = preset mean - {} mean; scatter = the standard deviation over seeds.",
-                            seeds, geometry == "strip" ? "every preset on the quick preset's 0.4 x 0.2 mm periodic strip (compact heap)"
+                            seeds, geometry == "strip" ? "every preset on the quick preset's 0.4 x 0.2 mm periodic strip and heap"
                                                        : "each preset's own",
                             presets.back()));
   std::vector<std::pair<std::string, std::string>> jobs;

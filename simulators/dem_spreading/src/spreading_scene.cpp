@@ -420,11 +420,11 @@ class SpreadingScene final : public sim::Simulator {
 const std::vector<sim::ScenePreset>& presets() {
   static const std::vector<sim::ScenePreset> list = {
       {"quick",
-       "0.4 mm x 0.2 mm strip periodic in y, 0.25 mm blade, dose 0.25 mm, compact heap, G = 1 MPa, step 0.3 Rayleigh",
+       "0.4 mm x 0.2 mm strip periodic in y, 0.25 mm blade, dose 0.25 mm, heap dropped from a 0.6 mm box, G = 1 MPa, step 0.3 Rayleigh",
        "sample: {length: 0.4e-3, width: 0.2e-3, periodic_y: true}\n"
        "blade: {length: 0.25e-3}\n"
        "powder: {dose: 0.25e-3}\n"
-       "heap: {build: compact}\n"
+       "heap: {build: fall, factory_height: 0.6e-3}\n"
        "material: {shear_modulus: 1.0e6}\n"
        "time_step_fraction: 0.3\n"
        "measure: {map_step: 2.0e-6}\n"},
