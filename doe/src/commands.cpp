@@ -316,10 +316,6 @@ std::vector<reports::Confirmation> report_confirmations(const Plan& plan, const 
   return out;
 }
 
-}  // namespace
-
-namespace {
-
 // The layers of the best and the worst trial by the first response with a goal (the paper's
 // Figure 6 shows one such layer), where the engine stores height maps.
 std::vector<reports::HeightMapFigure> report_height_maps(const Plan& plan, const ResultStore& store) {
