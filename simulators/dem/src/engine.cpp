@@ -181,6 +181,12 @@ std::vector<std::pair<std::size_t, std::size_t>> Engine::candidate_pairs() const
   return out;
 }
 
+double Engine::largest_tear_off(double r_max) const {
+  double tear_off = 0.0;
+  for (const auto& m : models_) tear_off = std::max(tear_off, m.tear_off_factor * std::cbrt(r_max));
+  return tear_off;
+}
+
 void Engine::build_neighbours() {
   const auto start = Clock::now();
   const std::size_t n = p_.size();
@@ -190,9 +196,7 @@ void Engine::build_neighbours() {
     r_min = std::min(r_min, r);
     r_max = std::max(r_max, r);
   }
-  double tear_off = 0.0;
-  for (const auto& m : models_) tear_off = std::max(tear_off, m.tear_off_factor * std::cbrt(r_max));
-  const double extra = settings_.skin + tear_off;
+  const double extra = settings_.skin + largest_tear_off(r_max);
 
   // Levels by radius: level k holds radii in [r_min 2^k, r_min 2^(k+1)), each with its own grid of
   // cells one largest-diameter-plus-reach wide, so small particles search small cells.
@@ -341,9 +345,7 @@ void Engine::build_wall_candidates() {
   // the wall skin before the next one: the list stays complete in between.
   double r_max = 0.0;
   for (double r : p_.radius) r_max = std::max(r_max, r);
-  double tear_off = 0.0;
-  for (const auto& m : models_) tear_off = std::max(tear_off, m.tear_off_factor * std::cbrt(r_max));
-  const double extra = settings_.skin + settings_.wall_skin + tear_off;
+  const double extra = settings_.skin + settings_.wall_skin + largest_tear_off(r_max);
   const std::size_t n = p_.size();
   wall_candidates_.assign(walls_.size(), {});
   built_wall_offset_.clear();

@@ -163,6 +163,9 @@ class Engine {
 
   void build_neighbours();
   void build_wall_candidates();
+  // The JKR tear-off distance of the most cohesive pair model at radius r_max: how far beyond
+  // touching a contact can still hold (0 without cohesion).
+  double largest_tear_off(double r_max) const;
   void compute_forces();
   void pair_forces();
   void wall_forces();
