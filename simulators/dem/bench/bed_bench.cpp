@@ -6,10 +6,14 @@
 // 10; SHUFFLE 1: the particles are added in random order)
 // The box is periodic in y as in the baseline.
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "ptdoe/dem/engine.hpp"
 #include "ptdoe/dem/packing.hpp"
@@ -59,11 +63,27 @@ int main(int argc, char** argv) {
   const auto d = engine.diagnostics();
   const auto& t = engine.timings();
   const double total = t.neighbour_s + t.contacts_s + t.walls_s + t.integration_s;
-  std::printf("particles %zu, steps %ld, contacts %zu (%.2f per particle), neighbour builds %ld\n", d.particles, steps, d.contacts,
-              2.0 * static_cast<double>(d.contacts) / static_cast<double>(d.particles), d.neighbour_builds);
+  std::printf("particles %zu, steps %ld, contacts %zu (%.2f per particle), listed pairs %zu, neighbour builds %ld\n", d.particles, steps,
+              d.contacts, 2.0 * static_cast<double>(d.contacts) / static_cast<double>(d.particles), engine.neighbour_pairs(),
+              d.neighbour_builds);
   std::printf("wall time %.3f s: %.3f million particle-steps per second (%d thread%s, spatial sort every %d builds)\n", seconds,
               static_cast<double>(d.particles) * static_cast<double>(steps) / seconds / 1e6, threads, threads > 1 ? "s" : "", sort_every);
   std::printf("split: neighbour %.1f%%, contacts %.1f%%, walls %.1f%%, integration %.1f%%\n", 100 * t.neighbour_s / total,
               100 * t.contacts_s / total, 100 * t.walls_s / total, 100 * t.integration_s / total);
+  // FNV-1a over the final positions and velocities by particle id: a kernel change that should not
+  // alter any arithmetic must leave it unchanged (with the same thread count and build flags).
+  const auto& q = engine.particles();
+  std::vector<std::size_t> by_id(q.size());
+  for (std::size_t i = 0; i < q.size(); ++i) by_id[i] = i;
+  std::sort(by_id.begin(), by_id.end(), [&](std::size_t a, std::size_t b) { return q.id[a] < q.id[b]; });
+  std::uint64_t hash = 1469598103934665603ull;
+  for (const std::size_t i : by_id) {
+    for (const double v : {q.x[i], q.y[i], q.z[i], q.vx[i], q.vy[i], q.vz[i], q.wx[i], q.wy[i], q.wz[i]}) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &v, sizeof bits);
+      for (int b = 0; b < 8; ++b) hash = (hash ^ ((bits >> (8 * b)) & 0xffu)) * 1099511628211ull;
+    }
+  }
+  std::printf("state hash %016llx\n", static_cast<unsigned long long>(hash));
   return 0;
 }

@@ -2,10 +2,14 @@
 # Speed of this DEM engine against LIGGGHTS on the same machine, in the same run, from the same
 # settled bed (the baseline's bed_nocoh.txt: 20 000 alumina spheres, no cohesion, dt 3.317e-8 s,
 # skin 2 um, Hertz + tangential history + rolling friction). Installs Debian's liggghts if missing.
-# Prints million particle-steps per second for each on 1 and 2 cores and their ratios.
-# Usage: simulators/dem/bench/compare_liggghts.sh [STEPS]   (from the repository root, after building)
+# Prints million particle-steps per second for each on 1 and 2 cores and their ratios. The runs
+# alternate (LIGGGHTS, this engine, on 1 then 2 cores) for ROUNDS rounds, since a shared machine's
+# speed drifts by 10-40 % over minutes; a round's ratio compares runs seconds apart, and the
+# medians of the rounds are the figures to quote.
+# Usage: simulators/dem/bench/compare_liggghts.sh [STEPS] [ROUNDS]   (from the repository root, after building)
 set -euo pipefail
 steps=${1:-2000}
+rounds=${2:-3}
 root=$(cd "$(dirname "$0")/../../.." && pwd)
 baseline="$root/../shared/reference/liggghts_baseline"
 bench="$root/build/simulators/dem/dem_bed_bench"
@@ -50,13 +54,23 @@ liggghts_rate() {  # million particle-steps per second from the last "Loop time"
   awk '/^Loop time of/ { t = $4; p = $6; s = $9; a = $12 } END { printf "%.3f", a * s / t / 1e6 }' "$1"
 }
 cd "$work"
-liggghts -in in.bench -log log.1 -screen none
-mpirun --allow-run-as-root -np 2 --bind-to core liggghts -in in.bench -log log.2 -screen none
-l1=$(liggghts_rate log.1); l2=$(liggghts_rate log.2)
-o1=$("$bench" "$baseline/bed_nocoh.txt" "$steps" 1 | awk '/million particle-steps/ { print $5 }')
-o2=$("$bench" "$baseline/bed_nocoh.txt" "$steps" 2 | awk '/million particle-steps/ { print $5 }')
-printf "%-10s %12s %12s %10s\n" "cores" "LIGGGHTS" "ptdoe" "ratio"
-printf "%-10s %12s %12s %10.2f\n" "1" "$l1" "$o1" "$(echo "$o1 / $l1" | bc -l)"
-printf "%-10s %12s %12s %10.2f\n" "2" "$l2" "$o2" "$(echo "$o2 / $l2" | bc -l)"
-printf "second core: LIGGGHTS x%.2f, ptdoe x%.2f (million particle-steps per second, %s steps)\n" \
-  "$(echo "$l2 / $l1" | bc -l)" "$(echo "$o2 / $o1" | bc -l)" "$steps"
+ours_rate() { "$bench" "$baseline/bed_nocoh.txt" "$steps" "$1" | awk '/million particle-steps/ { print $5 }'; }
+median() { tr ' ' '\n' | sed '/^$/d' | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+printf "%-6s %10s %10s %8s %10s %10s %8s\n" "round" "LIGGGHTS-1" "ptdoe-1" "ratio" "LIGGGHTS-2" "ptdoe-2" "ratio"
+all_l1=""; all_o1=""; all_l2=""; all_o2=""; all_r1=""; all_r2=""; all_sl=""; all_so=""
+for ((round = 1; round <= rounds; ++round)); do
+  liggghts -in in.bench -log log.1 -screen none
+  l1=$(liggghts_rate log.1)
+  o1=$(ours_rate 1)
+  mpirun --allow-run-as-root -np 2 --bind-to core liggghts -in in.bench -log log.2 -screen none
+  l2=$(liggghts_rate log.2)
+  o2=$(ours_rate 2)
+  r1=$(echo "$o1 / $l1" | bc -l); r2=$(echo "$o2 / $l2" | bc -l)
+  printf "%-6s %10s %10s %8.2f %10s %10s %8.2f\n" "$round" "$l1" "$o1" "$r1" "$l2" "$o2" "$r2"
+  all_l1+=" $l1"; all_o1+=" $o1"; all_l2+=" $l2"; all_o2+=" $o2"; all_r1+=" $r1"; all_r2+=" $r2"
+  all_sl+=" $(echo "$l2 / $l1" | bc -l)"; all_so+=" $(echo "$o2 / $o1" | bc -l)"
+done
+printf "%-6s %10.3f %10.3f %8.2f %10.3f %10.3f %8.2f\n" "median" "$(median <<< "$all_l1")" "$(median <<< "$all_o1")" \
+  "$(median <<< "$all_r1")" "$(median <<< "$all_l2")" "$(median <<< "$all_o2")" "$(median <<< "$all_r2")"
+printf "second core (median of the rounds): LIGGGHTS x%.2f, ptdoe x%.2f (million particle-steps per second, %s steps)\n" \
+  "$(median <<< "$all_sl")" "$(median <<< "$all_so")" "$steps"

@@ -81,6 +81,10 @@ std::size_t Engine::add_particle(Vec3 position, double radius, int material, Vec
   if (!(radius > 0.0)) throw std::invalid_argument("particle radius must be positive");
   if (material < 0 || static_cast<std::size_t>(material) >= materials_.size()) throw std::invalid_argument("unknown material");
   const double mass = 4.0 / 3.0 * kPi * radius * radius * radius * materials_[static_cast<std::size_t>(material)].density;
+  if (settings_.periodic_y) {  // into the period once; the steps then wrap by one length at most
+    const double length = settings_.period_high_y - settings_.period_low_y;
+    position.y -= length * std::floor((position.y - settings_.period_low_y) / length);
+  }
   p_.x.push_back(position.x); p_.y.push_back(position.y); p_.z.push_back(position.z);
   p_.vx.push_back(velocity.x); p_.vy.push_back(velocity.y); p_.vz.push_back(velocity.z);
   p_.wx.push_back(spin.x); p_.wy.push_back(spin.y); p_.wz.push_back(spin.z);
@@ -837,7 +841,9 @@ void Engine::step() {
     p_.x[i] += dt * p_.vx[i]; p_.y[i] += dt * p_.vy[i]; p_.z[i] += dt * p_.vz[i];
     if (settings_.periodic_y) {
       const double length = settings_.period_high_y - settings_.period_low_y;
-      p_.y[i] -= length * std::floor((p_.y[i] - settings_.period_low_y) / length);
+      // A step moves a particle far less than the period: one wrap at most, no division.
+      if (p_.y[i] < settings_.period_low_y) p_.y[i] += length;
+      else if (p_.y[i] >= settings_.period_high_y) p_.y[i] -= length;
     }
     // The velocities the forces of the new positions see.
     ux_[i] = p_.vx[i] + (sync ? kick * p_.fx[i] : 0.0);

@@ -1,0 +1,14 @@
+# Angle of repose on a heap twice the small one's size: the paper's powder (lognormal, 5-75 um) at
+# G = 1 MPa, 12 000 particles generated in a 0.4 mm ring (about 8 500 kept), about 15 min a run on
+# one core. Same calibration as scenes/repose_small.yaml (wall Gamma held at 0.05 mJ/m2):
+#   doe calibrate scenes/repose_large.yaml --parameter contact.work_of_adhesion \
+#     --response repose_angle --target "25.8 deg" --low "1e-4 J/m2" --high "4e-4 J/m2" --seeds 2
+simulator: dem.repose
+seed: 1
+scene:
+  cylinder: {radius: 0.4 mm, height: 1.6 mm}
+  particles: {count: 12000}
+  material: {shear_modulus: 1 MPa}
+  time_step_fraction: 0.3
+  contact: {work_of_adhesion: 2e-4 J/m2}
+  wall_contact: {work_of_adhesion: 5e-5 J/m2}
