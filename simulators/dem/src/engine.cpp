@@ -452,6 +452,12 @@ void Engine::pair_forces() {
   const long pair_count = static_cast<long>(pairs_.size());
   wake_.assign(n, 0);
   if (settings_.remove_crushed && crushed_.size() != n) crushed_.assign(n, 0);
+  // Settings in locals: the force stores might alias them, which would reload them for every pair.
+  const bool periodic = settings_.periodic_y;
+  const double period = settings_.period_high_y - settings_.period_low_y, half_period = 0.5 * period;
+  const bool remove_crushed = settings_.remove_crushed;
+  const double crush_ratio = settings_.crush_overlap_ratio, wake_speed = settings_.wake_speed;
+  const double wake_overlap_ratio = settings_.wake_overlap_ratio;
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
   const int thread = omp_get_thread_num();
@@ -472,7 +478,9 @@ void Engine::pair_forces() {
     Contact& c = pairs_[k];
     const std::size_t i = c.i, j = c.j;
     if (p_.frozen[i] & p_.frozen[j]) continue;  // neither moves: nothing changes, the history is kept
-    const double dx = p_.x[j] - p_.x[i], dy = wrap_dy(p_.y[j] - p_.y[i]), dz = p_.z[j] - p_.z[i];
+    const double dx = p_.x[j] - p_.x[i], dz = p_.z[j] - p_.z[i];
+    double dy = p_.y[j] - p_.y[i];
+    if (periodic) dy = dy > half_period ? dy - period : dy < -half_period ? dy + period : dy;  // as wrap_dy
     const double ri = p_.radius[i], rj = p_.radius[j];
     const double sum = ri + rj;
     const double dist2 = dx * dx + dy * dy + dz * dz;
@@ -484,13 +492,13 @@ void Engine::pair_forces() {
     }
     const PairModel& m = model(p_.material[i], p_.material[j]);
     const bool cohesive = m.gamma > 0.0;
-    if (p_.frozen[i] != p_.frozen[j] && settings_.wake_speed > 0.0) {
+    if (p_.frozen[i] != p_.frozen[j] && wake_speed > 0.0) {
       // A moving or pressing particle touches a resting one: wake it (only ever set to 1, so
       // threads agree).
       const std::size_t a = p_.frozen[i] ? j : i;
       const double v2 = ux_[a] * ux_[a] + uy_[a] * uy_[a] + uz_[a] * uz_[a];
       const double pressed = sum - std::sqrt(dist2);
-      if (v2 > settings_.wake_speed * settings_.wake_speed || pressed > settings_.wake_overlap_ratio * std::min(ri, rj)) {
+      if (v2 > wake_speed * wake_speed || pressed > wake_overlap_ratio * std::min(ri, rj)) {
         std::atomic_ref<unsigned char>(wake_[a == i ? j : i]).store(1, std::memory_order_relaxed);
       }
     }
@@ -514,13 +522,14 @@ void Engine::pair_forces() {
       contact_radius = std::sqrt(r_star * overlap);
       elastic = 4.0 / 3.0 * m.e_star * contact_radius * overlap;  // = 4/3 E* sqrt(R*) delta^1.5
     }
-    const double ratio = overlap / std::min(ri, rj);
-    if (settings_.remove_crushed && ratio > settings_.crush_overlap_ratio) {
+    // Overlap relative to the smaller radius, divided out only for a new worst.
+    const double r_small = std::min(ri, rj);
+    if (remove_crushed && overlap > crush_ratio * r_small) {
       std::atomic_ref<unsigned char>(crushed_[ri < rj ? i : j]).store(1, std::memory_order_relaxed);
       continue;
     }
-    if (ratio > worst) {
-      worst = ratio;
+    if (overlap > worst * r_small) {
+      worst = overlap / r_small;
       worst_pair = k;
     }
     const double inverse_dist = 1.0 / dist;
@@ -818,49 +827,98 @@ void Engine::step() {
   const auto start = Clock::now();
   const double dt = settings_.time_step;
   const bool sync = settings_.integrator == Integrator::Synchronized;
-  // Half a step of the current forces and torques on particle i's velocities (both halves of Verlet).
-  auto half_kick = [&](std::size_t i) {
-    const double kick = 0.5 * dt * p_.inverse_mass[i];
-    const double spin = 0.5 * dt * p_.inverse_inertia[i];
-    p_.vx[i] += kick * p_.fx[i]; p_.vy[i] += kick * p_.fy[i]; p_.vz[i] += kick * p_.fz[i];
-    p_.wx[i] += spin * p_.tx[i]; p_.wy[i] += spin * p_.ty[i]; p_.wz[i] += spin * p_.tz[i];
-  };
   ux_.resize(n); uy_.resize(n); uz_.resize(n); ox_.resize(n); oy_.resize(n); oz_.resize(n);
   const int threads = std::max(1, settings_.threads);
   const long count = static_cast<long>(n);
-#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
-  for (long ii = 0; ii < count; ++ii) {
-    const std::size_t i = static_cast<std::size_t>(ii);
-    if (p_.frozen[i]) {
-      ux_[i] = uy_[i] = uz_[i] = ox_[i] = oy_[i] = oz_[i] = 0.0;
-      continue;
-    }
-    const double kick = 0.5 * dt * p_.inverse_mass[i];
-    const double spin = 0.5 * dt * p_.inverse_inertia[i];
-    half_kick(i);
-    p_.x[i] += dt * p_.vx[i]; p_.y[i] += dt * p_.vy[i]; p_.z[i] += dt * p_.vz[i];
-    if (settings_.periodic_y) {
-      const double length = settings_.period_high_y - settings_.period_low_y;
+  // Both loops on raw pointers with selects for the frozen particles, so that they vectorise (over
+  // the vectors with branches they did not, and took 13 % of a bed's run without gaining from a
+  // second thread). A frozen particle keeps its state; its force-velocities are zero.
+  double* __restrict x = p_.x.data();
+  double* __restrict y = p_.y.data();
+  double* __restrict z = p_.z.data();
+  double* __restrict vx = p_.vx.data();
+  double* __restrict vy = p_.vy.data();
+  double* __restrict vz = p_.vz.data();
+  double* __restrict wx = p_.wx.data();
+  double* __restrict wy = p_.wy.data();
+  double* __restrict wz = p_.wz.data();
+  double* __restrict ux = ux_.data();
+  double* __restrict uy = uy_.data();
+  double* __restrict uz = uz_.data();
+  double* __restrict ox = ox_.data();
+  double* __restrict oy = oy_.data();
+  double* __restrict oz = oz_.data();
+  {
+    const double* __restrict fx = p_.fx.data();
+    const double* __restrict fy = p_.fy.data();
+    const double* __restrict fz = p_.fz.data();
+    const double* __restrict tx = p_.tx.data();
+    const double* __restrict ty = p_.ty.data();
+    const double* __restrict tz = p_.tz.data();
+    const double* __restrict inverse_mass = p_.inverse_mass.data();
+    const double* __restrict inverse_inertia = p_.inverse_inertia.data();
+    const unsigned char* __restrict frozen = p_.frozen.data();
+    const bool periodic = settings_.periodic_y;
+    const double low = settings_.period_low_y, high = settings_.period_high_y, length = high - low;
+#pragma omp parallel for simd num_threads(threads) schedule(static) if (threads > 1)
+    for (long i = 0; i < count; ++i) {
+      const bool live = frozen[i] == 0;
+      // Half a kick of the current forces, the drift, and (synchronised) the velocities the forces
+      // of the new positions see: the other half kick with the same forces.
+      const double kick = 0.5 * dt * inverse_mass[i], spin = 0.5 * dt * inverse_inertia[i];
+      const double kx = kick * fx[i], ky = kick * fy[i], kz = kick * fz[i];
+      const double sx = spin * tx[i], sy = spin * ty[i], sz = spin * tz[i];
+      const double nvx = vx[i] + kx, nvy = vy[i] + ky, nvz = vz[i] + kz;
+      const double nwx = wx[i] + sx, nwy = wy[i] + sy, nwz = wz[i] + sz;
+      double ny = y[i] + dt * nvy;
       // A step moves a particle far less than the period: one wrap at most, no division.
-      if (p_.y[i] < settings_.period_low_y) p_.y[i] += length;
-      else if (p_.y[i] >= settings_.period_high_y) p_.y[i] -= length;
+      if (periodic) ny = ny < low ? ny + length : ny >= high ? ny - length : ny;
+      x[i] = live ? x[i] + dt * nvx : x[i];
+      y[i] = live ? ny : y[i];
+      z[i] = live ? z[i] + dt * nvz : z[i];
+      vx[i] = live ? nvx : vx[i]; vy[i] = live ? nvy : vy[i]; vz[i] = live ? nvz : vz[i];
+      wx[i] = live ? nwx : wx[i]; wy[i] = live ? nwy : wy[i]; wz[i] = live ? nwz : wz[i];
+      ux[i] = live ? nvx + (sync ? kx : 0.0) : 0.0;
+      uy[i] = live ? nvy + (sync ? ky : 0.0) : 0.0;
+      uz[i] = live ? nvz + (sync ? kz : 0.0) : 0.0;
+      ox[i] = live ? nwx + (sync ? sx : 0.0) : 0.0;
+      oy[i] = live ? nwy + (sync ? sy : 0.0) : 0.0;
+      oz[i] = live ? nwz + (sync ? sz : 0.0) : 0.0;
     }
-    // The velocities the forces of the new positions see.
-    ux_[i] = p_.vx[i] + (sync ? kick * p_.fx[i] : 0.0);
-    uy_[i] = p_.vy[i] + (sync ? kick * p_.fy[i] : 0.0);
-    uz_[i] = p_.vz[i] + (sync ? kick * p_.fz[i] : 0.0);
-    ox_[i] = p_.wx[i] + (sync ? spin * p_.tx[i] : 0.0);
-    oy_[i] = p_.wy[i] + (sync ? spin * p_.ty[i] : 0.0);
-    oz_[i] = p_.wz[i] + (sync ? spin * p_.tz[i] : 0.0);
   }
   time_ += dt;
   timings_.integration_s += seconds_since(start);
   compute_forces();
   const auto finish = Clock::now();
-  const long after = static_cast<long>(p_.size());
-#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
-  for (long ii = 0; ii < after; ++ii) {
-    if (!p_.frozen[static_cast<std::size_t>(ii)]) half_kick(static_cast<std::size_t>(ii));
+  {
+    // The second half kick with the new forces (a build may have removed particles: fresh pointers).
+    const long after = static_cast<long>(p_.size());
+    double* __restrict vx2 = p_.vx.data();
+    double* __restrict vy2 = p_.vy.data();
+    double* __restrict vz2 = p_.vz.data();
+    double* __restrict wx2 = p_.wx.data();
+    double* __restrict wy2 = p_.wy.data();
+    double* __restrict wz2 = p_.wz.data();
+    const double* __restrict fx = p_.fx.data();
+    const double* __restrict fy = p_.fy.data();
+    const double* __restrict fz = p_.fz.data();
+    const double* __restrict tx = p_.tx.data();
+    const double* __restrict ty = p_.ty.data();
+    const double* __restrict tz = p_.tz.data();
+    const double* __restrict inverse_mass = p_.inverse_mass.data();
+    const double* __restrict inverse_inertia = p_.inverse_inertia.data();
+    const unsigned char* __restrict frozen = p_.frozen.data();
+#pragma omp parallel for simd num_threads(threads) schedule(static) if (threads > 1)
+    for (long i = 0; i < after; ++i) {
+      const bool live = frozen[i] == 0;
+      const double kick = 0.5 * dt * inverse_mass[i], spin = 0.5 * dt * inverse_inertia[i];
+      vx2[i] = live ? vx2[i] + kick * fx[i] : vx2[i];
+      vy2[i] = live ? vy2[i] + kick * fy[i] : vy2[i];
+      vz2[i] = live ? vz2[i] + kick * fz[i] : vz2[i];
+      wx2[i] = live ? wx2[i] + spin * tx[i] : wx2[i];
+      wy2[i] = live ? wy2[i] + spin * ty[i] : wy2[i];
+      wz2[i] = live ? wz2[i] + spin * tz[i] : wz2[i];
+    }
   }
   timings_.integration_s += seconds_since(finish);
   ++step_;
