@@ -286,4 +286,28 @@ TEST_F(Analysis, CalibrateFindsTheParameterThatMeetsTheTarget) {
   EXPECT_NE(bad.output.find("--low '5kg'"), std::string::npos) << bad.output;
 }
 
+// The seeds of a calibration point run side by side (--jobs) give the same runs and the same answer
+// as one after another: each seed's engine is its own and the mean is summed in seed order, so
+// the JSON must match exactly (compaction.mc with few walks, whose responses vary with the seed).
+TEST_F(Analysis, CalibrationSeedsRunSideBySideGiveTheSameAnswer) {
+  const std::string scene = write("mc.yaml",
+                                  "simulator: compaction.mc\nseed: 7\nscene:\n  height: 5 mm\n  walks: 1000\n  particle_pool: 20000\n");
+  auto calibrate = [&](int jobs) {
+    const std::string json_path = (dir_ / ("jobs" + std::to_string(jobs) + ".json")).string();
+    const Result r = doe("calibrate " + scene + " --parameter wall_friction --response bottom_fraction --target 0.6 "
+                         "--low 0.05 --high 0.6 --seeds 3 --max-runs 4 --jobs " + std::to_string(jobs) + " --json " + json_path);
+    EXPECT_EQ(r.status, 0) << r.output;
+    return nlohmann::json::parse(read(json_path));
+  };
+  const nlohmann::json one = calibrate(1), three = calibrate(3);
+  ASSERT_EQ(one["runs"].size(), three["runs"].size());
+  EXPECT_GE(one["runs"].size(), 3u);
+  for (std::size_t k = 0; k < one["runs"].size(); ++k) {
+    EXPECT_EQ(one["runs"][k]["response"].get<double>(), three["runs"][k]["response"].get<double>()) << "point " << k;
+    EXPECT_EQ(one["runs"][k]["spread"].get<double>(), three["runs"][k]["spread"].get<double>()) << "point " << k;
+    EXPECT_GT(one["runs"][k]["spread"].get<double>(), 0.0) << "the seeds must differ for the test to mean anything";
+  }
+  EXPECT_EQ(one["value"].get<double>(), three["value"].get<double>());
+}
+
 }  // namespace

@@ -1,14 +1,16 @@
 #include "ptdoe/doe/commands.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <sstream>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
 #include <sstream>
+#include <thread>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -570,6 +572,7 @@ int command_calibrate(const CalibrateOptions& options, const std::atomic<bool>& 
   }
   const double tolerance = options.tolerance.empty() ? 1e-3 * (high - low) : value_of(*parameter, options.tolerance, "--tolerance");
   const int seeds = std::max(1, options.seeds);
+  const int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
   struct Evaluation {
     double value, mean, spread;
@@ -580,16 +583,39 @@ int command_calibrate(const CalibrateOptions& options, const std::atomic<bool>& 
     sim::ParameterSet p = loaded.parameters;
     p.set_number(options.parameter, x);
     if (engine.check) engine.check(p);
-    double sum = 0.0, sum_sq = 0.0;
-    for (int k = 0; k < seeds; ++k) {
-      sim::TrialContext context{static_cast<int>(evaluations.size()) + 1, loaded.seed + static_cast<std::uint64_t>(k), &stop};
-      const sim::TrialOutcome outcome = engine.make()->run(p, context);
-      const auto it = outcome.responses.find(options.response);
-      if (it == outcome.responses.end() || !std::isfinite(it->second)) {
-        throw std::runtime_error(fmt::format("{} = {} gave no finite {}", options.parameter, sim::show_value(*parameter, x), options.response));
+    // The seeds run side by side (each its own engine); their responses are summed in seed order,
+    // so the mean does not depend on how many ran at once.
+    std::vector<double> responses(static_cast<std::size_t>(seeds), 0.0);
+    std::vector<std::exception_ptr> failures(static_cast<std::size_t>(seeds));
+    std::atomic<int> next_seed{0};
+    auto run_seeds = [&] {
+      for (int k = next_seed++; k < seeds; k = next_seed++) {
+        try {
+          sim::TrialContext context{static_cast<int>(evaluations.size()) + 1, loaded.seed + static_cast<std::uint64_t>(k), &stop};
+          const sim::TrialOutcome outcome = engine.make()->run(p, context);
+          const auto it = outcome.responses.find(options.response);
+          if (it == outcome.responses.end() || !std::isfinite(it->second)) {
+            throw std::runtime_error(fmt::format("{} = {} gave no finite {} (seed {})", options.parameter, sim::show_value(*parameter, x),
+                                                 options.response, context.seed));
+          }
+          responses[static_cast<std::size_t>(k)] = it->second;
+        } catch (...) {
+          failures[static_cast<std::size_t>(k)] = std::current_exception();
+        }
       }
-      sum += it->second;
-      sum_sq += it->second * it->second;
+    };
+    {
+      std::vector<std::jthread> helpers;
+      for (int t = 1; t < std::min(jobs, seeds); ++t) helpers.emplace_back(run_seeds);
+      run_seeds();
+    }
+    for (const auto& failure : failures) {
+      if (failure) std::rethrow_exception(failure);
+    }
+    double sum = 0.0, sum_sq = 0.0;
+    for (const double r : responses) {
+      sum += r;
+      sum_sq += r * r;
     }
     const double mean = sum / seeds;
     const double spread = seeds > 1 ? std::sqrt(std::max(0.0, (sum_sq - seeds * mean * mean) / (seeds - 1))) : 0.0;

@@ -107,6 +107,8 @@ int main(int argc, char** argv) {
   calibrate->add_option("--high", calibration.high, "upper end of the bracket")->required();
   calibrate->add_option("--tolerance", calibration.tolerance, "stop when the bracket is this narrow (default 1e-3 of it)");
   calibrate->add_option("--seeds", calibration.seeds, "runs averaged at every point (seeds from the scene's)")->check(CLI::Range(1, 1000));
+  calibrate->add_option("--jobs", calibration.jobs, "seeds of a point run at once (default: one per core; results do not depend on it)")
+      ->check(CLI::Range(1, 1000));
   calibrate->add_option("--max-runs", calibration.max_runs, "most points evaluated")->check(CLI::Range(2, 10000));
   calibrate->add_option("--json", calibration.json_path, "also write the result and every run as JSON");
   calibrate->add_option("--fidelity", calibration.fidelity, fidelity_help);

@@ -59,6 +59,7 @@ struct CalibrateOptions {
   std::string low, high;
   std::string tolerance;  // bracket width at which to stop; default 1e-3 of the initial bracket
   int seeds = 1;
+  int jobs = 0;  // seeds of a point run at once (0: one per processor core); the answer does not depend on it
   int max_runs = 20;
   std::string json_path;
   std::string fidelity;  // empty: the scene's own
