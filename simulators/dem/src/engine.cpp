@@ -832,23 +832,24 @@ void Engine::step() {
   const long count = static_cast<long>(n);
   // Both loops on raw pointers with selects for the frozen particles, so that they vectorise (over
   // the vectors with branches they did not, and took 13 % of a bed's run without gaining from a
-  // second thread). A frozen particle keeps its state; its force-velocities are zero.
-  double* __restrict x = p_.x.data();
-  double* __restrict y = p_.y.data();
-  double* __restrict z = p_.z.data();
-  double* __restrict vx = p_.vx.data();
-  double* __restrict vy = p_.vy.data();
-  double* __restrict vz = p_.vz.data();
-  double* __restrict wx = p_.wx.data();
-  double* __restrict wy = p_.wy.data();
-  double* __restrict wz = p_.wz.data();
-  double* __restrict ux = ux_.data();
-  double* __restrict uy = uy_.data();
-  double* __restrict uz = uz_.data();
-  double* __restrict ox = ox_.data();
-  double* __restrict oy = oy_.data();
-  double* __restrict oz = oz_.data();
+  // second thread). A frozen particle keeps its state; its force-velocities are zero. (Pointers
+  // scoped to each loop: the force computation between them may remove particles.)
   {
+    double* __restrict x = p_.x.data();
+    double* __restrict y = p_.y.data();
+    double* __restrict z = p_.z.data();
+    double* __restrict vx = p_.vx.data();
+    double* __restrict vy = p_.vy.data();
+    double* __restrict vz = p_.vz.data();
+    double* __restrict wx = p_.wx.data();
+    double* __restrict wy = p_.wy.data();
+    double* __restrict wz = p_.wz.data();
+    double* __restrict ux = ux_.data();
+    double* __restrict uy = uy_.data();
+    double* __restrict uz = uz_.data();
+    double* __restrict ox = ox_.data();
+    double* __restrict oy = oy_.data();
+    double* __restrict oz = oz_.data();
     const double* __restrict fx = p_.fx.data();
     const double* __restrict fy = p_.fy.data();
     const double* __restrict fz = p_.fz.data();
@@ -891,14 +892,14 @@ void Engine::step() {
   compute_forces();
   const auto finish = Clock::now();
   {
-    // The second half kick with the new forces (a build may have removed particles: fresh pointers).
+    // The second half kick with the new forces (a build may have removed particles).
     const long after = static_cast<long>(p_.size());
-    double* __restrict vx2 = p_.vx.data();
-    double* __restrict vy2 = p_.vy.data();
-    double* __restrict vz2 = p_.vz.data();
-    double* __restrict wx2 = p_.wx.data();
-    double* __restrict wy2 = p_.wy.data();
-    double* __restrict wz2 = p_.wz.data();
+    double* __restrict vx = p_.vx.data();
+    double* __restrict vy = p_.vy.data();
+    double* __restrict vz = p_.vz.data();
+    double* __restrict wx = p_.wx.data();
+    double* __restrict wy = p_.wy.data();
+    double* __restrict wz = p_.wz.data();
     const double* __restrict fx = p_.fx.data();
     const double* __restrict fy = p_.fy.data();
     const double* __restrict fz = p_.fz.data();
@@ -912,12 +913,12 @@ void Engine::step() {
     for (long i = 0; i < after; ++i) {
       const bool live = frozen[i] == 0;
       const double kick = 0.5 * dt * inverse_mass[i], spin = 0.5 * dt * inverse_inertia[i];
-      vx2[i] = live ? vx2[i] + kick * fx[i] : vx2[i];
-      vy2[i] = live ? vy2[i] + kick * fy[i] : vy2[i];
-      vz2[i] = live ? vz2[i] + kick * fz[i] : vz2[i];
-      wx2[i] = live ? wx2[i] + spin * tx[i] : wx2[i];
-      wy2[i] = live ? wy2[i] + spin * ty[i] : wy2[i];
-      wz2[i] = live ? wz2[i] + spin * tz[i] : wz2[i];
+      vx[i] = live ? vx[i] + kick * fx[i] : vx[i];
+      vy[i] = live ? vy[i] + kick * fy[i] : vy[i];
+      vz[i] = live ? vz[i] + kick * fz[i] : vz[i];
+      wx[i] = live ? wx[i] + spin * tx[i] : wx[i];
+      wy[i] = live ? wy[i] + spin * ty[i] : wy[i];
+      wz[i] = live ? wz[i] + spin * tz[i] : wz[i];
     }
   }
   timings_.integration_s += seconds_since(finish);
