@@ -389,12 +389,24 @@ void Engine::build_neighbours() {
     }
   }
   }
-  std::vector<Contact> found;
-  std::size_t total = 0;
-  for (const auto& part : found_by) total += part.size();
-  found.reserve(total);
-  for (const auto& part : found_by) found.insert(found.end(), part.begin(), part.end());
-  std::sort(found.begin(), found.end(), [](const Contact& a, const Contact& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+  // Joined in (i, j) order: counted into one bucket per i, each bucket (a few pairs) then sorted
+  // by j; linear where a comparison sort of the whole list took a tenth of the build.
+  std::vector<std::size_t> first(n + 1, 0);
+  for (const auto& part : found_by) {
+    for (const Contact& c : part) ++first[c.i + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
+  std::vector<Contact> found(first[n]);
+  {
+    std::vector<std::size_t> next(first.begin(), first.end() - 1);
+    for (const auto& part : found_by) {
+      for (const Contact& c : part) found[next[c.i]++] = c;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    std::sort(found.begin() + static_cast<long>(first[i]), found.begin() + static_cast<long>(first[i + 1]),
+              [](const Contact& a, const Contact& b) { return a.j < b.j; });
+  }
   cache_tear_off(found);
   // Carry every surviving pair's history over (both lists are sorted).
   std::size_t k = 0;
@@ -430,13 +442,31 @@ void Engine::build_wall_candidates() {
   const std::size_t n = p_.size();
   wall_candidates_.assign(walls_.size(), {});
   built_wall_offset_.clear();
-  for (std::size_t w = 0; w < walls_.size(); ++w) {
-    const Vec3 origin = walls_[w].origin_at(time_);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (walls_[w].touch_from(origin, p_.position(i), p_.radius[i] + extra)) wall_candidates_[w].push_back(static_cast<std::uint32_t>(i));
-      else wall_states_[w][i] = WallState{};
+  // Each thread tests a contiguous share of the particles (static schedule: shares in thread
+  // order), so the joined list is in particle order, as a serial pass leaves it.
+  const int threads = std::max(1, settings_.threads);
+  std::vector<std::vector<std::uint32_t>> share(static_cast<std::size_t>(threads));
+  const long count = static_cast<long>(n);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    std::vector<std::uint32_t>& mine = share[static_cast<std::size_t>(omp_get_thread_num())];
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+      const Wall& wall = walls_[w];
+      const Vec3 origin = wall.origin_at(time_);
+      auto& states = wall_states_[w];
+      mine.clear();
+#pragma omp for schedule(static)
+      for (long ii = 0; ii < count; ++ii) {
+        const std::size_t i = static_cast<std::size_t>(ii);
+        if (wall.touch_from(origin, p_.position(i), p_.radius[i] + extra)) mine.push_back(static_cast<std::uint32_t>(i));
+        else states[i] = WallState{};
+      }
+#pragma omp single
+      {
+        for (const auto& part : share) wall_candidates_[w].insert(wall_candidates_[w].end(), part.begin(), part.end());
+        built_wall_offset_.push_back(wall.motion().offset(time_));
+      }
     }
-    built_wall_offset_.push_back(walls_[w].motion().offset(time_));
   }
   timings_.neighbour_s += seconds_since(start);
 }
