@@ -660,6 +660,9 @@ void Engine::wall_forces() {
   const double half_dt = 0.5 * dt;
   const bool sync = settings_.integrator == Integrator::Synchronized;
   if (settings_.remove_crushed && crushed_.size() != p_.size()) crushed_.assign(p_.size(), 0);
+  // Settings in locals (the force stores might alias them) and the overlap checks without a division.
+  const bool remove_crushed = settings_.remove_crushed;
+  const double crush_ratio = settings_.crush_overlap_ratio, max_overlap_ratio = settings_.max_overlap_ratio;
   std::string failure;
   // One team for all walls (a scene may have dozens); the walls' loops share it, each ending in a
   // barrier, since a particle may touch two walls.
@@ -704,11 +707,11 @@ void Engine::wall_forces() {
         contact_radius = std::sqrt(ri * overlap);
         elastic = 4.0 / 3.0 * m.e_star * contact_radius * overlap;
       }
-      if (settings_.remove_crushed && overlap / ri > settings_.crush_overlap_ratio) {
+      if (remove_crushed && overlap > crush_ratio * ri) {
         std::atomic_ref<unsigned char>(crushed_[i]).store(1, std::memory_order_relaxed);
         continue;
       }
-      if (overlap / ri > settings_.max_overlap_ratio) {
+      if (overlap > max_overlap_ratio * ri) {
 #pragma omp critical(ptdoe_dem_wall_failure)
         failure = fmt::format("particle {} overlaps wall {} by {:.1f}% of its radius at step {} (t = {:.6g} s)", p_.id[i], w,
                               100.0 * overlap / ri, step_, time_);
