@@ -54,14 +54,14 @@ liggghts_rate() {  # million particle-steps per second from the last "Loop time"
   awk '/^Loop time of/ { t = $4; p = $6; s = $9; a = $12 } END { printf "%.3f", a * s / t / 1e6 }' "$1"
 }
 cd "$work"
-# Threads bound to cores, as mpirun binds LIGGGHTS's processes (--bind-to core): unbound, the two
-# OpenMP threads trade cores between loops and lose their caches (5-7 % slower).
+# Bound to cores on both sides (mpirun --bind-to core for LIGGGHTS, OMP_PROC_BIND for this engine):
+# unbound, the two OpenMP threads trade cores between loops and lose their caches (5-7 % slower).
 ours_rate() { OMP_PROC_BIND=true OMP_PLACES=cores "$bench" "$baseline/bed_nocoh.txt" "$steps" "$1" | awk '/million particle-steps/ { print $5 }'; }
 median() { tr ' ' '\n' | sed '/^$/d' | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 printf "%-6s %10s %10s %8s %10s %10s %8s\n" "round" "LIGGGHTS-1" "ptdoe-1" "ratio" "LIGGGHTS-2" "ptdoe-2" "ratio"
 all_l1=""; all_o1=""; all_l2=""; all_o2=""; all_r1=""; all_r2=""; all_sl=""; all_so=""
 for ((round = 1; round <= rounds; ++round)); do
-  liggghts -in in.bench -log log.1 -screen none
+  mpirun --allow-run-as-root -np 1 --bind-to core liggghts -in in.bench -log log.1 -screen none
   l1=$(liggghts_rate log.1)
   o1=$(ours_rate 1)
   mpirun --allow-run-as-root -np 2 --bind-to core liggghts -in in.bench -log log.2 -screen none
