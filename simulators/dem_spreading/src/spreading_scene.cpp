@@ -388,7 +388,7 @@ class SpreadingScene final : public sim::Simulator {
     out.diagnostics["time_step"] = dt;
     {
       // The step against the engine's conservative bound for cohesive contacts (contact.hpp): the
-      // quick preset runs at 1.5 times it, checked by halving its step (README).
+      // quick preset runs at 1.05 times it (1.5 at the earlier Gamma, checked then by halving its step; README).
       const double r_min = 0.5 * p.number("powder.d_min");
       const dem::Material particle = dem::material_of(p, "material"), steel = dem::material_of(p, "wall_material");
       out.diagnostics["cohesive_step_ratio"] =
