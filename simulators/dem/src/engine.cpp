@@ -849,6 +849,13 @@ void Engine::compute_forces() {
   timings_.walls_s += seconds_since(walls_start);
 }
 
+Engine::StepArrays Engine::step_arrays() {
+  return {p_.x.data(),  p_.y.data(),  p_.z.data(),  p_.vx.data(), p_.vy.data(), p_.vz.data(), p_.wx.data(), p_.wy.data(),
+          p_.wz.data(), ux_.data(),   uy_.data(),   uz_.data(),   ox_.data(),   oy_.data(),   oz_.data(),   p_.fx.data(),
+          p_.fy.data(), p_.fz.data(), p_.tx.data(), p_.ty.data(), p_.tz.data(), p_.inverse_mass.data(),
+          p_.inverse_inertia.data(), p_.frozen.data()};
+}
+
 void Engine::step() {
   const std::size_t n = p_.size();
   if (reference_energy_ < 0.0 && settings_.diagnostics_every > 0) check();  // the runaway reference
@@ -866,58 +873,35 @@ void Engine::step() {
   // Both loops on raw pointers with selects for the frozen particles, so that they vectorise (over
   // the vectors with branches they did not, and took 13 % of a bed's run without gaining from a
   // second thread). A frozen particle keeps its state; its force-velocities are zero. (Pointers
-  // scoped to each loop: the force computation between them may remove particles.)
+  // taken afresh for each loop: the force computation between them may remove particles.)
   {
-    double* __restrict x = p_.x.data();
-    double* __restrict y = p_.y.data();
-    double* __restrict z = p_.z.data();
-    double* __restrict vx = p_.vx.data();
-    double* __restrict vy = p_.vy.data();
-    double* __restrict vz = p_.vz.data();
-    double* __restrict wx = p_.wx.data();
-    double* __restrict wy = p_.wy.data();
-    double* __restrict wz = p_.wz.data();
-    double* __restrict ux = ux_.data();
-    double* __restrict uy = uy_.data();
-    double* __restrict uz = uz_.data();
-    double* __restrict ox = ox_.data();
-    double* __restrict oy = oy_.data();
-    double* __restrict oz = oz_.data();
-    const double* __restrict fx = p_.fx.data();
-    const double* __restrict fy = p_.fy.data();
-    const double* __restrict fz = p_.fz.data();
-    const double* __restrict tx = p_.tx.data();
-    const double* __restrict ty = p_.ty.data();
-    const double* __restrict tz = p_.tz.data();
-    const double* __restrict inverse_mass = p_.inverse_mass.data();
-    const double* __restrict inverse_inertia = p_.inverse_inertia.data();
-    const unsigned char* __restrict frozen = p_.frozen.data();
+    const StepArrays a = step_arrays();
     const bool periodic = settings_.periodic_y;
     const double low = settings_.period_low_y, high = settings_.period_high_y, length = high - low;
 #pragma omp parallel for simd num_threads(threads) schedule(static) if (threads > 1)
     for (long i = 0; i < count; ++i) {
-      const bool live = frozen[i] == 0;
+      const bool live = a.frozen[i] == 0;
       // Half a kick of the current forces, the drift, and (synchronised) the velocities the forces
       // of the new positions see: the other half kick with the same forces.
-      const double kick = 0.5 * dt * inverse_mass[i], spin = 0.5 * dt * inverse_inertia[i];
-      const double kx = kick * fx[i], ky = kick * fy[i], kz = kick * fz[i];
-      const double sx = spin * tx[i], sy = spin * ty[i], sz = spin * tz[i];
-      const double nvx = vx[i] + kx, nvy = vy[i] + ky, nvz = vz[i] + kz;
-      const double nwx = wx[i] + sx, nwy = wy[i] + sy, nwz = wz[i] + sz;
-      double ny = y[i] + dt * nvy;
+      const double kick = 0.5 * dt * a.inverse_mass[i], spin = 0.5 * dt * a.inverse_inertia[i];
+      const double kx = kick * a.fx[i], ky = kick * a.fy[i], kz = kick * a.fz[i];
+      const double sx = spin * a.tx[i], sy = spin * a.ty[i], sz = spin * a.tz[i];
+      const double nvx = a.vx[i] + kx, nvy = a.vy[i] + ky, nvz = a.vz[i] + kz;
+      const double nwx = a.wx[i] + sx, nwy = a.wy[i] + sy, nwz = a.wz[i] + sz;
+      double ny = a.y[i] + dt * nvy;
       // A step moves a particle far less than the period: one wrap at most, no division.
       if (periodic) ny = ny < low ? ny + length : ny >= high ? ny - length : ny;
-      x[i] = live ? x[i] + dt * nvx : x[i];
-      y[i] = live ? ny : y[i];
-      z[i] = live ? z[i] + dt * nvz : z[i];
-      vx[i] = live ? nvx : vx[i]; vy[i] = live ? nvy : vy[i]; vz[i] = live ? nvz : vz[i];
-      wx[i] = live ? nwx : wx[i]; wy[i] = live ? nwy : wy[i]; wz[i] = live ? nwz : wz[i];
-      ux[i] = live ? nvx + (sync ? kx : 0.0) : 0.0;
-      uy[i] = live ? nvy + (sync ? ky : 0.0) : 0.0;
-      uz[i] = live ? nvz + (sync ? kz : 0.0) : 0.0;
-      ox[i] = live ? nwx + (sync ? sx : 0.0) : 0.0;
-      oy[i] = live ? nwy + (sync ? sy : 0.0) : 0.0;
-      oz[i] = live ? nwz + (sync ? sz : 0.0) : 0.0;
+      a.x[i] = live ? a.x[i] + dt * nvx : a.x[i];
+      a.y[i] = live ? ny : a.y[i];
+      a.z[i] = live ? a.z[i] + dt * nvz : a.z[i];
+      a.vx[i] = live ? nvx : a.vx[i]; a.vy[i] = live ? nvy : a.vy[i]; a.vz[i] = live ? nvz : a.vz[i];
+      a.wx[i] = live ? nwx : a.wx[i]; a.wy[i] = live ? nwy : a.wy[i]; a.wz[i] = live ? nwz : a.wz[i];
+      a.ux[i] = live ? nvx + (sync ? kx : 0.0) : 0.0;
+      a.uy[i] = live ? nvy + (sync ? ky : 0.0) : 0.0;
+      a.uz[i] = live ? nvz + (sync ? kz : 0.0) : 0.0;
+      a.ox[i] = live ? nwx + (sync ? sx : 0.0) : 0.0;
+      a.oy[i] = live ? nwy + (sync ? sy : 0.0) : 0.0;
+      a.oz[i] = live ? nwz + (sync ? sz : 0.0) : 0.0;
     }
   }
   time_ += dt;
@@ -925,33 +909,19 @@ void Engine::step() {
   compute_forces();
   const auto finish = Clock::now();
   {
-    // The second half kick with the new forces (a build may have removed particles).
+    // The second half kick with the new forces.
+    const StepArrays a = step_arrays();
     const long after = static_cast<long>(p_.size());
-    double* __restrict vx = p_.vx.data();
-    double* __restrict vy = p_.vy.data();
-    double* __restrict vz = p_.vz.data();
-    double* __restrict wx = p_.wx.data();
-    double* __restrict wy = p_.wy.data();
-    double* __restrict wz = p_.wz.data();
-    const double* __restrict fx = p_.fx.data();
-    const double* __restrict fy = p_.fy.data();
-    const double* __restrict fz = p_.fz.data();
-    const double* __restrict tx = p_.tx.data();
-    const double* __restrict ty = p_.ty.data();
-    const double* __restrict tz = p_.tz.data();
-    const double* __restrict inverse_mass = p_.inverse_mass.data();
-    const double* __restrict inverse_inertia = p_.inverse_inertia.data();
-    const unsigned char* __restrict frozen = p_.frozen.data();
 #pragma omp parallel for simd num_threads(threads) schedule(static) if (threads > 1)
     for (long i = 0; i < after; ++i) {
-      const bool live = frozen[i] == 0;
-      const double kick = 0.5 * dt * inverse_mass[i], spin = 0.5 * dt * inverse_inertia[i];
-      vx[i] = live ? vx[i] + kick * fx[i] : vx[i];
-      vy[i] = live ? vy[i] + kick * fy[i] : vy[i];
-      vz[i] = live ? vz[i] + kick * fz[i] : vz[i];
-      wx[i] = live ? wx[i] + spin * tx[i] : wx[i];
-      wy[i] = live ? wy[i] + spin * ty[i] : wy[i];
-      wz[i] = live ? wz[i] + spin * tz[i] : wz[i];
+      const bool live = a.frozen[i] == 0;
+      const double kick = 0.5 * dt * a.inverse_mass[i], spin = 0.5 * dt * a.inverse_inertia[i];
+      a.vx[i] = live ? a.vx[i] + kick * a.fx[i] : a.vx[i];
+      a.vy[i] = live ? a.vy[i] + kick * a.fy[i] : a.vy[i];
+      a.vz[i] = live ? a.vz[i] + kick * a.fz[i] : a.vz[i];
+      a.wx[i] = live ? a.wx[i] + spin * a.tx[i] : a.wx[i];
+      a.wy[i] = live ? a.wy[i] + spin * a.ty[i] : a.wy[i];
+      a.wz[i] = live ? a.wz[i] + spin * a.tz[i] : a.wz[i];
     }
   }
   timings_.integration_s += seconds_since(finish);

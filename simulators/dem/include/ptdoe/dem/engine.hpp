@@ -189,6 +189,14 @@ class Engine {
   // touching a contact can still hold (0 without cohesion).
   double largest_tear_off(double r_max) const;
   void compute_forces();
+  // The arrays the integration loops read and write, as plain pointers (the loops are `omp simd`,
+  // so the compiler need not prove them apart).
+  struct StepArrays {
+    double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz, *ux, *uy, *uz, *ox, *oy, *oz;
+    const double *fx, *fy, *fz, *tx, *ty, *tz, *inverse_mass, *inverse_inertia;
+    const unsigned char* frozen;
+  };
+  StepArrays step_arrays();
   void pair_forces();
   void wall_forces();
   void check();
