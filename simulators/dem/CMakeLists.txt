@@ -5,6 +5,8 @@ add_library(ptdoe::dem ALIAS ptdoe_dem)
 target_include_directories(ptdoe_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(ptdoe_dem PUBLIC ptdoe::sim PRIVATE Boost::headers fmt::fmt OpenMP::OpenMP_CXX)
+# sqrt without the errno check, so that the contact loop vectorises (no result changes: errno only).
+target_compile_options(ptdoe_dem PRIVATE -fno-math-errno)
 
 ptdoe_add_test(dem_tests SOURCES tests/contact_test.cpp tests/size_distribution_test.cpp tests/engine_test.cpp tests/packing_test.cpp tests/output_test.cpp LIBS ptdoe::dem)
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -49,6 +50,30 @@ inline TangentialForce tangential_force(double& sx, double& sy, double& sz, doub
   }
   return f;
 }
+
+// The pair loop goes through the listed pairs in batches. A scalar pass keeps the touching pairs
+// (without a branch per pair: whether a listed pair touches is a coin toss the branch predictor
+// loses); a second scalar pass does what must branch (the JKR Newton solve, tear-off, waking,
+// crushing, the worst overlap); a vectorised pass computes the forces of the whole batch; a last
+// scalar pass adds them to the particles in pair order, so every sum, and every bit of the result,
+// is that of one pair after another.
+constexpr int kPairBatch = 256;
+struct PairBatch {
+  // In: the pair (its list index and particles), centre offset j - i, distance, radii, stiffnesses,
+  // damping ratio, elastic force, Coulomb and rolling limits, the spring before the step.
+  std::uint32_t pair[kPairBatch], i[kPairBatch], j[kPairBatch];
+  alignas(64) double dx[kPairBatch], dy[kPairBatch], dz[kPairBatch], dist[kPairBatch], ri[kPairBatch], rj[kPairBatch];
+  alignas(64) double sn[kPairBatch], st[kPairBatch], zeta[kPairBatch], tangential_damping[kPairBatch];
+  alignas(64) double elastic[kPairBatch], limit[kPairBatch], rolling_limit[kPairBatch], rolls[kPairBatch];
+  // Out: the force on i, the torques of the tangential force on i and j, the rolling torque on i
+  // (applied where `rolls`), the spring after the step (in place of the one before).
+  alignas(64) double fx[kPairBatch], fy[kPairBatch], fz[kPairBatch];
+  alignas(64) double tix[kPairBatch], tiy[kPairBatch], tiz[kPairBatch], tjx[kPairBatch], tjy[kPairBatch], tjz[kPairBatch];
+  alignas(64) double rx[kPairBatch], ry[kPairBatch], rz[kPairBatch];
+  alignas(64) double sx[kPairBatch], sy[kPairBatch], sz[kPairBatch];
+};
+// One per thread (OpenMP's threads persist), so engines on different threads never share one.
+thread_local PairBatch pair_batch;
 
 }  // namespace
 
@@ -502,123 +527,194 @@ void Engine::pair_forces() {
   double* tz = thread == 0 ? p_.tz.data() : buffer.data() + 5 * n;
   double worst = 0.0;
   std::size_t worst_pair = 0;
-#pragma omp for schedule(static)
-  for (long kk = 0; kk < pair_count; ++kk) {
-    const std::size_t k = static_cast<std::size_t>(kk);
-    Contact& c = pairs_[k];
-    const std::size_t i = c.i, j = c.j;
-    if (p_.frozen[i] & p_.frozen[j]) continue;  // neither moves: nothing changes, the history is kept
-    const double dx = p_.x[j] - p_.x[i], dz = p_.z[j] - p_.z[i];
-    double dy = p_.y[j] - p_.y[i];
-    if (periodic) dy = dy > half_period ? dy - period : dy < -half_period ? dy + period : dy;  // as wrap_dy
-    const double ri = p_.radius[i], rj = p_.radius[j];
-    const double sum = ri + rj;
-    const double dist2 = dx * dx + dy * dy + dz * dz;
-    if (dist2 >= sum * sum && !c.attached) {
+  // This thread's share of the list, cut as OpenMP's static schedule cuts it.
+  const long share = pair_count / threads, extra = pair_count % threads;
+  const long first = thread * share + std::min<long>(thread, extra);
+  const long last = first + share + (thread < extra ? 1 : 0);
+  PairBatch& b = pair_batch;
+  const unsigned char* frozen = p_.frozen.data();
+  const double *px = p_.x.data(), *py = p_.y.data(), *pz = p_.z.data(), *radius = p_.radius.data();
+  const double *inverse_mass = p_.inverse_mass.data(), *inverse_inertia = p_.inverse_inertia.data();
+  const double *ux = ux_.data(), *uy = uy_.data(), *uz = uz_.data(), *ox = ox_.data(), *oy = oy_.data(), *oz = oz_.data();
+  const double *vx = p_.vx.data(), *vy = p_.vy.data(), *vz = p_.vz.data(), *wx = p_.wx.data(), *wy = p_.wy.data(), *wz = p_.wz.data();
+  for (long next = first; next < last;) {
+    // Pass 1: the touching (or JKR-attached) pairs of the next stretch of the list, up to a batch.
+    int count = 0;
+    for (; next < last && count < kPairBatch; ++next) {
+      const std::size_t k = static_cast<std::size_t>(next);
+      Contact& c = pairs_[k];
+      const std::size_t i = c.i, j = c.j;
+      const double dx = px[j] - px[i], dz = pz[j] - pz[i];
+      double dy = py[j] - py[i];
+      if (periodic) dy = dy > half_period ? dy - period : dy < -half_period ? dy + period : dy;  // as wrap_dy
+      const double sum = radius[i] + radius[j];
+      const double dist2 = dx * dx + dy * dy + dz * dz;
+      // Pairs of two frozen particles are skipped, their history kept.
+      const bool moves = (frozen[i] & frozen[j]) == 0;
+      const bool near = !(dist2 >= sum * sum) | c.attached;
+      b.pair[count] = static_cast<std::uint32_t>(k);
+      b.dx[count] = dx; b.dy[count] = dy; b.dz[count] = dz; b.dist[count] = dist2;
+      count += moves & near;
       // Apart: forget the spring (written only when there is one, to spare the memory traffic of
-      // the many listed pairs that never touch).
-      if (c.sx != 0.0 || c.sy != 0.0 || c.sz != 0.0) c.sx = c.sy = c.sz = 0.0;
-      continue;
+      // the many listed pairs that never touch). Tested on the bits, so that the compiler makes one
+      // rarely taken branch of it instead of one that follows whether the pair touches (the sign
+      // bit is shifted out: -0 counts as no spring, as it would for c.sx != 0.0).
+      const bool spring = ((std::bit_cast<std::uint64_t>(c.sx) | std::bit_cast<std::uint64_t>(c.sy) | std::bit_cast<std::uint64_t>(c.sz)) << 1) != 0;
+      if (__builtin_expect(moves & !near & spring, 0)) c.sx = c.sy = c.sz = 0.0;
     }
-    const PairModel& m = model(p_.material[i], p_.material[j]);
-    const bool cohesive = m.gamma > 0.0;
-    if (p_.frozen[i] != p_.frozen[j] && wake_speed > 0.0) {
-      // A moving or pressing particle touches a resting one: wake it (only ever set to 1, so
-      // threads agree).
-      const std::size_t a = p_.frozen[i] ? j : i;
-      const double v2 = ux_[a] * ux_[a] + uy_[a] * uy_[a] + uz_[a] * uz_[a];
-      const double pressed = sum - std::sqrt(dist2);
-      if (v2 > wake_speed * wake_speed || pressed > wake_overlap_ratio * std::min(ri, rj)) {
-        std::atomic_ref<unsigned char>(wake_[a == i ? j : i]).store(1, std::memory_order_relaxed);
+    // Pass 2: cohesion, tear-off, waking, crushing, the worst overlap; what the forces need.
+    int kept = 0;
+    for (int q = 0; q < count; ++q) {
+      const std::size_t k = b.pair[q];
+      Contact& c = pairs_[k];
+      const std::size_t i = c.i, j = c.j;
+      const double ri = radius[i], rj = radius[j];
+      const double sum = ri + rj, dist2 = b.dist[q];
+      const PairModel& m = model(p_.material[i], p_.material[j]);
+      const bool cohesive = m.gamma > 0.0;
+      if (frozen[i] != frozen[j] && wake_speed > 0.0) {
+        // A moving or pressing particle touches a resting one: wake it (only ever set to 1, so
+        // threads agree).
+        const std::size_t a = frozen[i] ? j : i;
+        const double v2 = ux[a] * ux[a] + uy[a] * uy[a] + uz[a] * uz[a];
+        const double pressed = sum - std::sqrt(dist2);
+        if (v2 > wake_speed * wake_speed || pressed > wake_overlap_ratio * std::min(ri, rj)) {
+          std::atomic_ref<unsigned char>(wake_[a == i ? j : i]).store(1, std::memory_order_relaxed);
+        }
       }
-    }
-    const double dist = std::sqrt(dist2);
-    const double overlap = sum - dist;
-    const double r_star = ri * rj / sum;
-    double elastic = 0.0, contact_radius = 0.0, pull_off = 0.0;
-    if (cohesive) {
-      if (overlap >= 0.0) c.attached = true;
-      if (overlap < -static_cast<double>(c.tear_off)) {
-        c.attached = false;
-        c.sx = c.sy = c.sz = 0.0;
-        c.radius = 0.0;
+      const double dist = std::sqrt(dist2);
+      const double overlap = sum - dist;
+      const double r_star = ri * rj / sum;
+      double elastic = 0.0, contact_radius = 0.0, pull_off = 0.0;
+      if (cohesive) {
+        if (overlap >= 0.0) c.attached = true;
+        if (overlap < -static_cast<double>(c.tear_off)) {
+          c.attached = false;
+          c.sx = c.sy = c.sz = 0.0;
+          c.radius = 0.0;
+          continue;
+        }
+        contact_radius = jkr_contact_radius_fast(overlap, r_star, m.jkr, c.radius);
+        c.radius = contact_radius;
+        elastic = jkr_force_fast(contact_radius, r_star, m.jkr);
+        pull_off = jkr_pull_off_force(r_star, m.gamma);
+      } else {
+        contact_radius = std::sqrt(r_star * overlap);
+        elastic = 4.0 / 3.0 * m.e_star * contact_radius * overlap;  // = 4/3 E* sqrt(R*) delta^1.5
+      }
+      // Overlap relative to the smaller radius, divided out only for a new worst.
+      const double r_small = std::min(ri, rj);
+      if (remove_crushed && overlap > crush_ratio * r_small) {
+        std::atomic_ref<unsigned char>(crushed_[ri < rj ? i : j]).store(1, std::memory_order_relaxed);
         continue;
       }
-      contact_radius = jkr_contact_radius_fast(overlap, r_star, m.jkr, c.radius);
-      c.radius = contact_radius;
-      elastic = jkr_force_fast(contact_radius, r_star, m.jkr);
-      pull_off = jkr_pull_off_force(r_star, m.gamma);
-    } else {
-      contact_radius = std::sqrt(r_star * overlap);
-      elastic = 4.0 / 3.0 * m.e_star * contact_radius * overlap;  // = 4/3 E* sqrt(R*) delta^1.5
+      if (overlap > worst * r_small) {
+        worst = overlap / r_small;
+        worst_pair = k;
+      }
+      // Coulomb limit on the adhesive contact's effective load |F_JKR + 2 F_po| (never negative).
+      const double load = cohesive ? std::abs(elastic + 2.0 * pull_off) : std::max(elastic, 0.0);
+      b.pair[kept] = static_cast<std::uint32_t>(k);
+      b.i[kept] = c.i; b.j[kept] = c.j;
+      b.dx[kept] = b.dx[q]; b.dy[kept] = b.dy[q]; b.dz[kept] = b.dz[q]; b.dist[kept] = dist;
+      b.ri[kept] = ri; b.rj[kept] = rj;
+      b.sn[kept] = 2.0 * m.e_star * contact_radius;
+      b.st[kept] = 8.0 * m.g_star * contact_radius;
+      b.zeta[kept] = m.zeta;
+      b.tangential_damping[kept] = m.tangential_damping_factor;
+      b.elastic[kept] = elastic;
+      b.limit[kept] = m.friction * load;
+      b.rolls[kept] = m.rolling > 0.0 ? 1.0 : 0.0;
+      b.rolling_limit[kept] = m.rolling * r_star * load;
+      b.sx[kept] = c.sx; b.sy[kept] = c.sy; b.sz[kept] = c.sz;
+      ++kept;
     }
-    // Overlap relative to the smaller radius, divided out only for a new worst.
-    const double r_small = std::min(ri, rj);
-    if (remove_crushed && overlap > crush_ratio * r_small) {
-      std::atomic_ref<unsigned char>(crushed_[ri < rj ? i : j]).store(1, std::memory_order_relaxed);
-      continue;
+    // Pass 3, vectorised: the forces of the batch, without branches.
+#pragma omp simd
+    for (int q = 0; q < kept; ++q) {
+      const std::uint32_t i = b.i[q], j = b.j[q];
+      const double ri = b.ri[q], rj = b.rj[q];
+      const double inverse_dist = 1.0 / b.dist[q];
+      const double nx = b.dx[q] * inverse_dist, ny = b.dy[q] * inverse_dist, nz = b.dz[q] * inverse_dist;
+      const double m_star = 1.0 / (inverse_mass[i] + inverse_mass[j]);
+      // Velocity of i's surface relative to j's at the contact point.
+      const double vrx = ux[i] - ux[j] + (oy[i] * ri + oy[j] * rj) * nz - (oz[i] * ri + oz[j] * rj) * ny;
+      const double vry = uy[i] - uy[j] + (oz[i] * ri + oz[j] * rj) * nx - (ox[i] * ri + ox[j] * rj) * nz;
+      const double vrz = uz[i] - uz[j] + (ox[i] * ri + ox[j] * rj) * ny - (oy[i] * ri + oy[j] * rj) * nx;
+      const double vn = vrx * nx + vry * ny + vrz * nz;  // > 0 while approaching
+      const double cn = damping_coefficient(b.zeta[q], b.sn[q], m_star);
+      const double ct = cn * b.tangential_damping[q];
+      const double normal = b.elastic[q] + cn * vn;  // along -n on i
+      // The slip over the step from the half-step velocities (p_.v* hold them while forces are
+      // computed). They belong to the midpoint of the step, so the synchronised scheme measures
+      // the slip about the mid-step normal, which lags the new one by half a step's turn (to
+      // first order; its length differs from 1 by O(dt^2)). Plain velocity Verlet takes the new
+      // normal, and a small sphere rolling between large ones then gains a spurious slip of order
+      // omega r |dn| per step that wedges it in (Vyas et al. 2025; a test).
+      double mx = nx, my = ny, mz = nz;
+      if (sync) {
+        const double gx = vx[j] - vx[i], gy = vy[j] - vy[i], gz = vz[j] - vz[i];
+        const double gn = gx * nx + gy * ny + gz * nz, turn = 0.5 * dt * inverse_dist;
+        mx -= turn * (gx - gn * nx); my -= turn * (gy - gn * ny); mz -= turn * (gz - gn * nz);
+      }
+      const double hx = vx[i] - vx[j] + (wy[i] * ri + wy[j] * rj) * mz - (wz[i] * ri + wz[j] * rj) * my;
+      const double hy = vy[i] - vy[j] + (wz[i] * ri + wz[j] * rj) * mx - (wx[i] * ri + wx[j] * rj) * mz;
+      const double hz = vz[i] - vz[j] + (wx[i] * ri + wx[j] * rj) * my - (wy[i] * ri + wy[j] * rj) * mx;
+      const double hm = hx * mx + hy * my + hz * mz;
+      double slip_x = (hx - hm * mx) * dt, slip_y = (hy - hm * my) * dt, slip_z = (hz - hm * mz) * dt;
+      if (sync) {  // into the new tangent plane
+        const double slip_n = slip_x * nx + slip_y * ny + slip_z * nz;
+        slip_x -= slip_n * nx; slip_y -= slip_n * ny; slip_z -= slip_n * nz;
+      }
+      // The tangential force: the spring turned into the current tangent plane keeping its length,
+      // stretched by the slip, the force -k s - c vt held to the Coulomb limit and the spring then
+      // shortened to match. Selects in place of branches (x * 1.0 is x, bit for bit).
+      double sx = b.sx[q], sy = b.sy[q], sz = b.sz[q];
+      const double old = sx * sx + sy * sy + sz * sz;
+      const double sdn = sx * nx + sy * ny + sz * nz;
+      sx -= sdn * nx; sy -= sdn * ny; sz -= sdn * nz;
+      const double now = sx * sx + sy * sy + sz * sz;
+      const double keep = now > 0.0 ? std::sqrt(old / now) : 1.0;
+      sx *= keep; sy *= keep; sz *= keep;
+      sx += slip_x; sy += slip_y; sz += slip_z;
+      const double st = b.st[q], limit = b.limit[q];
+      const double vtx = vrx - vn * nx, vty = vry - vn * ny, vtz = vrz - vn * nz;
+      double ftx = -st * sx - ct * vtx, fty = -st * sy - ct * vty, ftz = -st * sz - ct * vtz;
+      const double f2 = ftx * ftx + fty * fty + ftz * ftz;
+      const bool slides = f2 > limit * limit;
+      const double cut = slides ? limit / std::sqrt(f2) : 1.0;
+      ftx *= cut; fty *= cut; ftz *= cut;
+      const bool shorten = slides && st > 0.0;
+      const double compliance = -1.0 / st;
+      b.sx[q] = shorten ? ftx * compliance : sx;
+      b.sy[q] = shorten ? fty * compliance : sy;
+      b.sz[q] = shorten ? ftz * compliance : sz;
+      b.fx[q] = -normal * nx + ftx; b.fy[q] = -normal * ny + fty; b.fz[q] = -normal * nz + ftz;
+      // Torques of the tangential force about each centre: r_i n x F_t and r_j n x F_t.
+      const double cx = ny * ftz - nz * fty, cy = nz * ftx - nx * ftz, cz = nx * fty - ny * ftx;
+      b.tix[q] = ri * cx; b.tiy[q] = ri * cy; b.tiz[q] = ri * cz;
+      b.tjx[q] = rj * cx; b.tjy[q] = rj * cy; b.tjz[q] = rj * cz;
+      // Constant rolling torque against the relative rotation, capped so that it cannot reverse it
+      // within one step (which would make it chatter).
+      const double rwx = ox[i] - ox[j], rwy = oy[i] - oy[j], rwz = oz[i] - oz[j];
+      const double w = std::sqrt(rwx * rwx + rwy * rwy + rwz * rwz);
+      const double cap = w / (dt * (inverse_inertia[i] + inverse_inertia[j]));
+      const double torque = std::min(b.rolling_limit[q], cap) / w;
+      b.rolls[q] = b.rolls[q] > 0.0 && w > 0.0 ? 1.0 : 0.0;
+      b.rx[q] = torque * rwx; b.ry[q] = torque * rwy; b.rz[q] = torque * rwz;
     }
-    if (overlap > worst * r_small) {
-      worst = overlap / r_small;
-      worst_pair = k;
-    }
-    const double inverse_dist = 1.0 / dist;
-    const double nx = dx * inverse_dist, ny = dy * inverse_dist, nz = dz * inverse_dist;
-    const double m_star = 1.0 / (p_.inverse_mass[i] + p_.inverse_mass[j]);
-    // Velocity of i's surface relative to j's at the contact point.
-    const double vrx = ux_[i] - ux_[j] + (oy_[i] * ri + oy_[j] * rj) * nz - (oz_[i] * ri + oz_[j] * rj) * ny;
-    const double vry = uy_[i] - uy_[j] + (oz_[i] * ri + oz_[j] * rj) * nx - (ox_[i] * ri + ox_[j] * rj) * nz;
-    const double vrz = uz_[i] - uz_[j] + (ox_[i] * ri + ox_[j] * rj) * ny - (oy_[i] * ri + oy_[j] * rj) * nx;
-    const double vn = vrx * nx + vry * ny + vrz * nz;  // > 0 while approaching
-    const double sn = 2.0 * m.e_star * contact_radius;
-    const double st = 8.0 * m.g_star * contact_radius;
-    const double cn = damping_coefficient(m.zeta, sn, m_star);
-    const double ct = cn * m.tangential_damping_factor;
-    const double normal = elastic + cn * vn;  // along -n on i
-    // Coulomb limit on the adhesive contact's effective load |F_JKR + 2 F_po| (never negative).
-    const double load = cohesive ? std::abs(elastic + 2.0 * pull_off) : std::max(elastic, 0.0);
-    // The slip over the step from the half-step velocities (p_.v* hold them while forces are
-    // computed). They belong to the midpoint of the step, so the synchronised scheme measures the
-    // slip about the mid-step normal, which lags the new one by half a step's turn (to first
-    // order; its length differs from 1 by O(dt^2)). Plain velocity Verlet takes the new normal,
-    // and a small sphere rolling between large ones then gains a spurious slip of order
-    // omega r |dn| per step that wedges it in (Vyas et al. 2025; a test).
-    double mx = nx, my = ny, mz = nz;
-    if (sync) {
-      const double gx = p_.vx[j] - p_.vx[i], gy = p_.vy[j] - p_.vy[i], gz = p_.vz[j] - p_.vz[i];
-      const double gn = gx * nx + gy * ny + gz * nz, turn = 0.5 * dt * inverse_dist;
-      mx -= turn * (gx - gn * nx); my -= turn * (gy - gn * ny); mz -= turn * (gz - gn * nz);
-    }
-    const double hx = p_.vx[i] - p_.vx[j] + (p_.wy[i] * ri + p_.wy[j] * rj) * mz - (p_.wz[i] * ri + p_.wz[j] * rj) * my;
-    const double hy = p_.vy[i] - p_.vy[j] + (p_.wz[i] * ri + p_.wz[j] * rj) * mx - (p_.wx[i] * ri + p_.wx[j] * rj) * mz;
-    const double hz = p_.vz[i] - p_.vz[j] + (p_.wx[i] * ri + p_.wx[j] * rj) * my - (p_.wy[i] * ri + p_.wy[j] * rj) * mx;
-    const double hm = hx * mx + hy * my + hz * mz;
-    double slip_x = (hx - hm * mx) * dt, slip_y = (hy - hm * my) * dt, slip_z = (hz - hm * mz) * dt;
-    if (sync) {  // into the new tangent plane
-      const double slip_n = slip_x * nx + slip_y * ny + slip_z * nz;
-      slip_x -= slip_n * nx; slip_y -= slip_n * ny; slip_z -= slip_n * nz;
-    }
-    double sx = c.sx, sy = c.sy, sz = c.sz;  // locals: the compiler need not fear aliasing with the force arrays
-    const auto [ftx, fty, ftz] = tangential_force(sx, sy, sz, nx, ny, nz, slip_x, slip_y, slip_z,
-                                                  vrx - vn * nx, vry - vn * ny, vrz - vn * nz, st, ct, m.friction * load);
-    c.sx = sx; c.sy = sy; c.sz = sz;
-    const double fxc = -normal * nx + ftx, fyc = -normal * ny + fty, fzc = -normal * nz + ftz;
-    fx[i] += fxc; fy[i] += fyc; fz[i] += fzc;
-    fx[j] -= fxc; fy[j] -= fyc; fz[j] -= fzc;
-    // Torques of the tangential force about each centre: r_i n x F_t and r_j n x F_t.
-    const double cx = ny * ftz - nz * fty, cy = nz * ftx - nx * ftz, cz = nx * fty - ny * ftx;
-    tx[i] += ri * cx; ty[i] += ri * cy; tz[i] += ri * cz;
-    tx[j] += rj * cx; ty[j] += rj * cy; tz[j] += rj * cz;
-    // Constant rolling torque against the relative rotation, capped so that it cannot reverse it
-    // within one step (which would make it chatter).
-    if (m.rolling > 0.0) {
-      const double wx = ox_[i] - ox_[j], wy = oy_[i] - oy_[j], wz = oz_[i] - oz_[j];
-      const double w = std::sqrt(wx * wx + wy * wy + wz * wz);
-      if (w > 0.0) {
-        const double cap = w / (dt * (p_.inverse_inertia[i] + p_.inverse_inertia[j]));
-        const double torque = std::min(m.rolling * r_star * load, cap) / w;
-        tx[i] -= torque * wx; ty[i] -= torque * wy; tz[i] -= torque * wz;
-        tx[j] += torque * wx; ty[j] += torque * wy; tz[j] += torque * wz;
+    // Pass 4: into the particles' sums, pair after pair.
+    for (int q = 0; q < kept; ++q) {
+      Contact& c = pairs_[b.pair[q]];
+      c.sx = b.sx[q]; c.sy = b.sy[q]; c.sz = b.sz[q];
+      const std::size_t i = b.i[q], j = b.j[q];
+      fx[i] += b.fx[q]; fy[i] += b.fy[q]; fz[i] += b.fz[q];
+      fx[j] -= b.fx[q]; fy[j] -= b.fy[q]; fz[j] -= b.fz[q];
+      tx[i] += b.tix[q]; ty[i] += b.tiy[q]; tz[i] += b.tiz[q];
+      tx[j] += b.tjx[q]; ty[j] += b.tjy[q]; tz[j] += b.tjz[q];
+      if (b.rolls[q] != 0.0) {
+        tx[i] -= b.rx[q]; ty[i] -= b.ry[q]; tz[i] -= b.rz[q];
+        tx[j] += b.rx[q]; ty[j] += b.ry[q]; tz[j] += b.rz[q];
       }
     }
   }
