@@ -204,6 +204,7 @@ void Engine::remove_outside() {
     renumbered.push_back(moved);
   }
   pairs_.swap(renumbered);
+  pair_cut_.clear();
   crushed_.clear();
 }
 
@@ -440,6 +441,7 @@ void Engine::build_neighbours() {
     if (k < pairs_.size() && pairs_[k].i == c.i && pairs_[k].j == c.j) c = pairs_[k];
   }
   pairs_.swap(found);
+  pair_cut_.clear();
   built_x_ = p_.x;
   built_y_ = p_.y;
   built_z_ = p_.z;
@@ -496,15 +498,76 @@ void Engine::build_wall_candidates() {
   timings_.neighbour_s += seconds_since(start);
 }
 
+void Engine::cut_pairs() {
+  const std::size_t threads = static_cast<std::size_t>(std::max(1, settings_.threads)), count = pairs_.size(), n = p_.size();
+  pair_cut_.assign(threads + 1, count);
+  owner_cut_.assign(threads + 1, n);
+  pair_cut_[0] = owner_cut_[0] = 0;
+  if (threads == 1) return;
+  // The work a particle brings, estimated from the positions at the last build (kept in restarts,
+  // so a continued run cuts where the first did): ~3 for its own loops (body forces, walls,
+  // integration), ~1 for each listed pair it is the i of (the distance test) and ~4 more for one
+  // that touches (the forces); shares from the poured bed's profile.
+  const bool built = built_x_.size() == n;
+  auto work = [&](const Contact& c) -> long {
+    if (!built) return 1;
+    const double dx = built_x_[c.j] - built_x_[c.i], dy = wrap_dy(built_y_[c.j] - built_y_[c.i]), dz = built_z_[c.j] - built_z_[c.i];
+    const double sum = p_.radius[c.i] + p_.radius[c.j];
+    return dx * dx + dy * dy + dz * dz < sum * sum ? 5 : 1;
+  };
+  long total = 3 * static_cast<long>(n);
+  for (const Contact& c : pairs_) total += work(c);
+  // Cut at shares of the work between particles (the list is in i order, so each thread's pairs
+  // then have their i among its particles). A pair whose j another thread owns costs its thread
+  // far more: j's data comes from the other core's cache (~16 listed pairs' worth, measured on the
+  // bed with 2 threads). So cut at equal shares first, count each thread's pairs across its end,
+  // and cut again with that cost added to its share.
+  std::vector<long> across(threads, 0);
+  for (int pass = 0; pass < 2; ++pass) {
+    long extra_total = 0;
+    for (const long a : across) extra_total += a;
+    std::size_t t = 1, k = 0;
+    long done = 0, extra_before = across[0];  // the extra cost of the threads before the next cut
+    auto target = [&](std::size_t cut) { return (total + extra_total) * static_cast<long>(cut) / static_cast<long>(threads) - extra_before; };
+    for (std::size_t i = 0; i < n && t < threads; ++i) {
+      for (; t < threads && done >= target(t); ++t) {
+        owner_cut_[t] = i;
+        pair_cut_[t] = k;
+        extra_before += across[t];
+      }
+      done += 3;
+      for (; k < count && pairs_[k].i == i; ++k) done += work(pairs_[k]);
+    }
+    for (std::size_t u = t; u < threads; ++u) {
+      owner_cut_[u] = n;
+      pair_cut_[u] = count;
+    }
+    constexpr long kAcrossCost = 3;
+    for (std::size_t u = 0; u < threads; ++u) {
+      across[u] = 0;
+      for (std::size_t q = pair_cut_[u]; q < pair_cut_[u + 1]; ++q) across[u] += pairs_[q].j >= owner_cut_[u + 1] ? kAcrossCost : 0;
+    }
+  }
+}
+
+std::pair<long, long> Engine::owned_particles(int thread, int threads) const {
+  const std::size_t n = p_.size(), t = static_cast<std::size_t>(thread);
+  if (owner_cut_.size() == static_cast<std::size_t>(threads) + 1 && owner_cut_.back() == n) {
+    return {static_cast<long>(owner_cut_[t]), static_cast<long>(owner_cut_[t + 1])};
+  }
+  const long count = static_cast<long>(n);
+  return {count * thread / threads, count * (thread + 1) / threads};
+}
+
 void Engine::pair_forces() {
   const double dt = settings_.time_step;
   const bool sync = settings_.integrator == Integrator::Synchronized;
   const int threads = std::max(1, settings_.threads);
   const std::size_t n = p_.size();
-  thread_forces_.resize(static_cast<std::size_t>(threads));
+  if (pair_cut_.size() != static_cast<std::size_t>(threads) + 1) cut_pairs();
+  spills_.resize(static_cast<std::size_t>(threads));
   std::vector<double> worst_of(static_cast<std::size_t>(threads), 0.0);
   std::vector<std::size_t> worst_pair_of(static_cast<std::size_t>(threads), 0);
-  const long pair_count = static_cast<long>(pairs_.size());
   wake_.assign(n, 0);
   if (settings_.remove_crushed && crushed_.size() != n) crushed_.assign(n, 0);
   // Settings in locals: the force stores might alias them, which would reload them for every pair.
@@ -515,22 +578,17 @@ void Engine::pair_forces() {
   const double wake_overlap_ratio = settings_.wake_overlap_ratio;
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
-  const int thread = omp_get_thread_num();
-  // Thread 0 adds into the particle arrays directly; the others into their own buffers.
-  std::vector<double>& buffer = thread_forces_[static_cast<std::size_t>(thread)];
-  if (thread > 0) buffer.assign(6 * n, 0.0);
-  double* fx = thread == 0 ? p_.fx.data() : buffer.data();
-  double* fy = thread == 0 ? p_.fy.data() : buffer.data() + n;
-  double* fz = thread == 0 ? p_.fz.data() : buffer.data() + 2 * n;
-  double* tx = thread == 0 ? p_.tx.data() : buffer.data() + 3 * n;
-  double* ty = thread == 0 ? p_.ty.data() : buffer.data() + 4 * n;
-  double* tz = thread == 0 ? p_.tz.data() : buffer.data() + 5 * n;
+  const std::size_t thread = static_cast<std::size_t>(omp_get_thread_num());
+  // Each thread adds into the particle arrays directly for the particles it owns (its pairs' i
+  // all are) and keeps what it adds to others in its spill list, added in afterwards.
+  double *fx = p_.fx.data(), *fy = p_.fy.data(), *fz = p_.fz.data();
+  double *tx = p_.tx.data(), *ty = p_.ty.data(), *tz = p_.tz.data();
+  std::vector<Spill>& spill = spills_[thread].items;
+  spill.clear();
+  const std::uint32_t owned_end = static_cast<std::uint32_t>(owner_cut_[thread + 1]);
   double worst = 0.0;
   std::size_t worst_pair = 0;
-  // This thread's share of the list, cut as OpenMP's static schedule cuts it.
-  const long share = pair_count / threads, extra = pair_count % threads;
-  const long first = thread * share + std::min<long>(thread, extra);
-  const long last = first + share + (thread < extra ? 1 : 0);
+  const long first = static_cast<long>(pair_cut_[thread]), last = static_cast<long>(pair_cut_[thread + 1]);
   PairBatch& b = pair_batch;
   const unsigned char* frozen = p_.frozen.data();
   const double *px = p_.x.data(), *py = p_.y.data(), *pz = p_.z.data(), *radius = p_.radius.data();
@@ -708,13 +766,17 @@ void Engine::pair_forces() {
       Contact& c = pairs_[b.pair[q]];
       c.sx = b.sx[q]; c.sy = b.sy[q]; c.sz = b.sz[q];
       const std::size_t i = b.i[q], j = b.j[q];
+      const bool rolls = b.rolls[q] != 0.0;
       fx[i] += b.fx[q]; fy[i] += b.fy[q]; fz[i] += b.fz[q];
-      fx[j] -= b.fx[q]; fy[j] -= b.fy[q]; fz[j] -= b.fz[q];
       tx[i] += b.tix[q]; ty[i] += b.tiy[q]; tz[i] += b.tiz[q];
-      tx[j] += b.tjx[q]; ty[j] += b.tjy[q]; tz[j] += b.tjz[q];
-      if (b.rolls[q] != 0.0) {
-        tx[i] -= b.rx[q]; ty[i] -= b.ry[q]; tz[i] -= b.rz[q];
-        tx[j] += b.rx[q]; ty[j] += b.ry[q]; tz[j] += b.rz[q];
+      if (rolls) { tx[i] -= b.rx[q]; ty[i] -= b.ry[q]; tz[i] -= b.rz[q]; }
+      if (j < owned_end) {
+        fx[j] -= b.fx[q]; fy[j] -= b.fy[q]; fz[j] -= b.fz[q];
+        tx[j] += b.tjx[q]; ty[j] += b.tjy[q]; tz[j] += b.tjz[q];
+        if (rolls) { tx[j] += b.rx[q]; ty[j] += b.ry[q]; tz[j] += b.rz[q]; }
+      } else {
+        spill.push_back({static_cast<std::uint32_t>(j), rolls, {b.fx[q], b.fy[q], b.fz[q]}, {b.tjx[q], b.tjy[q], b.tjz[q]},
+                         {b.rx[q], b.ry[q], b.rz[q]}});
       }
     }
   }
@@ -724,15 +786,13 @@ void Engine::pair_forces() {
   for (std::size_t i = 0; i < n; ++i) {
     if (wake_[i]) p_.frozen[i] = 0;
   }
-  // Add the other threads' sums in a fixed order (the same for every run with this many threads).
-  for (int t = 1; t < threads; ++t) {
-    const double* b = thread_forces_[static_cast<std::size_t>(t)].data();
-    const long count = static_cast<long>(n);
-#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
-    for (long ii = 0; ii < count; ++ii) {
-      const std::size_t i = static_cast<std::size_t>(ii);
-      p_.fx[i] += b[i]; p_.fy[i] += b[n + i]; p_.fz[i] += b[2 * n + i];
-      p_.tx[i] += b[3 * n + i]; p_.ty[i] += b[4 * n + i]; p_.tz[i] += b[5 * n + i];
+  // What the threads added to particles not their own, thread after thread, pair after pair (the
+  // same order for every run with this many threads).
+  for (const auto& list : spills_) {
+    for (const Spill& e : list.items) {
+      p_.fx[e.j] -= e.force[0]; p_.fy[e.j] -= e.force[1]; p_.fz[e.j] -= e.force[2];
+      p_.tx[e.j] += e.torque[0]; p_.ty[e.j] += e.torque[1]; p_.tz[e.j] += e.torque[2];
+      if (e.rolls) { p_.tx[e.j] += e.rolling[0]; p_.ty[e.j] += e.rolling[1]; p_.tz[e.j] += e.rolling[2]; }
     }
   }
   double worst = 0.0;
@@ -760,19 +820,23 @@ void Engine::wall_forces() {
   const bool remove_crushed = settings_.remove_crushed;
   const double crush_ratio = settings_.crush_overlap_ratio, max_overlap_ratio = settings_.max_overlap_ratio;
   std::string failure;
-  // One team for all walls (a scene may have dozens); the walls' loops share it, each ending in a
-  // barrier, since a particle may touch two walls.
-#pragma omp parallel num_threads(std::max(1, settings_.threads)) if (settings_.threads > 1)
+  // One team for all walls (a scene may have dozens); each thread takes the candidates among the
+  // particles it owns (see owned_particles), so that a particle touching two walls is one
+  // thread's and the walls need no barrier between them.
+  const int threads = std::max(1, settings_.threads);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+  const auto [own_begin, own_end] = owned_particles(omp_get_thread_num(), threads);
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const Wall& wall = walls_[w];
     const Vec3 wall_velocity = wall.motion().speed(time_);
     const Vec3 wall_half = wall.motion().speed(time_ - 0.5 * dt);  // for the slip over the step
     const Vec3 wall_origin = wall.origin_at(time_), wall_origin_half = wall.origin_at(time_ - half_dt);
     auto& states = wall_states_[w];
-    const auto& candidates = wall_candidates_[w];
-    const long count = static_cast<long>(candidates.size());
-#pragma omp for schedule(static)
-    for (long kk = 0; kk < count; ++kk) {
+    const auto& candidates = wall_candidates_[w];  // in particle order
+    const long first = std::lower_bound(candidates.begin(), candidates.end(), static_cast<std::uint32_t>(own_begin)) - candidates.begin();
+    const long last = std::lower_bound(candidates.begin(), candidates.end(), static_cast<std::uint32_t>(own_end)) - candidates.begin();
+    for (long kk = first; kk < last; ++kk) {
       const std::uint32_t i = candidates[static_cast<std::size_t>(kk)];
       if (p_.frozen[i]) continue;
       const PairModel& m = model(p_.material[i], wall.material);
@@ -861,6 +925,7 @@ void Engine::wall_forces() {
       }
     }
   }
+  }
   if (!failure.empty()) throw SimulationError(failure);
   if (settings_.remove_crushed && std::find(crushed_.begin(), crushed_.end(), 1) != crushed_.end()) built_x_.clear();  // remove them next step
 }
@@ -873,12 +938,14 @@ void Engine::compute_forces() {
   const double limit = 0.25 * settings_.skin * settings_.skin;
   if (!rebuild) {
     int moved = 0;
-    const long count = static_cast<long>(n);
-#pragma omp parallel for num_threads(threads) schedule(static) reduction(| : moved) if (threads > 1)
-    for (long ii = 0; ii < count; ++ii) {
+#pragma omp parallel num_threads(threads) reduction(| : moved) if (threads > 1)
+    {
+    const auto [begin, end] = owned_particles(omp_get_thread_num(), threads);
+    for (long ii = begin; ii < end; ++ii) {
       const std::size_t i = static_cast<std::size_t>(ii);
       const double dx = p_.x[i] - built_x_[i], dy = wrap_dy(p_.y[i] - built_y_[i]), dz = p_.z[i] - built_z_[i];
       moved |= dx * dx + dy * dy + dz * dz > limit;
+    }
     }
     rebuild = moved != 0;
   }
@@ -903,14 +970,16 @@ void Engine::compute_forces() {
     build_neighbours();
   }
   const auto start = Clock::now();
-  const std::size_t m = p_.size();
-  const long particles = static_cast<long>(m);
+  if (pair_cut_.size() != static_cast<std::size_t>(threads) + 1) cut_pairs();
   const Vec3 spin = settings_.frame_spin;
   const bool turning = spin.dot(spin) > 0.0, drag = settings_.air_drag;
   // Body forces: gravity; in a turning frame its inertial forces, with the velocities the other
   // forces see; the air's drag.
-#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
-  for (long ii = 0; ii < particles; ++ii) {
+  // Each thread on the particles it owns in the pair loop (see owned_particles).
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+  const auto [begin, end] = owned_particles(omp_get_thread_num(), threads);
+  for (long ii = begin; ii < end; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     p_.fx[i] = p_.mass[i] * settings_.gravity.x;
     p_.fy[i] = p_.mass[i] * settings_.gravity.y;
@@ -937,6 +1006,7 @@ void Engine::compute_forces() {
         p_.fz[i] -= c * uz_[i];
       }
     }
+  }
   }
   pair_forces();
   timings_.contacts_s += seconds_since(start);
@@ -965,7 +1035,6 @@ void Engine::step() {
   const bool sync = settings_.integrator == Integrator::Synchronized;
   ux_.resize(n); uy_.resize(n); uz_.resize(n); ox_.resize(n); oy_.resize(n); oz_.resize(n);
   const int threads = std::max(1, settings_.threads);
-  const long count = static_cast<long>(n);
   // Both loops on raw pointers with selects for the frozen particles, so that they vectorise (over
   // the vectors with branches they did not, and took 13 % of a bed's run without gaining from a
   // second thread). A frozen particle keeps its state; its force-velocities are zero. (Pointers
@@ -974,8 +1043,11 @@ void Engine::step() {
     const StepArrays a = step_arrays();
     const bool periodic = settings_.periodic_y;
     const double low = settings_.period_low_y, high = settings_.period_high_y, length = high - low;
-#pragma omp parallel for simd num_threads(threads) schedule(static) if (threads > 1)
-    for (long i = 0; i < count; ++i) {
+#pragma omp parallel num_threads(threads) if (threads > 1)
+    {
+    const auto [begin, end] = owned_particles(omp_get_thread_num(), threads);
+#pragma omp simd
+    for (long i = begin; i < end; ++i) {
       const bool live = a.frozen[i] == 0;
       // Half a kick of the current forces, the drift, and (synchronised) the velocities the forces
       // of the new positions see: the other half kick with the same forces.
@@ -999,6 +1071,7 @@ void Engine::step() {
       a.oy[i] = live ? nwy + (sync ? sy : 0.0) : 0.0;
       a.oz[i] = live ? nwz + (sync ? sz : 0.0) : 0.0;
     }
+    }
   }
   time_ += dt;
   timings_.integration_s += seconds_since(start);
@@ -1007,9 +1080,11 @@ void Engine::step() {
   {
     // The second half kick with the new forces.
     const StepArrays a = step_arrays();
-    const long after = static_cast<long>(p_.size());
-#pragma omp parallel for simd num_threads(threads) schedule(static) if (threads > 1)
-    for (long i = 0; i < after; ++i) {
+#pragma omp parallel num_threads(threads) if (threads > 1)
+    {
+    const auto [begin, end] = owned_particles(omp_get_thread_num(), threads);
+#pragma omp simd
+    for (long i = begin; i < end; ++i) {
       const bool live = a.frozen[i] == 0;
       const double kick = 0.5 * dt * a.inverse_mass[i], spin = 0.5 * dt * a.inverse_inertia[i];
       a.vx[i] = live ? a.vx[i] + kick * a.fx[i] : a.vx[i];
@@ -1018,6 +1093,7 @@ void Engine::step() {
       a.wx[i] = live ? a.wx[i] + spin * a.tx[i] : a.wx[i];
       a.wy[i] = live ? a.wy[i] + spin * a.ty[i] : a.wy[i];
       a.wz[i] = live ? a.wz[i] + spin * a.tz[i] : a.wz[i];
+    }
     }
   }
   timings_.integration_s += seconds_since(finish);

@@ -170,6 +170,7 @@ void Engine::load_restart(const fs::path& file) {
     pairs_.push_back(c);
   }
   cache_tear_off(pairs_);
+  pair_cut_.clear();
   wall_states_.assign(walls_.size(), {});
   wall_candidates_.assign(walls_.size(), {});
   built_wall_offset_.clear();

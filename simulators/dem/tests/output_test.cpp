@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -23,9 +25,10 @@ std::string fmt_time(double t) {
 }
 
 // A small falling, colliding, cohesive cloud on a vibrating floor: every kind of state is exercised.
-Engine make_scene(int sort_every = 0) {
+Engine make_scene(int sort_every = 0, int threads = 1) {
   EngineSettings settings;
   settings.sort_every = sort_every;
+  settings.threads = threads;
   settings.time_step = 0.1 * rayleigh_time(5e-6, Material{});
   settings.periodic_y = true;
   settings.period_high_y = 2e-4;
@@ -48,15 +51,15 @@ Engine make_scene(int sort_every = 0) {
 
 // Runs the scene 4000 steps straight and 2000 + 2000 through a restart file; they must agree
 // exactly: the same operations in the same order on the same bits.
-void expect_restart_continues_bit_for_bit(int sort_every, const std::string& name) {
+void expect_restart_continues_bit_for_bit(int sort_every, const std::string& name, int threads = 1) {
   const fs::path dir = fs::temp_directory_path() / name;
   fs::create_directories(dir);
-  Engine reference = make_scene(sort_every);
+  Engine reference = make_scene(sort_every, threads);
   reference.run(4000);
-  Engine first = make_scene(sort_every);
+  Engine first = make_scene(sort_every, threads);
   first.run(2000);
   first.save_restart(dir / "state.h5");
-  Engine resumed = make_scene(sort_every);
+  Engine resumed = make_scene(sort_every, threads);
   resumed.load_restart(dir / "state.h5");
   resumed.run(2000);
   const auto& a = reference.particles();
@@ -78,6 +81,33 @@ TEST(Restart, ContinuesBitForBit) { expect_restart_continues_bit_for_bit(0, "ptd
 // With the particles renumbered along the Morton curve at every third neighbour build, a restart
 // still continues bit for bit: the builds, and so the sorts, come at the same steps.
 TEST(Restart, ContinuesBitForBitWithSpatialSorting) { expect_restart_continues_bit_for_bit(3, "ptdoe_restart_sort_test"); }
+
+// On three threads the pair list is cut between them where the work estimated at the last build
+// is shared equally; the restart, written between builds, must cut where the first run did.
+TEST(Restart, ContinuesBitForBitOnThreeThreads) { expect_restart_continues_bit_for_bit(3, "ptdoe_restart_threads_test", 3); }
+
+// Threads own particles and add what they give to another thread's particles afterwards: the
+// cloud on three threads moves as on one, to rounding (the sums come in another order). A force
+// or torque lost or added twice at a cut moves particles by micrometres.
+TEST(Threads, ThreeThreadsMoveTheCloudAsOneDoes) {
+  Engine one = make_scene(1, 1);
+  Engine three = make_scene(1, 3);
+  one.run(12000);
+  three.run(12000);
+  const auto& a = one.particles();
+  const auto& b = three.particles();
+  ASSERT_EQ(a.size(), b.size());
+  double worst = 0.0, worst_spin = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.id[i], b.id[i]);  // the same builds, the same sorts
+    worst = std::max({worst, std::abs(a.x[i] - b.x[i]), std::abs(a.y[i] - b.y[i]), std::abs(a.z[i] - b.z[i])});
+    worst_spin = std::max({worst_spin, std::abs(a.wx[i] - b.wx[i]), std::abs(a.wy[i] - b.wy[i]), std::abs(a.wz[i] - b.wz[i])});
+  }
+  EXPECT_GT(one.diagnostics().contacts, 20u);
+  // The same bounds as for sorting (rounding in the order of the sums, grown over 12 000 steps).
+  EXPECT_LT(worst, 1e-12) << "positions differ by " << worst << " m";
+  EXPECT_LT(worst_spin, 1e-3) << "spins differ by " << worst_spin << " rad/s";
+}
 
 // Renumbering carries every particle's state and every contact's history along: the cloud sorted
 // at every build (while it lands and its contacts hold springs and JKR necks) moves as the

@@ -231,10 +231,29 @@ class Engine {
   std::int64_t next_id_ = 0;
   double reference_energy_ = -1.0;
   std::vector<bool> survivors_;
-  std::vector<std::vector<double>> thread_forces_;
+  // The pair list cut between the threads: thread t takes pairs pair_cut_[t] .. pair_cut_[t + 1]
+  // and owns particles owner_cut_[t] .. owner_cut_[t + 1], every i of its pairs among them
+  // (cut_pairs; cleared when the list changes).
+  std::vector<std::size_t> pair_cut_, owner_cut_;
+  void cut_pairs();
+  // The particles thread `thread` of `threads` works on in every per-particle loop: those it owns
+  // in the pair loop, so that a particle's cache lines stay with one core from loop to loop (a
+  // line fetched from the other core cost ~0.2 us on the 2-core test machine); an even share
+  // while no cut is known. [begin, end).
+  std::pair<long, long> owned_particles(int thread, int threads) const;
+  // What a thread adds to a particle it does not own (a pair's j), in pair order.
+  struct Spill {
+    std::uint32_t j;
+    bool rolls;
+    double force[3], torque[3], rolling[3];
+  };
+  struct alignas(64) SpillList {  // one cache line or more each: the threads append side by side
+    std::vector<Spill> items;
+  };
+  std::vector<SpillList> spills_;
   std::vector<unsigned char> wake_;  // frozen particles touched by a fast one during this step
   std::vector<unsigned char> crushed_;  // particles to remove at the next build (remove_crushed)
-  long crushed_count_ = 0;  // per-thread force and torque sums (6 per particle)
+  long crushed_count_ = 0;  // particles removed for being crushed
   Timings timings_;
 };
 
