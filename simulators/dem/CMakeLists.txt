@@ -8,7 +8,7 @@ target_link_libraries(ptdoe_dem PUBLIC ptdoe::sim PRIVATE Boost::headers fmt::fm
 # sqrt without the errno check, so that the contact loop vectorises (no result changes: errno only).
 target_compile_options(ptdoe_dem PRIVATE -fno-math-errno)
 
-ptdoe_add_test(dem_tests SOURCES tests/contact_test.cpp tests/size_distribution_test.cpp tests/engine_test.cpp tests/packing_test.cpp tests/output_test.cpp LIBS ptdoe::dem)
+ptdoe_add_test(dem_tests SOURCES tests/contact_test.cpp tests/size_distribution_test.cpp tests/engine_test.cpp tests/packing_test.cpp tests/output_test.cpp LIBS ptdoe::dem OpenMP::OpenMP_CXX)
 
 # Benchmark (not a test): the LIGGGHTS baseline bed.
 add_executable(dem_bed_bench bench/bed_bench.cpp)

@@ -519,9 +519,9 @@ void Engine::cut_pairs() {
   for (const Contact& c : pairs_) total += work(c);
   // Cut at shares of the work between particles (the list is in i order, so each thread's pairs
   // then have their i among its particles). A pair whose j another thread owns costs its thread
-  // far more: j's data comes from the other core's cache (~16 listed pairs' worth, measured on the
-  // bed with 2 threads). So cut at equal shares first, count each thread's pairs across its end,
-  // and cut again with that cost added to its share.
+  // more: j's data comes from the other core's cache. Weighted 3 (of 0, 3, 6 and 16 tried, 3
+  // balanced the bed's two threads best): cut at equal shares first, count each thread's pairs
+  // across its end, and cut again with that cost added to its share.
   std::vector<long> across(threads, 0);
   for (int pass = 0; pass < 2; ++pass) {
     long extra_total = 0;
@@ -578,7 +578,10 @@ void Engine::pair_forces() {
   const double wake_overlap_ratio = settings_.wake_overlap_ratio;
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
-  const std::size_t thread = static_cast<std::size_t>(omp_get_thread_num());
+  // Each part of the cut on one thread; a team smaller than asked for (a nested region that runs
+  // on one thread) takes the parts in turn.
+  for (std::size_t thread = static_cast<std::size_t>(omp_get_thread_num()); thread < static_cast<std::size_t>(threads);
+       thread += static_cast<std::size_t>(omp_get_num_threads())) {
   // Each thread adds into the particle arrays directly for the particles it owns (its pairs' i
   // all are) and keeps what it adds to others in its spill list, added in afterwards.
   double *fx = p_.fx.data(), *fy = p_.fy.data(), *fz = p_.fz.data();
@@ -783,6 +786,7 @@ void Engine::pair_forces() {
   worst_of[static_cast<std::size_t>(thread)] = worst;
   worst_pair_of[static_cast<std::size_t>(thread)] = worst_pair;
   }
+  }
   for (std::size_t i = 0; i < n; ++i) {
     if (wake_[i]) p_.frozen[i] = 0;
   }
@@ -826,7 +830,8 @@ void Engine::wall_forces() {
   const int threads = std::max(1, settings_.threads);
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
-  const auto [own_begin, own_end] = owned_particles(omp_get_thread_num(), threads);
+  for (int part = omp_get_thread_num(); part < threads; part += omp_get_num_threads()) {
+  const auto [own_begin, own_end] = owned_particles(part, threads);
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const Wall& wall = walls_[w];
     const Vec3 wall_velocity = wall.motion().speed(time_);
@@ -926,6 +931,7 @@ void Engine::wall_forces() {
     }
   }
   }
+  }
   if (!failure.empty()) throw SimulationError(failure);
   if (settings_.remove_crushed && std::find(crushed_.begin(), crushed_.end(), 1) != crushed_.end()) built_x_.clear();  // remove them next step
 }
@@ -940,11 +946,13 @@ void Engine::compute_forces() {
     int moved = 0;
 #pragma omp parallel num_threads(threads) reduction(| : moved) if (threads > 1)
     {
-    const auto [begin, end] = owned_particles(omp_get_thread_num(), threads);
+    for (int part = omp_get_thread_num(); part < threads; part += omp_get_num_threads()) {
+    const auto [begin, end] = owned_particles(part, threads);
     for (long ii = begin; ii < end; ++ii) {
       const std::size_t i = static_cast<std::size_t>(ii);
       const double dx = p_.x[i] - built_x_[i], dy = wrap_dy(p_.y[i] - built_y_[i]), dz = p_.z[i] - built_z_[i];
       moved |= dx * dx + dy * dy + dz * dz > limit;
+    }
     }
     }
     rebuild = moved != 0;
@@ -978,7 +986,8 @@ void Engine::compute_forces() {
   // Each thread on the particles it owns in the pair loop (see owned_particles).
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
-  const auto [begin, end] = owned_particles(omp_get_thread_num(), threads);
+  for (int part = omp_get_thread_num(); part < threads; part += omp_get_num_threads()) {
+    const auto [begin, end] = owned_particles(part, threads);
   for (long ii = begin; ii < end; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     p_.fx[i] = p_.mass[i] * settings_.gravity.x;
@@ -1006,6 +1015,7 @@ void Engine::compute_forces() {
         p_.fz[i] -= c * uz_[i];
       }
     }
+  }
   }
   }
   pair_forces();
@@ -1045,7 +1055,8 @@ void Engine::step() {
     const double low = settings_.period_low_y, high = settings_.period_high_y, length = high - low;
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
-    const auto [begin, end] = owned_particles(omp_get_thread_num(), threads);
+    for (int part = omp_get_thread_num(); part < threads; part += omp_get_num_threads()) {
+    const auto [begin, end] = owned_particles(part, threads);
 #pragma omp simd
     for (long i = begin; i < end; ++i) {
       const bool live = a.frozen[i] == 0;
@@ -1072,6 +1083,7 @@ void Engine::step() {
       a.oz[i] = live ? nwz + (sync ? sz : 0.0) : 0.0;
     }
     }
+    }
   }
   time_ += dt;
   timings_.integration_s += seconds_since(start);
@@ -1082,7 +1094,8 @@ void Engine::step() {
     const StepArrays a = step_arrays();
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
-    const auto [begin, end] = owned_particles(omp_get_thread_num(), threads);
+    for (int part = omp_get_thread_num(); part < threads; part += omp_get_num_threads()) {
+    const auto [begin, end] = owned_particles(part, threads);
 #pragma omp simd
     for (long i = begin; i < end; ++i) {
       const bool live = a.frozen[i] == 0;
@@ -1093,6 +1106,7 @@ void Engine::step() {
       a.wx[i] = live ? a.wx[i] + spin * a.tx[i] : a.wx[i];
       a.wy[i] = live ? a.wy[i] + spin * a.ty[i] : a.wy[i];
       a.wz[i] = live ? a.wz[i] + spin * a.tz[i] : a.wz[i];
+    }
     }
     }
   }

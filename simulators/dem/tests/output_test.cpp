@@ -8,6 +8,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include "ptdoe/dem/engine.hpp"
 #include "ptdoe/dem/output.hpp"
@@ -107,6 +108,29 @@ TEST(Threads, ThreeThreadsMoveTheCloudAsOneDoes) {
   // The same bounds as for sorting (rounding in the order of the sums, grown over 12 000 steps).
   EXPECT_LT(worst, 1e-12) << "positions differ by " << worst << " m";
   EXPECT_LT(worst_spin, 1e-3) << "spins differ by " << worst_spin << " rad/s";
+}
+
+// Inside another parallel region the engine's regions get a team of one (nested regions off); that
+// thread takes the parts of the cut in turn, and the cloud moves exactly as on three threads.
+TEST(Threads, ARunInsideAParallelRegionTakesEveryPartOfTheCut) {
+  omp_set_max_active_levels(1);
+  Engine top = make_scene(1, 3);
+  top.run(4000);
+  Engine nested = make_scene(1, 3);
+#pragma omp parallel num_threads(2)
+  {
+#pragma omp single
+    nested.run(4000);
+  }
+  const auto& a = top.particles();
+  const auto& b = nested.particles();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a.x[i], b.x[i]);
+    EXPECT_EQ(a.vz[i], b.vz[i]);
+    EXPECT_EQ(a.wx[i], b.wx[i]);
+  }
+  EXPECT_GT(top.diagnostics().contacts, 0u);
 }
 
 // Renumbering carries every particle's state and every contact's history along: the cloud sorted
