@@ -237,9 +237,8 @@ class Engine {
   std::vector<std::size_t> pair_cut_, owner_cut_;
   void cut_pairs();
   // The particles thread `thread` of `threads` works on in every per-particle loop: those it owns
-  // in the pair loop, so that a particle's cache lines stay with one core from loop to loop (a
-  // line fetched from the other core cost ~0.2 us on the 2-core test machine); an even share
-  // while no cut is known. [begin, end).
+  // in the pair loop, so that a particle's cache lines stay with one core from loop to loop (what
+  // one core wrote the other reads slowly); an even share while no cut is known. [begin, end).
   std::pair<long, long> owned_particles(int thread, int threads) const;
   // What a thread adds to a particle it does not own (a pair's j), in pair order.
   struct Spill {
