@@ -503,49 +503,64 @@ void Engine::cut_pairs() {
   pair_cut_.assign(threads + 1, count);
   owner_cut_.assign(threads + 1, n);
   pair_cut_[0] = owner_cut_[0] = 0;
-  if (threads == 1) return;
-  // The work a particle brings, estimated from the positions at the last build (kept in restarts,
-  // so a continued run cuts where the first did): ~3 for its own loops (body forces, walls,
-  // integration), ~1 for each listed pair it is the i of (the distance test) and ~4 more for one
-  // that touches (the forces); shares from the poured bed's profile.
+  deferred_.assign(n, 0);
+  if (threads == 1) {
+    part_work_.assign(1, 0.0);
+    part_seconds_.assign(1, 0.0);
+    return;
+  }
+  // Each thread's share of the work, in proportion to the speed it showed since the last cut (the
+  // cores of a shared machine need not run alike); equal at first. The cut changes no result.
+  std::vector<double> share(threads, 1.0);
+  if (part_seconds_.size() == threads && part_work_.size() == threads) {
+    for (std::size_t t = 0; t < threads; ++t) {
+      if (part_seconds_[t] > 0.0 && part_work_[t] > 0.0) share[t] = part_work_[t] / part_seconds_[t];
+    }
+  }
+  // The work a particle brings, estimated from the positions at the last build: ~3 for its own
+  // loops (body forces, walls, integration), ~1 for each listed pair it is the i of (the distance
+  // test) and ~4 more for one that touches (the forces); from the poured bed's profile.
   const bool built = built_x_.size() == n;
-  auto work = [&](const Contact& c) -> long {
-    if (!built) return 1;
-    const double dx = built_x_[c.j] - built_x_[c.i], dy = wrap_dy(built_y_[c.j] - built_y_[c.i]), dz = built_z_[c.j] - built_z_[c.i];
-    const double sum = p_.radius[c.i] + p_.radius[c.j];
-    return dx * dx + dy * dy + dz * dz < sum * sum ? 5 : 1;
-  };
-  long total = 3 * static_cast<long>(n);
-  for (const Contact& c : pairs_) total += work(c);
-  // Cut at shares of the work between particles (the list is in i order, so each thread's pairs
-  // then have their i among its particles). A pair whose j another thread owns costs its thread
-  // more: j's data comes from the other core's cache. Weighted 3 (of 0, 3, 6 and 16 tried, 3
-  // balanced the bed's two threads best): cut at equal shares first, count each thread's pairs
-  // across its end, and cut again with that cost added to its share.
-  std::vector<long> across(threads, 0);
-  for (int pass = 0; pass < 2; ++pass) {
-    long extra_total = 0;
-    for (const long a : across) extra_total += a;
-    std::size_t t = 1, k = 0;
-    long done = 0, extra_before = across[0];  // the extra cost of the threads before the next cut
-    auto target = [&](std::size_t cut) { return (total + extra_total) * static_cast<long>(cut) / static_cast<long>(threads) - extra_before; };
-    for (std::size_t i = 0; i < n && t < threads; ++i) {
-      for (; t < threads && done >= target(t); ++t) {
-        owner_cut_[t] = i;
-        pair_cut_[t] = k;
-        extra_before += across[t];
-      }
-      done += 3;
-      for (; k < count && pairs_[k].i == i; ++k) done += work(pairs_[k]);
+  std::vector<double> particle_work(n, 3.0);
+  double total = 3.0 * static_cast<double>(n);
+  for (const Contact& c : pairs_) {
+    double w = 1.0;
+    if (built) {
+      const double dx = built_x_[c.j] - built_x_[c.i], dy = wrap_dy(built_y_[c.j] - built_y_[c.i]), dz = built_z_[c.j] - built_z_[c.i];
+      const double sum = p_.radius[c.i] + p_.radius[c.j];
+      if (dx * dx + dy * dy + dz * dz < sum * sum) w = 5.0;
     }
-    for (std::size_t u = t; u < threads; ++u) {
-      owner_cut_[u] = n;
-      pair_cut_[u] = count;
+    particle_work[c.i] += w;
+    total += w;
+  }
+  double share_total = 0.0;
+  for (const double v : share) share_total += v;
+  // Cut between particles (the list is in i order, so each thread's pairs have their i among its
+  // particles) where the work done reaches each thread's share.
+  part_work_.assign(threads, 0.0);
+  part_seconds_.assign(threads, 0.0);
+  std::size_t t = 0, k = 0;
+  double done = 0.0, target = total * share[0] / share_total;
+  for (std::size_t p = 0; p < n; ++p) {
+    while (t + 1 < threads && done >= target) {
+      ++t;
+      owner_cut_[t] = p;
+      pair_cut_[t] = k;
+      target += total * share[t] / share_total;
     }
-    constexpr long kAcrossCost = 3;
-    for (std::size_t u = 0; u < threads; ++u) {
-      across[u] = 0;
-      for (std::size_t q = pair_cut_[u]; q < pair_cut_[u + 1]; ++q) across[u] += pairs_[q].j >= owner_cut_[u + 1] ? kAcrossCost : 0;
+    while (k < count && pairs_[k].i == p) ++k;
+    done += particle_work[p];
+    part_work_[t] += particle_work[p];
+  }
+  for (std::size_t u = t + 1; u < threads; ++u) {
+    owner_cut_[u] = n;
+    pair_cut_[u] = count;
+  }
+  // A particle that an earlier thread's pair touches gets, in list order, those pairs' shares
+  // before its own thread's: its owner defers its own until the earlier threads' have come.
+  for (std::size_t u = 0; u < threads; ++u) {
+    for (std::size_t q = pair_cut_[u]; q < pair_cut_[u + 1]; ++q) {
+      if (pairs_[q].j >= owner_cut_[u + 1]) deferred_[pairs_[q].j] = 1;
     }
   }
 }
@@ -566,6 +581,7 @@ void Engine::pair_forces() {
   const std::size_t n = p_.size();
   if (pair_cut_.size() != static_cast<std::size_t>(threads) + 1) cut_pairs();
   spills_.resize(static_cast<std::size_t>(threads));
+  deferrals_.resize(static_cast<std::size_t>(threads));
   std::vector<double> worst_of(static_cast<std::size_t>(threads), 0.0);
   std::vector<std::size_t> worst_pair_of(static_cast<std::size_t>(threads), 0);
   wake_.assign(n, 0);
@@ -583,11 +599,18 @@ void Engine::pair_forces() {
   for (std::size_t thread = static_cast<std::size_t>(omp_get_thread_num()); thread < static_cast<std::size_t>(threads);
        thread += static_cast<std::size_t>(omp_get_num_threads())) {
   // Each thread adds into the particle arrays directly for the particles it owns (its pairs' i
-  // all are) and keeps what it adds to others in its spill list, added in afterwards.
+  // all are), in list order. What it gives a later thread's particle goes to its spill list;
+  // what it gives its own particles that an earlier thread's pairs touch, to its deferred list:
+  // after the loop each particle gets them in list order too (see below), so every sum is the
+  // one-thread sum, bit for bit, wherever the cut lies.
+  const double part_start = omp_get_wtime();
   double *fx = p_.fx.data(), *fy = p_.fy.data(), *fz = p_.fz.data();
   double *tx = p_.tx.data(), *ty = p_.ty.data(), *tz = p_.tz.data();
   std::vector<Spill>& spill = spills_[thread].items;
+  std::vector<Spill>& deferral = deferrals_[thread].items;
   spill.clear();
+  deferral.clear();
+  const unsigned char* deferred = deferred_.data();
   const std::uint32_t owned_end = static_cast<std::uint32_t>(owner_cut_[thread + 1]);
   double worst = 0.0;
   std::size_t worst_pair = 0;
@@ -770,34 +793,57 @@ void Engine::pair_forces() {
       c.sx = b.sx[q]; c.sy = b.sy[q]; c.sz = b.sz[q];
       const std::size_t i = b.i[q], j = b.j[q];
       const bool rolls = b.rolls[q] != 0.0;
-      fx[i] += b.fx[q]; fy[i] += b.fy[q]; fz[i] += b.fz[q];
-      tx[i] += b.tix[q]; ty[i] += b.tiy[q]; tz[i] += b.tiz[q];
-      if (rolls) { tx[i] -= b.rx[q]; ty[i] -= b.ry[q]; tz[i] -= b.rz[q]; }
-      if (j < owned_end) {
+      if (!deferred[i]) {
+        fx[i] += b.fx[q]; fy[i] += b.fy[q]; fz[i] += b.fz[q];
+        tx[i] += b.tix[q]; ty[i] += b.tiy[q]; tz[i] += b.tiz[q];
+        if (rolls) { tx[i] -= b.rx[q]; ty[i] -= b.ry[q]; tz[i] -= b.rz[q]; }
+      } else {
+        deferral.push_back({static_cast<std::uint32_t>(i), true, rolls, {b.fx[q], b.fy[q], b.fz[q]}, {b.tix[q], b.tiy[q], b.tiz[q]},
+                            {b.rx[q], b.ry[q], b.rz[q]}});
+      }
+      if (j < owned_end && !deferred[j]) {
         fx[j] -= b.fx[q]; fy[j] -= b.fy[q]; fz[j] -= b.fz[q];
         tx[j] += b.tjx[q]; ty[j] += b.tjy[q]; tz[j] += b.tjz[q];
         if (rolls) { tx[j] += b.rx[q]; ty[j] += b.ry[q]; tz[j] += b.rz[q]; }
       } else {
-        spill.push_back({static_cast<std::uint32_t>(j), rolls, {b.fx[q], b.fy[q], b.fz[q]}, {b.tjx[q], b.tjy[q], b.tjz[q]},
-                         {b.rx[q], b.ry[q], b.rz[q]}});
+        (j < owned_end ? deferral : spill)
+            .push_back({static_cast<std::uint32_t>(j), false, rolls, {b.fx[q], b.fy[q], b.fz[q]}, {b.tjx[q], b.tjy[q], b.tjz[q]},
+                        {b.rx[q], b.ry[q], b.rz[q]}});
       }
     }
   }
   worst_of[static_cast<std::size_t>(thread)] = worst;
   worst_pair_of[static_cast<std::size_t>(thread)] = worst_pair;
+  part_seconds_[thread] += omp_get_wtime() - part_start;
+  }
+#pragma omp barrier
+  // Each thread's deferred particles: first what the earlier threads gave them (their pairs come
+  // first in the list), thread after thread, then its own deferred shares, in list order.
+  for (std::size_t part = static_cast<std::size_t>(omp_get_thread_num()); part < static_cast<std::size_t>(threads);
+       part += static_cast<std::size_t>(omp_get_num_threads())) {
+    const std::uint32_t begin = static_cast<std::uint32_t>(owner_cut_[part]), end = static_cast<std::uint32_t>(owner_cut_[part + 1]);
+    auto apply = [&](const Spill& e) {
+      const std::uint32_t p = e.particle;
+      if (e.as_i) {
+        p_.fx[p] += e.force[0]; p_.fy[p] += e.force[1]; p_.fz[p] += e.force[2];
+        p_.tx[p] += e.torque[0]; p_.ty[p] += e.torque[1]; p_.tz[p] += e.torque[2];
+        if (e.rolls) { p_.tx[p] -= e.rolling[0]; p_.ty[p] -= e.rolling[1]; p_.tz[p] -= e.rolling[2]; }
+      } else {
+        p_.fx[p] -= e.force[0]; p_.fy[p] -= e.force[1]; p_.fz[p] -= e.force[2];
+        p_.tx[p] += e.torque[0]; p_.ty[p] += e.torque[1]; p_.tz[p] += e.torque[2];
+        if (e.rolls) { p_.tx[p] += e.rolling[0]; p_.ty[p] += e.rolling[1]; p_.tz[p] += e.rolling[2]; }
+      }
+    };
+    for (std::size_t earlier = 0; earlier < part; ++earlier) {
+      for (const Spill& e : spills_[earlier].items) {
+        if (e.particle >= begin && e.particle < end) apply(e);
+      }
+    }
+    for (const Spill& e : deferrals_[part].items) apply(e);
   }
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (wake_[i]) p_.frozen[i] = 0;
-  }
-  // What the threads added to particles not their own, thread after thread, pair after pair (the
-  // same order for every run with this many threads).
-  for (const auto& list : spills_) {
-    for (const Spill& e : list.items) {
-      p_.fx[e.j] -= e.force[0]; p_.fy[e.j] -= e.force[1]; p_.fz[e.j] -= e.force[2];
-      p_.tx[e.j] += e.torque[0]; p_.ty[e.j] += e.torque[1]; p_.tz[e.j] += e.torque[2];
-      if (e.rolls) { p_.tx[e.j] += e.rolling[0]; p_.ty[e.j] += e.rolling[1]; p_.tz[e.j] += e.rolling[2]; }
-    }
   }
   double worst = 0.0;
   std::size_t worst_pair = 0;

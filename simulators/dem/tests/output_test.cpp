@@ -52,7 +52,7 @@ Engine make_scene(int sort_every = 0, int threads = 1) {
 
 // Runs the scene 4000 steps straight and 2000 + 2000 through a restart file; they must agree
 // exactly: the same operations in the same order on the same bits.
-void expect_restart_continues_bit_for_bit(int sort_every, const std::string& name, int threads = 1) {
+void expect_restart_continues_bit_for_bit(int sort_every, const std::string& name, int threads = 1, int resumed_threads = 0) {
   const fs::path dir = fs::temp_directory_path() / name;
   fs::create_directories(dir);
   Engine reference = make_scene(sort_every, threads);
@@ -60,7 +60,7 @@ void expect_restart_continues_bit_for_bit(int sort_every, const std::string& nam
   Engine first = make_scene(sort_every, threads);
   first.run(2000);
   first.save_restart(dir / "state.h5");
-  Engine resumed = make_scene(sort_every, threads);
+  Engine resumed = make_scene(sort_every, resumed_threads > 0 ? resumed_threads : threads);
   resumed.load_restart(dir / "state.h5");
   resumed.run(2000);
   const auto& a = reference.particles();
@@ -83,14 +83,18 @@ TEST(Restart, ContinuesBitForBit) { expect_restart_continues_bit_for_bit(0, "ptd
 // still continues bit for bit: the builds, and so the sorts, come at the same steps.
 TEST(Restart, ContinuesBitForBitWithSpatialSorting) { expect_restart_continues_bit_for_bit(3, "ptdoe_restart_sort_test"); }
 
-// On three threads the pair list is cut between them where the work estimated at the last build
-// is shared equally; the restart, written between builds, must cut where the first run did.
+// On three threads, the cut between them follows their measured speeds, so a restarted run cuts
+// elsewhere; the sums do not depend on the cut and the run still continues bit for bit.
 TEST(Restart, ContinuesBitForBitOnThreeThreads) { expect_restart_continues_bit_for_bit(3, "ptdoe_restart_threads_test", 3); }
 
-// Threads own particles and add what they give to another thread's particles afterwards: the
-// cloud on three threads moves as on one, to rounding (the sums come in another order). A force
-// or torque lost or added twice at a cut moves particles by micrometres.
-TEST(Threads, ThreeThreadsMoveTheCloudAsOneDoes) {
+// Written on one thread, continued on two: the same bits as the run on one.
+TEST(Restart, WrittenOnOneThreadContinuesOnTwo) { expect_restart_continues_bit_for_bit(3, "ptdoe_restart_one_two_test", 1, 2); }
+
+// Threads own particles (a cut of the pair list, moved at each build to follow the threads'
+// speeds); each particle sums its pairs' shares in list order, first as i, then as j. The cloud
+// on three threads then moves exactly as on one: same bits. A share lost or added twice at a cut,
+// or taken in another order, breaks that.
+TEST(Threads, ThreeThreadsMoveTheCloudExactlyAsOneDoes) {
   Engine one = make_scene(1, 1);
   Engine three = make_scene(1, 3);
   one.run(12000);
@@ -98,16 +102,15 @@ TEST(Threads, ThreeThreadsMoveTheCloudAsOneDoes) {
   const auto& a = one.particles();
   const auto& b = three.particles();
   ASSERT_EQ(a.size(), b.size());
-  double worst = 0.0, worst_spin = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a.id[i], b.id[i]);  // the same builds, the same sorts
-    worst = std::max({worst, std::abs(a.x[i] - b.x[i]), std::abs(a.y[i] - b.y[i]), std::abs(a.z[i] - b.z[i])});
-    worst_spin = std::max({worst_spin, std::abs(a.wx[i] - b.wx[i]), std::abs(a.wy[i] - b.wy[i]), std::abs(a.wz[i] - b.wz[i])});
+    ASSERT_EQ(a.id[i], b.id[i]);
+    EXPECT_EQ(a.x[i], b.x[i]);
+    EXPECT_EQ(a.y[i], b.y[i]);
+    EXPECT_EQ(a.z[i], b.z[i]);
+    EXPECT_EQ(a.vx[i], b.vx[i]);
+    EXPECT_EQ(a.wy[i], b.wy[i]);
   }
   EXPECT_GT(one.diagnostics().contacts, 20u);
-  // The same bounds as for sorting (rounding in the order of the sums, grown over 12 000 steps).
-  EXPECT_LT(worst, 1e-12) << "positions differ by " << worst << " m";
-  EXPECT_LT(worst_spin, 1e-3) << "spins differ by " << worst_spin << " rad/s";
 }
 
 // Inside another parallel region the engine's regions get a team of one (nested regions off); that

@@ -60,7 +60,7 @@ struct EngineSettings {
   // at the first check plus what gravity could give by a fall across the particles' height extent.
   double runaway_factor = 1e3;
   int diagnostics_every = 1000;
-  int threads = 1;  // OpenMP threads for forces and integration (results depend on the count)
+  int threads = 1;  // OpenMP threads for forces and integration (the results are the same for any count)
   // Every this many neighbour builds the particles are renumbered along a space-filling (Morton)
   // curve, so that contact partners sit close in memory (0: never; indices then stay as added,
   // apart from removals). Scenes turn it on; code that keeps particle indices across steps must
@@ -156,7 +156,7 @@ class Engine {
   void write_snapshot(const std::filesystem::path& file) const;
   // The complete state (particles, contact histories, neighbour lists, clock) to an HDF5 file, and
   // back into an engine built with the same materials, settings and walls: the run then continues
-  // bit for bit as if it had not stopped (with the same thread count).
+  // bit for bit as if it had not stopped (with any thread count).
   void save_restart(const std::filesystem::path& file) const;
   void load_restart(const std::filesystem::path& file);
 
@@ -233,23 +233,29 @@ class Engine {
   std::vector<bool> survivors_;
   // The pair list cut between the threads: thread t takes pairs pair_cut_[t] .. pair_cut_[t + 1]
   // and owns particles owner_cut_[t] .. owner_cut_[t + 1], every i of its pairs among them
-  // (cut_pairs; cleared when the list changes).
+  // (cut_pairs; cleared when the list changes). Where the cut lies changes no result.
   std::vector<std::size_t> pair_cut_, owner_cut_;
   void cut_pairs();
+  // Per part of the cut: its estimated work per step and the seconds it took in the pair loop
+  // since the cut, from which the next cut takes the threads' speeds.
+  std::vector<double> part_work_, part_seconds_;
   // The particles thread `thread` of `threads` works on in every per-particle loop: those it owns
   // in the pair loop, so that a particle's cache lines stay with one core from loop to loop (what
   // one core wrote the other reads slowly); an even share while no cut is known. [begin, end).
   std::pair<long, long> owned_particles(int thread, int threads) const;
-  // What a thread adds to a particle it does not own (a pair's j), in pair order.
+  // A pair's share of one of its particles' sums, added after the pair loop: given to a later
+  // thread's particle (a spill), or to one of the thread's own that an earlier thread's pair also
+  // touches (deferred, so that the sum keeps the list order).
   struct Spill {
-    std::uint32_t j;
-    bool rolls;
+    std::uint32_t particle;
+    bool as_i, rolls;
     double force[3], torque[3], rolling[3];
   };
   struct alignas(64) SpillList {  // one cache line or more each: the threads append side by side
     std::vector<Spill> items;
   };
-  std::vector<SpillList> spills_;
+  std::vector<SpillList> spills_, deferrals_;
+  std::vector<unsigned char> deferred_;  // particles whose shares wait for an earlier thread's
   std::vector<unsigned char> wake_;  // frozen particles touched by a fast one during this step
   std::vector<unsigned char> crushed_;  // particles to remove at the next build (remove_crushed)
   long crushed_count_ = 0;  // particles removed for being crushed
