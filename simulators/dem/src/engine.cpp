@@ -242,13 +242,31 @@ void Engine::sort_spatially(double cell) {
   for (std::size_t i = 1; i < n; ++i) {
     lo_x = std::min(lo_x, p_.x[i]); lo_y = std::min(lo_y, p_.y[i]); lo_z = std::min(lo_z, p_.z[i]);
   }
-  auto bin = [cell](double v, double lo) {
-    const double b = (v - lo) / cell;
+  // Cells a little smaller than `cell`, so that the widest extent spans a power of two of them, and
+  // that extent's bit highest in each triple: the curve first halves the particles' box across
+  // its widest extent (then the next, and so on), so that a cut of the order between threads
+  // runs along planes and few pairs cross it (with a bin count short of a power of two, the first
+  // halving fell near the box's edge and a cut between threads ran ragged through the bed).
+  double hi_x = lo_x, hi_y = lo_y, hi_z = lo_z;
+  for (std::size_t i = 0; i < n; ++i) {
+    hi_x = std::max(hi_x, p_.x[i]); hi_y = std::max(hi_y, p_.y[i]); hi_z = std::max(hi_z, p_.z[i]);
+  }
+  const double extents[3] = {hi_x - lo_x, hi_y - lo_y, hi_z - lo_z};
+  const int widest = extents[0] >= extents[1] && extents[0] >= extents[2] ? 0 : extents[1] >= extents[2] ? 1 : 2;
+  double levels = std::ceil(std::log2(std::max(extents[widest] / cell, 1.0)));
+  levels = std::min(levels, 21.0);
+  const double fine = extents[widest] > 0.0 ? extents[widest] * (1.0 + 1e-12) / std::exp2(levels) : cell;
+  auto bin = [fine](double v, double lo) {
+    const double b = (v - lo) / fine;
     return b > 0.0 ? static_cast<std::uint64_t>(std::min(b, 2097151.0)) : std::uint64_t{0};  // 21 bits a coordinate
   };
+  // The widest extent in the top place of each triple, the others below in x, y, z order.
+  int place[3];
+  for (int d = 0, below = 1; d < 3; ++d) place[d] = d == widest ? 2 : below--;
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint64_t key = spread_bits(bin(p_.x[i], lo_x)) | spread_bits(bin(p_.y[i], lo_y)) << 1 | spread_bits(bin(p_.z[i], lo_z)) << 2;
+    const std::uint64_t key = spread_bits(bin(p_.x[i], lo_x)) << place[0] | spread_bits(bin(p_.y[i], lo_y)) << place[1] |
+                              spread_bits(bin(p_.z[i], lo_z)) << place[2];
     keyed[i] = {key, static_cast<std::uint32_t>(i)};
   }
   std::sort(keyed.begin(), keyed.end());  // ties keep the old order (the index is the second key)
