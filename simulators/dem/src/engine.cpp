@@ -22,6 +22,7 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 // plane keeping its length, stretched by the slip over the step (the half-step tangential velocity
 // times dt: the displacement between the two positions), and the force -k s - c vt, with vt the
 // velocity the damping sees, is held to the Coulomb limit, the spring then shortened to match.
+// Selects in place of branches, so that it vectorises in the pair kernel (x * 1.0 is x, bit for bit).
 struct TangentialForce {
   double x, y, z;
 };
@@ -33,23 +34,43 @@ inline TangentialForce tangential_force(double& sx, double& sy, double& sz, doub
   const double sdn = sx * nx + sy * ny + sz * nz;
   sx -= sdn * nx; sy -= sdn * ny; sz -= sdn * nz;
   const double now = sx * sx + sy * sy + sz * sz;
-  if (now > 0.0) {
-    const double scale = std::sqrt(old / now);
-    sx *= scale; sy *= scale; sz *= scale;
-  }
+  const double keep = now > 0.0 ? std::sqrt(old / now) : 1.0;
+  sx *= keep; sy *= keep; sz *= keep;
   sx += slip_x; sy += slip_y; sz += slip_z;
   TangentialForce f{-stiffness * sx - damping * vtx, -stiffness * sy - damping * vty, -stiffness * sz - damping * vtz};
   const double f2 = f.x * f.x + f.y * f.y + f.z * f.z;
-  if (f2 > limit * limit) {
-    const double scale = limit / std::sqrt(f2);
-    f.x *= scale; f.y *= scale; f.z *= scale;
-    if (stiffness > 0.0) {
-      const double compliance = -1.0 / stiffness;
-      sx = f.x * compliance; sy = f.y * compliance; sz = f.z * compliance;
-    }
-  }
+  const bool slides = f2 > limit * limit;
+  const double cut = slides ? limit / std::sqrt(f2) : 1.0;
+  f.x *= cut; f.y *= cut; f.z *= cut;
+  const bool shorten = slides && stiffness > 0.0;
+  const double compliance = -1.0 / stiffness;
+  sx = shorten ? f.x * compliance : sx;
+  sy = shorten ? f.y * compliance : sy;
+  sz = shorten ? f.z * compliance : sz;
   return f;
 }
+
+// The parts of the cut that the calling thread of a parallel region takes: its own, or several in
+// turn when the team is smaller than asked for (a region nested in another runs on one thread).
+// For a range-for, so that the loop bodies stay in place (and vectorise).
+class ThreadParts {
+ public:
+  explicit ThreadParts(int parts) : first_(omp_get_thread_num()), step_(omp_get_num_threads()), parts_(parts) {}
+  struct Iterator {
+    int part, step;
+    int operator*() const { return part; }
+    Iterator& operator++() {
+      part += step;
+      return *this;
+    }
+    bool operator!=(const Iterator& end) const { return part < end.part; }
+  };
+  Iterator begin() const { return {first_, step_}; }
+  Iterator end() const { return {parts_, step_}; }
+
+ private:
+  int first_, step_, parts_;
+};
 
 // The pair loop goes through the listed pairs in batches. A scalar pass keeps the touching pairs
 // (without a branch per pair: whether a listed pair touches is a coin toss the branch predictor
@@ -597,8 +618,7 @@ void Engine::pair_forces() {
   const bool sync = settings_.integrator == Integrator::Synchronized;
   const int threads = std::max(1, settings_.threads);
   const std::size_t n = p_.size();
-  if (pair_cut_.size() != static_cast<std::size_t>(threads) + 1) cut_pairs();
-  spills_.resize(static_cast<std::size_t>(threads));
+  spills_.resize(static_cast<std::size_t>(threads));  // the cut is made before the body forces (compute_forces)
   deferrals_.resize(static_cast<std::size_t>(threads));
   std::vector<double> worst_of(static_cast<std::size_t>(threads), 0.0);
   std::vector<std::size_t> worst_pair_of(static_cast<std::size_t>(threads), 0);
@@ -612,10 +632,7 @@ void Engine::pair_forces() {
   const double wake_overlap_ratio = settings_.wake_overlap_ratio;
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
-  // Each part of the cut on one thread; a team smaller than asked for (a nested region that runs
-  // on one thread) takes the parts in turn.
-  for (std::size_t thread = static_cast<std::size_t>(omp_get_thread_num()); thread < static_cast<std::size_t>(threads);
-       thread += static_cast<std::size_t>(omp_get_num_threads())) {
+  for (const std::size_t thread : ThreadParts(threads)) {
   // Each thread adds into the particle arrays directly for the particles it owns (its pairs' i
   // all are), in list order. What it gives a later thread's particle goes to its spill list;
   // what it gives its own particles that an earlier thread's pairs touch, to its deferred list:
@@ -768,29 +785,10 @@ void Engine::pair_forces() {
         const double slip_n = slip_x * nx + slip_y * ny + slip_z * nz;
         slip_x -= slip_n * nx; slip_y -= slip_n * ny; slip_z -= slip_n * nz;
       }
-      // The tangential force: the spring turned into the current tangent plane keeping its length,
-      // stretched by the slip, the force -k s - c vt held to the Coulomb limit and the spring then
-      // shortened to match. Selects in place of branches (x * 1.0 is x, bit for bit).
       double sx = b.sx[q], sy = b.sy[q], sz = b.sz[q];
-      const double old = sx * sx + sy * sy + sz * sz;
-      const double sdn = sx * nx + sy * ny + sz * nz;
-      sx -= sdn * nx; sy -= sdn * ny; sz -= sdn * nz;
-      const double now = sx * sx + sy * sy + sz * sz;
-      const double keep = now > 0.0 ? std::sqrt(old / now) : 1.0;
-      sx *= keep; sy *= keep; sz *= keep;
-      sx += slip_x; sy += slip_y; sz += slip_z;
-      const double st = b.st[q], limit = b.limit[q];
-      const double vtx = vrx - vn * nx, vty = vry - vn * ny, vtz = vrz - vn * nz;
-      double ftx = -st * sx - ct * vtx, fty = -st * sy - ct * vty, ftz = -st * sz - ct * vtz;
-      const double f2 = ftx * ftx + fty * fty + ftz * ftz;
-      const bool slides = f2 > limit * limit;
-      const double cut = slides ? limit / std::sqrt(f2) : 1.0;
-      ftx *= cut; fty *= cut; ftz *= cut;
-      const bool shorten = slides && st > 0.0;
-      const double compliance = -1.0 / st;
-      b.sx[q] = shorten ? ftx * compliance : sx;
-      b.sy[q] = shorten ? fty * compliance : sy;
-      b.sz[q] = shorten ? ftz * compliance : sz;
+      const auto [ftx, fty, ftz] = tangential_force(sx, sy, sz, nx, ny, nz, slip_x, slip_y, slip_z, vrx - vn * nx, vry - vn * ny,
+                                                    vrz - vn * nz, b.st[q], ct, b.limit[q]);
+      b.sx[q] = sx; b.sy[q] = sy; b.sz[q] = sz;
       b.fx[q] = -normal * nx + ftx; b.fy[q] = -normal * ny + fty; b.fz[q] = -normal * nz + ftz;
       // Torques of the tangential force about each centre: r_i n x F_t and r_j n x F_t.
       const double cx = ny * ftz - nz * fty, cy = nz * ftx - nx * ftz, cz = nx * fty - ny * ftx;
@@ -837,8 +835,7 @@ void Engine::pair_forces() {
 #pragma omp barrier
   // Each thread's deferred particles: first what the earlier threads gave them (their pairs come
   // first in the list), thread after thread, then its own deferred shares, in list order.
-  for (std::size_t part = static_cast<std::size_t>(omp_get_thread_num()); part < static_cast<std::size_t>(threads);
-       part += static_cast<std::size_t>(omp_get_num_threads())) {
+  for (const std::size_t part : ThreadParts(threads)) {
     const std::uint32_t begin = static_cast<std::uint32_t>(owner_cut_[part]), end = static_cast<std::uint32_t>(owner_cut_[part + 1]);
     auto apply = [&](const Spill& e) {
       const std::uint32_t p = e.particle;
@@ -894,7 +891,7 @@ void Engine::wall_forces() {
   const int threads = std::max(1, settings_.threads);
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
-  for (int part = omp_get_thread_num(); part < threads; part += omp_get_num_threads()) {
+  for (const int part : ThreadParts(threads)) {
   const auto [own_begin, own_end] = owned_particles(part, threads);
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const Wall& wall = walls_[w];
@@ -1010,7 +1007,7 @@ void Engine::compute_forces() {
     int moved = 0;
 #pragma omp parallel num_threads(threads) reduction(| : moved) if (threads > 1)
     {
-    for (int part = omp_get_thread_num(); part < threads; part += omp_get_num_threads()) {
+    for (const int part : ThreadParts(threads)) {
     const auto [begin, end] = owned_particles(part, threads);
     for (long ii = begin; ii < end; ++ii) {
       const std::size_t i = static_cast<std::size_t>(ii);
@@ -1050,7 +1047,7 @@ void Engine::compute_forces() {
   // Each thread on the particles it owns in the pair loop (see owned_particles).
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
-  for (int part = omp_get_thread_num(); part < threads; part += omp_get_num_threads()) {
+  for (const int part : ThreadParts(threads)) {
     const auto [begin, end] = owned_particles(part, threads);
   for (long ii = begin; ii < end; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
@@ -1119,7 +1116,7 @@ void Engine::step() {
     const double low = settings_.period_low_y, high = settings_.period_high_y, length = high - low;
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
-    for (int part = omp_get_thread_num(); part < threads; part += omp_get_num_threads()) {
+    for (const int part : ThreadParts(threads)) {
     const auto [begin, end] = owned_particles(part, threads);
 #pragma omp simd
     for (long i = begin; i < end; ++i) {
@@ -1158,7 +1155,7 @@ void Engine::step() {
     const StepArrays a = step_arrays();
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
-    for (int part = omp_get_thread_num(); part < threads; part += omp_get_num_threads()) {
+    for (const int part : ThreadParts(threads)) {
     const auto [begin, end] = owned_particles(part, threads);
 #pragma omp simd
     for (long i = begin; i < end; ++i) {
