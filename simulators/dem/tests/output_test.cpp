@@ -50,6 +50,23 @@ Engine make_scene(int sort_every = 0, int threads = 1) {
   return engine;
 }
 
+// The two runs' particles agree bit for bit, particle by particle: ids, positions, velocities, spins.
+void expect_same_bits(const Engine& first, const Engine& second) {
+  const auto& a = first.particles();
+  const auto& b = second.particles();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.id[i], b.id[i]);
+    EXPECT_EQ(a.x[i], b.x[i]);
+    EXPECT_EQ(a.y[i], b.y[i]);
+    EXPECT_EQ(a.z[i], b.z[i]);
+    EXPECT_EQ(a.vx[i], b.vx[i]);
+    EXPECT_EQ(a.vz[i], b.vz[i]);
+    EXPECT_EQ(a.wx[i], b.wx[i]);
+    EXPECT_EQ(a.wy[i], b.wy[i]);
+  }
+}
+
 // Runs the scene 4000 steps straight and 2000 + 2000 through a restart file; they must agree
 // exactly: the same operations in the same order on the same bits.
 void expect_restart_continues_bit_for_bit(int sort_every, const std::string& name, int threads = 1, int resumed_threads = 0) {
@@ -63,15 +80,7 @@ void expect_restart_continues_bit_for_bit(int sort_every, const std::string& nam
   Engine resumed = make_scene(sort_every, resumed_threads > 0 ? resumed_threads : threads);
   resumed.load_restart(dir / "state.h5");
   resumed.run(2000);
-  const auto& a = reference.particles();
-  const auto& b = resumed.particles();
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a.id[i], b.id[i]);
-    EXPECT_EQ(a.x[i], b.x[i]);
-    EXPECT_EQ(a.vz[i], b.vz[i]);
-    EXPECT_EQ(a.wx[i], b.wx[i]);
-  }
+  expect_same_bits(reference, resumed);
   EXPECT_EQ(reference.time(), resumed.time());
   EXPECT_GT(reference.diagnostics().contacts, 0u);
   fs::remove_all(dir);
@@ -99,17 +108,7 @@ TEST(Threads, ThreeThreadsMoveTheCloudExactlyAsOneDoes) {
   Engine three = make_scene(1, 3);
   one.run(12000);
   three.run(12000);
-  const auto& a = one.particles();
-  const auto& b = three.particles();
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a.id[i], b.id[i]);
-    EXPECT_EQ(a.x[i], b.x[i]);
-    EXPECT_EQ(a.y[i], b.y[i]);
-    EXPECT_EQ(a.z[i], b.z[i]);
-    EXPECT_EQ(a.vx[i], b.vx[i]);
-    EXPECT_EQ(a.wy[i], b.wy[i]);
-  }
+  expect_same_bits(one, three);
   EXPECT_GT(one.diagnostics().contacts, 20u);
 }
 
@@ -125,14 +124,7 @@ TEST(Threads, ARunInsideAParallelRegionTakesEveryPartOfTheCut) {
 #pragma omp single
     nested.run(4000);
   }
-  const auto& a = top.particles();
-  const auto& b = nested.particles();
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a.x[i], b.x[i]);
-    EXPECT_EQ(a.vz[i], b.vz[i]);
-    EXPECT_EQ(a.wx[i], b.wx[i]);
-  }
+  expect_same_bits(top, nested);
   EXPECT_GT(top.diagnostics().contacts, 0u);
 }
 
