@@ -256,50 +256,74 @@ std::uint64_t spread_bits(std::uint64_t v) {
 
 }  // namespace
 
-void Engine::sort_spatially(double cell) {
+void Engine::sort_spatially(double cell, double reach) {
   const std::size_t n = p_.size();
   if (n < 2 || !(cell > 0.0)) return;
   double lo_x = p_.x[0], lo_y = p_.y[0], lo_z = p_.z[0];
   for (std::size_t i = 1; i < n; ++i) {
     lo_x = std::min(lo_x, p_.x[i]); lo_y = std::min(lo_y, p_.y[i]); lo_z = std::min(lo_z, p_.z[i]);
   }
-  // Cells a little smaller than `cell`, so that the widest extent spans a power of two of them, and
-  // that extent's bit highest in each triple: the curve first halves the particles' box across
-  // its widest extent (then the next, and so on), so that a cut of the order between threads
-  // runs along planes and few pairs cross it (with a bin count short of a power of two, the first
-  // halving fell near the box's edge and a cut between threads ran ragged through the bed).
   double hi_x = lo_x, hi_y = lo_y, hi_z = lo_z;
   for (std::size_t i = 0; i < n; ++i) {
     hi_x = std::max(hi_x, p_.x[i]); hi_y = std::max(hi_y, p_.y[i]); hi_z = std::max(hi_z, p_.z[i]);
   }
+  // Slabs across the axis along which the particles spread widest (a periodic axis's spread
+  // counted half: a cut across it meets the wrap too), that is across the smallest cross-section:
+  // threads own consecutive stretches of the order, so their cuts are planes of that section.
+  // Slabs about a pair's reach thick keep the particles that a cut's far side lends to the near
+  // side's pairs in a short stretch after the cut; in Morton order alone they were spread over the
+  // whole far side, whose owner then had to take back a cache line of each state array for each of
+  // them every step. (Poured bed, 3.9 um cells: slabs of 31 um, the reach of two median particles,
+  // lent lines 105 an array; of 124 um, the largest pair's reach, 185; one thread as fast with
+  // either.) The order does not depend on the thread count, so neither do the results.
+  // The spread: the span of the middle half of the particles (the box's extent follows a few stray
+  // particles: a settled bed with some still falling spans as much height as width, yet a cut
+  // across its height meets its whole floor area).
+  auto middle_half = [&](const std::vector<double>& v) {
+    std::vector<double> c(v);
+    const auto quarter = c.begin() + static_cast<long>(n / 4), three_quarters = c.begin() + static_cast<long>(3 * n / 4);
+    std::nth_element(c.begin(), quarter, c.end());
+    const double low = *quarter;
+    std::nth_element(quarter, three_quarters, c.end());
+    return *three_quarters - low;
+  };
   const double extents[3] = {hi_x - lo_x, hi_y - lo_y, hi_z - lo_z};
-  const int widest = extents[0] >= extents[1] && extents[0] >= extents[2] ? 0 : extents[1] >= extents[2] ? 1 : 2;
+  const double across[3] = {middle_half(p_.x), settings_.periodic_y ? 0.5 * middle_half(p_.y) : middle_half(p_.y), middle_half(p_.z)};
+  const int widest = across[0] >= across[1] && across[0] >= across[2] ? 0 : across[1] >= across[2] ? 1 : 2;
+  // Cells a little smaller than `cell`, so that the extent across the slabs spans a power of two of
+  // them, and that axis's bit highest in each triple of the Morton key within a slab.
   double levels = std::ceil(std::log2(std::max(extents[widest] / cell, 1.0)));
   levels = std::min(levels, 21.0);
   const double fine = extents[widest] > 0.0 ? extents[widest] * (1.0 + 1e-12) / std::exp2(levels) : cell;
+  const int slab_shift = static_cast<int>(std::ceil(std::log2(std::max(reach / fine, 1.0))));  // slab = 2^shift cells
   auto bin = [fine](double v, double lo) {
     const double b = (v - lo) / fine;
     return b > 0.0 ? static_cast<std::uint64_t>(std::min(b, 2097151.0)) : std::uint64_t{0};  // 21 bits a coordinate
   };
-  // The widest extent in the top place of each triple, the others below in x, y, z order.
+  // The slab axis in the top place of each triple, the others below in x, y, z order.
   int place[3];
   for (int d = 0, below = 1; d < 3; ++d) place[d] = d == widest ? 2 : below--;
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(n);
+  struct Keyed {
+    std::uint64_t slab, key;
+    std::uint32_t index;  // the last key: ties keep the old order
+    bool operator<(const Keyed& o) const { return slab != o.slab ? slab < o.slab : key != o.key ? key < o.key : index < o.index; }
+  };
+  std::vector<Keyed> keyed(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint64_t key = spread_bits(bin(p_.x[i], lo_x)) << place[0] | spread_bits(bin(p_.y[i], lo_y)) << place[1] |
-                              spread_bits(bin(p_.z[i], lo_z)) << place[2];
-    keyed[i] = {key, static_cast<std::uint32_t>(i)};
+    const std::uint64_t b[3] = {bin(p_.x[i], lo_x), bin(p_.y[i], lo_y), bin(p_.z[i], lo_z)};
+    const std::uint64_t key = spread_bits(b[0]) << place[0] | spread_bits(b[1]) << place[1] | spread_bits(b[2]) << place[2];
+    keyed[i] = {slab_shift < 64 ? b[widest] >> slab_shift : 0, key, static_cast<std::uint32_t>(i)};
   }
-  std::sort(keyed.begin(), keyed.end());  // ties keep the old order (the index is the second key)
+  std::sort(keyed.begin(), keyed.end());
   bool unchanged = true;
-  for (std::size_t k = 0; k < n && unchanged; ++k) unchanged = keyed[k].second == k;
+  for (std::size_t k = 0; k < n && unchanged; ++k) unchanged = keyed[k].index == k;
   if (unchanged) return;
   std::vector<std::uint32_t> where(n);  // old index -> new
-  for (std::size_t k = 0; k < n; ++k) where[keyed[k].second] = static_cast<std::uint32_t>(k);
+  for (std::size_t k = 0; k < n; ++k) where[keyed[k].index] = static_cast<std::uint32_t>(k);
   auto permute = [&](auto& v) {
     if (v.size() != n) return;  // not in use
     auto old = v;
-    for (std::size_t k = 0; k < n; ++k) v[k] = old[keyed[k].second];
+    for (std::size_t k = 0; k < n; ++k) v[k] = old[keyed[k].index];
   };
   for (auto* v : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz, &p_.fx, &p_.fy, &p_.fz, &p_.tx, &p_.ty, &p_.tz,
                   &p_.radius, &p_.mass, &p_.inverse_mass, &p_.inverse_inertia, &ux_, &uy_, &uz_, &ox_, &oy_, &oz_, &built_x_, &built_y_,
@@ -333,7 +357,11 @@ void Engine::build_neighbours() {
     r_max = std::max(r_max, r);
   }
   const double extra = settings_.skin + largest_tear_off(r_max);
-  if (settings_.sort_every > 0 && builds_ % settings_.sort_every == 0) sort_spatially(2.0 * r_min + extra);
+  if (settings_.sort_every > 0 && builds_ % settings_.sort_every == 0 && n > 1) {
+    std::vector<double> radii(p_.radius);
+    std::nth_element(radii.begin(), radii.begin() + static_cast<long>(n / 2), radii.end());
+    sort_spatially(2.0 * r_min + extra, 2.0 * radii[n / 2] + extra);
+  }
 
   // Levels by radius: level k holds radii in [r_min 2^k, r_min 2^(k+1)), each with its own grid of
   // cells one largest-diameter-plus-reach wide, so small particles search small cells.

@@ -160,6 +160,48 @@ TEST(SpatialSort, CarriesTheStateAndTheContactHistories) {
   EXPECT_LT(worst_spin, 1e-3) << "spins differ by " << worst_spin << " rad/s";
 }
 
+// The order runs in slabs across the axis of widest spread (a periodic axis's spread counted
+// half), so a cut of the order between threads is a plane and the particles the far side lends to
+// the near side's pairs lie in a short stretch after the cut. The box is a little longer in the
+// periodic y than in x: the order must still run along x (a cut across y meets the wrap as well).
+// The plain Morton order (its widest axis on top) put the halves' boundary across y and spread the
+// lent particles over the whole far half.
+TEST(SpatialSort, RunsInSlabsSoThatACutBetweenThreadsIsAPlane) {
+  EngineSettings settings;
+  settings.sort_every = 1;
+  settings.gravity = {};
+  settings.max_overlap_ratio = 1e9;  // random positions overlap; only the order is tested
+  settings.periodic_y = true;
+  settings.period_high_y = 1.05e-3;
+  Engine engine({Material{}}, {{Interaction{0.5, 0.34, 0.05, 0.0}}}, settings);
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  double r_max = 0.0;
+  for (int i = 0; i < 6000; ++i) {
+    const double r = 5e-6 * std::pow(4.0, u(random));  // 5 to 20 um, as the poured bed
+    r_max = std::max(r_max, r);
+    engine.add_particle({1e-3 * u(random), 1.05e-3 * u(random), 3e-4 * u(random)}, r, 0);
+  }
+  engine.step();  // the first build sorts
+  const auto& p = engine.particles();
+  const std::size_t n = p.size(), half = n / 2;
+  double first_high = -1.0, second_low = 1.0;
+  for (std::size_t i = 0; i < half; ++i) first_high = std::max(first_high, p.x[i]);
+  for (std::size_t i = half; i < n; ++i) second_low = std::min(second_low, p.x[i]);
+  // Both halves share at most the slab the cut falls in: under twice the largest pair's reach.
+  const double reach = 2.0 * r_max + settings.skin;
+  EXPECT_LT(first_high - second_low, 2.0 * reach) << "the halves overlap across x by " << first_high - second_low << " m";
+  // The far half's particles in a pair with the near half's: within the cut's slab and the next,
+  // a sixth of the particles at most here (1 mm in slabs under 84 um); the Morton order spread them
+  // over the whole far half.
+  std::size_t last_lent = half;
+  for (const auto& [i, j] : engine.candidate_pairs()) {
+    if (i < half && j >= half) last_lent = std::max(last_lent, j);
+  }
+  EXPECT_GT(last_lent, half);
+  EXPECT_LT(last_lent - half, n / 6) << "lent particles run to index " << last_lent << " of " << n;
+}
+
 TEST(Snapshots, HdfAndXdmfDescribeEverySnapshot) {
   const fs::path dir = fs::temp_directory_path() / "ptdoe_snapshot_test";
   fs::remove_all(dir);

@@ -180,9 +180,10 @@ class Engine {
   };
 
   void build_neighbours();
-  // Renumbers the particles in Morton order of cells `cell` wide, carrying every per-particle
-  // array and the pair histories along.
-  void sort_spatially(double cell);
+  // Renumbers the particles slab after slab across the box (slabs at least `reach` thick, the
+  // reach of a typical pair), in Morton order of cells `cell` wide within each slab, carrying every
+  // per-particle array and the pair histories along.
+  void sort_spatially(double cell, double reach);
   void cache_tear_off(std::vector<Contact>& pairs) const;
   void build_wall_candidates();
   // The JKR tear-off distance of the most cohesive pair model at radius r_max: how far beyond
