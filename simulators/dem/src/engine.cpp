@@ -428,15 +428,26 @@ void Engine::build_neighbours() {
       if (level[i] == l) g.items[fill[cell[i]]++] = static_cast<std::uint32_t>(i);
     }
   }
-  // Each thread searches a static share of the particles; the shares are joined in thread order
-  // and sorted, so the list does not depend on the timing of the threads.
+  // Each thread searches a static share of the particles and sorts what it finds by the thread
+  // whose range of i (an even share) the pair falls in; each thread then joins the pairs of its
+  // range into the list in (i, j) order, caches their tear-off distances and carries their
+  // histories over. The list does not depend on which thread found a pair.
   const int threads = std::max(1, settings_.threads);
-  std::vector<std::vector<Contact>> found_by(static_cast<std::size_t>(threads));
+  const std::size_t parts = static_cast<std::size_t>(threads);
+  struct Ends {
+    std::uint32_t i, j;
+  };
+  std::vector<std::vector<std::vector<Ends>>> found_by(parts, std::vector<std::vector<Ends>>(parts));
+  std::vector<std::size_t> range_start(parts + 1), range_pairs(parts + 1, 0);
+  for (std::size_t u = 0; u <= parts; ++u) range_start[u] = n * u / parts;
+  std::vector<std::vector<std::size_t>> first_of(parts);  // per range: where each i's pairs start
+  std::vector<Contact> found;
+  const std::vector<Contact>& old = pairs_;
   const long count = static_cast<long>(n);
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
-  std::vector<Contact>& found = found_by[static_cast<std::size_t>(omp_get_thread_num())];
-  found.reserve((pairs_.size() + n) / static_cast<std::size_t>(threads) + 16);
+  auto& mine = found_by[static_cast<std::size_t>(omp_get_thread_num())];
+  for (auto& part : mine) part.reserve(2 * (old.size() + n) / (parts * parts) + 16);
 #pragma omp for schedule(static)
   for (long pp = 0; pp < count; ++pp) {
     const std::size_t p = static_cast<std::size_t>(pp);
@@ -470,10 +481,10 @@ void Engine::build_neighbours() {
               const double dx = p_.x[q] - p_.x[p], dy = wrap_dy(p_.y[q] - p_.y[p]), dz = p_.z[q] - p_.z[p];
               const double cut = p_.radius[p] + p_.radius[q] + extra;
               if (dx * dx + dy * dy + dz * dz < cut * cut) {
-                Contact contact;
-                contact.i = static_cast<std::uint32_t>(std::min<std::size_t>(p, q));
-                contact.j = static_cast<std::uint32_t>(std::max<std::size_t>(p, q));
-                found.push_back(contact);
+                const std::size_t i = std::min<std::size_t>(p, q);
+                std::size_t u = 0;
+                while (i >= range_start[u + 1]) ++u;
+                mine[u].push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(std::max<std::size_t>(p, q))});
               }
             }
           }
@@ -481,31 +492,50 @@ void Engine::build_neighbours() {
       }
     }
   }
+  // (The loop's end waits for every thread.) Counted into one bucket per i of the range, each
+  // bucket (a few pairs) then sorted by j: linear where a comparison sort of the whole list took
+  // a tenth of the build.
+  for (const std::size_t u : ThreadParts(threads)) {
+    const std::size_t begin = range_start[u], end = range_start[u + 1];
+    std::vector<std::size_t>& first = first_of[u];
+    first.assign(end - begin + 1, 0);
+    for (std::size_t t = 0; t < parts; ++t) {
+      for (const Ends& e : found_by[t][u]) ++first[e.i - begin + 1];
+    }
+    for (std::size_t i = begin; i < end; ++i) first[i - begin + 1] += first[i - begin];
+    range_pairs[u + 1] = first[end - begin];
   }
-  // Joined in (i, j) order: counted into one bucket per i, each bucket (a few pairs) then sorted
-  // by j; linear where a comparison sort of the whole list took a tenth of the build.
-  std::vector<std::size_t> first(n + 1, 0);
-  for (const auto& part : found_by) {
-    for (const Contact& c : part) ++first[c.i + 1];
-  }
-  for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
-  std::vector<Contact> found(first[n]);
+#pragma omp barrier
+#pragma omp single
   {
-    std::vector<std::size_t> next(first.begin(), first.end() - 1);
-    for (const auto& part : found_by) {
-      for (const Contact& c : part) found[next[c.i]++] = c;
+    for (std::size_t v = 0; v < parts; ++v) range_pairs[v + 1] += range_pairs[v];
+    found.resize(range_pairs[parts]);
+  }
+  for (const std::size_t u : ThreadParts(threads)) {
+    const std::size_t begin = range_start[u];
+    std::vector<std::size_t>& first = first_of[u];
+    Contact* out = found.data() + range_pairs[u];
+    for (std::size_t t = 0; t < parts; ++t) {
+      for (const Ends& e : found_by[t][u]) {
+        Contact& c = out[first[e.i - begin]++];
+        c.i = e.i;
+        c.j = e.j;
+      }
+    }
+    const std::size_t size = range_pairs[u + 1] - range_pairs[u];
+    for (std::size_t a = 0, b = 0; a < size; a = b) {
+      for (b = a + 1; b < size && out[b].i == out[a].i; ++b) {}
+      std::sort(out + a, out + b, [](const Contact& x, const Contact& y) { return x.j < y.j; });
+    }
+    const std::span<Contact> range(out, size);
+    cache_tear_off(range);
+    // Carry every surviving pair's history over (both lists are sorted).
+    std::size_t k = static_cast<std::size_t>(std::lower_bound(old.begin(), old.end(), begin, [](const Contact& c, std::size_t i) { return c.i < i; }) - old.begin());
+    for (Contact& c : range) {
+      while (k < old.size() && (old[k].i < c.i || (old[k].i == c.i && old[k].j < c.j))) ++k;
+      if (k < old.size() && old[k].i == c.i && old[k].j == c.j) c = old[k];
     }
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    std::sort(found.begin() + static_cast<long>(first[i]), found.begin() + static_cast<long>(first[i + 1]),
-              [](const Contact& a, const Contact& b) { return a.j < b.j; });
-  }
-  cache_tear_off(found);
-  // Carry every surviving pair's history over (both lists are sorted).
-  std::size_t k = 0;
-  for (auto& c : found) {
-    while (k < pairs_.size() && (pairs_[k].i < c.i || (pairs_[k].i == c.i && pairs_[k].j < c.j))) ++k;
-    if (k < pairs_.size() && pairs_[k].i == c.i && pairs_[k].j == c.j) c = pairs_[k];
   }
   pairs_.swap(found);
   pair_cut_.clear();
@@ -517,7 +547,7 @@ void Engine::build_neighbours() {
   build_wall_candidates();
 }
 
-void Engine::cache_tear_off(std::vector<Contact>& pairs) const {
+void Engine::cache_tear_off(std::span<Contact> pairs) const {
   // The tear-off distance of each cohesive pair, once per build rather than every step.
   for (auto& c : pairs) {
     const PairModel& m = model(p_.material[c.i], p_.material[c.j]);

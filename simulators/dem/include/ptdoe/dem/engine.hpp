@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -184,7 +185,7 @@ class Engine {
   // reach of a typical pair), in Morton order of cells `cell` wide within each slab, carrying every
   // per-particle array and the pair histories along.
   void sort_spatially(double cell, double reach);
-  void cache_tear_off(std::vector<Contact>& pairs) const;
+  void cache_tear_off(std::span<Contact> pairs) const;
   void build_wall_candidates();
   // The JKR tear-off distance of the most cohesive pair model at radius r_max: how far beyond
   // touching a contact can still hold (0 without cohesion).
