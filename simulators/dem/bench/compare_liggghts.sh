@@ -5,7 +5,11 @@
 # Prints million particle-steps per second for each on 1 and 2 cores and their ratios. The runs
 # alternate (LIGGGHTS, this engine, on 1 then 2 cores) for ROUNDS rounds, since a shared machine's
 # speed drifts by 10-40 % over minutes; a round's ratio compares runs seconds apart, and the
-# medians of the rounds are the figures to quote.
+# medians of the rounds are the figures to quote. The one-core runs are on the first core; each
+# round also runs both programs on the second core alone, because the two cores of a shared
+# machine need not run alike (one at 60 % of the other's speed, for minutes, has been seen): the
+# gain from the second core is then printed against the first core alone and as the share of the
+# sum of both cores' one-core speeds that the two-core run reaches (its parallel efficiency).
 # Usage: simulators/dem/bench/compare_liggghts.sh [STEPS] [ROUNDS]   (from the repository root, after building)
 set -euo pipefail
 steps=${1:-2000}
@@ -56,10 +60,11 @@ liggghts_rate() {  # million particle-steps per second from the last "Loop time"
 cd "$work"
 # Bound to cores on both sides (mpirun --bind-to core for LIGGGHTS, OMP_PROC_BIND for this engine):
 # unbound, the two OpenMP threads trade cores between loops and lose their caches (5-7 % slower).
-ours_rate() { OMP_PROC_BIND=true OMP_PLACES=cores "$bench" "$baseline/bed_nocoh.txt" "$steps" "$1" | awk '/million particle-steps/ { print $5 }'; }
+ours_rate() { OMP_PROC_BIND=true OMP_PLACES=${2:-cores} "$bench" "$baseline/bed_nocoh.txt" "$steps" "$1" | awk '/million particle-steps/ { print $5 }'; }
 median() { tr ' ' '\n' | sed '/^$/d' | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
-printf "%-6s %10s %10s %8s %10s %10s %8s\n" "round" "LIGGGHTS-1" "ptdoe-1" "ratio" "LIGGGHTS-2" "ptdoe-2" "ratio"
-all_l1=""; all_o1=""; all_l2=""; all_o2=""; all_r1=""; all_r2=""; all_sl=""; all_so=""
+printf "%-6s %10s %10s %8s %10s %10s %8s %10s %10s\n" "round" "LIGGGHTS-1" "ptdoe-1" "ratio" "LIGGGHTS-2" "ptdoe-2" "ratio" \
+  "L-core2" "p-core2"
+all_l1=""; all_o1=""; all_l2=""; all_o2=""; all_r1=""; all_r2=""; all_sl=""; all_so=""; all_el=""; all_eo=""
 for ((round = 1; round <= rounds; ++round)); do
   mpirun --allow-run-as-root -np 1 --bind-to core liggghts -in in.bench -log log.1 -screen none
   l1=$(liggghts_rate log.1)
@@ -67,12 +72,19 @@ for ((round = 1; round <= rounds; ++round)); do
   mpirun --allow-run-as-root -np 2 --bind-to core liggghts -in in.bench -log log.2 -screen none
   l2=$(liggghts_rate log.2)
   o2=$(ours_rate 2)
+  taskset -c 1 mpirun --allow-run-as-root -np 1 --bind-to none liggghts -in in.bench -log log.c -screen none
+  lc=$(liggghts_rate log.c)
+  oc=$(ours_rate 1 "{1}")
   r1=$(echo "$o1 / $l1" | bc -l); r2=$(echo "$o2 / $l2" | bc -l)
-  printf "%-6s %10s %10s %8.2f %10s %10s %8.2f\n" "$round" "$l1" "$o1" "$r1" "$l2" "$o2" "$r2"
+  printf "%-6s %10s %10s %8.2f %10s %10s %8.2f %10s %10s\n" "$round" "$l1" "$o1" "$r1" "$l2" "$o2" "$r2" "$lc" "$oc"
   all_l1+=" $l1"; all_o1+=" $o1"; all_l2+=" $l2"; all_o2+=" $o2"; all_r1+=" $r1"; all_r2+=" $r2"
   all_sl+=" $(echo "$l2 / $l1" | bc -l)"; all_so+=" $(echo "$o2 / $o1" | bc -l)"
+  all_el+=" $(echo "$l2 / ($l1 + $lc)" | bc -l)"; all_eo+=" $(echo "$o2 / ($o1 + $oc)" | bc -l)"
 done
 printf "%-6s %10.3f %10.3f %8.2f %10.3f %10.3f %8.2f\n" "median" "$(median <<< "$all_l1")" "$(median <<< "$all_o1")" \
   "$(median <<< "$all_r1")" "$(median <<< "$all_l2")" "$(median <<< "$all_o2")" "$(median <<< "$all_r2")"
 printf "second core (median of the rounds): LIGGGHTS x%.2f, ptdoe x%.2f (million particle-steps per second, %s steps)\n" \
   "$(median <<< "$all_sl")" "$(median <<< "$all_so")" "$steps"
+printf "two cores against the sum of each core alone (median): LIGGGHTS %.0f %%, ptdoe %.0f %% (x%.2f and x%.2f on equal cores)\n" \
+  "$(echo "100 * $(median <<< "$all_el")" | bc -l)" "$(echo "100 * $(median <<< "$all_eo")" | bc -l)" \
+  "$(echo "2 * $(median <<< "$all_el")" | bc -l)" "$(echo "2 * $(median <<< "$all_eo")" | bc -l)"
