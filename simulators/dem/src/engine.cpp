@@ -680,7 +680,8 @@ void Engine::pair_forces() {
   deferrals_.resize(static_cast<std::size_t>(threads));
   std::vector<double> worst_of(static_cast<std::size_t>(threads), 0.0);
   std::vector<std::size_t> worst_pair_of(static_cast<std::size_t>(threads), 0);
-  wake_.assign(n, 0);
+  const bool waking = settings_.wake_speed > 0.0;  // a scene without frozen particles skips the wake pass
+  if (waking) wake_.assign(n, 0);
   if (settings_.remove_crushed && crushed_.size() != n) crushed_.assign(n, 0);
   // Settings in locals: the force stores might alias them, which would reload them for every pair.
   const bool periodic = settings_.periodic_y;
@@ -915,8 +916,10 @@ void Engine::pair_forces() {
     for (const Spill& e : deferrals_[part].items) apply(e);
   }
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (wake_[i]) p_.frozen[i] = 0;
+  if (waking) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (wake_[i]) p_.frozen[i] = 0;
+    }
   }
   double worst = 0.0;
   std::size_t worst_pair = 0;
