@@ -671,26 +671,28 @@ std::pair<long, long> Engine::owned_particles(int thread, int threads) const {
   return {count * thread / threads, count * (thread + 1) / threads};
 }
 
-void Engine::pair_forces() {
+void Engine::prepare_contact_forces() {
+  const std::size_t threads = static_cast<std::size_t>(std::max(1, settings_.threads)), n = p_.size();
+  spills_.resize(threads);  // the cut is made before the body forces (compute_forces)
+  deferrals_.resize(threads);
+  worst_of_.assign(threads, 0.0);
+  worst_pair_of_.assign(threads, 0);
+  if (settings_.wake_speed > 0.0) wake_.assign(n, 0);  // a scene without frozen particles skips the wake pass
+  if (settings_.remove_crushed && crushed_.size() != n) crushed_.assign(n, 0);
+  wall_failure_.clear();
+}
+
+void Engine::pair_forces_team() {
   const double dt = settings_.time_step;
   const bool sync = settings_.integrator == Integrator::Synchronized;
   const int threads = std::max(1, settings_.threads);
-  const std::size_t n = p_.size();
-  spills_.resize(static_cast<std::size_t>(threads));  // the cut is made before the body forces (compute_forces)
-  deferrals_.resize(static_cast<std::size_t>(threads));
-  std::vector<double> worst_of(static_cast<std::size_t>(threads), 0.0);
-  std::vector<std::size_t> worst_pair_of(static_cast<std::size_t>(threads), 0);
-  const bool waking = settings_.wake_speed > 0.0;  // a scene without frozen particles skips the wake pass
-  if (waking) wake_.assign(n, 0);
-  if (settings_.remove_crushed && crushed_.size() != n) crushed_.assign(n, 0);
+  const bool waking = settings_.wake_speed > 0.0;
   // Settings in locals: the force stores might alias them, which would reload them for every pair.
   const bool periodic = settings_.periodic_y;
   const double period = settings_.period_high_y - settings_.period_low_y, half_period = 0.5 * period;
   const bool remove_crushed = settings_.remove_crushed;
   const double crush_ratio = settings_.crush_overlap_ratio, wake_speed = settings_.wake_speed;
   const double wake_overlap_ratio = settings_.wake_overlap_ratio;
-#pragma omp parallel num_threads(threads) if (threads > 1)
-  {
   for (const std::size_t thread : ThreadParts(threads)) {
   // Each thread adds into the particle arrays directly for the particles it owns (its pairs' i
   // all are), in list order. What it gives a later thread's particle goes to its spill list;
@@ -887,8 +889,8 @@ void Engine::pair_forces() {
       }
     }
   }
-  worst_of[static_cast<std::size_t>(thread)] = worst;
-  worst_pair_of[static_cast<std::size_t>(thread)] = worst_pair;
+  worst_of_[thread] = worst;
+  worst_pair_of_[thread] = worst_pair;
   part_seconds_[thread] += omp_get_wtime() - part_start;
   }
 #pragma omp barrier
@@ -914,19 +916,22 @@ void Engine::pair_forces() {
       }
     }
     for (const Spill& e : deferrals_[part].items) apply(e);
-  }
-  }
-  if (waking) {
-    for (std::size_t i = 0; i < n; ++i) {
-      if (wake_[i]) p_.frozen[i] = 0;
+    // The frozen particles that a pair of any thread woke (set before the barrier).
+    if (waking) {
+      for (std::uint32_t i = begin; i < end; ++i) {
+        if (wake_[i]) p_.frozen[i] = 0;
+      }
     }
   }
+}
+
+void Engine::finish_contact_forces() {
   double worst = 0.0;
   std::size_t worst_pair = 0;
-  for (int t = 0; t < threads; ++t) {
-    if (worst_of[static_cast<std::size_t>(t)] > worst) {
-      worst = worst_of[static_cast<std::size_t>(t)];
-      worst_pair = worst_pair_of[static_cast<std::size_t>(t)];
+  for (std::size_t t = 0; t < worst_of_.size(); ++t) {
+    if (worst_of_[t] > worst) {
+      worst = worst_of_[t];
+      worst_pair = worst_pair_of_[t];
     }
   }
   if (worst > settings_.max_overlap_ratio) {
@@ -935,23 +940,20 @@ void Engine::pair_forces() {
                                       "the time step is too large or the particles too soft",
                                       p_.id[c.i], p_.id[c.j], 100.0 * worst, step_, time_));
   }
+  if (!wall_failure_.empty()) throw SimulationError(wall_failure_);
+  if (settings_.remove_crushed && std::find(crushed_.begin(), crushed_.end(), 1) != crushed_.end()) built_x_.clear();  // remove them next step
 }
 
-void Engine::wall_forces() {
+void Engine::wall_forces_team() {
   const double dt = settings_.time_step;
   const double half_dt = 0.5 * dt;
   const bool sync = settings_.integrator == Integrator::Synchronized;
-  if (settings_.remove_crushed && crushed_.size() != p_.size()) crushed_.assign(p_.size(), 0);
   // Settings in locals (the force stores might alias them) and the overlap checks without a division.
   const bool remove_crushed = settings_.remove_crushed;
   const double crush_ratio = settings_.crush_overlap_ratio, max_overlap_ratio = settings_.max_overlap_ratio;
-  std::string failure;
-  // One team for all walls (a scene may have dozens); each thread takes the candidates among the
-  // particles it owns (see owned_particles), so that a particle touching two walls is one
-  // thread's and the walls need no barrier between them.
+  // Each thread takes the candidates among the particles it owns (see owned_particles), so that a
+  // particle touching two walls is one thread's and the walls need no barrier between them.
   const int threads = std::max(1, settings_.threads);
-#pragma omp parallel num_threads(threads) if (threads > 1)
-  {
   for (const int part : ThreadParts(threads)) {
   const auto [own_begin, own_end] = owned_particles(part, threads);
   for (std::size_t w = 0; w < walls_.size(); ++w) {
@@ -1000,7 +1002,7 @@ void Engine::wall_forces() {
       }
       if (overlap > max_overlap_ratio * ri) {
 #pragma omp critical(ptdoe_dem_wall_failure)
-        failure = fmt::format("particle {} overlaps wall {} by {:.1f}% of its radius at step {} (t = {:.6g} s)", p_.id[i], w,
+        wall_failure_ = fmt::format("particle {} overlaps wall {} by {:.1f}% of its radius at step {} (t = {:.6g} s)", p_.id[i], w,
                               100.0 * overlap / ri, step_, time_);
         continue;
       }
@@ -1053,12 +1055,9 @@ void Engine::wall_forces() {
     }
   }
   }
-  }
-  if (!failure.empty()) throw SimulationError(failure);
-  if (settings_.remove_crushed && std::find(crushed_.begin(), crushed_.end(), 1) != crushed_.end()) built_x_.clear();  // remove them next step
 }
 
-void Engine::compute_forces() {
+void Engine::compute_forces(bool kick) {
   const std::size_t n = p_.size();
   // Rebuild the neighbour list once any particle has moved half the skin.
   const int threads = std::max(1, settings_.threads);
@@ -1103,11 +1102,17 @@ void Engine::compute_forces() {
   if (pair_cut_.size() != static_cast<std::size_t>(threads) + 1) cut_pairs();
   const Vec3 spin = settings_.frame_spin;
   const bool turning = spin.dot(spin) > 0.0, drag = settings_.air_drag;
-  // Body forces: gravity; in a turning frame its inertial forces, with the velocities the other
-  // forces see; the air's drag.
-  // Each thread on the particles it owns in the pair loop (see owned_particles).
+  prepare_contact_forces();
+  const StepArrays a = step_arrays();
+  const double half_dt = 0.5 * settings_.time_step;
+  Clock::time_point contacts_end, walls_end;  // as thread 0 saw them
+  // One team for the forces and the kick that follows: body forces, pairs (a barrier before the
+  // shares that cross between threads are added), walls, the kick, each thread on the particles
+  // it owns (see owned_particles), so that only the pair loop waits for the other threads.
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
+  // Body forces: gravity; in a turning frame its inertial forces, with the velocities the other
+  // forces see; the air's drag.
   for (const int part : ThreadParts(threads)) {
     const auto [begin, end] = owned_particles(part, threads);
   for (long ii = begin; ii < end; ++ii) {
@@ -1139,12 +1144,32 @@ void Engine::compute_forces() {
     }
   }
   }
+  pair_forces_team();
+  if (omp_get_thread_num() == 0) contacts_end = Clock::now();
+  wall_forces_team();
+  if (omp_get_thread_num() == 0) walls_end = Clock::now();
+  // The second half kick of the step, with the new forces.
+  if (kick) {
+    for (const int part : ThreadParts(threads)) {
+    const auto [begin, end] = owned_particles(part, threads);
+#pragma omp simd
+    for (long i = begin; i < end; ++i) {
+      const bool live = a.frozen[i] == 0;
+      const double kick_speed = half_dt * a.inverse_mass[i], spin_speed = half_dt * a.inverse_inertia[i];
+      a.vx[i] = live ? a.vx[i] + kick_speed * a.fx[i] : a.vx[i];
+      a.vy[i] = live ? a.vy[i] + kick_speed * a.fy[i] : a.vy[i];
+      a.vz[i] = live ? a.vz[i] + kick_speed * a.fz[i] : a.vz[i];
+      a.wx[i] = live ? a.wx[i] + spin_speed * a.tx[i] : a.wx[i];
+      a.wy[i] = live ? a.wy[i] + spin_speed * a.ty[i] : a.wy[i];
+      a.wz[i] = live ? a.wz[i] + spin_speed * a.tz[i] : a.wz[i];
+    }
+    }
   }
-  pair_forces();
-  timings_.contacts_s += seconds_since(start);
-  const auto walls_start = Clock::now();
-  wall_forces();
-  timings_.walls_s += seconds_since(walls_start);
+  }
+  timings_.contacts_s += std::chrono::duration<double>(contacts_end - start).count();
+  timings_.walls_s += std::chrono::duration<double>(walls_end - contacts_end).count();
+  if (kick) timings_.integration_s += seconds_since(walls_end);
+  finish_contact_forces();
 }
 
 Engine::StepArrays Engine::step_arrays() {
@@ -1159,7 +1184,7 @@ void Engine::step() {
   if (reference_energy_ < 0.0 && settings_.diagnostics_every > 0) check();  // the runaway reference
   if (!forces_valid_) {
     ux_ = p_.vx; uy_ = p_.vy; uz_ = p_.vz; ox_ = p_.wx; oy_ = p_.wy; oz_ = p_.wz;
-    compute_forces();
+    compute_forces(false);
     forces_valid_ = true;
   }
   const auto start = Clock::now();
@@ -1209,30 +1234,7 @@ void Engine::step() {
   }
   time_ += dt;
   timings_.integration_s += seconds_since(start);
-  compute_forces();
-  const auto finish = Clock::now();
-  {
-    // The second half kick with the new forces.
-    const StepArrays a = step_arrays();
-#pragma omp parallel num_threads(threads) if (threads > 1)
-    {
-    for (const int part : ThreadParts(threads)) {
-    const auto [begin, end] = owned_particles(part, threads);
-#pragma omp simd
-    for (long i = begin; i < end; ++i) {
-      const bool live = a.frozen[i] == 0;
-      const double kick = 0.5 * dt * a.inverse_mass[i], spin = 0.5 * dt * a.inverse_inertia[i];
-      a.vx[i] = live ? a.vx[i] + kick * a.fx[i] : a.vx[i];
-      a.vy[i] = live ? a.vy[i] + kick * a.fy[i] : a.vy[i];
-      a.vz[i] = live ? a.vz[i] + kick * a.fz[i] : a.vz[i];
-      a.wx[i] = live ? a.wx[i] + spin * a.tx[i] : a.wx[i];
-      a.wy[i] = live ? a.wy[i] + spin * a.ty[i] : a.wy[i];
-      a.wz[i] = live ? a.wz[i] + spin * a.tz[i] : a.wz[i];
-    }
-    }
-    }
-  }
-  timings_.integration_s += seconds_since(finish);
+  compute_forces(true);  // with the second half kick
   ++step_;
   if (settings_.diagnostics_every > 0 && step_ % settings_.diagnostics_every == 0) check();
 }

@@ -190,7 +190,9 @@ class Engine {
   // The JKR tear-off distance of the most cohesive pair model at radius r_max: how far beyond
   // touching a contact can still hold (0 without cohesion).
   double largest_tear_off(double r_max) const;
-  void compute_forces();
+  // The forces of the current state; with `kick`, the step's second half kick with them, in the
+  // same team of threads.
+  void compute_forces(bool kick);
   // The arrays the integration loops read and write, as plain pointers (the loops are `omp simd`,
   // so the compiler need not prove them apart).
   struct StepArrays {
@@ -199,8 +201,15 @@ class Engine {
     const unsigned char* frozen;
   };
   StepArrays step_arrays();
-  void pair_forces();
-  void wall_forces();
+  // The contact forces: serial preparation, the parts every thread of the team runs (each on its
+  // parts of the cut), and the serial checks after the team (which throw SimulationError).
+  void prepare_contact_forces();
+  void pair_forces_team();
+  void wall_forces_team();
+  void finish_contact_forces();
+  std::vector<double> worst_of_;  // per part: the worst overlap / smaller radius and its pair
+  std::vector<std::size_t> worst_pair_of_;
+  std::string wall_failure_;
   void check();
   void remove_outside();
   // The y separation under the minimum-image convention when y is periodic.
