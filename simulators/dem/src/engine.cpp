@@ -1057,13 +1057,15 @@ void Engine::wall_forces_team() {
   }
 }
 
-void Engine::compute_forces(bool kick) {
+void Engine::compute_forces(bool kick, int moved_known) {
   const std::size_t n = p_.size();
   // Rebuild the neighbour list once any particle has moved half the skin.
   const int threads = std::max(1, settings_.threads);
   bool rebuild = built_x_.size() != n;
   const double limit = 0.25 * settings_.skin * settings_.skin;
-  if (!rebuild) {
+  if (!rebuild && moved_known >= 0) {
+    rebuild = moved_known != 0;
+  } else if (!rebuild) {
     int moved = 0;
 #pragma omp parallel num_threads(threads) reduction(| : moved) if (threads > 1)
     {
@@ -1192,6 +1194,8 @@ void Engine::step() {
   const bool sync = settings_.integrator == Integrator::Synchronized;
   ux_.resize(n); uy_.resize(n); uz_.resize(n); ox_.resize(n); oy_.resize(n); oz_.resize(n);
   const int threads = std::max(1, settings_.threads);
+  const bool check_moved = built_x_.size() == n;
+  int moved = 0;
   // Both loops on raw pointers with selects for the frozen particles, so that they vectorise (over
   // the vectors with branches they did not, and took 13 % of a bed's run without gaining from a
   // second thread). A frozen particle keeps its state; its force-velocities are zero. (Pointers
@@ -1200,7 +1204,8 @@ void Engine::step() {
     const StepArrays a = step_arrays();
     const bool periodic = settings_.periodic_y;
     const double low = settings_.period_low_y, high = settings_.period_high_y, length = high - low;
-#pragma omp parallel num_threads(threads) if (threads > 1)
+    const double limit = 0.25 * settings_.skin * settings_.skin;
+#pragma omp parallel num_threads(threads) reduction(| : moved) if (threads > 1)
     {
     for (const int part : ThreadParts(threads)) {
     const auto [begin, end] = owned_particles(part, threads);
@@ -1229,12 +1234,21 @@ void Engine::step() {
       a.oy[i] = live ? nwy + (sync ? sy : 0.0) : 0.0;
       a.oz[i] = live ? nwz + (sync ? sz : 0.0) : 0.0;
     }
+    // Whether any particle has moved half the skin since the list was built (for compute_forces,
+    // in the same team: one region fewer a step).
+    if (check_moved) {
+      for (long i = begin; i < end; ++i) {
+        const std::size_t k = static_cast<std::size_t>(i);
+        const double dx = a.x[i] - built_x_[k], dy = wrap_dy(a.y[i] - built_y_[k]), dz = a.z[i] - built_z_[k];
+        moved |= dx * dx + dy * dy + dz * dz > limit;
+      }
+    }
     }
     }
   }
   time_ += dt;
   timings_.integration_s += seconds_since(start);
-  compute_forces(true);  // with the second half kick
+  compute_forces(true, check_moved ? moved : -1);  // with the second half kick
   ++step_;
   if (settings_.diagnostics_every > 0 && step_ % settings_.diagnostics_every == 0) check();
 }

@@ -191,8 +191,9 @@ class Engine {
   // touching a contact can still hold (0 without cohesion).
   double largest_tear_off(double r_max) const;
   // The forces of the current state; with `kick`, the step's second half kick with them, in the
-  // same team of threads.
-  void compute_forces(bool kick);
+  // same team of threads. `moved_known`: whether a particle has moved half the skin since the
+  // last build (0 or 1, found by the drift), or -1 to look here.
+  void compute_forces(bool kick, int moved_known = -1);
   // The arrays the integration loops read and write, as plain pointers (the loops are `omp simd`,
   // so the compiler need not prove them apart).
   struct StepArrays {
