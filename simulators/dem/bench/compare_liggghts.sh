@@ -10,10 +10,19 @@
 # machine need not run alike (one at 60 % of the other's speed, for minutes, has been seen): the
 # gain from the second core is then printed against the first core alone and as the share of the
 # sum of both cores' one-core speeds that the two-core run reaches (its parallel efficiency).
-# Usage: simulators/dem/bench/compare_liggghts.sh [STEPS] [ROUNDS]   (from the repository root, after building)
+# With `cohesive` as the third argument both start from the cohesive bed (bed_coh.txt): LIGGGHTS
+# with its `sjkr` cohesion (cohesion energy density 5e4 J/m3, as the baseline ran it), this engine
+# with JKR at a work of adhesion GAMMA (J/m2, the fourth argument; default 1e-3, the scenes'). The
+# models differ (sjkr adds a force proportional to the contact area; JKR solves for the contact
+# radius and holds contacts in tension down to the pull-off force), so that ratio compares two
+# programs each running its own cohesion, not the same physics.
+# Usage: simulators/dem/bench/compare_liggghts.sh [STEPS] [ROUNDS] [cohesive [GAMMA]]   (from the repository root, after building)
 set -euo pipefail
 steps=${1:-2000}
 rounds=${2:-3}
+cohesive=0; gamma=0
+if [[ ${3:-} == cohesive ]]; then cohesive=1; gamma=${4:-1e-3}; fi
+bed_file=bed_nocoh.txt; [[ $cohesive == 1 ]] && bed_file=bed_coh.txt
 root=$(cd "$(dirname "$0")/../../.." && pwd)
 baseline="$root/../shared/reference/liggghts_baseline"
 bench="$root/build/simulators/dem/dem_bed_bench"
@@ -29,17 +38,17 @@ awk -v steps="$steps" '
   /^ITEM: ATOMS/ { atoms = 1; next }
   atoms && NF >= 9 { n++; id[n] = $1; r[n] = $3; x[n] = $4; y[n] = $5; z[n] = $6; vx[n] = $7; vy[n] = $8; vz[n] = $9 }
   END {
-    print "LIGGGHTS data file from bed_nocoh.txt\n"; print n " atoms"; print "1 atom types\n"
+    print "LIGGGHTS data file from the baseline bed\n"; print n " atoms"; print "1 atom types\n"
     print "0.0 0.001 xlo xhi"; print "0.0 0.001 ylo yhi"; print "0.0 0.0012 zlo zhi\n"
     print "Atoms\n"
     for (i = 1; i <= n; i++) printf "%d 1 %.10g 3820 %.10g %.10g %.10g\n", id[i], 2 * r[i], x[i], y[i], z[i]
     print "\nVelocities\n"
     for (i = 1; i <= n; i++) printf "%d %.10g %.10g %.10g 0 0 0\n", id[i], vx[i], vy[i], vz[i]
-  }' "$baseline/bed_nocoh.txt" > "$work/bed.data"
+  }' "$baseline/$bed_file" > "$work/bed.data"
 cp "$baseline/common_models.inc" "$work/"
 cat > "$work/in.bench" <<IN
-variable    COH     index 0
-variable    CED     index 0
+variable    COH     index $cohesive
+variable    CED     index $([[ $cohesive == 1 ]] && echo 5e4 || echo 0)
 atom_style  granular
 atom_modify map array
 boundary    f p f
@@ -60,8 +69,9 @@ liggghts_rate() {  # million particle-steps per second from the last "Loop time"
 cd "$work"
 # Bound to cores on both sides (mpirun --bind-to core for LIGGGHTS, OMP_PROC_BIND for this engine):
 # unbound, the two OpenMP threads trade cores between loops and lose their caches (5-7 % slower).
-ours_rate() { OMP_PROC_BIND=true OMP_PLACES=${2:-cores} "$bench" "$baseline/bed_nocoh.txt" "$steps" "$1" | awk '/million particle-steps/ { print $5 }'; }
+ours_rate() { OMP_PROC_BIND=true OMP_PLACES=${2:-cores} "$bench" "$baseline/$bed_file" "$steps" "$1" "$gamma" | awk '/million particle-steps/ { print $5 }'; }
 median() { tr ' ' '\n' | sed '/^$/d' | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+[[ $cohesive == 1 ]] && echo "cohesive bed: LIGGGHTS sjkr (5e4 J/m3), this engine JKR (Gamma = $gamma J/m2): different models"
 printf "%-6s %10s %10s %8s %10s %10s %8s %10s %10s\n" "round" "LIGGGHTS-1" "ptdoe-1" "ratio" "LIGGGHTS-2" "ptdoe-2" "ratio" \
   "L-core2" "p-core2"
 all_l1=""; all_o1=""; all_l2=""; all_o2=""; all_r1=""; all_r2=""; all_sl=""; all_so=""; all_el=""; all_eo=""
