@@ -160,6 +160,39 @@ TEST(SpatialSort, CarriesTheStateAndTheContactHistories) {
   EXPECT_LT(worst_spin, 1e-3) << "spins differ by " << worst_spin << " rad/s";
 }
 
+// A cloud of 5-20 um spheres (as the poured bed) in a box periodic in y, `count` of them spread
+// uniformly over `low`..`high` and `strays` more over `stray_low`..`stray_high`, sorted once.
+Engine sorted_cloud(int count, Vec3 low, Vec3 high, int strays, Vec3 stray_low, Vec3 stray_high, double period_y, double& r_max) {
+  EngineSettings settings;
+  settings.sort_every = 1;
+  settings.gravity = {};
+  settings.max_overlap_ratio = 1e9;  // random positions overlap; only the order is tested
+  settings.periodic_y = true;
+  settings.period_high_y = period_y;
+  Engine engine({Material{}}, {{Interaction{0.5, 0.34, 0.05, 0.0}}}, settings);
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  r_max = 0.0;
+  for (int i = 0; i < count + strays; ++i) {
+    const Vec3 lo = i < count ? low : stray_low, hi = i < count ? high : stray_high;
+    const double r = 5e-6 * std::pow(4.0, u(random));
+    r_max = std::max(r_max, r);
+    engine.add_particle({lo.x + (hi.x - lo.x) * u(random), lo.y + (hi.y - lo.y) * u(random), lo.z + (hi.z - lo.z) * u(random)}, r, 0);
+  }
+  engine.step();  // the first build sorts
+  return engine;
+}
+
+// How far the first and second halves of the order overlap along x.
+double halves_overlap_along_x(const Engine& engine) {
+  const auto& p = engine.particles();
+  const std::size_t n = p.size(), half = n / 2;
+  double first_high = -1.0, second_low = 1.0;
+  for (std::size_t i = 0; i < half; ++i) first_high = std::max(first_high, p.x[i]);
+  for (std::size_t i = half; i < n; ++i) second_low = std::min(second_low, p.x[i]);
+  return first_high - second_low;
+}
+
 // The order runs in slabs across the axis of widest spread (a periodic axis's spread counted
 // half), so a cut of the order between threads is a plane and the particles the far side lends to
 // the near side's pairs lie in a short stretch after the cut. The box is a little longer in the
@@ -167,39 +200,33 @@ TEST(SpatialSort, CarriesTheStateAndTheContactHistories) {
 // The plain Morton order (its widest axis on top) put the halves' boundary across y and spread the
 // lent particles over the whole far half.
 TEST(SpatialSort, RunsInSlabsSoThatACutBetweenThreadsIsAPlane) {
-  EngineSettings settings;
-  settings.sort_every = 1;
-  settings.gravity = {};
-  settings.max_overlap_ratio = 1e9;  // random positions overlap; only the order is tested
-  settings.periodic_y = true;
-  settings.period_high_y = 1.05e-3;
-  Engine engine({Material{}}, {{Interaction{0.5, 0.34, 0.05, 0.0}}}, settings);
-  std::mt19937_64 random(5);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   double r_max = 0.0;
-  for (int i = 0; i < 6000; ++i) {
-    const double r = 5e-6 * std::pow(4.0, u(random));  // 5 to 20 um, as the poured bed
-    r_max = std::max(r_max, r);
-    engine.add_particle({1e-3 * u(random), 1.05e-3 * u(random), 3e-4 * u(random)}, r, 0);
-  }
-  engine.step();  // the first build sorts
-  const auto& p = engine.particles();
-  const std::size_t n = p.size(), half = n / 2;
-  double first_high = -1.0, second_low = 1.0;
-  for (std::size_t i = 0; i < half; ++i) first_high = std::max(first_high, p.x[i]);
-  for (std::size_t i = half; i < n; ++i) second_low = std::min(second_low, p.x[i]);
+  const Engine engine = sorted_cloud(6000, {0, 0, 0}, {1e-3, 1.05e-3, 3e-4}, 0, {}, {}, 1.05e-3, r_max);
   // Both halves share at most the slab the cut falls in: under twice the largest pair's reach.
-  const double reach = 2.0 * r_max + settings.skin;
-  EXPECT_LT(first_high - second_low, 2.0 * reach) << "the halves overlap across x by " << first_high - second_low << " m";
+  const double reach = 2.0 * r_max + engine.settings().skin;
+  const double overlap = halves_overlap_along_x(engine);
+  EXPECT_LT(overlap, 2.0 * reach) << "the halves overlap across x by " << overlap << " m";
   // The far half's particles in a pair with the near half's: within the cut's slab and the next,
   // a sixth of the particles at most here (1 mm in slabs under 84 um); the Morton order spread them
   // over the whole far half.
+  const std::size_t n = engine.particles().size(), half = n / 2;
   std::size_t last_lent = half;
   for (const auto& [i, j] : engine.candidate_pairs()) {
     if (i < half && j >= half) last_lent = std::max(last_lent, j);
   }
   EXPECT_GT(last_lent, half);
   EXPECT_LT(last_lent - half, n / 6) << "lent particles run to index " << last_lent << " of " << n;
+}
+
+// The slabs' axis follows the spread of the particles, not the box's extent: a flat bed (1 mm
+// wide, 0.15 mm deep) with a few particles still falling up to 1.05 mm spans more height than
+// width, yet its order must run along x (across the height, a cut would meet the whole floor).
+TEST(SpatialSort, SlabsFollowTheSpreadNotAFewStrayParticles) {
+  double r_max = 0.0;
+  const Engine engine = sorted_cloud(6000, {0, 0, 0}, {1e-3, 1e-3, 1.5e-4}, 20, {0, 0, 0.9e-3}, {1e-3, 1e-3, 1.05e-3}, 1e-3, r_max);
+  const double reach = 2.0 * r_max + engine.settings().skin;
+  const double overlap = halves_overlap_along_x(engine);
+  EXPECT_LT(overlap, 2.0 * reach) << "the halves overlap across x by " << overlap << " m";
 }
 
 TEST(Snapshots, HdfAndXdmfDescribeEverySnapshot) {
