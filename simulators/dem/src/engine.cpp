@@ -259,12 +259,9 @@ std::uint64_t spread_bits(std::uint64_t v) {
 void Engine::sort_spatially(double cell, double reach) {
   const std::size_t n = p_.size();
   if (n < 2 || !(cell > 0.0)) return;
-  double lo_x = p_.x[0], lo_y = p_.y[0], lo_z = p_.z[0];
+  double lo_x = p_.x[0], lo_y = p_.y[0], lo_z = p_.z[0], hi_x = lo_x, hi_y = lo_y, hi_z = lo_z;
   for (std::size_t i = 1; i < n; ++i) {
     lo_x = std::min(lo_x, p_.x[i]); lo_y = std::min(lo_y, p_.y[i]); lo_z = std::min(lo_z, p_.z[i]);
-  }
-  double hi_x = lo_x, hi_y = lo_y, hi_z = lo_z;
-  for (std::size_t i = 0; i < n; ++i) {
     hi_x = std::max(hi_x, p_.x[i]); hi_y = std::max(hi_y, p_.y[i]); hi_z = std::max(hi_z, p_.z[i]);
   }
   // Slabs across the axis along which the particles spread widest (a periodic axis's spread
@@ -1057,12 +1054,22 @@ void Engine::wall_forces_team() {
   }
 }
 
+bool Engine::moved_half_skin(long begin, long end) const {
+  const double limit = 0.25 * settings_.skin * settings_.skin;
+  bool moved = false;
+  for (long ii = begin; ii < end; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    const double dx = p_.x[i] - built_x_[i], dy = wrap_dy(p_.y[i] - built_y_[i]), dz = p_.z[i] - built_z_[i];
+    moved |= dx * dx + dy * dy + dz * dz > limit;
+  }
+  return moved;
+}
+
 void Engine::compute_forces(bool kick, int moved_known) {
   const std::size_t n = p_.size();
   // Rebuild the neighbour list once any particle has moved half the skin.
   const int threads = std::max(1, settings_.threads);
   bool rebuild = built_x_.size() != n;
-  const double limit = 0.25 * settings_.skin * settings_.skin;
   if (!rebuild && moved_known >= 0) {
     rebuild = moved_known != 0;
   } else if (!rebuild) {
@@ -1070,12 +1077,8 @@ void Engine::compute_forces(bool kick, int moved_known) {
 #pragma omp parallel num_threads(threads) reduction(| : moved) if (threads > 1)
     {
     for (const int part : ThreadParts(threads)) {
-    const auto [begin, end] = owned_particles(part, threads);
-    for (long ii = begin; ii < end; ++ii) {
-      const std::size_t i = static_cast<std::size_t>(ii);
-      const double dx = p_.x[i] - built_x_[i], dy = wrap_dy(p_.y[i] - built_y_[i]), dz = p_.z[i] - built_z_[i];
-      moved |= dx * dx + dy * dy + dz * dz > limit;
-    }
+      const auto [begin, end] = owned_particles(part, threads);
+      moved |= moved_half_skin(begin, end);
     }
     }
     rebuild = moved != 0;
@@ -1204,7 +1207,6 @@ void Engine::step() {
     const StepArrays a = step_arrays();
     const bool periodic = settings_.periodic_y;
     const double low = settings_.period_low_y, high = settings_.period_high_y, length = high - low;
-    const double limit = 0.25 * settings_.skin * settings_.skin;
 #pragma omp parallel num_threads(threads) reduction(| : moved) if (threads > 1)
     {
     for (const int part : ThreadParts(threads)) {
@@ -1236,13 +1238,7 @@ void Engine::step() {
     }
     // Whether any particle has moved half the skin since the list was built (for compute_forces,
     // in the same team: one region fewer a step).
-    if (check_moved) {
-      for (long i = begin; i < end; ++i) {
-        const std::size_t k = static_cast<std::size_t>(i);
-        const double dx = a.x[i] - built_x_[k], dy = wrap_dy(a.y[i] - built_y_[k]), dz = a.z[i] - built_z_[k];
-        moved |= dx * dx + dy * dy + dz * dz > limit;
-      }
-    }
+    if (check_moved) moved |= moved_half_skin(begin, end);
     }
     }
   }

@@ -194,6 +194,8 @@ class Engine {
   // same team of threads. `moved_known`: whether a particle has moved half the skin since the
   // last build (0 or 1, found by the drift), or -1 to look here.
   void compute_forces(bool kick, int moved_known = -1);
+  // Whether a particle of [begin, end) has moved more than half the skin since the last build.
+  bool moved_half_skin(long begin, long end) const;
   // The arrays the integration loops read and write, as plain pointers (the loops are `omp simd`,
   // so the compiler need not prove them apart).
   struct StepArrays {
