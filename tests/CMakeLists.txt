@@ -11,3 +11,8 @@ ptdoe_add_test(dem_cli_tests SOURCES dem_cli_test.cpp LIBS nlohmann_json::nlohma
 if(TARGET dem_cli_tests)
   add_dependencies(dem_cli_tests doe)
 endif()
+ptdoe_add_test(hostile_input_tests SOURCES hostile_input_test.cpp LIBS nlohmann_json::nlohmann_json)
+if(TARGET hostile_input_tests)
+  add_dependencies(hostile_input_tests doe)
+  target_include_directories(hostile_input_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endif()

@@ -25,13 +25,22 @@ namespace ptdoe::doe {
 namespace {
 
 std::string csv_cell(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
   std::string out = "\"";
   for (char c : text) {
     if (c == '"') out += '"';
     out += c;
   }
   return out + "\"";
+}
+
+// Rows as RFC 4180 CSV: every cell (the header's too) quoted where it holds a comma, a quote or
+// a line break, so that a name like `bf,"q" x` stays one column in pandas and R.
+void write_csv_rows(std::ostream& out, const std::vector<std::vector<std::string>>& rows) {
+  for (const auto& row : rows) {
+    for (std::size_t c = 0; c < row.size(); ++c) out << (c ? "," : "") << csv_cell(row[c]);
+    out << '\n';
+  }
 }
 
 std::string number(double value) { return fmt::format("{}", value); }
@@ -82,7 +91,7 @@ int command_plan(const std::string& plan_path, bool csv, std::ostream& out, cons
       header.push_back(f.name + "_level");
       header.push_back(f.name);
     }
-    out << fmt::format("{}", fmt::join(header, ",")) << '\n';
+    std::vector<std::vector<std::string>> rows = {header};
     for (const auto& t : trials) {
       std::vector<std::string> cells = {std::to_string(t.number)};
       if (plan.replicates > 1) cells.insert(cells.end(), {std::to_string(t.row), std::to_string(t.replicate)});
@@ -90,8 +99,9 @@ int command_plan(const std::string& plan_path, bool csv, std::ostream& out, cons
         cells.push_back(std::to_string(t.levels[i] + 1));
         cells.push_back(number(t.values[i]));
       }
-      out << fmt::format("{}", fmt::join(cells, ",")) << '\n';
+      rows.push_back(std::move(cells));
     }
+    write_csv_rows(out, rows);
     return 0;
   }
   out << fmt::format("Plan {} ({}): array {}, {} trial(s), seed {}\n", plan.name, plan.simulator, plan.array->name,
@@ -196,13 +206,13 @@ int command_export(const std::string& dir, bool table, std::ostream& out) {
       cells.push_back(!usable ? "" : table ? fmt::format("{:.6g}", v) : number(v));
     }
     cells.push_back(fmt::format("{:.6f}", record.wall_time_s));
-    cells.push_back(table ? record.message : csv_cell(record.message));
+    cells.push_back(record.message);
     rows.push_back(std::move(cells));
   }
   if (table) {
     print_table(out, rows);
   } else {
-    for (const auto& row : rows) out << fmt::format("{}", fmt::join(row, ",")) << '\n';
+    write_csv_rows(out, rows);
   }
   return 0;
 }

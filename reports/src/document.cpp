@@ -15,17 +15,35 @@ std::string escape_html(const std::string& text) {
       case '<': out += "&lt;"; break;
       case '>': out += "&gt;"; break;
       case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
       default: out += c;
     }
   }
   return out;
 }
 
-std::string escape_markdown_cell(const std::string& text) {
+// Text shown as written in Markdown: the characters that open emphasis, code, links, raw HTML,
+// entities or table cells are escaped, and control characters (a newline would end a heading or
+// a table row) become spaces. At the start of a paragraph a #, +, - or = would open a block:
+// escaped too.
+std::string escape_markdown(const std::string& text, bool starts_block = false) {
   std::string out;
-  for (char c : text) {
-    if (c == '|') out += "\\|";
-    else out += c;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    const auto byte = static_cast<unsigned char>(c);
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '\\': case '`': case '*': case '_': case '[': case ']': case '|':
+        out += '\\';
+        out += c;
+        break;
+      default:
+        if (byte < 0x20 || byte == 0x7f) out += ' ';
+        else if (starts_block && i == 0 && (c == '#' || c == '+' || c == '-' || c == '=')) out += std::string("\\") + c;
+        else out += c;
+    }
   }
   return out;
 }
@@ -62,23 +80,25 @@ std::string Document::markdown() const {
   std::string out;
   for (const auto& b : blocks_) {
     switch (b.kind) {
-      case Block::Kind::Heading: out += std::string(static_cast<std::size_t>(b.level), '#') + " " + b.text + "\n\n"; break;
-      case Block::Kind::Paragraph: out += b.text + "\n\n"; break;
+      case Block::Kind::Heading: out += std::string(static_cast<std::size_t>(b.level), '#') + " " + escape_markdown(b.text) + "\n\n"; break;
+      case Block::Kind::Paragraph: out += escape_markdown(b.text, true) + "\n\n"; break;
       case Block::Kind::Table: {
         out += "|";
-        for (const auto& h : b.header) out += " " + escape_markdown_cell(h) + " |";
+        for (const auto& h : b.header) out.append(" ").append(escape_markdown(h)).append(" |");
         out += "\n|";
         for (std::size_t i = 0; i < b.header.size(); ++i) out += i == 0 ? " :--- |" : " ---: |";
         out += "\n";
         for (const auto& r : b.rows) {
           out += "|";
-          for (const auto& c : r) out += " " + escape_markdown_cell(c) + " |";
+          for (const auto& c : r) out.append(" ").append(escape_markdown(c)).append(" |");
           out += "\n";
         }
         out += "\n";
         break;
       }
-      case Block::Kind::Figure: out += "![" + b.text + "](" + b.path + ")\n\n*" + b.text + "*\n\n"; break;
+      case Block::Kind::Figure:
+        out += "![" + escape_markdown(b.text) + "](" + b.path + ")\n\n*" + escape_markdown(b.text) + "*\n\n";
+        break;
     }
   }
   return out;
@@ -98,8 +118,9 @@ std::string Document::html(const std::string& title, const std::filesystem::path
   for (const auto& b : blocks_) {
     switch (b.kind) {
       case Block::Kind::Heading: {
-        const std::string tag = "h" + std::to_string(b.level);
-        out += "<" + tag + ">" + escape_html(b.text) + "</" + tag + ">\n";
+        std::string tag = "h";
+        tag += std::to_string(b.level);
+        out.append("<").append(tag).append(">").append(escape_html(b.text)).append("</").append(tag).append(">\n");
         break;
       }
       case Block::Kind::Paragraph: out += "<p>" + escape_html(b.text) + "</p>\n"; break;

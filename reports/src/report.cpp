@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <numeric>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -12,19 +12,13 @@
 #include <fmt/format.h>
 
 #include "ptdoe/reports/document.hpp"
+#include "ptdoe/reports/gnuplot.hpp"
 
 namespace ptdoe::reports {
 namespace fs = std::filesystem;
 namespace {
 
 std::string num(double v, int digits = 5) { return std::isfinite(v) ? fmt::format("{:.{}g}", v, digits) : ""; }
-
-// File-name-safe form of a label.
-std::string slug(const std::string& text) {
-  std::string out;
-  for (char c : text) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  return out;
-}
 
 // A gnuplot script drawing every plot of the report into SVG files.
 class PlotScript {
@@ -34,9 +28,13 @@ class PlotScript {
              "set grid\nset key noautotitle\nset style line 1 lc rgb '#1f4e9a' lw 2 pt 7 ps 0.8\n"
              "set style line 2 lc rgb '#999999' lw 1 dt 2\n";
   }
-  // Starts a plot written to plots/NAME.svg; returns the relative path.
+  // Starts a plot written to plots/NAME.svg (NAME made file-safe and unique: two labels that
+  // differ only in punctuation get two files); returns the relative path.
   std::string begin(const std::string& name, int width = 960, int height = 320) {
-    const std::string path = "plots/" + slug(name) + ".svg";
+    const std::string stem = file_slug(name);
+    std::string unique = stem;
+    for (int k = 2; !files_.insert(unique).second; ++k) unique = fmt::format("{}_{}", stem, k);
+    const std::string path = "plots/" + unique + ".svg";
     text_ << fmt::format("set terminal svg size {},{} dynamic noenhanced font 'DejaVu Sans,11' background rgb 'white'\n", width, height);
     text_ << "set output '" << path << "'\n";
     return path;
@@ -58,18 +56,20 @@ class PlotScript {
  private:
   std::ostringstream text_;
   int blocks_ = 0;
+  std::set<std::string> files_;
 };
 
-std::string quoted(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
+// Every label reaches gnuplot as a literal it reads back verbatim (never as data or code).
+std::string quoted(const std::string& text) { return gnuplot_literal(text); }
 
 std::string level_label(double v) { return quoted(fmt::format("{}", v)); }
+
+// `set xtics` placing each label at 1, 2, ... (or 0, 1, ... from `first`).
+std::string xtics(const std::vector<std::string>& labels, int first = 1) {
+  std::vector<std::string> items;
+  for (std::size_t i = 0; i < labels.size(); ++i) items.push_back(fmt::format("{} {}", quoted(labels[i]), static_cast<int>(i) + first));
+  return fmt::format("set xtics ({})\n", fmt::join(items, ", "));
+}
 
 std::string main_effects(PlotScript& plot, const std::string& name, const std::vector<stats::LevelTable>& tables, double grand,
                          const std::string& ylabel, const stats::AnalysisInput& in) {
@@ -88,14 +88,17 @@ std::string main_effects(PlotScript& plot, const std::string& name, const std::v
   for (std::size_t f = 0; f < tables.size(); ++f) {
     std::vector<std::vector<std::string>> rows;
     for (std::size_t l = 0; l < tables[f].means.size(); ++l) {
-      rows.push_back({std::to_string(l + 1), fmt::format("{:.10g}", tables[f].means[l]), level_label(tables[f].level_values[l])});
+      rows.push_back({std::to_string(l + 1), fmt::format("{:.10g}", tables[f].means[l])});
     }
+    std::vector<std::string> labels;
+    for (double v : tables[f].level_values) labels.push_back(fmt::format("{}", v));
     const std::string data = plot.block(rows);
     s << fmt::format("set xlabel {}\nset xrange [0.5:{}]\n", quoted(in.factor_names[f] + " [" + in.factor_units[f] + "]"),
                      tables[f].means.size() + 0.5);
-    s << fmt::format("plot {} using 1:2:xtic(3) with linespoints ls 1, {} with lines ls 2\n", data, grand);
+    s << xtics(labels);
+    s << fmt::format("plot {} using 1:2 with linespoints ls 1, {} with lines ls 2\n", data, grand);
   }
-  s << "unset multiplot\nset xrange [*:*]\nset yrange [*:*]\nunset xlabel\n";
+  s << "unset multiplot\nset xrange [*:*]\nset yrange [*:*]\nunset xlabel\nset xtics autofreq\n";
   return path;
 }
 
@@ -254,12 +257,17 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
       {
         const std::string path = plot.begin(r.name + "_contributions", 760, 320);
         std::vector<std::vector<std::string>> data;
-        for (const auto& t : g.terms) data.push_back({quoted(t.name), fmt::format("{:.10g}", t.contribution_pct)});
-        data.push_back({quoted("Error"), fmt::format("{:.10g}", g.error.contribution_pct)});
+        std::vector<std::string> labels;
+        for (const auto& t : g.terms) {
+          data.push_back({fmt::format("{}", data.size()), fmt::format("{:.10g}", t.contribution_pct)});
+          labels.push_back(t.name);
+        }
+        data.push_back({fmt::format("{}", data.size()), fmt::format("{:.10g}", g.error.contribution_pct)});
+        labels.push_back("Error");
         const std::string block = plot.block(data);
-        plot.raw() << "set style fill solid 0.7\nset boxwidth 0.6\nset ylabel 'contribution (%)'\nset xtics rotate by -30\n"
-                   << "set yrange [0:*]\nplot " << block << " using 0:2:xtic(1) with boxes lc rgb '#1f4e9a'\n"
-                   << "unset ylabel\nset xtics norotate\nset yrange [*:*]\n";
+        plot.raw() << "set style fill solid 0.7\nset boxwidth 0.6\nset ylabel 'contribution (%)'\n" << xtics(labels, 0)
+                   << "set xtics rotate by -30\nset yrange [0:*]\nplot " << block << " using 1:2 with boxes lc rgb '#1f4e9a'\n"
+                   << "unset ylabel\nset xtics norotate autofreq\nset yrange [*:*]\n";
         doc.figure(path, r.name + ": contribution of each term (sequential SS / total SS)");
       }
       // Residuals against fitted values, and their normal probability plot.
@@ -308,19 +316,22 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
       const auto& la = in.level_values[static_cast<std::size_t>(im.first)];
       const auto& lb = in.level_values[static_cast<std::size_t>(im.second)];
       for (std::size_t i = 0; i < la.size(); ++i) {
-        std::vector<std::string> row = {std::to_string(i + 1), level_label(la[i])};
+        std::vector<std::string> row = {std::to_string(i + 1)};
         for (std::size_t j = 0; j < lb.size(); ++j) row.push_back(fmt::format("{:.10g}", im.means[i][j]));
         rows.push_back(row);
       }
+      std::vector<std::string> labels;
+      for (double v : la) labels.push_back(fmt::format("{}", v));
       const std::string block = plot.block(rows);
       auto& s = plot.raw();
-      s << fmt::format("set key outside right title {}\nset xlabel {}\nset ylabel {}\nset xrange [0.5:{}]\nplot ", quoted(fb),
+      s << fmt::format("set key outside right title {}\nset xlabel {}\nset ylabel {}\nset xrange [0.5:{}]\n", quoted(fb),
                        quoted(fa + " [" + in.factor_units[static_cast<std::size_t>(im.first)] + "]"),
-                       quoted("mean of " + r.name), la.size() + 0.5);
+                       quoted("mean of " + r.name), la.size() + 0.5)
+        << xtics(labels) << "plot ";
       for (std::size_t j = 0; j < lb.size(); ++j) {
-        s << (j ? ", " : "") << fmt::format("{} using 1:{}:xtic(2) with linespoints lw 2 pt 7 title {}", block, j + 3, level_label(lb[j]));
+        s << (j ? ", " : "") << fmt::format("{} using 1:{} with linespoints lw 2 pt 7 title {}", block, j + 2, level_label(lb[j]));
       }
-      s << "\nset key noautotitle\nunset key\nunset xlabel\nunset ylabel\nset xrange [*:*]\n";
+      s << "\nset key noautotitle\nunset key\nunset xlabel\nunset ylabel\nset xrange [*:*]\nset xtics autofreq\n";
       doc.figure(path, fmt::format("{}: interaction of {} and {} (means)", r.name, fa, fb));
     }
     if (r.anova_means) {
@@ -376,12 +387,11 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
   const fs::path script = out_dir / "plots" / "plots.gp";
   { std::ofstream(script) << plot.str(); }
   const fs::path log = out_dir / "plots" / "gnuplot.log";
-  const std::string command = "cd '" + out_dir.string() + "' && gnuplot plots/plots.gp > plots/gnuplot.log 2>&1";
-  if (std::system(command.c_str()) != 0) {
+  if (run_gnuplot(script, out_dir, log) != 0) {
     std::ifstream in(log);
     std::stringstream text;
     text << in.rdbuf();
-    throw std::runtime_error("gnuplot failed (is gnuplot installed? scripts/dependencies.sh installs gnuplot-nox): " + text.str());
+    throw std::runtime_error(fmt::format("gnuplot failed on {} (its messages are in {}): {}", script.string(), log.string(), text.str()));
   }
   ReportFiles files{out_dir / "report.md", out_dir / "report.html", doc.figure_count()};
   { std::ofstream(files.markdown) << doc.markdown(); }

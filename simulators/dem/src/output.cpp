@@ -1,7 +1,9 @@
 // Snapshots and restarts of the DEM engine in HDF5, and the XDMF index that lets ParaView open a
 // series of snapshots as particles with radius, velocity and force.
 
+#include <algorithm>
 #include <fstream>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -188,7 +190,31 @@ void Engine::load_restart(const fs::path& file) {
   }
 }
 
+namespace {
+
+// Text inside an XML attribute or element, as written.
+std::string xml_escaped(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 SnapshotSeries::SnapshotSeries(fs::path folder, std::string name) : folder_(std::move(folder)), name_(std::move(name)) {
+  // The name becomes file names beside the index: one plain component, no separators or controls.
+  const bool plain = !name_.empty() && name_ != "." && name_ != ".." &&
+                     std::none_of(name_.begin(), name_.end(), [](char c) { return c == '/' || static_cast<unsigned char>(c) < 0x20; });
+  if (!plain) throw std::invalid_argument("snapshot series name '" + name_ + "' is not a plain file name");
   fs::create_directories(folder_);
 }
 
@@ -204,9 +230,9 @@ fs::path SnapshotSeries::write(const Engine& engine) {
     auto item = [&](const char* path, int columns, const char* type, int precision) {
       const std::string dims = columns > 1 ? fmt::format("{} {}", e.particles, columns) : fmt::format("{}", e.particles);
       return fmt::format("<DataItem Dimensions=\"{}\" NumberType=\"{}\" Precision=\"{}\" Format=\"HDF\">{}:/{}</DataItem>", dims, type,
-                         precision, e.file, path);
+                         precision, xml_escaped(e.file), path);
     };
-    xmf << fmt::format("   <Grid Name=\"{}\" GridType=\"Uniform\">\n    <Time Value=\"{:.17g}\"/>\n", e.file, e.time);
+    xmf << fmt::format("   <Grid Name=\"{}\" GridType=\"Uniform\">\n    <Time Value=\"{:.17g}\"/>\n", xml_escaped(e.file), e.time);
     xmf << fmt::format("    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\" NodesPerElement=\"1\"/>\n", e.particles);
     xmf << "    <Geometry GeometryType=\"XYZ\">" << item("position", 3, "Float", 8) << "</Geometry>\n";
     xmf << "    <Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\">" << item("radius", 1, "Float", 8) << "</Attribute>\n";

@@ -273,5 +273,25 @@ TEST(Snapshots, HdfAndXdmfDescribeEverySnapshot) {
   fs::remove_all(dir);
 }
 
+// A series name with XML's special characters is escaped in the index; one that is not a plain
+// file name (a separator, a control character) is refused.
+TEST(Snapshots, NamesAreEscapedInTheIndexAndMustBePlainFileNames) {
+  const fs::path dir = fs::temp_directory_path() / "ptdoe_snapshot_names";
+  fs::remove_all(dir);
+  Engine engine = make_scene();
+  SnapshotSeries series(dir, "a&b<\"c'>");
+  series.write(engine);
+  EXPECT_TRUE(fs::exists(dir / "a&b<\"c'>_00000.h5"));
+  std::ifstream in(series.index());
+  std::stringstream xmf;
+  xmf << in.rdbuf();
+  EXPECT_NE(xmf.str().find("Name=\"a&amp;b&lt;&quot;c&apos;&gt;_00000.h5\""), std::string::npos) << xmf.str();
+  EXPECT_NE(xmf.str().find(">a&amp;b&lt;&quot;c&apos;&gt;_00000.h5:/position<"), std::string::npos);
+  EXPECT_THROW(SnapshotSeries(dir, "../up"), std::invalid_argument);
+  EXPECT_THROW(SnapshotSeries(dir, "a\nb"), std::invalid_argument);
+  EXPECT_THROW(SnapshotSeries(dir, ""), std::invalid_argument);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace ptdoe::dem

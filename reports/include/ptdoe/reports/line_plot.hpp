@@ -11,7 +11,8 @@ namespace ptdoe::reports {
 
 using Series = std::vector<std::pair<std::string, std::vector<std::pair<double, double>>>>;
 
-// Throws std::runtime_error when gnuplot cannot be started.
+// Titles and labels reach gnuplot as literals (see gnuplot.hpp). Throws std::runtime_error when
+// gnuplot cannot be started or fails.
 void line_plot(const std::filesystem::path& dir, const std::string& name, const std::string& xlabel, const std::string& ylabel,
                const Series& series, bool logxy = false);
 

@@ -1,0 +1,115 @@
+// Hostile and mistaken input through the real executable: text that must never run as a command,
+// names that must not shift a table's columns, inputs that must not give silently wrong numbers.
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/process.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+using ptdoe::testing::ProcessResult;
+using ptdoe::testing::run_doe;
+using ptdoe::testing::run_program;
+
+class Hostile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("ptdoe_hostile_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "markers");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name, std::ios::binary) << text;
+    return dir_ / name;
+  }
+  static std::string read(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+  // A shell command that leaves a marker file if anything ever runs it.
+  std::string touch(const std::string& marker) const { return "touch " + (dir_ / "markers" / marker).string(); }
+  std::vector<std::string> markers() const {
+    std::vector<std::string> out;
+    for (const auto& entry : fs::directory_iterator(dir_ / "markers")) out.push_back(entry.path().filename().string());
+    return out;
+  }
+  fs::path dir_;
+};
+
+// A closed-form study (seconds) whose plan name, derived response names and units hold what a
+// shell, gnuplot, a CSV reader or a Markdown renderer would act on.
+std::string hostile_plan(const std::string& name, const std::string& response, const std::string& unit) {
+  const auto yaml = [](const std::string& text) { return nlohmann::json(text).dump(); };  // a JSON string is a YAML string
+  return "name: " + yaml(name) + "\nsimulator: compaction.janssen\narray: L9\nfactors:\n"
+         "  - {name: wall_friction, levels: [0.05, 0.10, 0.15]}\n"
+         "  - {name: internal_friction, levels: [0.25, 0.35, 0.45]}\n"
+         "  - {name: height, unit: mm, levels: [5, 10, 20]}\n"
+         "  - {name: diameter, unit: mm, levels: [10, 20, 30]}\n"
+         "responses:\n  - {name: bottom_fraction, goal: larger}\n"
+         "  - {name: " + yaml(response) + ", unit: " + yaml(unit) + ", expr: 2 * bottom_fraction, goal: smaller}\n";
+}
+
+TEST_F(Hostile, ReportOfAHostilePlanRunsNothingAndShowsTheNames) {
+  const std::string name = "study `" + touch("name") + "` $(" + touch("name2") + ") 'q\" \\ µm é";
+  const std::string response = "bf,\"q\" `" + touch("response") + "` $(" + touch("response2") + ") ' \\";
+  const std::string unit = "a,b `" + touch("unit") + "`";
+  const fs::path plan = write("plan.yaml", hostile_plan(name, response, unit));
+  const fs::path run = dir_ / "run";
+  ProcessResult r = run_doe({"run", plan.string(), "-o", run.string(), "-q"});
+  ASSERT_EQ(r.status, 0) << r.output;
+  // The report folder's own name is hostile too: no shell ever sees it.
+  const fs::path report = dir_ / ("report '$(" + touch("folder") + ")' `" + touch("folder2") + "`");
+  r = run_doe({"report", run.string(), "-o", report.string()});
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(markers(), std::vector<std::string>{}) << "a command written into the plan ran";
+  const std::string html = read(report / "report.html");
+  EXPECT_NE(html.find("bf,&quot;q&quot; `" + touch("response") + "`"), std::string::npos);
+  std::string svgs;
+  for (const auto& entry : fs::directory_iterator(report / "plots")) {
+    if (entry.path().extension() == ".svg") svgs += read(entry.path());
+  }
+  EXPECT_NE(svgs.find("mean of " + response), std::string::npos) << "the label is not drawn as written";
+}
+
+// The exported CSV read back by Python's csv module (an independent RFC 4180 reader): the header
+// names every column as the plan does, and every row has as many cells as the header.
+TEST_F(Hostile, ExportedCsvKeepsItsColumnsInARealCsvReader) {
+  const std::string response = "bf,\"q\" x";
+  const std::string unit = "a,b";
+  const fs::path plan = write("plan.yaml", hostile_plan("csv", response, unit));
+  const fs::path run = dir_ / "run";
+  ASSERT_EQ(run_doe({"run", plan.string(), "-o", run.string(), "-q"}).status, 0);
+  const ProcessResult exported = run_doe({"export", run.string(), "--csv"});
+  ASSERT_EQ(exported.status, 0) << exported.output;
+  const fs::path csv = write("export.csv", exported.output);
+  const ProcessResult parsed = run_program(
+      {"python3", "-c",
+       "import csv, json, sys\nrows = list(csv.reader(open(sys.argv[1], newline='')))\nprint(json.dumps(rows))", csv.string()});
+  ASSERT_EQ(parsed.status, 0) << parsed.output << " (scripts/dependencies.sh installs python3)";
+  const nlohmann::json rows = nlohmann::json::parse(parsed.output);
+  ASSERT_EQ(rows.size(), 10u);
+  const std::vector<std::string> header = rows[0];
+  const std::vector<std::string> expected = {"trial", "row", "replicate", "status", "wall_friction", "internal_friction", "height",
+                                             "diameter", "bottom_fraction", response, "wall_time_s", "message"};
+  EXPECT_EQ(header, expected);
+  for (const auto& row : rows) EXPECT_EQ(row.size(), header.size());
+  // The derived column holds twice the bottom fraction, in the column its name heads.
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_DOUBLE_EQ(std::stod(rows[i][9].get<std::string>()), 2.0 * std::stod(rows[i][8].get<std::string>()));
+  }
+  // And the project's own reader takes the file back for an analysis, same as from the store.
+  const ProcessResult from_csv = run_doe({"analyze", "--csv", csv.string(), "--plan", plan.string()});
+  const ProcessResult from_store = run_doe({"analyze", run.string()});
+  ASSERT_EQ(from_csv.status, 0) << from_csv.output;
+  EXPECT_EQ(from_csv.output.substr(from_csv.output.find('\n')), from_store.output.substr(from_store.output.find('\n')));
+}
+
+}  // namespace
