@@ -112,4 +112,94 @@ TEST_F(Hostile, ExportedCsvKeepsItsColumnsInARealCsvReader) {
   EXPECT_EQ(from_csv.output.substr(from_csv.output.find('\n')), from_store.output.substr(from_store.output.find('\n')));
 }
 
+// A plan over 64 KiB (long comments, a long description) runs, its text is stored whole and a
+// resumed run and an analysis read it back.
+TEST_F(Hostile, APlanOverSixtyFourKilobytesRunsAndIsStoredWhole) {
+  std::string comments;
+  while (comments.size() < 100 * 1024) comments += "# a measured curve, kept with the plan: 0.1 0.2 0.3 0.4 0.5 0.6 0.7 0.8 0.9\n";
+  const std::string text = comments + hostile_plan("big", "twice", "-") + "description: \"" + std::string(70000, 'd') + "\"\n";
+  const fs::path plan = write("big.yaml", text);
+  const fs::path run = dir_ / "run";
+  ProcessResult r = run_doe({"run", plan.string(), "-o", run.string(), "-q"});
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = run_doe({"run", plan.string(), "-o", run.string(), "-q", "--resume"});
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(run_doe({"analyze", run.string()}).status, 0);
+  const ProcessResult dump = run_program({"h5dump", "-d", "/plan/source_yaml", "-b", "-o", (dir_ / "source.bin").string(), (run / "results.h5").string()});
+  ASSERT_EQ(dump.status, 0) << dump.output;
+  EXPECT_EQ(read(dir_ / "source.bin"), text);
+}
+
+// A run that fails before its store exists leaves no lock and no temporary file behind: here
+// the temporary's place is taken by a folder of the user's, so the store cannot be made.
+TEST_F(Hostile, ARunThatCannotStartLeavesNothingBehind) {
+  const fs::path plan = write("plan.yaml", hostile_plan("p", "twice", "-"));
+  const fs::path run = dir_ / "run";
+  fs::create_directories(run / "results.h5.tmp" / "keep");
+  const ProcessResult r = run_doe({"run", plan.string(), "-o", run.string(), "-q"});
+  EXPECT_EQ(r.status, 1) << r.output;
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(run)) left.push_back(entry.path().filename().string());
+  EXPECT_EQ(left, std::vector<std::string>{"results.h5.tmp"}) << "the lock or a half-made store was left";
+}
+
+// A derived response that is not a number fails its trial, as the README promises for engine
+// responses: 1 / (height - 10) at height 10 mm is infinite, sqrt(-x) is NaN.
+TEST_F(Hostile, ADerivedResponseThatIsNotANumberFailsItsTrial) {
+  std::string text = hostile_plan("nan", "twice", "-");
+  text += "  - {name: inverse, unit: 1/mm, expr: 1 / (height - 10)}\n  - {name: root, expr: sqrt(-bottom_fraction)}\n";
+  const fs::path plan = write("plan.yaml", text);
+  const fs::path run = dir_ / "run";
+  ProcessResult r = run_doe({"run", plan.string(), "-o", run.string(), "-q"});
+  EXPECT_EQ(r.status, 3) << r.output;
+  r = run_doe({"status", run.string()});
+  EXPECT_NE(r.output.find("done 0, failed 9"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("derived response 'inverse' = 1 / (height - 10) is infinite"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("derived response 'root' = sqrt(-bottom_fraction) is NaN"), std::string::npos) << r.output;
+}
+
+const std::string kTable6 = std::string(PTDOE_SHARED_DIR) + "/reference/spreading_l27_table6.csv";
+const std::string kSpreading = std::string(PTDOE_SOURCE_DIR) + "/plans/spreading_l27.yaml";
+
+bool prints_nan_or_inf(const std::string& text) {
+  for (const char* bad : {"nan", "NaN", "inf", "Inf"}) {
+    if (text.find(bad) != std::string::npos) return true;
+  }
+  return false;
+}
+
+// A value of 1e308 in an analysed table printed -nan%, S = inf and -inf in the equation, and the
+// report then failed; now that response is left out by name and the rest is analysed and drawn.
+TEST_F(Hostile, AHugeValueInATableIsNamedAndTheRestAnalysed) {
+  std::string table = read(kTable6);
+  const std::string row9 = "9,0.01,2000,5.0,5,-21.5,21.5,99.3";
+  ASSERT_NE(table.find(row9), std::string::npos);
+  table.replace(table.find(row9), row9.size(), "9,0.01,2000,5.0,5,-21.5,21.5,1e308");
+  const fs::path csv = write("huge.csv", table);
+  const ProcessResult r = run_doe({"analyze", "--csv", csv.string(), "--plan", kSpreading});
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("SCR of trial 9 is 1e+308, beyond what sums of squares hold"), std::string::npos) << r.output;
+  EXPECT_FALSE(prints_nan_or_inf(r.output.substr(r.output.find('\n')))) << r.output;
+  const ProcessResult report = run_doe({"report", "--csv", csv.string(), "--plan", kSpreading, "-o", (dir_ / "report").string()});
+  EXPECT_EQ(report.status, 0) << report.output;
+}
+
+// Three rows of L27: u_tr is at its first level in all of them, and the other factors move
+// together. The analysis says which factors are not estimable, ranks none of them, fits none of
+// their terms and leaves them out of the optimum (printed "not estimable").
+TEST_F(Hostile, TooFewRowsSayWhatIsNotEstimable) {
+  std::stringstream in(read(kTable6));
+  std::string text, line;
+  for (int k = 0; k < 4 && std::getline(in, line); ++k) text += line + "\n";
+  const fs::path csv = write("three.csv", text);
+  const ProcessResult r = run_doe({"analyze", "--csv", csv.string(), "--plan", kSpreading, "--json", (dir_ / "a.json").string()});
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("the design is not estimable for u_tr: it was observed at one level only (0.01)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("u_tr not estimable"), std::string::npos) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(read(dir_ / "a.json"));
+  EXPECT_TRUE(j["responses"]["SCR"]["taguchi"]["means"]["u_tr"]["rank"].is_null());
+  EXPECT_TRUE(j["responses"]["SCR"]["optimum"]["values"]["u_tr"].is_null());
+  EXPECT_FALSE(prints_nan_or_inf(r.output.substr(r.output.find('\n')))) << r.output;
+}
+
 }  // namespace

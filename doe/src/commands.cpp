@@ -19,6 +19,7 @@
 #include "ptdoe/dem_spreading/surface_metrics.hpp"
 #include "ptdoe/reports/report.hpp"
 #include "ptdoe/doe/result_store.hpp"
+#include "ptdoe/stats/text.hpp"
 #include "registry/registry.hpp"
 
 namespace ptdoe::doe {
@@ -44,6 +45,12 @@ void write_csv_rows(std::ostream& out, const std::vector<std::vector<std::string
 }
 
 std::string number(double value) { return fmt::format("{}", value); }
+
+// The file appears whole or not at all; text that is not UTF-8 (which validation keeps out of
+// plans and tables) would be shown with replacement characters rather than lose the file.
+void write_json(const std::string& path, const nlohmann::json& json) {
+  stats::write_file_atomically(path, json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+}
 
 // "1-3, 7, 9-12" for a sorted list of trial numbers.
 std::string ranges(const std::vector<int>& numbers) {
@@ -298,9 +305,7 @@ int command_analyze(const AnalysisSourceOptions& source, const std::string& json
     nlohmann::json json = stats::to_json(loaded.analysis);
     json["source"] = loaded.source;
     json["plan"] = {{"name", loaded.plan.name}, {"simulator", loaded.plan.simulator}, {"array", loaded.plan.array->name}};
-    std::ofstream file(json_path);
-    if (!file) throw std::runtime_error("cannot write " + json_path);
-    file << json.dump(2) << '\n';
+    write_json(json_path, json);
     out << "\nwrote " << json_path << '\n';
   }
   return 0;
@@ -405,10 +410,14 @@ int command_confirm(const std::string& dir, const std::atomic<bool>& stop, std::
     }
     points.emplace_back(label, values);
   };
+  // An optimum that leaves a factor undecided (not estimable from the runs) is no point to run.
   for (const auto& r : analysis.responses) {
-    if (r.optimum.available) add_point("optimum for " + r.name, r.optimum.values);
+    if (r.optimum.complete()) add_point("optimum for " + r.name, r.optimum.values);
+    else if (r.optimum.available) out << fmt::format("not confirmed: the optimum for {} leaves factors undecided (not estimable)\n", r.name);
   }
-  for (const auto& w : analysis.weighted_means) add_point("weighted-mean optimum (" + w.against + ")", w.optimum.values);
+  for (const auto& w : analysis.weighted_means) {
+    if (w.optimum.complete()) add_point("weighted-mean optimum (" + w.against + ")", w.optimum.values);
+  }
   for (const auto& c : plan.analysis.confirm) add_point(c.name, c.values);
   if (points.empty()) {
     out << "nothing to confirm: no response has a goal and the plan lists no confirmation points\n";
@@ -477,6 +486,10 @@ LoadedScene load_scene(const std::string& scene_path, const std::string& fidelit
   std::stringstream text;
   text << in.rdbuf();
   sim::Diagnostics d;
+  if (const auto bad = stats::first_invalid_utf8(text.str())) {
+    d.add(sim::SourceMark{bad->line, bad->column}, "", stats::describe_invalid_utf8(text.str(), *bad));
+    throw sim::ValidationError(scene_path, d);
+  }
   YAML::Node root;
   try {
     root = YAML::Load(text.str());
@@ -533,9 +546,7 @@ int command_sim(const std::string& scene_path, const std::string& json_path, con
   if (!json_path.empty()) {
     nlohmann::json json = {{"simulator", kind}, {"seed", seed}, {"responses", outcome.responses},
                            {"diagnostics", outcome.diagnostics}, {"notes", outcome.notes}};
-    std::ofstream file(json_path);
-    if (!file) throw std::runtime_error("cannot write " + json_path);
-    file << json.dump(2) << '\n';
+    write_json(json_path, json);
   }
   return 0;
 }
@@ -691,9 +702,7 @@ int command_calibrate(const CalibrateOptions& options, const std::atomic<bool>& 
     nlohmann::json json = {{"simulator", loaded.kind}, {"parameter", options.parameter}, {"response", options.response},
                            {"target", target}, {"value", result}, {"bracket", {low, high}}, {"runs", runs}};
     if (std::isfinite(uncertainty)) json["uncertainty"] = uncertainty;
-    std::ofstream file(options.json_path);
-    if (!file) throw std::runtime_error("cannot write " + options.json_path);
-    file << json.dump(2) << '\n';
+    write_json(options.json_path, json);
   }
   return 0;
 }
@@ -740,9 +749,7 @@ int command_metrics(const std::string& layer_csv, const MetricsOptions& options,
     json["layer_mass_kg"] = m.layer_mass;
     json["nodes_x"] = m.nodes_x;
     json["nodes_y"] = m.nodes_y;
-    std::ofstream file(json_path);
-    if (!file) throw std::runtime_error("cannot write " + json_path);
-    file << json.dump(2) << '\n';
+    write_json(json_path, json);
   }
   return 0;
 }

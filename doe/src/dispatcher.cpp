@@ -75,6 +75,18 @@ TrialRecord run_trial(const Plan& plan, const Trial& trial, const std::atomic<bo
         break;
       }
     }
+    if (problem.empty()) {
+      // A derived response that is not a number (1/(h - 5) at h = 5, sqrt of a negative) fails
+      // the trial as an engine's NaN does, rather than leave a blank cell in a "done" row.
+      const auto values = plan.response_values(outcome.responses, trial.values);
+      for (const auto& response : plan.responses) {
+        const double v = values.at(response.name);
+        if (response.derived() && !std::isfinite(v)) {
+          problem = fmt::format("derived response '{}' = {} is {}", response.name, response.expression, std::isnan(v) ? "NaN" : "infinite");
+          break;
+        }
+      }
+    }
     record.responses = std::move(outcome.responses);
     record.diagnostics = std::move(outcome.diagnostics);
     record.notes = std::move(outcome.notes);
@@ -100,14 +112,27 @@ RunSummary run_plan(const Plan& plan, const fs::path& dir, const RunOptions& opt
   if (!plan.engine->make) {
     throw std::runtime_error(fmt::format("simulator '{}' cannot run: {}", plan.simulator, plan.engine->unavailable_reason));
   }
+  const bool had_dir = fs::exists(dir);
   fs::create_directories(dir);
+  const bool had_lock = fs::exists(dir / ".lock");
   DirectoryLock lock(dir);
   const fs::path file = dir / ResultStore::kFileName;
   if (!options.resume && fs::exists(file)) {
     throw StoreError(fmt::format("{} already exists; pass --resume to finish that run, or choose another -o "
                                  "directory (nothing was overwritten)", file.string()));
   }
-  ResultStore store = fs::exists(file) ? ResultStore::open(dir) : ResultStore::create(dir, plan);
+  ResultStore store = [&] {
+    if (fs::exists(file)) return ResultStore::open(dir);
+    try {
+      return ResultStore::create(dir, plan);
+    } catch (...) {
+      // A run that could not even start leaves nothing behind: not the folder it made, not its lock.
+      std::error_code ignored;
+      if (!had_dir) fs::remove_all(dir, ignored);
+      else if (!had_lock) fs::remove(dir / ".lock", ignored);
+      throw;
+    }
+  }();
   if (store.plan().hash != plan.hash) {
     throw StoreError(fmt::format("{} was made from a different plan (hash {}, this plan {}); resuming would mix "
                                  "results: use another -o directory",

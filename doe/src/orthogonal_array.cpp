@@ -246,4 +246,10 @@ std::vector<std::string> array_names() {
   return out;
 }
 
+std::string offered_arrays() {
+  std::vector<std::string> names;
+  for (const auto& array : catalogue()) names.push_back(array.aliases.empty() ? array.name : array.aliases.front());
+  return fmt::format("{}", fmt::join(names, ", "));
+}
+
 }  // namespace ptdoe::doe

@@ -13,6 +13,7 @@
 #include "ptdoe/doe/column_assignment.hpp"
 #include "ptdoe/stats/expression.hpp"
 #include "ptdoe/stats/regression.hpp"
+#include "ptdoe/stats/text.hpp"
 #include "registry/registry.hpp"
 
 namespace ptdoe::doe {
@@ -162,14 +163,81 @@ bool is_dimensionless_unit(const std::string& unit) {
   return u && u->dimension == sim::Dimension::Dimensionless;
 }
 
+// The most levels a factor may list: no array of the catalogue has a column with more, so a
+// longer list is a mistake, refused before any check that looks at every level.
+constexpr std::size_t kMostLevels = 100;
+// Names and units are labels in tables, plots and file headers: one line of reasonable length.
+constexpr std::size_t kLongestLabel = 200;
+
+// A name, unit or title must be one printable line (a newline would break the store's name
+// lists, a CSV header or a table); a description may span lines but holds no other control
+// characters.
+void check_label(const YAML::Node& node, const std::string& path, Diagnostics& d, bool multiline = false) {
+  if (!node.IsDefined() || !node.IsScalar()) return;
+  const std::string& text = node.Scalar();
+  if (!multiline && text.size() > kLongestLabel) {
+    d.add(node, path, fmt::format("{} characters; a name or unit has at most {}", text.size(), kLongestLabel));
+    return;
+  }
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    const bool allowed = multiline && (c == '\n' || c == '\t');
+    if ((byte < 0x20 || byte == 0x7f) && !allowed) {
+      d.add(node, path, fmt::format("holds the control character 0x{:02X}; {}", byte,
+                                    multiline ? "only line breaks and tabs are allowed" : "a name or unit is one line of text"));
+      return;
+    }
+  }
+}
+
+// The names a plan declares, as written (even those whose entries have errors), so that a later
+// section naming them is not blamed for the earlier section's mistake.
+struct DeclaredNames {
+  std::vector<std::string> factors;
+  std::vector<std::string> responses;
+};
+
+DeclaredNames declared_names(const YAML::Node& root) {
+  DeclaredNames out;
+  auto collect = [](const YAML::Node& list, std::vector<std::string>& into) {
+    if (!list.IsDefined() || !list.IsSequence()) return;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const YAML::Node name = list[i].IsMap() ? list[i]["name"] : YAML::Node();
+      if (name.IsDefined() && name.IsScalar()) into.push_back(name.Scalar());
+    }
+  };
+  collect(root["factors"], out.factors);
+  collect(root["responses"], out.responses);
+  return out;
+}
+
+// Paths with structural errors ("factors[2]", "analysis"), so that the semantic checks skip just
+// what they cannot read and still report everything else.
+bool has_problem_under(const Diagnostics& d, const std::string& path) {
+  return std::any_of(d.items().begin(), d.items().end(), [&](const sim::Diagnostic& item) {
+    return item.path == path || item.path.starts_with(path + ".") || item.path.starts_with(path + "[");
+  });
+}
+
 // Reads factor entries (structure already checked) and checks names, units and levels.
 void read_factors(const YAML::Node& node, const sim::EngineInfo& engine, const YAML::Node& scene,
-                  Plan& plan, Diagnostics& d) {
+                  Plan& plan, Diagnostics& d, const Diagnostics& structure) {
   const std::vector<std::string> candidates = sim::numeric_parameter_keys(engine.scene);
+  if (node.IsSequence() && node.size() == 0) {
+    d.add(node, "factors", "a plan needs at least one factor (every trial would be the same)");
+    return;
+  }
   std::set<std::string> names;
   for (std::size_t i = 0; i < node.size(); ++i) {
     const YAML::Node entry = node[i];
     const std::string path = fmt::format("factors[{}]", i);
+    if (has_problem_under(structure, path)) continue;
+    if (entry["levels"].size() > kMostLevels) {
+      d.add(entry["levels"], path + ".levels",
+            fmt::format("{} levels; a factor has at most {} (the arrays offered have at most 5 levels a column)",
+                        entry["levels"].size(), kMostLevels));
+      continue;
+    }
     Factor f;
     f.name = entry["name"].Scalar();
     f.mark = sim::mark_of(entry["name"]);
@@ -234,13 +302,14 @@ void read_factors(const YAML::Node& node, const sim::EngineInfo& engine, const Y
       d.add(levels, path + ".levels", "a factor needs at least two levels");
       levels_ok = false;
     }
-    for (std::size_t k = 1; levels_ok && k < f.levels.size(); ++k) {
-      if (f.levels[k] == f.levels[k - 1] ||
-          std::find(f.levels.begin(), f.levels.begin() + static_cast<long>(k), f.levels[k]) !=
-              f.levels.begin() + static_cast<long>(k)) {
-        d.add(levels[k], fmt::format("{}.levels[{}]", path, k),
-              fmt::format("duplicate level {} of '{}'", show_number(f.levels[k]), f.name));
-        levels_ok = false;
+    {
+      std::set<double> seen;
+      for (std::size_t k = 0; levels_ok && k < f.levels.size(); ++k) {
+        if (!seen.insert(f.levels[k]).second) {
+          d.add(levels[k], fmt::format("{}.levels[{}]", path, k),
+                fmt::format("duplicate level {} of '{}'", show_number(f.levels[k]), f.name));
+          levels_ok = false;
+        }
       }
     }
     if (levels_ok && f.levels.size() > 2) {
@@ -276,7 +345,8 @@ void read_factors(const YAML::Node& node, const sim::EngineInfo& engine, const Y
   }
 }
 
-void read_responses(const YAML::Node& node, const sim::EngineInfo& engine, Plan& plan, Diagnostics& d) {
+void read_responses(const YAML::Node& node, const sim::EngineInfo& engine, Plan& plan, Diagnostics& d,
+                    const Diagnostics& structure) {
   std::vector<std::string> offered;
   for (const auto& r : engine.responses) offered.push_back(r.name);
   if (!node.IsDefined() || node.IsNull()) {
@@ -289,6 +359,11 @@ void read_responses(const YAML::Node& node, const sim::EngineInfo& engine, Plan&
   for (std::size_t i = 0; i < node.size(); ++i) {
     const YAML::Node entry = node[i];
     const std::string path = fmt::format("responses[{}]", i);
+    if (has_problem_under(structure, path)) continue;
+    const std::size_t before = d.items().size();
+    check_label(entry["name"], path + ".name", d);
+    check_label(entry["unit"], path + ".unit", d);
+    if (d.items().size() != before) continue;
     Response r;
     r.name = entry["name"].Scalar();
     r.goal = entry["goal"].IsDefined() ? entry["goal"].Scalar() : "none";
@@ -351,13 +426,18 @@ std::vector<std::string> string_list(const YAML::Node& node) {
 }
 
 // Reads `analysis:` once factors, responses and interactions are known.
-void read_analysis(const YAML::Node& node, Plan& plan, Diagnostics& d) {
+// With `combinations`, each confirmation point is also checked as a whole by the engine (which
+// needs the resolved scene); without, only what the names and ranges decide.
+void read_analysis(const YAML::Node& node, Plan& plan, const DeclaredNames& declared, Diagnostics& d, bool combinations) {
   AnalysisSettings& a = plan.analysis;
-  std::vector<std::string> factor_names;
-  for (const auto& f : plan.factors) factor_names.push_back(f.name);
-  std::vector<std::string> response_names;
-  for (const auto& r : plan.responses) response_names.push_back(r.name);
-  a.terms = factor_names;
+  a = AnalysisSettings{};
+  const std::vector<std::string>& factor_names = declared.factors;
+  std::vector<std::string> response_names = declared.responses;
+  if (response_names.empty()) {
+    for (const auto& r : plan.responses) response_names.push_back(r.name);
+  }
+  a.terms.clear();
+  for (const auto& f : plan.factors) a.terms.push_back(f.name);
   for (const auto& i : plan.interactions) a.terms.push_back(i.first + "*" + i.second);
   if (!node.IsDefined() || node.IsNull()) return;
   auto check_terms = [&](const YAML::Node& list, const std::string& path) {
@@ -440,10 +520,11 @@ void read_analysis(const YAML::Node& node, Plan& plan, Diagnostics& d) {
       continue;
     }
     ConfirmationPoint c;
-    c.name = point["name"].IsDefined() ? point["name"].Scalar() : fmt::format("point {}", i + 1);
+    c.name = point["name"].IsDefined() && point["name"].IsScalar() ? point["name"].Scalar() : fmt::format("point {}", i + 1);
+    check_label(point["name"], path + ".name", d);
     for (auto it = point.begin(); it != point.end(); ++it) {
       const std::string key = it->first.Scalar();
-      if (key != "name" && plan.factor(key) == nullptr) {
+      if (key != "name" && std::find(factor_names.begin(), factor_names.end(), key) == factor_names.end()) {
         std::string message = fmt::format("'{}' is not a factor", key);
         message += sim::did_you_mean(key, factor_names);
         d.add(it->first, path + "." + key, message);
@@ -470,7 +551,7 @@ void read_analysis(const YAML::Node& node, Plan& plan, Diagnostics& d) {
       }
       c.values.push_back(*number.value);
     }
-    if (complete && plan.engine->check) {
+    if (complete && combinations && plan.engine->check) {
       sim::ParameterSet parameters = plan.base_parameters;
       for (std::size_t k = 0; k < plan.factors.size(); ++k) parameters.set_number(plan.factors[k].name, c.values[k] * plan.factors[k].to_si);
       try {
@@ -484,6 +565,46 @@ void read_analysis(const YAML::Node& node, Plan& plan, Diagnostics& d) {
   }
 }
 
+// Reads `interactions:` against the factor names the plan declares (before any array is known).
+void read_interactions(const YAML::Node& pairs, const DeclaredNames& declared, Plan& plan, Diagnostics& d) {
+  for (std::size_t i = 0; pairs.IsSequence() && i < pairs.size(); ++i) {
+    const YAML::Node pair = pairs[i];
+    const std::string path = fmt::format("interactions[{}]", i);
+    if (pair.size() != 2) {
+      d.add(pair, path, fmt::format("an interaction names two factors, got {}", pair.size()));
+      continue;
+    }
+    bool known = true;
+    for (int side = 0; side < 2; ++side) {
+      const std::string name = pair[side].Scalar();
+      if (std::find(declared.factors.begin(), declared.factors.end(), name) == declared.factors.end()) {
+        d.add(pair[side], fmt::format("{}[{}]", path, side),
+              fmt::format("'{}' is not a factor of this plan{}", name, sim::did_you_mean(name, declared.factors)));
+        known = false;
+      }
+    }
+    if (!known) continue;
+    if (pair[0].Scalar() == pair[1].Scalar()) {
+      d.add(pair, path, "an interaction needs two different factors");
+      continue;
+    }
+    plan.interactions.push_back({pair[0].Scalar(), pair[1].Scalar(), {}});
+  }
+}
+
+// The factor indices of the plan's interactions (every name known by now).
+std::vector<std::pair<int, int>> interaction_indices(const Plan& plan) {
+  std::vector<std::pair<int, int>> out;
+  auto index = [&](const std::string& name) {
+    for (std::size_t k = 0; k < plan.factors.size(); ++k) {
+      if (plan.factors[k].name == name) return static_cast<int>(k);
+    }
+    return -1;
+  };
+  for (const auto& i : plan.interactions) out.emplace_back(index(i.first), index(i.second));
+  return out;
+}
+
 // Checks explicit columns, then places the free factors; records interactions' columns.
 void assign(const YAML::Node& root, Plan& plan, Diagnostics& d) {
   const OrthogonalArray& array = *plan.array;
@@ -493,38 +614,7 @@ void assign(const YAML::Node& root, Plan& plan, Diagnostics& d) {
     request.factor_levels.push_back(static_cast<int>(f.levels.size()));
     request.fixed_columns.push_back(f.column_given ? f.column : 0);
   }
-  // Interactions name factors of the plan.
-  const YAML::Node pairs = root["interactions"];
-  for (std::size_t i = 0; pairs.IsDefined() && i < pairs.size(); ++i) {
-    const YAML::Node pair = pairs[i];
-    const std::string path = fmt::format("interactions[{}]", i);
-    if (pair.size() != 2) {
-      d.add(pair, path, fmt::format("an interaction names two factors, got {}", pair.size()));
-      continue;
-    }
-    int index[2] = {-1, -1};
-    for (int side = 0; side < 2; ++side) {
-      const std::string name = pair[side].Scalar();
-      for (std::size_t k = 0; k < plan.factors.size(); ++k) {
-        if (plan.factors[k].name == name) index[side] = static_cast<int>(k);
-      }
-      if (index[side] < 0) {
-        std::vector<std::string> names;
-        for (const auto& f : plan.factors) names.push_back(f.name);
-        std::string message = fmt::format("'{}' is not a factor of this plan", name);
-        message += sim::did_you_mean(name, names);
-        d.add(pair[side], fmt::format("{}[{}]", path, side), message);
-      }
-    }
-    if (index[0] < 0 || index[1] < 0) continue;
-    if (index[0] == index[1]) {
-      d.add(pair, path, "an interaction needs two different factors");
-      continue;
-    }
-    request.interactions.emplace_back(index[0], index[1]);
-    plan.interactions.push_back({plan.factors[static_cast<std::size_t>(index[0])].name,
-                                 plan.factors[static_cast<std::size_t>(index[1])].name, {}});
-  }
+  request.interactions = interaction_indices(plan);
   if (!d.empty()) return;
   // Explicit columns: in range, the right number of levels, not shared.
   for (auto& f : plan.factors) {
@@ -576,22 +666,13 @@ void assign(const YAML::Node& root, Plan& plan, Diagnostics& d) {
 }
 
 // For `array: auto`: the smallest array of the catalogue that holds the factors and interactions.
-const OrthogonalArray* choose_array(const Plan& plan, const YAML::Node& root, std::string& why) {
+const OrthogonalArray* choose_array(const Plan& plan, std::string& why) {
   AssignmentRequest request;
   for (const auto& f : plan.factors) {
     request.factor_levels.push_back(static_cast<int>(f.levels.size()));
     request.fixed_columns.push_back(f.column_given ? f.column : 0);
   }
-  const YAML::Node pairs = root["interactions"];
-  for (std::size_t i = 0; pairs.IsDefined() && i < pairs.size(); ++i) {
-    int index[2] = {-1, -1};
-    for (int side = 0; side < 2 && pairs[i].size() == 2; ++side) {
-      for (std::size_t k = 0; k < plan.factors.size(); ++k) {
-        if (plan.factors[k].name == pairs[i][side].Scalar()) index[side] = static_cast<int>(k);
-      }
-    }
-    if (index[0] >= 0 && index[1] >= 0 && index[0] != index[1]) request.interactions.emplace_back(index[0], index[1]);
-  }
+  request.interactions = interaction_indices(plan);
   for (const auto& array : catalogue()) {
     bool columns_fit = true;
     for (int c : request.fixed_columns) columns_fit = columns_fit && c <= array.columns();
@@ -599,7 +680,7 @@ const OrthogonalArray* choose_array(const Plan& plan, const YAML::Node& root, st
     if (columns_fit && assign_columns(array, request, reason)) return &array;
   }
   why = "no array of the catalogue holds these factors (levels and interactions); arrays offered: " +
-        fmt::format("{}", fmt::join(array_names(), ", "));
+        offered_arrays();
   return nullptr;
 }
 
@@ -711,6 +792,10 @@ std::string resolve_text(const Plan& plan, bool trials_only) {
 
 Plan parse_plan(const std::string& text, const std::string& file, const std::string& fidelity) {
   Diagnostics d;
+  if (const auto bad = stats::first_invalid_utf8(text)) {
+    d.add(SourceMark{bad->line, bad->column}, "", stats::describe_invalid_utf8(text, *bad));
+    throw sim::ValidationError(file, d);
+  }
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -722,47 +807,56 @@ Plan parse_plan(const std::string& text, const std::string& file, const std::str
     d.add(root, "", "a plan is a YAML mapping with keys simulator, factors, ...");
     throw sim::ValidationError(file, d);
   }
+  // Every independent problem is reported at once: the structure first, then each section that
+  // could be read, checked against the names the plan declares.
   sim::check_object(plan_schema(), root, "", d);
-  if (!d.empty()) throw sim::ValidationError(file, d);
+  const Diagnostics structure = d;
+  const auto sound = [&](const char* key) { return !has_problem_under(structure, key); };
+  const DeclaredNames declared = declared_names(root);
 
   Plan plan;
   plan.file = file;
   plan.source_text = text;
-  plan.name = root["name"].IsDefined() ? root["name"].Scalar() : std::filesystem::path(file).stem().string();
-  plan.description = root["description"].IsDefined() ? root["description"].Scalar() : "";
-  plan.simulator = root["simulator"].Scalar();
-  plan.engine = engines::find(plan.simulator);
-  if (plan.engine == nullptr) {
-    d.add(root["simulator"], "simulator", engines::unknown_kind(plan.simulator));
-    throw sim::ValidationError(file, d);
+  plan.name = root["name"].IsDefined() && root["name"].IsScalar() ? root["name"].Scalar() : std::filesystem::path(file).stem().string();
+  plan.description = root["description"].IsDefined() && root["description"].IsScalar() ? root["description"].Scalar() : "";
+  check_label(root["name"], "name", d);
+  check_label(root["description"], "description", d, true);
+  if (sound("simulator") && root["simulator"].IsDefined()) {
+    plan.simulator = root["simulator"].Scalar();
+    plan.engine = engines::find(plan.simulator);
+    if (plan.engine == nullptr) d.add(root["simulator"], "simulator", engines::unknown_kind(plan.simulator));
   }
-  plan.seed = root["seed"].IsDefined() ? static_cast<std::uint64_t>(number_of(root["seed"])) : 1;
-  plan.replicates = root["replicates"].IsDefined() ? static_cast<int>(number_of(root["replicates"])) : 1;
+  if (sound("seed")) plan.seed = root["seed"].IsDefined() ? static_cast<std::uint64_t>(number_of(root["seed"])) : 1;
+  if (sound("replicates")) plan.replicates = root["replicates"].IsDefined() ? static_cast<int>(number_of(root["replicates"])) : 1;
 
-  plan.scene = root["scene"].IsDefined() ? root["scene"] : YAML::Node(YAML::NodeType::Map);
-  plan.scene = sim::with_preset(*plan.engine, plan.scene, fidelity, d, "scene");
-  if (!d.empty()) throw sim::ValidationError(file, d);
-  sim::check_object(plan.engine->scene, plan.scene, "scene", d);
-  read_factors(root["factors"], *plan.engine, plan.scene, plan, d);
-  read_responses(root["responses"], *plan.engine, plan, d);
-  if (!d.empty()) throw sim::ValidationError(file, d);
-  plan.base_parameters = sim::resolve_parameters(plan.engine->scene, plan.scene);
-
-  const std::string array_name = root["array"].IsDefined() ? root["array"].Scalar() : "auto";
-  if (array_name == "auto") {
-    std::string why;
-    plan.array = choose_array(plan, root, why);
-    if (plan.array == nullptr) {
-      d.add(root["factors"], "array", why);
-      throw sim::ValidationError(file, d);
-    }
-  } else {
+  if (plan.engine != nullptr) {
+    plan.scene = root["scene"].IsDefined() && sound("scene") ? root["scene"] : YAML::Node(YAML::NodeType::Map);
+    plan.scene = sim::with_preset(*plan.engine, plan.scene, fidelity, d, "scene");
+    if (sound("scene")) sim::check_object(plan.engine->scene, plan.scene, "scene", d);
+    if (root["factors"].IsDefined() && root["factors"].IsSequence()) read_factors(root["factors"], *plan.engine, plan.scene, plan, d, structure);
+    if (!root["responses"].IsDefined() || root["responses"].IsNull() || root["responses"].IsSequence()) read_responses(root["responses"], *plan.engine, plan, d, structure);
+  }
+  // The array by name, when one is named (auto needs the factors).
+  const std::string array_name = root["array"].IsDefined() && sound("array") ? root["array"].Scalar() : "auto";
+  if (array_name != "auto") {
     plan.array = find_array(array_name);
     if (plan.array == nullptr) {
       std::string message = fmt::format("unknown array '{}'", array_name);
       message += sim::did_you_mean(array_name, array_names());
-      message += fmt::format("; arrays offered: {}", fmt::join(array_names(), ", "));
+      message += "; arrays offered: " + offered_arrays();
       d.add(root["array"], "array", message);
+    }
+  }
+  if (sound("interactions")) read_interactions(root["interactions"], declared, plan, d);
+  if (plan.engine != nullptr && sound("analysis")) read_analysis(root["analysis"], plan, declared, d, false);
+  if (!d.empty()) throw sim::ValidationError(file, d);
+
+  plan.base_parameters = sim::resolve_parameters(plan.engine->scene, plan.scene);
+  if (array_name == "auto") {
+    std::string why;
+    plan.array = choose_array(plan, why);
+    if (plan.array == nullptr) {
+      d.add(root["factors"], "array", why);
       throw sim::ValidationError(file, d);
     }
   }
@@ -779,7 +873,9 @@ Plan parse_plan(const std::string& text, const std::string& file, const std::str
   if (!d.empty()) throw sim::ValidationError(file, d);
   assign(root, plan, d);
   if (!d.empty()) throw sim::ValidationError(file, d);
-  read_analysis(root["analysis"], plan, d);
+  // With the interactions' columns known: the default model, and the confirmation points'
+  // combinations, which need the resolved scene.
+  read_analysis(root["analysis"], plan, declared, d, true);
   if (!d.empty()) throw sim::ValidationError(file, d);
 
   // Combinations the per-parameter ranges cannot express, trial by trial.

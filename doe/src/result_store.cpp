@@ -76,7 +76,7 @@ void write_record_as(hid_t parent, const std::string& name, const TrialRecord& r
   write_int(group.get(), "row", record.row);
   write_int(group.get(), "replicate", record.replicate);
   write_uint64(group.get(), "seed", record.seed);
-  write_string(group.get(), "message", record.message);
+  write_text(group.get(), "message", record.message);
   write_double(group.get(), "wall_time_s", record.wall_time_s);
   write_string(group.get(), "finished_at", record.finished_at);
   {
@@ -119,7 +119,7 @@ bool read_record(hid_t g, TrialRecord& r) {
   r.replicate = static_cast<int>(read_int(g, "replicate"));
   r.seed = read_uint64(g, "seed");
   r.status = read_string(g, "status");
-  r.message = read_string(g, "message");
+  r.message = read_text(g, "message");
   r.wall_time_s = read_double(g, "wall_time_s");
   r.finished_at = read_string(g, "finished_at");
   auto read_doubles = [&](const char* sub, std::map<std::string, double>& into) {
@@ -166,8 +166,15 @@ void atomic_update(const fs::path& file, bool exists, const std::function<void(h
       handle = checked(H5Fcreate(temporary.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
                        "create " + temporary.string());
     }
-    change(handle.get());
-    check(H5Fflush(handle.get(), H5F_SCOPE_GLOBAL), "flush " + temporary.string());
+    try {
+      change(handle.get());
+      check(H5Fflush(handle.get(), H5F_SCOPE_GLOBAL), "flush " + temporary.string());
+    } catch (...) {
+      // The store as it was stays; the half-made copy goes.
+      handle = Handle();
+      fs::remove(temporary, ignored);
+      throw;
+    }
   }
   sync_path(temporary, false);
   fs::rename(temporary, file);
@@ -218,16 +225,16 @@ ResultStore ResultStore::create(const fs::path& dir, const Plan& plan) {
     write_string(g, "simulator", plan.simulator);
     write_string(g, "array", plan.array->name);
     write_string(g, "hash", plan.hash);
-    write_string(g, "resolved_yaml", plan.resolved_text);
-    write_string(g, "source_yaml", plan.source_text);
+    write_text(g, "resolved_yaml", plan.resolved_text);
+    write_text(g, "source_yaml", plan.source_text);
     write_string(g, "program_version", kVersion);
     write_string(g, "created_at", utc_timestamp());
     write_int(g, "trial_count", plan.trial_count());
     write_int(g, "replicates", plan.replicates);
     write_uint64(g, "seed", plan.seed);
-    write_string(g, "factor_names", join_lines(factor_names));
+    write_text(g, "factor_names", join_lines(factor_names));
     write_string(g, "factor_units", join_lines(factor_units));
-    write_string(g, "response_names", join_lines(response_names));
+    write_text(g, "response_names", join_lines(response_names));
     write_string(g, "response_units", join_lines(response_units));
     write_string(g, "response_si_units", join_lines(response_si_units));
     std::vector<int> levels;
@@ -267,15 +274,15 @@ ResultStore ResultStore::open(const fs::path& dir) {
     p.simulator = read_string(g, "simulator");
     p.array = read_string(g, "array");
     p.hash = read_string(g, "hash");
-    p.resolved_yaml = read_string(g, "resolved_yaml");
-    p.source_yaml = read_string(g, "source_yaml");
+    p.resolved_yaml = read_text(g, "resolved_yaml");
+    p.source_yaml = read_text(g, "source_yaml");
     p.program_version = read_string(g, "program_version");
     p.created_at = read_string(g, "created_at");
     p.trial_count = static_cast<int>(read_int(g, "trial_count"));
     p.replicates = static_cast<int>(read_int(g, "replicates"));
-    p.factor_names = split_lines(read_string(g, "factor_names"));
+    p.factor_names = split_lines(read_text(g, "factor_names"));
     p.factor_units = split_lines(read_string(g, "factor_units"));
-    p.response_names = split_lines(read_string(g, "response_names"));
+    p.response_names = split_lines(read_text(g, "response_names"));
     p.response_units = split_lines(read_string(g, "response_units"));
     p.response_si_units = split_lines(read_string(g, "response_si_units"));
     if (!has_link(h5.get(), "trials")) throw StoreError("no /trials group");

@@ -229,5 +229,110 @@ TEST(Plan, SpreadingPlanReproducesTable6) {
   EXPECT_EQ(rows, 27);
 }
 
+// Every independent mistake of a plan in one report, each at its line: the structure (unknown
+// keys at the top, in a factor and in the scene), the array, the factors (name, duplicate level,
+// unit), the interactions, the responses (name, goal) and the analysis (terms, pool). Before,
+// this plan needed six rounds of fixing and re-running.
+TEST(Plan, EveryIndependentErrorIsReportedAtOnce) {
+  const std::string text = R"(name: multi
+simulator: compaction.janssen
+aray: L9
+array: L10
+factors:
+  - {name: wall_frictoin, levels: [0.05, 0.10, 0.15]}
+  - {name: internal_friction, levels: [0.25, 0.35, 0.35]}
+  - {name: height, unit: kg, levels: [5, 10, 20]}
+  - {name: diameter, unit: mm, levels: [10, 20, 30], colum: 3}
+interactions: [[height, diametr]]
+responses:
+  - {name: bottom_fractoin, goal: larger}
+  - {name: friction_loss_fraction, goal: best}
+scene:
+  applied_presure: 38.7 MPa
+analysis:
+  terms: [height, heigth*diameter]
+  pool: [internal_fricton]
+)";
+  std::string what;
+  try {
+    parse_plan(text, "multi.yaml");
+    FAIL() << "accepted";
+  } catch (const sim::ValidationError& error) {
+    what = error.what();
+  }
+  const std::vector<std::string> expected = {
+      "multi.yaml:3:1: aray: unknown key 'aray' (did you mean 'array'?)",
+      "multi.yaml:4:8: array: unknown array 'L10'",
+      "multi.yaml:6:12: factors[0].name: 'wall_frictoin' is not a numeric parameter",
+      "multi.yaml:7:52: factors[1].levels[2]: duplicate level 0.35",
+      "multi.yaml:8:26: factors[2].unit: 'kg' is a mass unit",
+      "multi.yaml:9:54: factors[3].colum: unknown key 'colum'",
+      "multi.yaml:10:25: interactions[0][1]: 'diametr' is not a factor of this plan (did you mean 'diameter'?)",
+      "multi.yaml:12:12: responses[0].name: compaction.janssen has no response 'bottom_fractoin'",
+      "multi.yaml:13:42: responses[1].goal: 'best' is not one of",
+      "multi.yaml:15:3: scene.applied_presure: unknown key 'applied_presure'",
+      "multi.yaml:17:19: analysis.terms[1]: 'heigth' in term 'heigth*diameter' is not a factor",
+      "multi.yaml:18:10: analysis.pool[0]: 'internal_fricton' is not a factor"};
+  std::size_t previous = 0;
+  for (const auto& line : expected) {
+    const auto at = what.find(line);
+    EXPECT_NE(at, std::string::npos) << line << "\n---\n" << what;
+    if (at != std::string::npos) {
+      EXPECT_GE(at, previous) << "not in the file's order: " << line;
+      previous = at;
+    }
+  }
+  // Nothing but these: a factor with an error is still a name the later sections may use.
+  EXPECT_EQ(std::count(what.begin(), what.end(), '\n') + 1, static_cast<long>(expected.size())) << what;
+}
+
+TEST(Plan, AFactorlessPlanIsRefused) {
+  const auto e = first_error("simulator: compaction.janssen\nfactors: []\n");
+  EXPECT_EQ(e.path, "factors");
+  EXPECT_NE(e.message.find("at least one factor"), std::string::npos) << e.message;
+}
+
+// A huge levels list is refused by its length, before any check that would visit every level
+// (the duplicate check compared each level with all before it: minutes for a million).
+TEST(Plan, AHugeLevelsListIsRefusedByItsLength) {
+  std::string levels;
+  for (int i = 0; i < 200000; ++i) levels += (i ? ", " : "") + std::to_string(1 + i);
+  const auto e = first_error("simulator: compaction.janssen\nfactors:\n  - {name: height, unit: mm, levels: [" + levels + "]}\n");
+  EXPECT_EQ(e.path, "factors[0].levels");
+  EXPECT_NE(e.message.find("200000 levels; a factor has at most 100"), std::string::npos) << e.message;
+  EXPECT_EQ(e.mark.line, 3);
+}
+
+// Text that is not UTF-8 is refused where it is (a Latin-1 name once ran, then broke the JSON
+// writer); names and units are one line without control characters.
+TEST(Plan, TextMustBeUtf8AndNamesOneLine) {
+  auto e = first_error("name: caf\xE9\n" + kJanssen);
+  EXPECT_EQ(e.mark.line, 1);
+  EXPECT_EQ(e.mark.column, 10);
+  EXPECT_NE(e.message.find("byte 0xE9 is not UTF-8"), std::string::npos) << e.message;
+  e = first_error(kJanssen + "responses:\n  - {name: \"two\\nlines\", expr: height}\n");
+  EXPECT_EQ(e.path, "responses[0].name");
+  EXPECT_NE(e.message.find("control character 0x0A"), std::string::npos) << e.message;
+  e = first_error(kJanssen + "responses:\n  - {name: h2, unit: \"a\\tb\", expr: height}\n");
+  EXPECT_EQ(e.path, "responses[0].unit");
+  e = first_error("name: \"a\\rb\"\n" + kJanssen);
+  EXPECT_EQ(e.path, "name");
+  EXPECT_EQ(e.mark.line, 1);
+  // A description may span lines; non-ASCII UTF-8 is welcome anywhere.
+  const Plan plan = parse_plan("description: \"first\\nsecond\"\nname: µm² étude 漢字\n" + kJanssen, "ok.yaml");
+  EXPECT_EQ(plan.name, "µm² étude 漢字");
+}
+
+// --fidelity for an engine that has no presets is a mistake to report, not to ignore.
+TEST(Plan, FidelityForAnEngineWithoutPresetsIsRefused) {
+  try {
+    parse_plan(kJanssen, "j.yaml", "bogus");
+    FAIL() << "accepted";
+  } catch (const sim::ValidationError& error) {
+    EXPECT_NE(std::string(error.what()).find("--fidelity: 'bogus': compaction.janssen has no fidelity presets"), std::string::npos)
+        << error.what();
+  }
+}
+
 }  // namespace
 }  // namespace ptdoe::doe

@@ -13,6 +13,7 @@
 
 #include "ptdoe/reports/document.hpp"
 #include "ptdoe/reports/gnuplot.hpp"
+#include "ptdoe/stats/text.hpp"
 
 namespace ptdoe::reports {
 namespace fs = std::filesystem;
@@ -119,7 +120,7 @@ void level_table(Document& doc, const std::vector<stats::LevelTable>& tables) {
   std::vector<std::string> delta = {"Delta"}, rank = {"Rank"};
   for (const auto& t : tables) {
     delta.push_back(num(t.delta));
-    rank.push_back(std::to_string(t.rank));
+    rank.push_back(t.rank > 0 ? std::to_string(t.rank) : "-");
   }
   rows.push_back(delta);
   rows.push_back(rank);
@@ -138,6 +139,9 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
   doc.heading(1, "Optimum-parameter report: " + input.title);
   doc.paragraph(fmt::format("Simulator {}, array {}, {} observations, data from {}.", input.simulator, input.array,
                             in.trial.size(), input.source));
+  for (const auto& w : a.warnings) {
+    if (w.starts_with("the design is not estimable")) doc.paragraph("Warning: " + w);
+  }
 
   // The design with every observation.
   {
@@ -166,14 +170,14 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
     for (const auto& r : a.responses) {
       if (!r.optimum.available) continue;
       std::vector<std::string> row = {r.name + " [" + r.unit + "]", r.goal, r.optimum.basis};
-      for (double v : r.optimum.values) row.push_back(num(v));
+      for (double v : r.optimum.values) row.push_back(std::isnan(v) ? "not estimable" : num(v));
       row.push_back(num(r.optimum.predicted_additive));
       row.push_back(r.optimum.predicted_regression ? num(*r.optimum.predicted_regression) : "");
       rows.push_back(row);
     }
     for (const auto& w : a.weighted_means) {
       std::vector<std::string> row = {"weighted mean (" + w.against + " fit)", "smaller", "mean"};
-      for (double v : w.optimum.values) row.push_back(num(v));
+      for (double v : w.optimum.values) row.push_back(std::isnan(v) ? "not estimable" : num(v));
       row.push_back(num(w.optimum.predicted_additive));
       row.push_back("");
       rows.push_back(row);
@@ -385,7 +389,7 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
 
   plot.finish();
   const fs::path script = out_dir / "plots" / "plots.gp";
-  { std::ofstream(script) << plot.str(); }
+  stats::write_file_atomically(script, plot.str());
   const fs::path log = out_dir / "plots" / "gnuplot.log";
   if (run_gnuplot(script, out_dir, log) != 0) {
     std::ifstream in(log);
@@ -394,8 +398,8 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
     throw std::runtime_error(fmt::format("gnuplot failed on {} (its messages are in {}): {}", script.string(), log.string(), text.str()));
   }
   ReportFiles files{out_dir / "report.md", out_dir / "report.html", doc.figure_count()};
-  { std::ofstream(files.markdown) << doc.markdown(); }
-  { std::ofstream(files.html) << doc.html("Report: " + input.title, out_dir); }
+  stats::write_file_atomically(files.markdown, doc.markdown());
+  stats::write_file_atomically(files.html, doc.html("Report: " + input.title, out_dir));
   return files;
 }
 

@@ -55,7 +55,9 @@ std::vector<Source> sources_of(const AnalysisInput& in) {
   return sources;
 }
 
-// Best level of every factor from a response table; `larger` picks maxima.
+// Best level of every ranked factor from a response table; `larger` picks maxima. A factor the
+// observations cannot estimate (not ranked) is left undecided: level -1, value NaN, no part in
+// the prediction.
 Optimum optimum_from(const std::vector<LevelTable>& basis_table, bool larger, const std::vector<LevelTable>& means,
                      double grand_mean, const AnalysisInput& in) {
   Optimum o;
@@ -63,20 +65,100 @@ Optimum optimum_from(const std::vector<LevelTable>& basis_table, bool larger, co
   o.predicted_additive = grand_mean;
   for (std::size_t f = 0; f < basis_table.size(); ++f) {
     const auto& m = basis_table[f].means;
-    const auto best = larger ? std::max_element(m.begin(), m.end()) : std::min_element(m.begin(), m.end());
-    const int level = static_cast<int>(best - m.begin());
+    int level = -1;
+    for (std::size_t l = 0; basis_table[f].rank > 0 && l < m.size(); ++l) {
+      if (std::isnan(m[l])) continue;
+      if (level < 0 || (larger ? m[l] > m[static_cast<std::size_t>(level)] : m[l] < m[static_cast<std::size_t>(level)])) {
+        level = static_cast<int>(l);
+      }
+    }
     o.levels.push_back(level);
+    if (level < 0) {
+      o.values.push_back(std::nan(""));
+      continue;
+    }
     o.values.push_back(in.level_values[f][static_cast<std::size_t>(level)]);
     o.predicted_additive += means[f].means[static_cast<std::size_t>(level)] - grand_mean;
   }
   return o;
 }
 
+// Which factors the observations can estimate. A factor seen at one level has no effect to
+// estimate; one whose level indicators add nothing to those of the factors before it (as when
+// only some rows of an array were run) is confounded with them and cannot be told apart. Both
+// are left out of the ranking, the regression and the optimum, with a warning saying why.
+struct Estimability {
+  std::vector<bool> estimable;
+  std::vector<std::string> warnings;
+};
+
+Estimability estimability(const AnalysisInput& in, const std::vector<std::vector<int>>& levels) {
+  const auto n = static_cast<Eigen::Index>(in.trial.size());
+  Estimability out;
+  Eigen::MatrixXd design = Eigen::MatrixXd::Ones(n, 1);
+  auto rank_of = [](const Eigen::MatrixXd& m) {
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(m);
+    qr.setThreshold(1e-9);
+    return static_cast<int>(qr.rank());
+  };
+  int rank = n > 0 ? 1 : 0;
+  for (std::size_t f = 0; f < in.factor_names.size(); ++f) {
+    std::set<int> seen(levels[f].begin(), levels[f].end());
+    if (seen.size() < 2) {
+      out.estimable.push_back(false);
+      out.warnings.push_back(fmt::format(
+          "the design is not estimable for {}: it was observed at one level only ({}), so it has no effect to estimate; "
+          "left out of the ranking, the regression and the optimum",
+          in.factor_names[f], seen.empty() ? "none" : fmt::format("{}", in.level_values[f][static_cast<std::size_t>(*seen.begin())])));
+      continue;
+    }
+    Eigen::MatrixXd extended(n, design.cols() + static_cast<Eigen::Index>(seen.size()) - 1);
+    extended.leftCols(design.cols()) = design;
+    Eigen::Index column = design.cols();
+    for (auto level = std::next(seen.begin()); level != seen.end(); ++level, ++column) {
+      for (Eigen::Index i = 0; i < n; ++i) extended(i, column) = levels[f][static_cast<std::size_t>(i)] == *level ? 1.0 : 0.0;
+    }
+    const int extended_rank = rank_of(extended);
+    if (extended_rank - rank < static_cast<int>(seen.size()) - 1) {
+      // Name the earlier factor whose level decides this one's, where there is one.
+      std::vector<std::string> before;
+      std::string decided_by;
+      for (std::size_t g = 0; g < f; ++g) {
+        if (!out.estimable[g]) continue;
+        before.push_back(in.factor_names[g]);
+        std::map<int, int> mapping;
+        bool function = true;
+        for (std::size_t i = 0; i < levels[f].size() && function; ++i) {
+          const auto [it, fresh] = mapping.emplace(levels[g][i], levels[f][i]);
+          function = fresh || it->second == levels[f][i];
+        }
+        if (function && decided_by.empty()) decided_by = in.factor_names[g];
+      }
+      out.estimable.push_back(false);
+      out.warnings.push_back(fmt::format(
+          "the design is not estimable for {}: in these {} observations its levels are confounded with {} (they do not vary "
+          "independently), so its effect cannot be told apart; left out of the ranking, the regression and the optimum",
+          in.factor_names[f], n, decided_by.empty() ? "the factors before it (" + fmt::format("{}", fmt::join(before, ", ")) + ")" : decided_by));
+      continue;
+    }
+    design = std::move(extended);
+    rank = extended_rank;
+    out.estimable.push_back(true);
+  }
+  return out;
+}
+
+// Values too large for sums of squares in double precision (their squares overflow), or too
+// small (their squares underflow), cannot be analysed faithfully: refused by name.
+constexpr double kLargestAnalysable = 1e150;
+constexpr double kSmallestAnalysable = 1e-150;
+
 std::string significant(double v) { return fmt::format("{:.4g}", v); }
 
 }  // namespace
 
 std::string with_unit(const std::string& name, double value, const std::string& unit) {
+  if (std::isnan(value)) return name + " not estimable";
   if (unit.empty() || unit == "-") return fmt::format("{} = {}", name, value);
   return fmt::format("{} = {} {}", name, value, unit);
 }
@@ -102,6 +184,11 @@ Analysis analyse(const AnalysisInput& in) {
   out.input = in;
   const auto levels = observation_levels(in);
   const auto sources = sources_of(in);
+  const Estimability design = estimability(in, levels);
+  out.warnings = design.warnings;
+  auto estimable_term = [&](const Term& term) {
+    return std::all_of(term.factors.begin(), term.factors.end(), [&](int f) { return design.estimable[static_cast<std::size_t>(f)]; });
+  };
   for (const auto& response : in.responses) {
     ResponseAnalysis ra;
     ra.name = response.name;
@@ -118,6 +205,19 @@ Analysis analyse(const AnalysisInput& in) {
       out.responses.push_back(std::move(ra));
       continue;
     }
+    const auto out_of_range = std::find_if(response.values.begin(), response.values.end(), [](double v) {
+      return std::abs(v) > kLargestAnalysable || (v != 0.0 && std::abs(v) < kSmallestAnalysable);
+    });
+    if (out_of_range != response.values.end()) {
+      ra.skipped = true;
+      ra.warnings.push_back(fmt::format(
+          "{} of trial {} is {:g}, beyond what sums of squares hold in double precision (magnitudes {:g} to {:g}): not analysed; "
+          "give the response in another unit",
+          response.name, in.trial[static_cast<std::size_t>(out_of_range - response.values.begin())], *out_of_range, kSmallestAnalysable,
+          kLargestAnalysable));
+      out.responses.push_back(std::move(ra));
+      continue;
+    }
     const auto [lo, hi] = std::minmax_element(response.values.begin(), response.values.end());
     if (*lo == *hi) {
       ra.skipped = true;
@@ -127,15 +227,24 @@ Analysis analyse(const AnalysisInput& in) {
     }
     const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(response.values.data(), static_cast<Eigen::Index>(response.values.size()));
     try {
-      std::vector<Term> terms;
-      for (const auto& t : response.terms) terms.push_back(parse_term(t, in.factor_names));
+      std::vector<Term> terms, left_out;
+      for (const auto& t : response.terms) {
+        Term term = parse_term(t, in.factor_names);
+        (estimable_term(term) ? terms : left_out).push_back(std::move(term));
+      }
+      if (!left_out.empty()) {
+        std::vector<std::string> names;
+        for (const auto& t : left_out) names.push_back(t.name);
+        ra.warnings.push_back(fmt::format("{}: regression without {} (not estimable from these observations)", response.name, fmt::join(names, ", ")));
+      }
+      if (terms.empty()) throw SingularModel("no model term is estimable from these observations");
       ra.regression = regression_anova(in.factor_values, y, terms, in.coded);
       ra.equation = regression_equation(response.name, *ra.regression);
       for (const auto& w : ra.regression->warnings) ra.warnings.push_back(response.name + ": " + w);
     } catch (const std::exception& error) {
       ra.warnings.push_back(fmt::format("{}: no regression: {}", response.name, error.what()));
     }
-    ra.means = response_table(in.factor_names, in.level_values, levels, response.values);
+    ra.means = response_table(in.factor_names, in.level_values, levels, response.values, design.estimable);
     const double grand = mean_of(response.values);
     const auto rows = by_row(in, response.values);
     std::vector<double> row_means;
@@ -154,7 +263,7 @@ Analysis analyse(const AnalysisInput& in) {
         for (std::size_t f = 0; f < in.factor_names.size(); ++f) {
           for (const auto& array_row : in.array_levels) row_levels[f].push_back(array_row[static_cast<std::size_t>(in.factor_columns[f])]);
         }
-        ra.sn = response_table(in.factor_names, in.level_values, row_levels, ra.sn_by_row);
+        ra.sn = response_table(in.factor_names, in.level_values, row_levels, ra.sn_by_row, design.estimable);
         ra.anova_sn = categorical_anova(in.array_levels, in.column_levels, sources, ra.sn_by_row, in.pool);
       } catch (const std::invalid_argument& error) {
         ra.warnings.push_back(fmt::format("{}: no S/N ratio: {}", response.name, error.what()));
@@ -222,7 +331,7 @@ Analysis analyse(const AnalysisInput& in) {
         result.criteria = spec.criteria;
         result.indicator = *it->second;
         result.fit = fit_weighted_mean(criteria, result.indicator, spec.step, spec.min_weight);
-        const auto table = response_table(in.factor_names, in.level_values, levels, result.fit.weighted_mean);
+        const auto table = response_table(in.factor_names, in.level_values, levels, result.fit.weighted_mean, design.estimable);
         result.optimum = optimum_from(table, false, table, mean_of(result.fit.weighted_mean), in);
         result.optimum.basis = "weighted mean (smaller is better)";
         out.weighted_means.push_back(std::move(result));
@@ -235,6 +344,10 @@ Analysis analyse(const AnalysisInput& in) {
   return out;
 }
 
+bool Optimum::complete() const {
+  return available && std::all_of(levels.begin(), levels.end(), [](int l) { return l >= 0; });
+}
+
 namespace {
 
 nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
@@ -244,7 +357,8 @@ nlohmann::json level_tables(const std::vector<LevelTable>& tables) {
   for (const auto& t : tables) {
     nlohmann::json means = nlohmann::json::array();
     for (double m : t.means) means.push_back(number(m));
-    out[t.factor] = {{"levels", t.level_values}, {"values", means}, {"delta", number(t.delta)}, {"rank", t.rank}};
+    out[t.factor] = {{"levels", t.level_values}, {"values", means}, {"delta", number(t.delta)},
+                     {"rank", t.rank > 0 ? nlohmann::json(t.rank) : nlohmann::json(nullptr)}};
   }
   return out;
 }
@@ -263,8 +377,8 @@ nlohmann::json optimum_json(const Optimum& o, const AnalysisInput& in) {
   nlohmann::json levels = nlohmann::json::object();
   nlohmann::json index = nlohmann::json::object();
   for (std::size_t f = 0; f < o.levels.size(); ++f) {
-    levels[in.factor_names[f]] = o.values[f];
-    index[in.factor_names[f]] = o.levels[f] + 1;
+    levels[in.factor_names[f]] = number(o.values[f]);  // null: not estimable
+    index[in.factor_names[f]] = o.levels[f] >= 0 ? nlohmann::json(o.levels[f] + 1) : nlohmann::json(nullptr);
   }
   nlohmann::json out = {{"basis", o.basis}, {"values", levels}, {"levels", index},
                         {"predicted_additive", number(o.predicted_additive)}};
@@ -376,7 +490,7 @@ void print_level_table(std::ostream& out, const std::string& title, const std::v
   std::vector<std::string> delta = {"Delta"}, rank = {"Rank"};
   for (const auto& t : tables) {
     delta.push_back(cell(t.delta));
-    rank.push_back(std::to_string(t.rank));
+    rank.push_back(t.rank > 0 ? std::to_string(t.rank) : "-");
   }
   rows.push_back(delta);
   rows.push_back(rank);
@@ -386,6 +500,10 @@ void print_level_table(std::ostream& out, const std::string& title, const std::v
 }  // namespace
 
 void print_analysis(std::ostream& out, const Analysis& a) {
+  // What concerns the whole design (factors it cannot estimate) comes before the tables it shapes.
+  for (const auto& w : a.warnings) {
+    if (w.starts_with("the design is not estimable")) out << "warning: " << w << '\n';
+  }
   for (const auto& r : a.responses) {
     out << fmt::format("\n=== {} [{}], goal {} ===\n", r.name, r.unit, r.goal);
     if (r.skipped) {
@@ -446,6 +564,7 @@ void print_analysis(std::ostream& out, const Analysis& a) {
     out << fmt::format("  multi-response optimum (smallest weighted mean): {}\n", fmt::join(settings, ", "));
   }
   for (const auto& w : a.warnings) {
+    if (w.starts_with("the design is not estimable")) continue;
     if (std::none_of(a.responses.begin(), a.responses.end(), [&](const ResponseAnalysis& r) {
           return std::find(r.warnings.begin(), r.warnings.end(), w) != r.warnings.end();
         })) {

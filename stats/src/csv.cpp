@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "ptdoe/stats/text.hpp"
+
 namespace ptdoe::stats {
 namespace {
 
@@ -41,6 +43,9 @@ double CsvTable::number(std::size_t row, int col) const {
 }
 
 CsvTable parse_csv(const std::string& text, const std::string& file) {
+  if (const auto bad = first_invalid_utf8(text)) {
+    throw CsvError(file + ":" + std::to_string(bad->line) + ":" + std::to_string(bad->column) + ": " + describe_invalid_utf8(text, *bad));
+  }
   CsvTable table;
   table.file = file;
   std::vector<std::string> cells;

@@ -46,7 +46,8 @@ double signal_to_noise(SignalToNoise type, const std::vector<double>& y) {
 
 std::vector<LevelTable> response_table(const std::vector<std::string>& factor_names,
                                        const std::vector<std::vector<double>>& level_values,
-                                       const std::vector<std::vector<int>>& levels, const std::vector<double>& values) {
+                                       const std::vector<std::vector<int>>& levels, const std::vector<double>& values,
+                                       const std::vector<bool>& estimable) {
   std::vector<LevelTable> out;
   for (std::size_t f = 0; f < factor_names.size(); ++f) {
     LevelTable table;
@@ -61,12 +62,20 @@ std::vector<LevelTable> response_table(const std::vector<std::string>& factor_na
       ++n[level];
     }
     for (std::size_t l = 0; l < count; ++l) table.means.push_back(n[l] ? sum[l] / n[l] : std::nan(""));
-    const auto [lo, hi] = std::minmax_element(table.means.begin(), table.means.end());
-    table.delta = *hi - *lo;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const double m : table.means) {
+      if (std::isnan(m)) continue;  // a level no row has
+      lo = std::min(lo, m);
+      hi = std::max(hi, m);
+    }
+    const bool ranked = estimable.empty() || estimable[f];
+    table.delta = ranked && hi >= lo ? hi - lo : std::nan("");
     out.push_back(std::move(table));
   }
-  std::vector<std::size_t> order(out.size());
-  std::iota(order.begin(), order.end(), 0);
+  std::vector<std::size_t> order;
+  for (std::size_t f = 0; f < out.size(); ++f) {
+    if (!std::isnan(out[f].delta)) order.push_back(f);
+  }
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return out[a].delta > out[b].delta; });
   for (std::size_t r = 0; r < order.size(); ++r) out[order[r]].rank = static_cast<int>(r) + 1;
   return out;

@@ -57,6 +57,37 @@ void write_string(hid_t object, const std::string& name, const std::string& valu
   write_scalar(object, name, type.get(), padded.data());
 }
 
+void write_text(hid_t object, const std::string& name, const std::string& value) {
+  // An object header holds at most 64 KiB of attributes; longer text becomes a dataset.
+  constexpr std::size_t kLongestAttribute = 16 * 1024;
+  if (H5Aexists(object, name.c_str()) > 0) check(H5Adelete(object, name.c_str()), "replace attribute " + name);
+  if (has_link(object, name)) check(H5Ldelete(object, name.c_str(), H5P_DEFAULT), "replace dataset " + name);
+  if (value.size() <= kLongestAttribute) {
+    write_string(object, name, value);
+    return;
+  }
+  Handle type = checked(H5Tcopy(H5T_C_S1), H5Tclose, "copy string type");
+  check(H5Tset_size(type.get(), value.size()), "size string type");
+  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "set string encoding");
+  Handle space = checked(H5Screate(H5S_SCALAR), H5Sclose, "create dataspace");
+  Handle set = checked(H5Dcreate2(object, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+                       "create dataset " + name);
+  check(H5Dwrite(set.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, value.data()), "write dataset " + name);
+}
+
+std::string read_text(hid_t object, const std::string& name) {
+  if (!has_link(object, name)) return read_string(object, name);
+  Handle set = checked(H5Dopen2(object, name.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + name);
+  Handle type = checked(H5Dget_type(set.get()), H5Tclose, "read dataset type");
+  if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) > 0) throw Error("dataset '" + name + "' is not text");
+  const std::size_t size = H5Tget_size(type.get());
+  std::string value(size, '\0');
+  check(H5Dread(set.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, value.data()), "read dataset " + name);
+  const auto end = value.find('\0');
+  if (end != std::string::npos) value.resize(end);
+  return value;
+}
+
 std::vector<std::string> attribute_names(hid_t object) {
   std::vector<std::string> names;
   H5O_info_t info;

@@ -23,8 +23,17 @@ void Diagnostics::add(SourceMark mark, std::string path, std::string message) {
 }
 
 std::string Diagnostics::format(const std::string& file) const {
+  // In the order of the file, so that a long list reads top to bottom; a list of thousands (one
+  // per entry of a huge list) is cut, saying how many more there are.
+  constexpr std::size_t kShown = 100;
+  std::vector<const Diagnostic*> sorted;
+  for (const auto& item : items_) sorted.push_back(&item);
+  std::stable_sort(sorted.begin(), sorted.end(), [](const Diagnostic* a, const Diagnostic* b) {
+    return std::pair(a->mark.line, a->mark.column) < std::pair(b->mark.line, b->mark.column);
+  });
   std::string out;
-  for (const auto& item : items_) {
+  for (std::size_t k = 0; k < sorted.size() && k < kShown; ++k) {
+    const Diagnostic& item = *sorted[k];
     out += file;
     if (item.mark.line > 0) out += fmt::format(":{}:{}", item.mark.line, item.mark.column);
     out += ": ";
@@ -32,6 +41,7 @@ std::string Diagnostics::format(const std::string& file) const {
     out += item.message;
     out += '\n';
   }
+  if (sorted.size() > kShown) out += fmt::format("{}: ... and {} more problems\n", file, sorted.size() - kShown);
   if (!out.empty()) out.pop_back();
   return out;
 }

@@ -30,7 +30,13 @@ std::uint64_t splitmix64(std::uint64_t x) {
 
 YAML::Node with_preset(const EngineInfo& engine, const YAML::Node& scene, const std::string& override_name, Diagnostics& d,
                        const std::string& path) {
-  if (engine.presets.empty()) return scene;
+  if (engine.presets.empty()) {
+    // A preset asked for where there are none is a mistake, not a no-op: the user expects it to act.
+    if (!override_name.empty()) {
+      d.add(SourceMark{}, "--fidelity", fmt::format("'{}': {} has no fidelity presets", override_name, engine.kind));
+    }
+    return scene;
+  }
   YAML::Node out = scene.IsMap() ? YAML::Clone(scene) : YAML::Node(YAML::NodeType::Map);
   if (!override_name.empty()) out["fidelity"] = override_name;
   std::string name;

@@ -52,8 +52,10 @@ const std::vector<OrthogonalArray>& catalogue();
 // The array called `name` (canonical name or alias, case-insensitive), or nullptr.
 const OrthogonalArray* find_array(const std::string& name);
 
-// Every accepted array name, for messages.
+// Every accepted array name (full names and their aliases), for suggestions.
 std::vector<std::string> array_names();
+// One short name per array of the catalogue ("L4, L8, L9, ..., L16', ..."), for messages.
+std::string offered_arrays();
 
 // Builds the Rao-Hamming array with q^k runs and (q^k - 1) / (q - 1) columns.
 OrthogonalArray rao_hamming(int q, int k);

@@ -59,8 +59,10 @@ struct AnalysisInput {
 struct Optimum {
   bool available = false;
   std::string basis;         // "S/N" or "mean"
-  std::vector<int> levels;   // 0-based, per factor
-  std::vector<double> values;
+  std::vector<int> levels;   // 0-based, per factor; -1 for a factor the observations cannot estimate
+  std::vector<double> values;  // NaN where the level is -1
+  // Every factor has a level (a point the engine can run).
+  bool complete() const;
   double predicted_additive = 0.0;
   std::optional<double> predicted_regression;
 };
@@ -115,7 +117,7 @@ nlohmann::json to_json(const Analysis& analysis);
 // The tables for a terminal.
 void print_analysis(std::ostream& out, const Analysis& analysis);
 
-// "u_tr = 0.01 m/s" (no unit shown for a pure number).
+// "u_tr = 0.01 m/s" (no unit shown for a pure number); "u_tr not estimable" for NaN.
 std::string with_unit(const std::string& name, double value, const std::string& unit);
 
 // "y = 1.2 + 3.4 a - 5.6 a*b" with 4 significant digits.

@@ -19,17 +19,19 @@ double signal_to_noise(SignalToNoise type, const std::vector<double>& observatio
 struct LevelTable {
   std::string factor;
   std::vector<double> level_values;
-  std::vector<double> means;  // one per level
-  double delta = 0.0;         // max - min of the level means
-  int rank = 0;               // 1 = largest delta
+  std::vector<double> means;  // one per level; NaN for a level no row has
+  double delta = 0.0;         // max - min of the level means (NaN when not estimable)
+  int rank = 0;               // 1 = largest delta; 0 = not ranked (not estimable)
 };
 
 // Response table: for each factor the mean of `values` over the rows at each level.
-// levels[f][row] is the 0-based level of factor f in that row.
+// levels[f][row] is the 0-based level of factor f in that row. A factor whose `estimable` entry
+// is false (when given) gets no delta and no rank; the others are ranked among themselves.
 std::vector<LevelTable> response_table(const std::vector<std::string>& factor_names,
                                        const std::vector<std::vector<double>>& level_values,
                                        const std::vector<std::vector<int>>& levels,
-                                       const std::vector<double>& values);
+                                       const std::vector<double>& values,
+                                       const std::vector<bool>& estimable = {});
 
 struct CategoricalRow {
   std::string source;

@@ -60,6 +60,11 @@ void write_double(hid_t object, const std::string& name, double value);
 void write_int(hid_t object, const std::string& name, long long value);
 void write_uint64(hid_t object, const std::string& name, std::uint64_t value);
 void write_string(hid_t object, const std::string& name, const std::string& value);
+// Text of any length: an attribute when short, a scalar string dataset of that name when longer
+// than an object header can hold (a plan with long comments, a long error message).
+void write_text(hid_t object, const std::string& name, const std::string& value);
+// Reads what write_text wrote (and a plain string attribute).
+std::string read_text(hid_t object, const std::string& name);
 std::vector<std::string> attribute_names(hid_t object);
 std::vector<std::string> link_names(hid_t group);  // the members of a group, by name
 Handle open_attribute(hid_t object, const std::string& name);

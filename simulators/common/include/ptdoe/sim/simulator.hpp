@@ -93,7 +93,7 @@ struct EngineInfo {
 
 // The scene with the chosen preset's values under it (explicit keys win, nested maps merged):
 // `override_name`, when not empty, replaces the scene's own `fidelity`. Without presets the scene
-// is returned unchanged. An unknown preset name is reported in `d` at the scene's fidelity key.
+// is returned unchanged, and an `override_name` is reported in `d` (path "--fidelity"). An unknown preset name is reported in `d` at the scene's fidelity key.
 YAML::Node with_preset(const EngineInfo& engine, const YAML::Node& scene, const std::string& override_name, Diagnostics& d,
                        const std::string& path);
 
