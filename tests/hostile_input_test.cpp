@@ -202,4 +202,42 @@ TEST_F(Hostile, TooFewRowsSayWhatIsNotEstimable) {
   EXPECT_FALSE(prints_nan_or_inf(r.output.substr(r.output.find('\n')))) << r.output;
 }
 
+// doe metrics: a table in micrometres (all-zero metrics and a layer mass of 1e11 kg before), a
+// particle below the substrate, particles outside the sample (counted in the mass behind PD_tr
+// before, without a word), an empty sample, and grids too fine for memory (std::bad_alloc before).
+TEST_F(Hostile, LayerTablesThatCannotBeAMetreLayerAreRefusedOrExplained) {
+  const fs::path um = write("um.csv", "id,diameter,x,y,z\n1,20,0,0,10\n2,30,100,0,15\n");
+  ProcessResult r = run_doe({"metrics", um.string()});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("um.csv:2: diameter 20 m is not a powder particle: the table's lengths are in metres"), std::string::npos) << r.output;
+  const fs::path below = write("below.csv", "id,diameter,x,y,z\n1,2e-5,0,0,1e-5\n2,2e-5,1e-4,0,-1e-5\n");
+  r = run_doe({"metrics", below.string()});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("below.csv:3: the centre lies 10 um below the substrate"), std::string::npos) << r.output;
+  // Two touching 20 um spheres over the sample and one outside: PD_tr counts the two only, so it
+  // equals what the table of the two alone gives, and a note says what was left out.
+  const std::string inside = "id,diameter,x,y,z\n1,2e-5,0,0,1e-5\n2,2e-5,2e-5,0,1e-5\n";
+  const fs::path two = write("two.csv", inside);
+  const fs::path three = write("three.csv", inside + "3,4e-5,6e-4,0,2e-5\n");
+  const fs::path j2 = dir_ / "two.json", j3 = dir_ / "three.json";
+  ASSERT_EQ(run_doe({"metrics", two.string(), "--json", j2.string()}).status, 0);
+  r = run_doe({"metrics", three.string(), "--json", j3.string()});
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("note: 1 of 3 particles (80.0 % of the volume) have their centres outside the sample"), std::string::npos) << r.output;
+  const nlohmann::json a = nlohmann::json::parse(read(j2)), b = nlohmann::json::parse(read(j3));
+  EXPECT_EQ(a["PD_tr_pct"], b["PD_tr_pct"]);
+  EXPECT_EQ(b["particles_outside"], 1);
+  const fs::path away = write("away.csv", "id,diameter,x,y,z\n1,2e-5,5e-4,4e-4,1e-5\n");
+  r = run_doe({"metrics", away.string(), "--square-um", "100"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("no particle centre lies over the 100 x 100 um sample"), std::string::npos) << r.output;
+  for (const std::vector<std::string>& option : {std::vector<std::string>{"--grid-um", "0.001"}, {"--square-um", "1e9"}}) {
+    r = run_doe({"metrics", two.string(), option[0], option[1]});
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("GB, more than half of this machine's"), std::string::npos) << r.output;
+  }
+  r = run_doe({"metrics", "--help"});
+  EXPECT_NE(r.output.find("the layer is the particles whose centres lie over the sample"), std::string::npos) << r.output;
+}
+
 }  // namespace

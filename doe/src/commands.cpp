@@ -1,5 +1,7 @@
 #include "ptdoe/doe/commands.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -712,6 +714,25 @@ int command_calibrate(const CalibrateOptions& options, const std::atomic<bool>& 
 namespace ptdoe::doe {
 
 int command_metrics(const std::string& layer_csv, const MetricsOptions& options, const std::string& json_path, std::ostream& out) {
+  dem_spreading::MetricSettings settings;
+  settings.square = options.square_um * 1e-6;
+  settings.width = options.width_um * 1e-6;
+  settings.grid = options.grid_um * 1e-6;
+  settings.nominal_thickness = options.h_th_um * 1e-6;
+  settings.density = options.density;
+  // The grid's memory, before any is taken: a too fine grid is refused with its figure.
+  const double bytes = dem_spreading::metrics_memory_bytes(settings);
+  const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  if (bytes > 0.5 * memory) {
+    throw std::runtime_error(fmt::format("a {:g} um grid over {:g} x {:g} um needs {:.3g} GB, more than half of this machine's {:.3g} GB: "
+                                         "use a coarser --grid-um", options.grid_um, options.square_um, settings.side_y() * 1e6,
+                                         bytes * 1e-9, memory * 1e-9));
+  }
+  try {
+    dem_spreading::grid_shape(settings);
+  } catch (const std::invalid_argument& error) {
+    throw std::runtime_error(fmt::format("--grid-um {:g}, --square-um {:g}: {}", options.grid_um, options.square_um, error.what()));
+  }
   const stats::CsvTable table = stats::read_csv(layer_csv);
   std::vector<int> columns;
   for (const char* name : {"diameter", "x", "y", "z"}) {
@@ -719,18 +740,28 @@ int command_metrics(const std::string& layer_csv, const MetricsOptions& options,
     if (c < 0) throw stats::CsvError(fmt::format("{}: no column '{}' (a layer has columns id,diameter,x,y,z in metres)", layer_csv, name));
     columns.push_back(c);
   }
-  std::vector<dem_spreading::LayerParticle> layer;
+  std::vector<dem_spreading::LayerRow> particles;
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
-    const double d = table.number(r, columns[0]);
-    if (!(d > 0.0)) throw stats::CsvError(fmt::format("{}:{}: column diameter: {} is not a positive diameter", layer_csv, table.lines[r], d));
-    layer.push_back({d, table.number(r, columns[1]), table.number(r, columns[2]), table.number(r, columns[3])});
+    particles.push_back({table.lines[r],
+                    {table.number(r, columns[0]), table.number(r, columns[1]), table.number(r, columns[2]), table.number(r, columns[3])}});
   }
-  dem_spreading::MetricSettings settings;
-  settings.square = options.square_um * 1e-6;
-  settings.width = options.width_um * 1e-6;
-  settings.grid = options.grid_um * 1e-6;
-  settings.nominal_thickness = options.h_th_um * 1e-6;
-  settings.density = options.density;
+  dem_spreading::LayerSelection selection;
+  try {
+    selection = dem_spreading::select_layer(particles, settings);
+  } catch (const dem_spreading::LayerError& error) {
+    throw stats::CsvError(fmt::format("{}:{}: {}", layer_csv, error.line, error.what()));
+  }
+  const std::vector<dem_spreading::LayerParticle>& layer = selection.layer;
+  if (layer.empty()) {
+    throw std::runtime_error(fmt::format("{}: no particle centre lies over the {:g} x {:g} um sample centred at the origin ({} particle(s) in "
+                                         "the table): check --square-um and that the table is in metres with the sample at the origin",
+                                         layer_csv, options.square_um, settings.side_y() * 1e6, particles.size()));
+  }
+  if (selection.outside > 0) {
+    out << fmt::format("note: {} of {} particles ({:.1f} % of the volume) have their centres outside the sample: they are not part of the "
+                       "layer (its heights and the mass behind PD_tr count only the particles over the sample)\n",
+                       selection.outside, particles.size(), 100.0 * selection.outside_volume_share);
+  }
   const auto start = std::chrono::steady_clock::now();
   const dem_spreading::SurfaceMetrics m = dem_spreading::surface_metrics(layer, settings);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -740,12 +771,13 @@ int command_metrics(const std::string& layer_csv, const MetricsOptions& options,
   std::vector<std::vector<std::string>> rows = {{"metric", "value"}};
   for (const auto& [name, value] : values) rows.push_back({name, fmt::format("{:.6g}", value)});
   print_table(out, rows);
-  out << fmt::format("{} particles, layer mass {:.4g} kg, {} x {} nodes in {:.3f} s\n", layer.size(), m.layer_mass, m.nodes_x,
+  out << fmt::format("{} particles in the layer, layer mass {:.4g} kg, {} x {} nodes in {:.3f} s\n", layer.size(), m.layer_mass, m.nodes_x,
                      m.nodes_y, seconds);
   if (!json_path.empty()) {
     nlohmann::json json = nlohmann::json::object();
     for (const auto& [name, value] : values) json[name] = value;
     json["particles"] = layer.size();
+    json["particles_outside"] = selection.outside;
     json["layer_mass_kg"] = m.layer_mass;
     json["nodes_x"] = m.nodes_x;
     json["nodes_y"] = m.nodes_y;

@@ -116,7 +116,10 @@ int main(int argc, char** argv) {
   std::string layer_csv;
   ptdoe::doe::MetricsOptions metric_options;
   auto* metrics = app.add_subcommand("metrics", "surface metrics of a spread layer (LTD, SCR, Sq, Sa, Ssk, Sku, PD_tr)");
-  metrics->add_option("LAYER", layer_csv, "particle table: id,diameter,x,y,z in metres, sample square centred at the origin")->required();
+  metrics->add_option("LAYER", layer_csv,
+                      "particle table: columns diameter,x,y,z in metres (id and others ignored), the sample centred at the origin and "
+                      "the substrate at z = 0; the layer is the particles whose centres lie over the sample: its heights and the mass "
+                      "behind PD_tr count only them")->required();
   metrics->add_option("--square-um", metric_options.square_um, "side of the sample square [um] (along x for a rectangle)")->check(CLI::PositiveNumber);
   metrics->add_option("--width-um", metric_options.width_um, "the sample's side along y when it is a rectangle [um]")->check(CLI::PositiveNumber);
   metrics->add_option("--grid-um", metric_options.grid_um, "grid step [um]")->check(CLI::PositiveNumber);

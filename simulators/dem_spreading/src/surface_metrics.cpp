@@ -5,6 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 namespace ptdoe::dem_spreading {
 namespace {
 
@@ -26,9 +28,55 @@ double weight(long i, long j, const GridShape& g) {
 
 }  // namespace
 
+double metrics_memory_bytes(const MetricSettings& s) {
+  const double nodes = (std::floor(s.square / s.grid + 0.5) + 1.0) * (std::floor(s.side_y() / s.grid + 0.5) + 1.0);
+  return nodes * static_cast<double>(sizeof(double) + sizeof(unsigned char));
+}
+
 GridShape grid_shape(const MetricSettings& s) {
-  if (!(s.grid > 0.0) || !(s.square > 0.0) || s.width < 0.0) throw std::invalid_argument("the grid step and the sample's sides must be positive");
+  if (!(s.grid > 0.0) || !(s.square > 0.0) || s.width < 0.0 || !std::isfinite(s.square) || !std::isfinite(s.width)) {
+    throw std::invalid_argument("the grid step and the sample's sides must be positive");
+  }
+  const double nodes = (std::floor(s.square / s.grid + 0.5) + 1.0) * (std::floor(s.side_y() / s.grid + 0.5) + 1.0);
+  if (!(nodes <= kMostGridNodes)) {
+    throw std::invalid_argument(fmt::format("a {:g} um grid over {:g} x {:g} um has {:.3g} nodes ({:.3g} GB): too fine; use a coarser grid",
+                                            s.grid * 1e6, s.square * 1e6, s.side_y() * 1e6, nodes, metrics_memory_bytes(s) * 1e-9));
+  }
   return {nodes_along(s.square, s.grid), nodes_along(s.side_y(), s.grid)};
+}
+
+LayerSelection select_layer(const std::vector<LayerRow>& rows, const MetricSettings& s) {
+  constexpr double kLargestDiameter = 0.01;  // m: no powder particle is larger
+  constexpr double kFarthest = 1.0;          // m from the sample's centre
+  const double half_x = 0.5 * s.square, half_y = 0.5 * s.side_y();
+  LayerSelection out;
+  double all_volume = 0.0, outside_volume = 0.0;
+  for (const auto& row : rows) {
+    const LayerParticle& p = row.particle;
+    if (!(p.diameter > 0.0)) throw LayerError(row.line, fmt::format("diameter {:g} m is not a positive diameter", p.diameter));
+    if (p.diameter > kLargestDiameter) {
+      throw LayerError(row.line, fmt::format("diameter {:g} m is not a powder particle: the table's lengths are in metres "
+                                                        "(a table in micrometres needs them times 1e-6)", p.diameter));
+    }
+    if (std::abs(p.x) > kFarthest || std::abs(p.y) > kFarthest || std::abs(p.z) > kFarthest) {
+      throw LayerError(row.line, fmt::format("position ({:g}, {:g}, {:g}) m lies over 1 m from the sample: the table's "
+                                                        "lengths are in metres, the sample centred at the origin", p.x, p.y, p.z));
+    }
+    if (p.z < 0.0) {
+      throw LayerError(row.line, fmt::format("the centre lies {:g} um below the substrate (z < 0): the substrate is z = 0",
+                                                        -p.z * 1e6));
+    }
+    const double volume = p.diameter * p.diameter * p.diameter;
+    all_volume += volume;
+    if (std::abs(p.x) > half_x || std::abs(p.y) > half_y) {
+      ++out.outside;
+      outside_volume += volume;
+      continue;
+    }
+    out.layer.push_back(p);
+  }
+  out.outside_volume_share = all_volume > 0.0 ? outside_volume / all_volume : 0.0;
+  return out;
 }
 
 std::vector<double> height_map(const std::vector<LayerParticle>& particles, const MetricSettings& s) {

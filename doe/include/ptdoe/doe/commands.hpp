@@ -37,7 +37,10 @@ int command_report(const AnalysisSourceOptions& source, const std::string& out_d
 int command_sim(const std::string& scene_path, const std::string& json_path, const std::atomic<bool>& stop, std::ostream& out,
                 const std::string& fidelity = "");
 // Surface metrics of a layer given as a particle table (columns id,diameter,x,y,z in metres, the
-// sample square centred at the origin; every particle belongs to the layer).
+// sample square centred at the origin, the substrate at z = 0). The layer is the particles whose
+// centres lie over the sample, as the spreading engine measures it; the others are counted in a
+// note. Tables implausible for metres, particles below the substrate, an empty sample and grids
+// too fine for the machine's memory are refused.
 struct MetricsOptions {
   double square_um = 1000.0;
   double width_um = 0.0;  // the sample's y side when it is a rectangle (0: a square)
