@@ -31,7 +31,7 @@ class BedScene final : public sim::Simulator {
     std::mt19937_64 random(context.seed);
     if (!p.text("particles.from_file").empty()) {
       try {
-        loaded = read_liggghts_dump(p.text("particles.from_file"));
+        loaded = read_liggghts_dump(p.text("particles.from_file"), p.integer("particles.from_file_timestep"));
       } catch (const std::runtime_error& error) {
         throw sim::InvalidParameters(std::string("particles.from_file: ") + error.what());
       }
@@ -119,7 +119,9 @@ sim::EngineInfo bed_engine_info() {
       }, "the box: substrate at z = 0, walls at x = 0 and x = box.x"),
       powder_fields("particles", 2000.0, 1.0, "particles generated",
                     {sim::string_field("from_file", "start from a LIGGGHTS dump (id type radius x y z vx vy vz) instead")
-                         .def(std::string(""))},
+                         .def(std::string("")),
+                     sim::integer_field("from_file_timestep", "the dump's frame to start from, by its timestep; -1: the last")
+                         .at_least(-1).def(-1.0)},
                     "the powder"),
       sim::object_field("insertion", {
           sim::quantity_field("z_low", Dimension::Length, "mm", "bottom of the insertion region").at_least(0.0).def(0.4e-3),

@@ -1,10 +1,10 @@
 #include "ptdoe/dem/packing.hpp"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 #include <cmath>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -77,28 +77,133 @@ std::vector<Placement> insert_without_overlap(std::vector<double> radii, Vec3 lo
   return placed;
 }
 
-DumpState read_liggghts_dump(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path);
-  DumpState out;
+namespace {
+
+// A whitespace-separated line as finite numbers; false when a field is not one.
+bool numbers_of(const std::string& line, std::vector<double>& out) {
+  out.clear();
+  const char* at = line.c_str();
+  while (true) {
+    while (*at == ' ' || *at == '\t' || *at == '\r') ++at;
+    if (*at == '\0') return true;
+    char* end = nullptr;
+    const double value = std::strtod(at, &end);
+    if (end == at || !std::isfinite(value) || (*end != '\0' && *end != ' ' && *end != '\t' && *end != '\r')) return false;
+    out.push_back(value);
+    at = end;
+  }
+}
+
+std::string trimmed(const std::string& line) {
+  const auto first = line.find_first_not_of(" \t\r");
+  if (first == std::string::npos) return {};
+  return line.substr(first, line.find_last_not_of(" \t\r") - first + 1);
+}
+
+}  // namespace
+
+DumpState parse_liggghts_dump(const std::string& text, const std::string& file, long long timestep) {
+  std::istringstream in(text);
   std::string line;
-  bool atoms = false;
-  while (std::getline(in, line)) {
-    if (line.rfind("ITEM: ATOMS", 0) == 0) {
-      atoms = true;
+  int number = 0;
+  auto fail = [&](const std::string& why) -> void { throw std::runtime_error(fmt::format("{}:{}: {}", file, number, why)); };
+  auto next = [&]() {
+    if (!std::getline(in, line)) return false;
+    ++number;
+    return true;
+  };
+  DumpState chosen;
+  long long chosen_step = -1;
+  bool found = false, any = false;
+  long long step = -1;
+  long long expected_atoms = -1;
+  std::vector<double> values;
+  bool have_line = next();
+  while (have_line) {
+    const std::string item = trimmed(line);
+    if (item.empty()) {
+      have_line = next();
       continue;
     }
-    if (!atoms) continue;
-    std::istringstream row(line);
-    long id = 0, type = 0;
-    double r, x, y, z, vx, vy, vz;
-    if (row >> id >> type >> r >> x >> y >> z >> vx >> vy >> vz) {
-      out.placements.push_back({{x, y, z}, r});
-      out.velocities.push_back({vx, vy, vz});
+    if (item == "ITEM: TIMESTEP") {
+      if (!next() || !numbers_of(line, values) || values.size() != 1 || values[0] != std::floor(values[0])) fail("expected the timestep (one whole number)");
+      step = static_cast<long long>(values[0]);
+      expected_atoms = -1;
+    } else if (item == "ITEM: NUMBER OF ATOMS") {
+      if (!next() || !numbers_of(line, values) || values.size() != 1 || values[0] < 0 || values[0] != std::floor(values[0])) {
+        fail("expected the number of atoms (one whole number)");
+      }
+      expected_atoms = static_cast<long long>(values[0]);
+    } else if (item.rfind("ITEM: BOX BOUNDS", 0) == 0) {
+      for (int k = 0; k < 3; ++k) {
+        if (!next() || !numbers_of(line, values) || values.size() < 2) fail("expected a box bound (low high) for each of x, y and z");
+      }
+    } else if (item.rfind("ITEM: ATOMS", 0) == 0) {
+      if (expected_atoms < 0) fail("ITEM: ATOMS without ITEM: NUMBER OF ATOMS before it in its frame");
+      // Columns by name, as LIGGGHTS writes them in the header.
+      std::vector<std::string> columns;
+      std::istringstream header(item.substr(11));
+      for (std::string name; header >> name;) columns.push_back(name);
+      auto column = [&](const char* name) {
+        const auto it = std::find(columns.begin(), columns.end(), name);
+        return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
+      };
+      const int cx = column("x"), cy = column("y"), cz = column("z"), cr = column("radius");
+      const int cvx = column("vx"), cvy = column("vy"), cvz = column("vz");
+      if (cx < 0 || cy < 0 || cz < 0 || cr < 0) fail("the ATOMS header names no x, y, z or radius column (dump custom ... radius x y z vx vy vz)");
+      const std::string names = fmt::format("{}", fmt::join(columns, " "));
+      DumpState frame;
+      for (long long k = 0; k < expected_atoms; ++k) {
+        if (!next() || trimmed(line).rfind("ITEM:", 0) == 0) {
+          fail(fmt::format("the frame of timestep {} ends after {} atoms, but ITEM: NUMBER OF ATOMS says {}", step, k, expected_atoms));
+        }
+        if (!numbers_of(line, values)) fail(fmt::format("'{}' is not a row of finite numbers ({})", trimmed(line), names));
+        if (values.size() != columns.size()) fail(fmt::format("{} values, but the ATOMS header has {} columns ({})", values.size(), columns.size(), names));
+        if (!(values[static_cast<std::size_t>(cr)] > 0.0)) fail(fmt::format("radius {} is not positive", values[static_cast<std::size_t>(cr)]));
+        auto at = [&](int c) { return c < 0 ? 0.0 : values[static_cast<std::size_t>(c)]; };
+        frame.placements.push_back({{at(cx), at(cy), at(cz)}, at(cr)});
+        frame.velocities.push_back({at(cvx), at(cvy), at(cvz)});
+      }
+      have_line = next();
+      if (have_line) {
+        const std::string after = trimmed(line);
+        if (!after.empty() && after.rfind("ITEM:", 0) != 0) {
+          fail(fmt::format("more atoms than the {} that ITEM: NUMBER OF ATOMS says for timestep {}", expected_atoms, step));
+        }
+      }
+      any = true;
+      // The last frame, or the one asked for.
+      if (timestep < 0 || step == timestep) {
+        chosen = std::move(frame);
+        chosen_step = step;
+        found = true;
+      }
+      expected_atoms = -1;
+      continue;
+    } else if (item.rfind("ITEM:", 0) == 0) {
+      // Another section (ITEM: BOX BOUNDS xy xz yz, user items): its lines up to the next ITEM.
+      do {
+        have_line = next();
+      } while (have_line && trimmed(line).rfind("ITEM:", 0) != 0);
+      continue;
+    } else {
+      fail(fmt::format("'{}' is not part of a LIGGGHTS dump (expected an ITEM: line)", item));
     }
+    have_line = next();
   }
-  if (out.placements.empty()) throw std::runtime_error("no particles in " + path);
-  return out;
+  if (!any) throw std::runtime_error(file + ": no ITEM: ATOMS frame: not a LIGGGHTS dump, or empty");
+  if (!found) throw std::runtime_error(fmt::format("{}: no frame of timestep {}", file, timestep));
+  if (chosen.placements.empty()) throw std::runtime_error(fmt::format("{}: the frame of timestep {} has no atoms", file, chosen_step));
+  chosen.timestep = chosen_step;
+  return chosen;
+}
+
+DumpState read_liggghts_dump(const std::string& path, long long timestep) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_liggghts_dump(text.str(), path, timestep);
 }
 
 }  // namespace ptdoe::dem

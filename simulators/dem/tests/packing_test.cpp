@@ -120,5 +120,74 @@ TEST(Packing, ImpossibleInsertionSaysSo) {
   }
 }
 
+// A LIGGGHTS dump of two frames (the format `dump custom` writes; three atoms each).
+std::string two_frames() {
+  auto frame = [](int step, double z) {
+    return "ITEM: TIMESTEP\n" + std::to_string(step) + "\nITEM: NUMBER OF ATOMS\n3\nITEM: BOX BOUNDS ff pp ff\n0 0.001\n0 0.001\n0 0.0012\n"
+           "ITEM: ATOMS id type radius x y z vx vy vz \n1 1 1e-05 1e-4 2e-4 " + std::to_string(z) + " 0 0 -0.1 \n"
+           "2 1 2e-05 3e-4 2e-4 " + std::to_string(z) + " 0 0 -0.2\n3 1 1.5e-05 5e-4 2e-4 " + std::to_string(z) + " 0.5 0 0\n";
+  };
+  return frame(1000, 0.0005) + frame(2000, 0.0003);
+}
+
+std::string dump_error(const std::string& text, long long timestep = -1) {
+  try {
+    parse_liggghts_dump(text, "d.txt", timestep);
+  } catch (const std::runtime_error& error) {
+    return error.what();
+  }
+  return "accepted";
+}
+
+// The last frame by default, or the one named: several frames are not merged into one bed.
+TEST(LiggghtsDump, TakesTheLastFrameOrTheNamedOne) {
+  const DumpState last = parse_liggghts_dump(two_frames(), "d.txt");
+  ASSERT_EQ(last.placements.size(), 3u);
+  EXPECT_EQ(last.timestep, 2000);
+  EXPECT_DOUBLE_EQ(last.placements[1].centre.z, 0.0003);
+  EXPECT_DOUBLE_EQ(last.placements[1].radius, 2e-5);
+  EXPECT_DOUBLE_EQ(last.velocities[0].z, -0.1);
+  const DumpState first = parse_liggghts_dump(two_frames(), "d.txt", 1000);
+  EXPECT_DOUBLE_EQ(first.placements[1].centre.z, 0.0005);
+  EXPECT_EQ(dump_error(two_frames(), 1500), "d.txt: no frame of timestep 1500");
+  // The columns are found by name: another order, no velocities.
+  const DumpState reordered = parse_liggghts_dump(
+      "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\nITEM: ATOMS x y z radius id\n1e-4 2e-4 3e-4 1e-5 7\n", "d.txt");
+  EXPECT_DOUBLE_EQ(reordered.placements[0].centre.y, 2e-4);
+  EXPECT_DOUBLE_EQ(reordered.placements[0].radius, 1e-5);
+  EXPECT_DOUBLE_EQ(reordered.velocities[0].x, 0.0);
+}
+
+// Malformed lines are refused at their line (they were skipped), and the atom count is checked.
+TEST(LiggghtsDump, MalformedLinesAndCountsAreRefusedWithTheirLine) {
+  auto with = [](const std::string& from, const std::string& to) {
+    std::string text = two_frames();
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return text.replace(at, from.size(), to);
+  };
+  EXPECT_EQ(dump_error(with("2 1 2e-05 3e-4 2e-4 0.000500 0 0 -0.2", "2 1 2e-05 3e-4 2e-4 nan 0 0 -0.2")),
+            "d.txt:11: '2 1 2e-05 3e-4 2e-4 nan 0 0 -0.2' is not a row of finite numbers (id type radius x y z vx vy vz)");
+  EXPECT_EQ(dump_error(with("2 1 2e-05 3e-4 2e-4 0.000500 0 0 -0.2", "2 1 2e-05 3e-4 2e-4 0.0005 0 0")),
+            "d.txt:11: 8 values, but the ATOMS header has 9 columns (id type radius x y z vx vy vz)");
+  EXPECT_NE(dump_error(with("2 1 2e-05 3e-4 2e-4 0.000500 0 0 -0.2", "2 1 2e-05 3e-4 two 0.0005 0 0 -0.2")).find("d.txt:11: "), std::string::npos);
+  EXPECT_EQ(dump_error(with("NUMBER OF ATOMS\n3", "NUMBER OF ATOMS\n4")),
+            "d.txt:13: the frame of timestep 1000 ends after 3 atoms, but ITEM: NUMBER OF ATOMS says 4");
+  EXPECT_EQ(dump_error(with("NUMBER OF ATOMS\n3", "NUMBER OF ATOMS\n2")),
+            "d.txt:12: more atoms than the 2 that ITEM: NUMBER OF ATOMS says for timestep 1000");
+  EXPECT_EQ(dump_error(with("ITEM: NUMBER OF ATOMS\n3\n", "")), "d.txt:7: ITEM: ATOMS without ITEM: NUMBER OF ATOMS before it in its frame");
+  EXPECT_EQ(dump_error(with("1 1 1e-05", "1 1 -1e-05")), "d.txt:10: radius -1e-05 is not positive");
+  EXPECT_EQ(dump_error("random text\n"), "d.txt:1: 'random text' is not part of a LIGGGHTS dump (expected an ITEM: line)");
+  EXPECT_EQ(dump_error(""), "d.txt: no ITEM: ATOMS frame: not a LIGGGHTS dump, or empty");
+}
+
+// The baseline's LIGGGHTS bed reads whole: 20 000 atoms in its one frame.
+TEST(LiggghtsDump, ReadsTheBaselineBed) {
+  const DumpState bed = read_liggghts_dump(std::string(PTDOE_SHARED_DIR) + "/reference/liggghts_baseline/bed_coh.txt");
+  EXPECT_EQ(bed.placements.size(), 20000u);
+  EXPECT_EQ(bed.timestep, 150001);
+  EXPECT_DOUBLE_EQ(bed.placements[0].radius, 1.05e-05);
+}
+
 }  // namespace
 }  // namespace ptdoe::dem

@@ -24,12 +24,17 @@ struct Placement {
 std::vector<Placement> insert_without_overlap(std::vector<double> radii, Vec3 low, Vec3 high, std::mt19937_64& random,
                                               int attempts = 1000, bool periodic_y = false);
 
-// Particles of a LIGGGHTS dump (ITEM: ATOMS id type radius x y z vx vy vz), as the baseline's files
-// are: their placements and velocities. Throws std::runtime_error for an unreadable or empty file.
+// Particles of one frame of a LIGGGHTS (LAMMPS) dump written by `dump custom ... radius x y z vx vy
+// vz` (columns found by their names in the ATOMS header; velocities 0 where absent): placements
+// and velocities. The last frame, or the one of `timestep` (>= 0). Every line is checked: a row
+// with too few or too many fields, text or NaN, an atom count other than ITEM: NUMBER OF ATOMS,
+// a frame that is not there; each is a std::runtime_error "FILE:LINE: ...".
 struct DumpState {
   std::vector<Placement> placements;
   std::vector<Vec3> velocities;
+  long long timestep = -1;  // of the frame read
 };
-DumpState read_liggghts_dump(const std::string& path);
+DumpState read_liggghts_dump(const std::string& path, long long timestep = -1);
+DumpState parse_liggghts_dump(const std::string& text, const std::string& file, long long timestep = -1);
 
 }  // namespace ptdoe::dem
