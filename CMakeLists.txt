@@ -19,6 +19,21 @@ option(PTDOE_BUILD_TESTS "Build the GoogleTest suite" ON)
 # for a binary that must run on other processors.
 option(PTDOE_NATIVE "Compile for the processor of the building machine (-march=native)" ON)
 
+# The test suite under AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh), and
+# the libFuzzer targets of the readers (scripts/fuzz.sh; clang only, sanitizers included).
+option(PTDOE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PTDOE_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; implies PTDOE_SANITIZE)" OFF)
+if(PTDOE_SANITIZE OR PTDOE_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(PTDOE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PTDOE_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
@@ -38,8 +53,14 @@ if(PTDOE_NATIVE)
   endif()
 endif()
 
-# Version string compiled into the program and stored with every result file.
+# Version string compiled into the program and stored with every result file; the commit it was
+# built from, refreshed at every build (doe --version).
 configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/ptdoe/version.hpp @ONLY)
+add_custom_target(ptdoe_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/ptdoe/build_info.hpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/ptdoe/build_info.hpp
+  COMMENT "" VERBATIM)
 
 if(PTDOE_BUILD_TESTS)
   enable_testing()

@@ -6,13 +6,16 @@ add_library(ptdoe_doe
   src/dispatcher.cpp
   src/orthogonal_array.cpp
   src/plan.cpp
-  src/result_store.cpp)
+  src/result_store.cpp
+  src/version.cpp)
 add_library(ptdoe::doe ALIAS ptdoe_doe)
+add_dependencies(ptdoe_doe ptdoe_build_info)
 target_include_directories(ptdoe_doe
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(ptdoe_doe
-  PUBLIC ptdoe::sim ptdoe::engines ptdoe::stats ptdoe::reports ptdoe::dem_spreading yaml-cpp fmt::fmt Threads::Threads)
+  PUBLIC ptdoe::sim ptdoe::engines ptdoe::stats ptdoe::reports ptdoe::dem_spreading yaml-cpp fmt::fmt Threads::Threads
+  PRIVATE GSL::gsl Boost::headers)
 
 add_executable(doe src/main.cpp)
 target_include_directories(doe PRIVATE ${CMAKE_BINARY_DIR}/generated)

@@ -9,6 +9,7 @@ packages=(
   libcli11-dev libfmt-dev nlohmann-json3-dev
   gnuplot-nox chromium python3
   libgtest-dev libgmock-dev
+  clang libclang-rt-14-dev libomp-dev
 )
 
 missing=()

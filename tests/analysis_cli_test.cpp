@@ -188,7 +188,7 @@ TEST_F(Analysis, BadTablesGiveClearErrors) {
   r = doe("analyze --csv " + bad("trial,u_tr", "trial,speed") + " --plan " + kSpreading);
   EXPECT_NE(r.output.find("no column 'u_tr'"), std::string::npos) << r.output;
   r = doe("analyze --csv " + kTable6);
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 2);  // a mistake on the command line
   EXPECT_NE(r.output.find("--plan"), std::string::npos);
   // A missing value is a warning: that response is left out, the others are analysed.
   r = doe("analyze --csv " + bad("-21.5,21.5,99.3,16.4", "-21.5,21.5,99.3,") + " --plan " + kSpreading);
@@ -279,10 +279,10 @@ TEST_F(Analysis, CalibrateFindsTheParameterThatMeetsTheTarget) {
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.output.find("not bracketed"), std::string::npos) << bad.output;
   bad = doe("calibrate " + scene + " --parameter wall_frction --response bottom_fraction --target 0.8 --low 0 --high 0.3");
-  EXPECT_EQ(bad.status, 1);
+  EXPECT_EQ(bad.status, 2);  // a mistake on the command line
   EXPECT_NE(bad.output.find("did you mean 'wall_friction'"), std::string::npos) << bad.output;
   bad = doe("calibrate " + scene + " --parameter height --response bottom_fraction --target 0.8 --low 5kg --high 20mm");
-  EXPECT_EQ(bad.status, 1);
+  EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.output.find("--low '5kg'"), std::string::npos) << bad.output;
 }
 

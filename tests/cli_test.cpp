@@ -145,7 +145,7 @@ TEST_F(Cli, SchemaDocumentsPlanAndEngines) {
   EXPECT_NE(schema.output.find("# --- simulator: compaction.janssen ---"), std::string::npos);
   EXPECT_NE(schema.output.find("  height: 10.16 mm"), std::string::npos);
   EXPECT_NE(schema.output.find("# --- simulator: dem.spreading ---"), std::string::npos);
-  EXPECT_EQ(doe("schema compaction.jansen").status, 1);
+  EXPECT_EQ(doe("schema compaction.jansen").status, 2);
 }
 
 TEST_F(Cli, RunStatusAndExport) {

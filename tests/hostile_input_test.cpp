@@ -233,11 +233,89 @@ TEST_F(Hostile, LayerTablesThatCannotBeAMetreLayerAreRefusedOrExplained) {
   EXPECT_NE(r.output.find("no particle centre lies over the 100 x 100 um sample"), std::string::npos) << r.output;
   for (const std::vector<std::string>& option : {std::vector<std::string>{"--grid-um", "0.001"}, {"--square-um", "1e9"}}) {
     r = run_doe({"metrics", two.string(), option[0], option[1]});
-    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_EQ(r.status, 2) << r.output;  // a value the option cannot take
     EXPECT_NE(r.output.find("GB, more than half of this machine's"), std::string::npos) << r.output;
   }
   r = run_doe({"metrics", "--help"});
   EXPECT_NE(r.output.find("the layer is the particles whose centres lie over the sample"), std::string::npos) << r.output;
+}
+
+// Command-line conventions: a mistyped command or option gets the nearest one suggested, doe help
+// works, mistakes on the command line exit with 2 (CLI11's own codes were 105 to 109), range
+// messages are short, --version says what the binary is.
+TEST_F(Hostile, CommandLineMistakesAreNamedWithTheNearestCommandOrOption) {
+  ProcessResult r = run_doe({"rn"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("unknown command 'rn' (did you mean 'run'?)"), std::string::npos) << r.output;
+  r = run_doe({});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("a command is required"), std::string::npos) << r.output;
+  r = run_doe({"--bogus"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("unknown option '--bogus'"), std::string::npos) << r.output;
+  r = run_doe({"help"});
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("calibrate"), std::string::npos) << r.output;
+  r = run_doe({"help", "run"});
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.output.find("--resume"), std::string::npos) << r.output;
+  r = run_doe({"help", "rn"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("did you mean 'run'?"), std::string::npos) << r.output;
+  const fs::path plan = write("plan.yaml", hostile_plan("cli", "twice", "-"));
+  r = run_doe({"run", plan.string(), "-o", (dir_ / "run").string(), "--resum"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("unknown option '--resum' (did you mean '--resume'?)"), std::string::npos) << r.output;
+  r = run_doe({"run", plan.string(), "-o", (dir_ / "run").string(), "-j", "0"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--jobs: must be a whole number from 1 to 4096, not 0"), std::string::npos) << r.output;
+  EXPECT_LT(r.output.size(), 200u) << r.output;
+  r = run_doe({"run", plan.string()});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--output is required"), std::string::npos) << r.output;
+  r = run_doe({"metrics", "x.csv", "--grid-um", "-1"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--grid-um: must be above 0, not -1"), std::string::npos) << r.output;
+  r = run_doe({"analyze", "--csv", "x.csv"});
+  EXPECT_EQ(r.status, 2);
+  r = run_doe({"run", plan.string(), "-o", (dir_ / "run").string(), "--retry-failed"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_FALSE(fs::exists(dir_ / "run")) << "a refused command started the run";
+  r = run_doe({"--version"});
+  EXPECT_EQ(r.status, 0);
+  for (const char* part : {"doe (ptdoe) ", "commit ", "GCC ", "HDF5 1.", "Eigen 3."}) EXPECT_NE(r.output.find(part), std::string::npos) << part << r.output;
+}
+
+// --fidelity for an engine without presets is refused (it was ignored); so is a plan without factors.
+TEST_F(Hostile, FidelityWithoutPresetsAndAFactorlessPlanAreRefused) {
+  const fs::path plan = write("plan.yaml", hostile_plan("fidelity", "twice", "-"));
+  ProcessResult r = run_doe({"run", plan.string(), "-o", (dir_ / "run").string(), "--fidelity", "bogus"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("--fidelity: 'bogus': compaction.janssen has no fidelity presets"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "run"));
+  const fs::path empty = write("empty.yaml", "simulator: compaction.janssen\nfactors: []\n");
+  r = run_doe({"run", empty.string(), "-o", (dir_ / "run2").string()});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("factors: a plan needs at least one factor"), std::string::npos) << r.output;
+}
+
+// Text that is not UTF-8 in a plan (the name: doe analyze --json then died and left an empty file),
+// in a scene file and in a CSV table is refused where it is.
+TEST_F(Hostile, TextThatIsNotUtf8IsRefusedWhereItIs) {
+  const fs::path plan = write("latin1.yaml", "name: caf\xE9\n" + hostile_plan("x", "twice", "-").substr(10));
+  ProcessResult r = run_doe({"run", plan.string(), "-o", (dir_ / "run").string()});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("latin1.yaml:1:10: byte 0xE9 is not UTF-8 text"), std::string::npos) << r.output;
+  const fs::path scene = write("scene.yaml", "simulator: compaction.janssen\n# \xFF\n");
+  r = run_doe({"sim", scene.string()});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("scene.yaml:2:3: byte 0xFF is not UTF-8 text"), std::string::npos) << r.output;
+  const fs::path csv = write("t.csv", "trial,wall_friction\n1,0.05\xA0\n");
+  r = run_doe({"analyze", "--csv", csv.string(), "--plan", write("ok.yaml", hostile_plan("x", "twice", "-")).string(), "--json",
+               (dir_ / "out.json").string()});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("t.csv:2:7: byte 0xA0 is not UTF-8 text"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "out.json")) << "a failed command left an output file";
 }
 
 }  // namespace

@@ -233,7 +233,7 @@ int command_schema(const std::string& simulator, std::ostream& out) {
   } else {
     const sim::EngineInfo* info = engines::find(simulator);
     if (info == nullptr) {
-      throw std::runtime_error(engines::unknown_kind(simulator));
+      throw UsageError(engines::unknown_kind(simulator));
     }
     engines_shown.push_back(info);
   }
@@ -268,10 +268,10 @@ struct LoadedAnalysis {
 
 LoadedAnalysis load_analysis(const AnalysisSourceOptions& options) {
   if (options.csv.empty() == options.dir.empty()) {
-    throw std::runtime_error("give either a run directory (optionally with --plan) or --csv FILE --plan PLAN");
+    throw UsageError("give either a run directory (optionally with --plan) or --csv FILE --plan PLAN");
   }
   if (!options.csv.empty()) {
-    if (options.plan.empty()) throw std::runtime_error("--csv needs --plan PLAN (the plan the table follows)");
+    if (options.plan.empty()) throw UsageError("--csv needs --plan PLAN (the plan the table follows)");
     Plan plan = load_plan(options.plan);
     const stats::CsvTable table = stats::read_csv(options.csv);
     stats::AnalysisInput input = analysis_input(plan, table);
@@ -466,35 +466,20 @@ int command_confirm(const std::string& dir, const std::atomic<bool>& stop, std::
 
 namespace ptdoe::doe {
 
-namespace {
-
-// A scene file (simulator, scene, seed) checked against its engine's schema.
-struct LoadedScene {
-  std::string kind;
-  const sim::EngineInfo* engine = nullptr;
-  YAML::Node scene;
-  sim::ParameterSet parameters;
-  std::uint64_t seed = 1;
-};
-
-LoadedScene load_scene(const std::string& scene_path, const std::string& fidelity) {
+LoadedScene parse_scene(const std::string& text, const std::string& scene_path, const std::string& fidelity) {
   static const sim::Field schema = sim::object_field("scene file", {
       sim::string_field("simulator", "registered engine kind").req(),
       sim::integer_field("seed", "random seed of the run").at_least(0).def(1.0),
       sim::any_field("scene", "engine settings (see doe schema SIMULATOR)"),
   }, "a single scene");
-  std::ifstream in(scene_path);
-  if (!in) throw std::runtime_error("cannot read " + scene_path);
-  std::stringstream text;
-  text << in.rdbuf();
   sim::Diagnostics d;
-  if (const auto bad = stats::first_invalid_utf8(text.str())) {
-    d.add(sim::SourceMark{bad->line, bad->column}, "", stats::describe_invalid_utf8(text.str(), *bad));
+  if (const auto bad = stats::first_invalid_utf8(text)) {
+    d.add(sim::SourceMark{bad->line, bad->column}, "", stats::describe_invalid_utf8(text, *bad));
     throw sim::ValidationError(scene_path, d);
   }
   YAML::Node root;
   try {
-    root = YAML::Load(text.str());
+    root = YAML::Load(text);
   } catch (const YAML::Exception& error) {
     d.add(sim::SourceMark{error.mark.line + 1, error.mark.column + 1}, "", "not valid YAML: " + error.msg);
     throw sim::ValidationError(scene_path, d);
@@ -524,6 +509,16 @@ LoadedScene load_scene(const std::string& scene_path, const std::string& fidelit
   if (!engine->make) throw std::runtime_error(fmt::format("simulator '{}' cannot run: {}", kind, engine->unavailable_reason));
   const std::uint64_t seed = root["seed"].IsDefined() ? root["seed"].as<std::uint64_t>() : 1;
   return {kind, engine, scene, parameters, seed};
+}
+
+namespace {
+
+LoadedScene load_scene(const std::string& scene_path, const std::string& fidelity) {
+  std::ifstream in(scene_path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + scene_path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_scene(text.str(), scene_path, fidelity);
 }
 
 }  // namespace
@@ -559,7 +554,7 @@ namespace {
 // YAML value: SI, with the unit checked against the field's dimension.
 double value_of(const sim::Field& field, const std::string& text, const std::string& option) {
   const sim::NumberOrError number = sim::read_number(field, YAML::Node(text));
-  if (!number.value) throw std::runtime_error(fmt::format("{} '{}': {}", option, text, number.error));
+  if (!number.value) throw UsageError(fmt::format("{} '{}': {}", option, text, number.error));
   return *number.value;
 }
 
@@ -570,7 +565,7 @@ int command_calibrate(const CalibrateOptions& options, const std::atomic<bool>& 
   const sim::EngineInfo& engine = *loaded.engine;
   const sim::Field* parameter = sim::find_parameter(engine.scene, options.parameter);
   if (parameter == nullptr || !sim::is_numeric(*parameter)) {
-    throw std::runtime_error(fmt::format("--parameter '{}' is not a numeric parameter of {}{}", options.parameter, loaded.kind,
+    throw UsageError(fmt::format("--parameter '{}' is not a numeric parameter of {}{}", options.parameter, loaded.kind,
                                          sim::did_you_mean(options.parameter, sim::numeric_parameter_keys(engine.scene))));
   }
   const auto response = std::find_if(engine.responses.begin(), engine.responses.end(),
@@ -578,7 +573,7 @@ int command_calibrate(const CalibrateOptions& options, const std::atomic<bool>& 
   if (response == engine.responses.end()) {
     std::vector<std::string> names;
     for (const auto& r : engine.responses) names.push_back(r.name);
-    throw std::runtime_error(fmt::format("--response '{}' is not a response of {}{}; its responses: {}", options.response,
+    throw UsageError(fmt::format("--response '{}' is not a response of {}{}; its responses: {}", options.response,
                                          loaded.kind, sim::did_you_mean(options.response, names), fmt::join(names, ", ")));
   }
   const sim::Field response_field =
@@ -588,10 +583,10 @@ int command_calibrate(const CalibrateOptions& options, const std::atomic<bool>& 
   const double target = value_of(response_field, options.target, "--target");
   double low = value_of(*parameter, options.low, "--low");
   double high = value_of(*parameter, options.high, "--high");
-  if (!(high > low)) throw std::runtime_error("--high must lie above --low");
+  if (!(high > low)) throw UsageError("--high must lie above --low");
   for (double v : {low, high}) {
     const std::string problem = sim::range_violation(*parameter, v);
-    if (!problem.empty()) throw std::runtime_error(fmt::format("--low/--high: {} = {}: {}", options.parameter, sim::show_value(*parameter, v), problem));
+    if (!problem.empty()) throw UsageError(fmt::format("--low/--high: {} = {}: {}", options.parameter, sim::show_value(*parameter, v), problem));
   }
   const double tolerance = options.tolerance.empty() ? 1e-3 * (high - low) : value_of(*parameter, options.tolerance, "--tolerance");
   const int seeds = std::max(1, options.seeds);
@@ -662,7 +657,7 @@ int command_calibrate(const CalibrateOptions& options, const std::atomic<bool>& 
   // end survives twice), which keeps bisection's guarantee and converges fast on smooth responses.
   int side = 0;
   while (high - low > tolerance && static_cast<int>(evaluations.size()) < options.max_runs && f_low != 0.0 && f_high != 0.0) {
-    if (stop.load()) throw std::runtime_error("interrupted");
+    if (stop.load()) throw sim::Cancelled();
     double x = (low * f_high - high * f_low) / (f_high - f_low);
     if (!(x > low && x < high)) x = 0.5 * (low + high);
     const double f = evaluate(x);
@@ -713,6 +708,32 @@ int command_calibrate(const CalibrateOptions& options, const std::atomic<bool>& 
 
 namespace ptdoe::doe {
 
+dem_spreading::LayerSelection layer_from_table(const stats::CsvTable& table, const dem_spreading::MetricSettings& settings) {
+  std::vector<int> columns;
+  for (const char* name : {"diameter", "x", "y", "z"}) {
+    const int c = table.column(name);
+    if (c < 0) throw stats::CsvError(fmt::format("{}: no column '{}' (a layer has columns id,diameter,x,y,z in metres)", table.file, name));
+    columns.push_back(c);
+  }
+  std::vector<dem_spreading::LayerRow> particles;
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    particles.push_back({table.lines[r],
+                         {table.number(r, columns[0]), table.number(r, columns[1]), table.number(r, columns[2]), table.number(r, columns[3])}});
+  }
+  dem_spreading::LayerSelection selection;
+  try {
+    selection = dem_spreading::select_layer(particles, settings);
+  } catch (const dem_spreading::LayerError& error) {
+    throw stats::CsvError(fmt::format("{}:{}: {}", table.file, error.line, error.what()));
+  }
+  if (selection.layer.empty()) {
+    throw stats::CsvError(fmt::format("{}: no particle centre lies over the {:g} x {:g} um sample centred at the origin ({} particle(s) in "
+                                      "the table): check --square-um and that the table is in metres with the sample at the origin",
+                                      table.file, settings.square * 1e6, settings.side_y() * 1e6, particles.size()));
+  }
+  return selection;
+}
+
 int command_metrics(const std::string& layer_csv, const MetricsOptions& options, const std::string& json_path, std::ostream& out) {
   dem_spreading::MetricSettings settings;
   settings.square = options.square_um * 1e-6;
@@ -724,43 +745,21 @@ int command_metrics(const std::string& layer_csv, const MetricsOptions& options,
   const double bytes = dem_spreading::metrics_memory_bytes(settings);
   const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
   if (bytes > 0.5 * memory) {
-    throw std::runtime_error(fmt::format("a {:g} um grid over {:g} x {:g} um needs {:.3g} GB, more than half of this machine's {:.3g} GB: "
+    throw UsageError(fmt::format("a {:g} um grid over {:g} x {:g} um needs {:.3g} GB, more than half of this machine's {:.3g} GB: "
                                          "use a coarser --grid-um", options.grid_um, options.square_um, settings.side_y() * 1e6,
                                          bytes * 1e-9, memory * 1e-9));
   }
   try {
     dem_spreading::grid_shape(settings);
   } catch (const std::invalid_argument& error) {
-    throw std::runtime_error(fmt::format("--grid-um {:g}, --square-um {:g}: {}", options.grid_um, options.square_um, error.what()));
+    throw UsageError(fmt::format("--grid-um {:g}, --square-um {:g}: {}", options.grid_um, options.square_um, error.what()));
   }
-  const stats::CsvTable table = stats::read_csv(layer_csv);
-  std::vector<int> columns;
-  for (const char* name : {"diameter", "x", "y", "z"}) {
-    const int c = table.column(name);
-    if (c < 0) throw stats::CsvError(fmt::format("{}: no column '{}' (a layer has columns id,diameter,x,y,z in metres)", layer_csv, name));
-    columns.push_back(c);
-  }
-  std::vector<dem_spreading::LayerRow> particles;
-  for (std::size_t r = 0; r < table.rows.size(); ++r) {
-    particles.push_back({table.lines[r],
-                    {table.number(r, columns[0]), table.number(r, columns[1]), table.number(r, columns[2]), table.number(r, columns[3])}});
-  }
-  dem_spreading::LayerSelection selection;
-  try {
-    selection = dem_spreading::select_layer(particles, settings);
-  } catch (const dem_spreading::LayerError& error) {
-    throw stats::CsvError(fmt::format("{}:{}: {}", layer_csv, error.line, error.what()));
-  }
+  const dem_spreading::LayerSelection selection = layer_from_table(stats::read_csv(layer_csv), settings);
   const std::vector<dem_spreading::LayerParticle>& layer = selection.layer;
-  if (layer.empty()) {
-    throw std::runtime_error(fmt::format("{}: no particle centre lies over the {:g} x {:g} um sample centred at the origin ({} particle(s) in "
-                                         "the table): check --square-um and that the table is in metres with the sample at the origin",
-                                         layer_csv, options.square_um, settings.side_y() * 1e6, particles.size()));
-  }
   if (selection.outside > 0) {
     out << fmt::format("note: {} of {} particles ({:.1f} % of the volume) have their centres outside the sample: they are not part of the "
                        "layer (its heights and the mass behind PD_tr count only the particles over the sample)\n",
-                       selection.outside, particles.size(), 100.0 * selection.outside_volume_share);
+                       selection.outside, layer.size() + selection.outside, 100.0 * selection.outside_volume_share);
   }
   const auto start = std::chrono::steady_clock::now();
   const dem_spreading::SurfaceMetrics m = dem_spreading::surface_metrics(layer, settings);

@@ -7,10 +7,11 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 
 #include "ptdoe/doe/commands.hpp"
+#include "ptdoe/doe/version.hpp"
 #include "ptdoe/sim/schema.hpp"
-#include "ptdoe/version.hpp"
 
 namespace {
 
@@ -29,12 +30,79 @@ void install_signal_handlers() {
   sigaction(SIGTERM, &action, nullptr);
 }
 
+// Validators whose messages say what is allowed in words (CLI11's PositiveNumber prints the
+// whole range of a double, 300 digits long).
+CLI::Validator positive_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value)) return "'" + text + "' is not a number";
+        return value > 0.0 ? std::string() : "must be above 0, not " + text;
+      },
+      "NUMBER > 0");
+}
+
+CLI::Validator whole_number(long low, long high) {
+  return CLI::Validator(
+      [low, high](std::string& text) -> std::string {
+        long value = 0;
+        if (!CLI::detail::lexical_cast(text, value)) return "'" + text + "' is not a whole number";
+        if (value < low || value > high) return fmt::format("must be a whole number from {} to {}, not {}", low, high, text);
+        return {};
+      },
+      fmt::format("INT in {}..{}", low, high));
+}
+
+// The subcommand named on the command line, if any.
+const CLI::App* chosen_subcommand(const CLI::App& app, int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') continue;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      if (sub->get_name() == word) return sub;
+    }
+    return nullptr;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> option_names(const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const CLI::Option* option : app.get_options()) {
+    for (const auto& name : option->get_lnames()) names.push_back("--" + name);
+    for (const auto& name : option->get_snames()) names.push_back("-" + name);
+  }
+  return names;
+}
+
+// " (did you mean '--resume'?)" for every option of the command line that the command lacks.
+std::string option_hints(const CLI::App& app, const CLI::App* sub, int argc, char** argv) {
+  std::vector<std::string> known = option_names(app);
+  if (sub != nullptr) {
+    const auto more = option_names(*sub);
+    known.insert(known.end(), more.begin(), more.end());
+  }
+  std::string out;
+  for (int i = 1; i < argc; ++i) {
+    std::string word = argv[i];
+    if (word == "--") break;
+    if (word.size() < 2 || word[0] != '-' || std::isdigit(static_cast<unsigned char>(word[1])) != 0) continue;
+    word = word.substr(0, word.find('='));
+    if (std::find(known.begin(), known.end(), word) != known.end()) continue;
+    out += fmt::format("\ndoe: unknown option '{}'{}", word, ptdoe::sim::did_you_mean(word, known));
+  }
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"doe: design-of-experiments driver for particle-technology simulation"};
-  app.set_version_flag("--version", ptdoe::kVersion);
+  app.name("doe");
+  app.set_version_flag("--version", [] { return ptdoe::doe::version_text(); }, "the version, commit, compiler and libraries");
   app.require_subcommand(1);
+  app.footer("doe help COMMAND shows a command's options. Exit status: 0 success, 1 an error (printed), 2 a mistake on the "
+             "command line, 3 some trials failed, 130 interrupted.");
 
   std::string plan_path;
   std::string dir;
@@ -53,7 +121,7 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "run every trial, writing DIR/results.h5");
   run->add_option("PLAN", plan_path, "plan file (YAML)")->required();
   run->add_option("-o,--output", dir, "output directory")->required();
-  run->add_option("-j,--jobs", options.jobs, "trials run at once (default: the number of cores)")->check(CLI::PositiveNumber);
+  run->add_option("-j,--jobs", options.jobs, "trials run at once (default: the number of cores)")->check(whole_number(1, 4096));
   run->add_flag("--resume", options.resume, "finish a stopped run: only trials missing from the store are run");
   run->add_flag("--retry-failed", options.retry_failed, "with --resume: run failed trials again");
   run->add_flag("-q,--quiet", quiet, "no progress line");
@@ -106,10 +174,10 @@ int main(int argc, char** argv) {
   calibrate->add_option("--low", calibration.low, "lower end of the bracket (parameter value, unit allowed)")->required();
   calibrate->add_option("--high", calibration.high, "upper end of the bracket")->required();
   calibrate->add_option("--tolerance", calibration.tolerance, "stop when the bracket is this narrow (default 1e-3 of it)");
-  calibrate->add_option("--seeds", calibration.seeds, "runs averaged at every point (seeds from the scene's)")->check(CLI::Range(1, 1000));
+  calibrate->add_option("--seeds", calibration.seeds, "runs averaged at every point (seeds from the scene's)")->check(whole_number(1, 1000));
   calibrate->add_option("--jobs", calibration.jobs, "seeds of a point run at once (default: one per core; results do not depend on it)")
-      ->check(CLI::Range(1, 1000));
-  calibrate->add_option("--max-runs", calibration.max_runs, "most points evaluated")->check(CLI::Range(2, 10000));
+      ->check(whole_number(1, 1000));
+  calibrate->add_option("--max-runs", calibration.max_runs, "most points evaluated")->check(whole_number(2, 10000));
   calibrate->add_option("--json", calibration.json_path, "also write the result and every run as JSON");
   calibrate->add_option("--fidelity", calibration.fidelity, fidelity_help);
 
@@ -120,19 +188,69 @@ int main(int argc, char** argv) {
                       "particle table: columns diameter,x,y,z in metres (id and others ignored), the sample centred at the origin and "
                       "the substrate at z = 0; the layer is the particles whose centres lie over the sample: its heights and the mass "
                       "behind PD_tr count only them")->required();
-  metrics->add_option("--square-um", metric_options.square_um, "side of the sample square [um] (along x for a rectangle)")->check(CLI::PositiveNumber);
-  metrics->add_option("--width-um", metric_options.width_um, "the sample's side along y when it is a rectangle [um]")->check(CLI::PositiveNumber);
-  metrics->add_option("--grid-um", metric_options.grid_um, "grid step [um]")->check(CLI::PositiveNumber);
-  metrics->add_option("--h-th-um", metric_options.h_th_um, "nominal layer thickness h_th [um]")->check(CLI::PositiveNumber);
-  metrics->add_option("--density", metric_options.density, "solid density [kg/m3]")->check(CLI::PositiveNumber);
+  metrics->add_option("--square-um", metric_options.square_um, "side of the sample square [um] (along x for a rectangle)")->check(positive_number());
+  metrics->add_option("--width-um", metric_options.width_um, "the sample's side along y when it is a rectangle [um]")->check(positive_number());
+  metrics->add_option("--grid-um", metric_options.grid_um, "grid step [um]")->check(positive_number());
+  metrics->add_option("--h-th-um", metric_options.h_th_um, "nominal layer thickness h_th [um]")->check(positive_number());
+  metrics->add_option("--density", metric_options.density, "solid density [kg/m3]")->check(positive_number());
   metrics->add_option("--json", json_path, "also write the metrics as JSON");
 
-  CLI11_PARSE(app, argc, argv);
+  std::string help_topic;
+  auto* help = app.add_subcommand("help", "the commands, or one command's options");
+  help->add_option("COMMAND", help_topic, "the command to explain");
+
+  std::vector<std::string> commands;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) commands.push_back(sub->get_name());
+  const std::string overview = app.help();  // once a subcommand is parsed, help() shows that one's
+  if (argc < 2) {
+    std::cerr << overview << "doe: a command is required: " << fmt::format("{}", fmt::join(commands, ", ")) << '\n';
+    return ptdoe::doe::kExitUsage;
+  }
+  // An unknown command gets the nearest one suggested (CLI11 would only say one is required).
+  if (argv[1][0] != '-' && std::find(commands.begin(), commands.end(), argv[1]) == commands.end()) {
+    std::cerr << fmt::format("doe: unknown command '{}'{}; the commands: {} (doe help COMMAND for one's options)\n", argv[1],
+                             ptdoe::sim::did_you_mean(argv[1], commands), fmt::join(commands, ", "));
+    return ptdoe::doe::kExitUsage;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    const CLI::App* sub = chosen_subcommand(app, argc, argv);
+    std::cout << (sub != nullptr ? sub->help() : overview);
+    return 0;
+  } catch (const CLI::CallForAllHelp&) {
+    std::cout << app.help("", CLI::AppFormatMode::All);
+    return 0;
+  } catch (const CLI::CallForVersion&) {
+    std::cout << ptdoe::doe::version_text();
+    return 0;
+  } catch (const CLI::ParseError& error) {
+    const CLI::App* sub = chosen_subcommand(app, argc, argv);
+    std::cerr << "doe: " << error.what() << option_hints(app, sub, argc, argv) << '\n'
+              << fmt::format("doe: see  doe help{}\n", sub != nullptr ? " " + sub->get_name() : std::string());
+    return ptdoe::doe::kExitUsage;
+  }
+  if (*help) {
+    if (help_topic.empty()) {
+      std::cout << overview;
+      return 0;
+    }
+    if (std::find(commands.begin(), commands.end(), help_topic) == commands.end()) {
+      std::cerr << fmt::format("doe: unknown command '{}'{}; the commands: {}\n", help_topic, ptdoe::sim::did_you_mean(help_topic, commands),
+                               fmt::join(commands, ", "));
+      return ptdoe::doe::kExitUsage;
+    }
+    std::cout << app.get_subcommand(help_topic)->help();
+    return 0;
+  }
 
   try {
     if (*plan) return ptdoe::doe::command_plan(plan_path, csv, std::cout, fidelity);
     if (*run) {
-      if (options.retry_failed && !options.resume) throw std::runtime_error("--retry-failed needs --resume");
+      if (options.retry_failed && !options.resume) {
+        std::cerr << "doe: --retry-failed needs --resume\n";
+        return ptdoe::doe::kExitUsage;
+      }
       install_signal_handlers();
       if (!quiet) {
         options.progress = &std::cerr;
@@ -158,12 +276,21 @@ int main(int argc, char** argv) {
       install_signal_handlers();
       return ptdoe::doe::command_confirm(dir, g_stop, std::cout);
     }
+  } catch (const ptdoe::doe::UsageError& error) {
+    std::cerr << "doe: " << error.what() << '\n';
+    return ptdoe::doe::kExitUsage;
+  } catch (const ptdoe::sim::Cancelled&) {
+    std::cerr << "doe: interrupted\n";
+    return ptdoe::doe::kExitInterrupted;
   } catch (const ptdoe::sim::ValidationError& error) {
     std::cerr << error.what() << '\n';
-    return 1;
+    return ptdoe::doe::kExitError;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "doe: error: out of memory\n";
+    return ptdoe::doe::kExitError;
   } catch (const std::exception& error) {
     std::cerr << "doe: error: " << error.what() << '\n';
-    return 1;
+    return ptdoe::doe::kExitError;
   }
   return 0;
 }

@@ -4,15 +4,27 @@
 
 #include <atomic>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 
+#include "ptdoe/dem_spreading/surface_metrics.hpp"
 #include "ptdoe/doe/dispatcher.hpp"
+#include "ptdoe/stats/csv.hpp"
 
 namespace ptdoe::doe {
 
-// Exit statuses beyond 0 (success) and 1 (an error, printed).
+// Exit statuses (the README's table): 0 success.
+inline constexpr int kExitError = 1;         // an error, printed: bad plan or file, unreadable store, ...
+inline constexpr int kExitUsage = 2;         // a mistake on the command line: unknown command or option, bad value
 inline constexpr int kExitTrialsFailed = 3;  // the run finished but some trials failed
 inline constexpr int kExitInterrupted = 130;
+
+// A mistake in how a command was called (options that do not go together, a value an option
+// cannot take); the caller exits with kExitUsage.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 // `fidelity` (empty: the plan's own) selects an engine's fidelity preset in plan, run, sim and calibrate.
 int command_plan(const std::string& plan_path, bool csv, std::ostream& out, const std::string& fidelity = "");
@@ -32,6 +44,17 @@ struct AnalysisSourceOptions {
 };
 int command_analyze(const AnalysisSourceOptions& source, const std::string& json_path, std::ostream& out);
 int command_report(const AnalysisSourceOptions& source, const std::string& out_dir, std::ostream& out);
+// A scene file (`simulator:`, `scene:` as a plan's scene: follows, optionally `seed:`) checked
+// against its engine's schema; throws sim::ValidationError naming file, line and key.
+struct LoadedScene {
+  std::string kind;
+  const sim::EngineInfo* engine = nullptr;
+  YAML::Node scene;
+  sim::ParameterSet parameters;
+  std::uint64_t seed = 1;
+};
+LoadedScene parse_scene(const std::string& text, const std::string& file, const std::string& fidelity = "");
+
 // Runs one scene outside a plan: a YAML file with `simulator:`, `scene:` (the schema a plan's
 // scene: follows) and optionally `seed:`; prints the responses and diagnostics.
 int command_sim(const std::string& scene_path, const std::string& json_path, const std::atomic<bool>& stop, std::ostream& out,
@@ -48,6 +71,8 @@ struct MetricsOptions {
   double h_th_um = 100.0;
   double density = 3820.0;
 };
+// The layer of a particle table (the checks above); throws stats::CsvError naming file and line.
+dem_spreading::LayerSelection layer_from_table(const stats::CsvTable& table, const dem_spreading::MetricSettings& settings);
 int command_metrics(const std::string& layer_csv, const MetricsOptions& options, const std::string& json_path, std::ostream& out);
 int command_confirm(const std::string& dir, const std::atomic<bool>& stop, std::ostream& out);
 // Finds the value of one scene parameter at which a response reaches a target (the work of
