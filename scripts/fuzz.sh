@@ -23,14 +23,14 @@ for target in "${targets[@]}"; do
   [[ -f tests/fuzz/$target.dict ]] && dictionary=(-dict="tests/fuzz/$target.dict")
   log=build-fuzz/fuzz_$target.log
   if build-fuzz/tests/fuzz/fuzz_"$target" "$scratch" tests/fuzz/corpus/"$target" "${dictionary[@]}" \
-       -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -max_len=65536 \
+       -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -max_len=131072 \
        -artifact_prefix="$findings/${target}_" -print_final_stats=1 >"$log" 2>&1; then
     status=ok
   else
     status="FINDING (see $log and $findings)"
     failed=1
   fi
-  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || echo 0)
   total=$((total + ${runs:-0}))
   printf 'fuzz_%-6s %10s executions in %ss: %s\n' "$target" "${runs:-0}" "$seconds" "$status"
   if [[ $keep == --keep ]]; then

@@ -122,11 +122,11 @@ stats::AnalysisInput analysis_input(const Plan& plan, const stats::CsvTable& tab
     int trial_number = 0;
     int row = 0;
     if (trial_column >= 0) {
-      trial_number = static_cast<int>(table.number(r, trial_column));
-      if (trial_number < 1 || trial_number > plan.trial_count()) {
-        throw stats::CsvError(fmt::format("{}: column trial: {} is not a trial of the plan (1 to {})", where, trial_number,
-                                          plan.trial_count()));
+      const double given = table.number(r, trial_column);
+      if (!(given >= 1 && given <= plan.trial_count()) || given != std::floor(given)) {
+        throw stats::CsvError(fmt::format("{}: column trial: {} is not a trial of the plan (1 to {})", where, given, plan.trial_count()));
       }
+      trial_number = static_cast<int>(given);
       const Trial& t = trials[static_cast<std::size_t>(trial_number - 1)];
       if (t.levels != levels) {
         throw stats::CsvError(fmt::format("{}: the factor values are not those of trial {} of the plan", where, trial_number));

@@ -466,10 +466,28 @@ int command_confirm(const std::string& dir, const std::atomic<bool>& stop, std::
 
 namespace ptdoe::doe {
 
+namespace {
+
+LoadedScene parse_scene_checked(const std::string& text, const std::string& scene_path, const std::string& fidelity);
+
+}  // namespace
+
 LoadedScene parse_scene(const std::string& text, const std::string& scene_path, const std::string& fidelity) {
+  try {
+    return parse_scene_checked(text, scene_path, fidelity);
+  } catch (const YAML::Exception& error) {
+    sim::Diagnostics d;
+    d.add(sim::SourceMark{error.mark.line + 1, error.mark.column + 1}, "", "cannot read this part of the scene: " + error.msg);
+    throw sim::ValidationError(scene_path, d);
+  }
+}
+
+namespace {
+
+LoadedScene parse_scene_checked(const std::string& text, const std::string& scene_path, const std::string& fidelity) {
   static const sim::Field schema = sim::object_field("scene file", {
       sim::string_field("simulator", "registered engine kind").req(),
-      sim::integer_field("seed", "random seed of the run").at_least(0).def(1.0),
+      sim::integer_field("seed", "random seed of the run").at_least(0).at_most(9007199254740992.0).def(1.0),
       sim::any_field("scene", "engine settings (see doe schema SIMULATOR)"),
   }, "a single scene");
   sim::Diagnostics d;
@@ -507,11 +525,9 @@ LoadedScene parse_scene(const std::string& text, const std::string& scene_path, 
     }
   }
   if (!engine->make) throw std::runtime_error(fmt::format("simulator '{}' cannot run: {}", kind, engine->unavailable_reason));
-  const std::uint64_t seed = root["seed"].IsDefined() ? root["seed"].as<std::uint64_t>() : 1;
+  const std::uint64_t seed = root["seed"].IsDefined() ? static_cast<std::uint64_t>(std::strtod(root["seed"].Scalar().c_str(), nullptr)) : 1;
   return {kind, engine, scene, parameters, seed};
 }
-
-namespace {
 
 LoadedScene load_scene(const std::string& scene_path, const std::string& fidelity) {
   std::ifstream in(scene_path, std::ios::binary);

@@ -37,7 +37,7 @@ const Field& plan_schema() {
           sim::string_field("unit", "unit the levels are written in; required for physical quantities"),
           sim::list_field("levels", sim::real_field("level", "a level value"),
                           "level values, strictly increasing or decreasing, as many as the column has").req(),
-          sim::integer_field("column", "array column (1-based); omitted: placed automatically").at_least(1),
+          sim::integer_field("column", "array column (1-based); omitted: placed automatically").at_least(1).at_most(1000),
       }, "a factor"), "the factors varied by the array").req(),
       sim::list_field("interactions", sim::list_field("pair", sim::string_field("factor", "factor name"), "two factor names"),
                       "two-factor interactions to keep free of confounding, e.g. [[u_tr, f_vib]]"),
@@ -790,7 +790,26 @@ std::string resolve_text(const Plan& plan, bool trials_only) {
 
 }  // namespace
 
+namespace {
+
+Plan parse_plan_checked(const std::string& text, const std::string& file, const std::string& fidelity);
+
+}  // namespace
+
 Plan parse_plan(const std::string& text, const std::string& file, const std::string& fidelity) {
+  try {
+    return parse_plan_checked(text, file, fidelity);
+  } catch (const YAML::Exception& error) {
+    // A shape the checks did not foresee still gets its place in the file, not a library message.
+    Diagnostics d;
+    d.add(SourceMark{error.mark.line + 1, error.mark.column + 1}, "", "cannot read this part of the plan: " + error.msg);
+    throw sim::ValidationError(file, d);
+  }
+}
+
+namespace {
+
+Plan parse_plan_checked(const std::string& text, const std::string& file, const std::string& fidelity) {
   Diagnostics d;
   if (const auto bad = stats::first_invalid_utf8(text)) {
     d.add(SourceMark{bad->line, bad->column}, "", stats::describe_invalid_utf8(text, *bad));
@@ -902,6 +921,8 @@ Plan parse_plan(const std::string& text, const std::string& file, const std::str
   plan.hash = text_hash(resolve_text(plan, true));
   return plan;
 }
+
+}  // namespace
 
 Plan load_plan(const std::string& path, const std::string& fidelity) {
   std::ifstream in(path, std::ios::binary);

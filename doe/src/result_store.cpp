@@ -300,7 +300,13 @@ std::map<int, TrialRecord> ResultStore::trials() const {
   for (const auto& name : link_names(trials.get())) {
     Handle group = open_group(trials.get(), name);
     TrialRecord r;
-    if (read_record(group.get(), r)) out[r.trial] = std::move(r);
+    if (!read_record(group.get(), r)) continue;
+    // A damaged or edited file may hold a trial the plan does not have.
+    if (r.trial < 1 || r.trial > plan_.trial_count) {
+      throw StoreError(fmt::format("{}: /trials/{} holds trial {}, but the plan has trials 1 to {} (damaged file?)", path_.string(), name,
+                                   r.trial, plan_.trial_count));
+    }
+    out[r.trial] = std::move(r);
   }
   return out;
 }

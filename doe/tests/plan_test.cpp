@@ -334,5 +334,14 @@ TEST(Plan, FidelityForAnEngineWithoutPresetsIsRefused) {
   }
 }
 
+// Found by the plan fuzzer: a key that is not a plain name (here an anchor on an empty key) threw
+// yaml-cpp's "bad conversion" past the checks, unlocated.
+TEST(Plan, AKeyThatIsNotANameIsALocatedError) {
+  const auto e = first_error(replace(kJanssen, "  - name: height\n", "  - {name: height,&levels: [5, 10]}\n  - name: height\n"));
+  EXPECT_NE(e.message.find("a key must be a plain name"), std::string::npos) << e.message;
+  EXPECT_EQ(e.mark.line, 6);
+  EXPECT_EQ(first_error("? [a, b]\n: c\nsimulator: compaction.janssen\n").message, "a key must be a plain name, got a list");
+}
+
 }  // namespace
 }  // namespace ptdoe::doe

@@ -1,6 +1,6 @@
 // The result-store reader: any file opens as a store (its plan, trials, artifacts and
-// confirmations readable, its plan valid) or gives a StoreError, an HDF5 error or the stored
-// plan's ValidationError, all with the file's name.
+// confirmations readable, its plan valid) or gives a StoreError (which HDF5's failures are too)
+// or the stored plan's ValidationError.
 
 #include <unistd.h>
 
@@ -26,8 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     store.confirmations();
     const ptdoe::doe::Plan plan = ptdoe::doe::stored_plan(store);
     ptdoe::doe::analysis_input(plan, store);
-  } catch (const ptdoe::doe::StoreError&) {
-  } catch (const ptdoe::h5::Error&) {
+  } catch (const ptdoe::doe::StoreError&) {  // the HDF5 layer's errors too (the same type)
   } catch (const ptdoe::sim::ValidationError&) {
   } catch (const std::exception& error) {
     ptdoe::fuzz::unexpected(error);

@@ -2,7 +2,25 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
 namespace ptdoe::h5 {
+namespace {
+
+// Sizes a damaged file may claim, refused before anything is allocated for them.
+constexpr ssize_t kLongestName = 1 << 16;
+constexpr std::size_t kLongestAttribute = 1 << 20;
+
+// A dataset cannot hold more than its stored bytes inflate to: deflate expands at most about
+// 1032-fold, so a claim beyond that (or beyond what its space allows) is a damaged file.
+void check_plausible_size(hid_t set, double logical_bytes, const std::string& name) {
+  const double stored = static_cast<double>(H5Dget_storage_size(set));
+  if (!(logical_bytes <= 1100.0 * stored + 1048576.0)) {
+    throw Error(fmt::format("dataset '{}' claims {:.3g} bytes but stores {:.3g} (damaged file?)", name, logical_bytes, stored));
+  }
+}
+
+}  // namespace
 
 void check(herr_t status, const std::string& what) {
   if (status < 0) throw Error("HDF5 failed to " + what);
@@ -81,6 +99,7 @@ std::string read_text(hid_t object, const std::string& name) {
   Handle type = checked(H5Dget_type(set.get()), H5Tclose, "read dataset type");
   if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) > 0) throw Error("dataset '" + name + "' is not text");
   const std::size_t size = H5Tget_size(type.get());
+  check_plausible_size(set.get(), static_cast<double>(size), name);
   std::string value(size, '\0');
   check(H5Dread(set.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, value.data()), "read dataset " + name);
   const auto end = value.find('\0');
@@ -94,6 +113,7 @@ std::vector<std::string> attribute_names(hid_t object) {
   check(H5Oget_info2(object, &info, H5O_INFO_NUM_ATTRS), "inspect object");
   for (hsize_t i = 0; i < info.num_attrs; ++i) {
     const ssize_t length = H5Aget_name_by_idx(object, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+    if (length < 0 || length > kLongestName) throw Error("cannot read an attribute's name (damaged file?)");
     std::string name(static_cast<std::size_t>(length), '\0');
     H5Aget_name_by_idx(object, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size() + 1, H5P_DEFAULT);
     names.push_back(name);
@@ -127,8 +147,9 @@ std::uint64_t read_uint64(hid_t object, const std::string& name) {
 std::string read_string(hid_t object, const std::string& name) {
   Handle attribute = open_attribute(object, name);
   Handle type = checked(H5Aget_type(attribute.get()), H5Tclose, "read attribute type");
-  if (H5Tget_class(type.get()) != H5T_STRING) throw Error("attribute '" + name + "' is not text");
+  if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) > 0) throw Error("attribute '" + name + "' is not text");
   const std::size_t size = H5Tget_size(type.get());
+  if (size == 0 || size > kLongestAttribute) throw Error("attribute '" + name + "' has an implausible size (damaged file?)");
   std::string value(size, '\0');
   check(H5Aread(attribute.get(), type.get(), value.data()), "read attribute " + name);
   const auto end = value.find('\0');
@@ -159,8 +180,10 @@ std::vector<hsize_t> dataset_dims(hid_t set) {
 template <typename T>
 std::vector<T> read_all(hid_t parent, const std::string& name, hid_t type) {
   Handle set = checked(H5Dopen2(parent, name.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + name);
-  std::size_t count = 1;
-  for (auto d : dataset_dims(set.get())) count *= d;
+  double values = 1.0;
+  for (auto d : dataset_dims(set.get())) values *= static_cast<double>(d);
+  check_plausible_size(set.get(), values * static_cast<double>(sizeof(T)), name);
+  const auto count = static_cast<std::size_t>(values);
   std::vector<T> out(count);
   if (count > 0) check(H5Dread(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read dataset " + name);
   return out;
@@ -177,6 +200,7 @@ std::vector<std::string> link_names(hid_t group) {
   std::vector<std::string> out;
   for (hsize_t i = 0; i < info.nlinks; ++i) {
     const ssize_t length = H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+    if (length < 0 || length > kLongestName) throw Error("cannot read a group member's name (damaged file?)");
     std::string name(static_cast<std::size_t>(length), '\0');
     H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size() + 1, H5P_DEFAULT);
     out.push_back(name);

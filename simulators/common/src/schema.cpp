@@ -231,7 +231,12 @@ void check_object(const Field& schema, const YAML::Node& node, const std::string
   for (const auto& field : schema.fields) valid.push_back(field.name);
   std::set<std::string> seen;
   for (auto it = node.begin(); it != node.end(); ++it) {
-    const std::string key = it->first.as<std::string>();
+    if (!it->first.IsScalar()) {
+      // `? [a, b]: c`, `{{a: 1}: 2}` or an anchored empty key: not a name.
+      diagnostics.add(it->first, path, fmt::format("a key must be a plain name, got {}", node_kind(it->first)));
+      continue;
+    }
+    const std::string key = it->first.Scalar();
     const std::string key_path = path.empty() ? key : path + "." + key;
     if (!seen.insert(key).second) {
       diagnostics.add(it->first, key_path, "duplicate key");

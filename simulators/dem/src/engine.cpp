@@ -1151,7 +1151,9 @@ void Engine::compute_forces(bool kick, int moved_known) {
 #pragma omp parallel num_threads(threads) reduction(| : moved) if (threads > 1)
     {
     for (const int part : ThreadParts(threads)) {
-      const auto [begin, end] = owned_particles(part, threads);
+      // Plain locals, not a structured binding: clang 14 cannot use those inside OpenMP loops.
+      const std::pair<long, long> owned = owned_particles(part, threads);
+      const long begin = owned.first, end = owned.second;
       moved |= moved_half_skin(begin, end);
     }
     }
@@ -1193,7 +1195,9 @@ void Engine::compute_forces(bool kick, int moved_known) {
   // Body forces: gravity; in a turning frame its inertial forces, with the velocities the other
   // forces see; the air's drag.
   for (const int part : ThreadParts(threads)) {
-    const auto [begin, end] = owned_particles(part, threads);
+    // Plain locals, not a structured binding: clang 14 cannot use those inside OpenMP loops.
+    const std::pair<long, long> owned = owned_particles(part, threads);
+    const long begin = owned.first, end = owned.second;
   for (long ii = begin; ii < end; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     p_.fx[i] = p_.mass[i] * settings_.gravity.x;
@@ -1230,7 +1234,9 @@ void Engine::compute_forces(bool kick, int moved_known) {
   // The second half kick of the step, with the new forces.
   if (kick) {
     for (const int part : ThreadParts(threads)) {
-    const auto [begin, end] = owned_particles(part, threads);
+    // Plain locals, not a structured binding: clang 14 cannot use those inside OpenMP loops.
+    const std::pair<long, long> owned = owned_particles(part, threads);
+    const long begin = owned.first, end = owned.second;
 #pragma omp simd
     for (long i = begin; i < end; ++i) {
       const bool live = a.frozen[i] == 0;
@@ -1284,7 +1290,9 @@ void Engine::step() {
 #pragma omp parallel num_threads(threads) reduction(| : moved) if (threads > 1)
     {
     for (const int part : ThreadParts(threads)) {
-    const auto [begin, end] = owned_particles(part, threads);
+    // Plain locals, not a structured binding: clang 14 cannot use those inside OpenMP loops.
+    const std::pair<long, long> owned = owned_particles(part, threads);
+    const long begin = owned.first, end = owned.second;
 #pragma omp simd
     for (long i = begin; i < end; ++i) {
       const bool live = a.frozen[i] == 0;

@@ -125,12 +125,14 @@ DumpState parse_liggghts_dump(const std::string& text, const std::string& file, 
       have_line = next();
       continue;
     }
+    // Whole numbers within what a long long holds (a larger value cannot be cast).
+    const auto whole = [&] { return values.size() == 1 && values[0] == std::floor(values[0]) && std::abs(values[0]) < 9e18; };
     if (item == "ITEM: TIMESTEP") {
-      if (!next() || !numbers_of(line, values) || values.size() != 1 || values[0] != std::floor(values[0])) fail("expected the timestep (one whole number)");
+      if (!next() || !numbers_of(line, values) || !whole()) fail("expected the timestep (one whole number)");
       step = static_cast<long long>(values[0]);
       expected_atoms = -1;
     } else if (item == "ITEM: NUMBER OF ATOMS") {
-      if (!next() || !numbers_of(line, values) || values.size() != 1 || values[0] < 0 || values[0] != std::floor(values[0])) {
+      if (!next() || !numbers_of(line, values) || !whole() || values[0] < 0) {
         fail("expected the number of atoms (one whole number)");
       }
       expected_atoms = static_cast<long long>(values[0]);

@@ -178,6 +178,8 @@ TEST(LiggghtsDump, MalformedLinesAndCountsAreRefusedWithTheirLine) {
   EXPECT_EQ(dump_error(with("ITEM: NUMBER OF ATOMS\n3\n", "")), "d.txt:7: ITEM: ATOMS without ITEM: NUMBER OF ATOMS before it in its frame");
   EXPECT_EQ(dump_error(with("1 1 1e-05", "1 1 -1e-05")), "d.txt:10: radius -1e-05 is not positive");
   EXPECT_EQ(dump_error("random text\n"), "d.txt:1: 'random text' is not part of a LIGGGHTS dump (expected an ITEM: line)");
+  // Found by the fuzzer: a timestep beyond what a long long holds was cast regardless.
+  EXPECT_EQ(dump_error(with("TIMESTEP\n1000", "TIMESTEP\n2.2e87")), "d.txt:2: expected the timestep (one whole number)");
   EXPECT_EQ(dump_error(""), "d.txt: no ITEM: ATOMS frame: not a LIGGGHTS dump, or empty");
 }
 
