@@ -149,9 +149,16 @@ TEST_F(Hostile, ADerivedResponseThatIsNotANumberFailsItsTrial) {
   std::string text = hostile_plan("nan", "twice", "-");
   text += "  - {name: inverse, unit: 1/mm, expr: 1 / (height - 10)}\n  - {name: root, expr: sqrt(-bottom_fraction)}\n";
   const fs::path plan = write("plan.yaml", text);
-  const fs::path run = dir_ / "run";
+  const fs::path run = dir_ / "run 'a' $(b)";
   ProcessResult r = run_doe({"run", plan.string(), "-o", run.string(), "-q"});
   EXPECT_EQ(r.status, 3) << r.output;
+  // The command it suggests is quoted for the shell: run as printed, it reads the same folder.
+  const auto see = r.output.find("see  ");
+  ASSERT_NE(see, std::string::npos) << r.output;
+  const std::string suggested = r.output.substr(see + 5, r.output.find('\n', see) - see - 5);
+  EXPECT_EQ(suggested, "doe status '" + dir_.string() + "/run '\\''a'\\'' $(b)'");
+  const ProcessResult shell = run_program({"sh", "-c", std::string(PTDOE_DOE_EXE) + suggested.substr(3)});
+  EXPECT_NE(shell.output.find("done 0, failed 9"), std::string::npos) << shell.output;
   r = run_doe({"status", run.string()});
   EXPECT_NE(r.output.find("done 0, failed 9"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("derived response 'inverse' = 1 / (height - 10) is infinite"), std::string::npos) << r.output;

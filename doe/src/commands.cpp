@@ -11,6 +11,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -47,6 +48,30 @@ void write_csv_rows(std::ostream& out, const std::vector<std::vector<std::string
 }
 
 std::string number(double value) { return fmt::format("{}", value); }
+
+// A word as a POSIX shell reads it back unchanged, for the commands we suggest: a path with a
+// space, a quote or a `$(...)` is single-quoted (a quote inside written '\'').
+std::string shell_word(const std::string& text) {
+  const bool plain = !text.empty() && std::all_of(text.begin(), text.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || std::string_view("_./=:,+-@%").find(c) != std::string_view::npos;
+  });
+  if (plain) return text;
+  std::string out = "'";
+  for (const char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// Text from a results file shown on a terminal: control characters (an escape sequence would
+// drive the terminal) as '?'; a line break starts an indented line.
+std::string printable(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '\n') out += "\n  ";
+    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) out += '?';
+    else out += c;
+  }
+  return out;
+}
 
 // The file appears whole or not at all; text that is not UTF-8 (which validation keeps out of
 // plans and tables) would be shown with replacement characters rather than lose the file.
@@ -157,12 +182,12 @@ int command_run(const std::string& plan_path, const std::string& dir, const RunO
                      (std::filesystem::path(dir) / ResultStore::kFileName).string(), summary.done, summary.total,
                      summary.failed, summary.pending, summary.ran, summary.wall_time_s);
   if (summary.interrupted) {
-    out << fmt::format("interrupted: finish with  doe run {} -o {} --resume{}\n", plan_path, dir,
-                       fidelity.empty() ? "" : " --fidelity " + fidelity);
+    out << fmt::format("interrupted: finish with  doe run {} -o {} --resume{}\n", shell_word(plan_path), shell_word(dir),
+                       fidelity.empty() ? "" : " --fidelity " + shell_word(fidelity));
     return kExitInterrupted;
   }
   if (summary.failed > 0) {
-    out << fmt::format("{} trial(s) failed; see  doe status {}\n", summary.failed, dir);
+    out << fmt::format("{} trial(s) failed; see  doe status {}\n", summary.failed, shell_word(dir));
     return kExitTrialsFailed;
   }
   return 0;
@@ -184,11 +209,11 @@ int command_status(const std::string& dir, std::ostream& out) {
   double wall = 0.0;
   for (const auto& [n, r] : trials) wall += r.wall_time_s;
   out << fmt::format("{}\n", store.path().string());
-  out << fmt::format("plan {} ({}, {}), hash {}, created {} by ptdoe {}\n", plan.name, plan.simulator, plan.array,
-                     plan.hash, plan.created_at, plan.program_version);
+  out << fmt::format("plan {} ({}, {}), hash {}, created {} by ptdoe {}\n", printable(plan.name), printable(plan.simulator),
+                     printable(plan.array), printable(plan.hash), printable(plan.created_at), printable(plan.program_version));
   out << fmt::format("trials: {} in all; done {}, failed {}, pending {}; engine time {:.3f} s\n", plan.trial_count,
                      done, failed.size(), pending.size(), wall);
-  for (int t : failed) out << fmt::format("failed {}: {}\n", t, trials.at(t).message);
+  for (int t : failed) out << fmt::format("failed {}: {}\n", t, printable(trials.at(t).message));
   if (!pending.empty()) out << fmt::format("pending: {}\n", ranges(pending));
   return 0;
 }

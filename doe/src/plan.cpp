@@ -326,7 +326,13 @@ void read_factors(const YAML::Node& node, const sim::EngineInfo& engine, const Y
     }
     for (std::size_t k = 0; levels_ok && k < f.levels.size(); ++k) {
       const double si = f.levels[k] * f.to_si;
+      const double magnitude = std::abs(f.levels[k]);
       std::string violation = sim::range_violation(parameter, si);
+      if (violation.empty() && (magnitude > 1e150 || (magnitude != 0.0 && magnitude < 1e-150))) {
+        // The regression's products of such levels overflow or underflow in double precision.
+        violation = fmt::format("level {} of '{}' is beyond what the analysis can hold (magnitudes 1e-150 to 1e150); use another unit",
+                                show_number(f.levels[k]), f.name);
+      }
       if (violation.empty() && parameter.type == sim::FieldType::Integer && std::floor(si) != si) {
         violation = fmt::format("'{}' takes whole numbers, not {}", f.name, show_number(f.levels[k]));
       }

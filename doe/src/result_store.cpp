@@ -292,7 +292,7 @@ ResultStore ResultStore::open(const fs::path& dir) {
   return store;
 }
 
-std::map<int, TrialRecord> ResultStore::trials() const {
+std::map<int, TrialRecord> ResultStore::read_trials() const {
   silence_hdf5();
   Handle h5 = checked(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open " + path_.string());
   Handle trials = open_group(h5.get(), "trials");
@@ -303,15 +303,15 @@ std::map<int, TrialRecord> ResultStore::trials() const {
     if (!read_record(group.get(), r)) continue;
     // A damaged or edited file may hold a trial the plan does not have.
     if (r.trial < 1 || r.trial > plan_.trial_count) {
-      throw StoreError(fmt::format("{}: /trials/{} holds trial {}, but the plan has trials 1 to {} (damaged file?)", path_.string(), name,
-                                   r.trial, plan_.trial_count));
+      throw StoreError(fmt::format("/trials/{} holds trial {}, but the plan has trials 1 to {} (damaged file?)", name, r.trial,
+                                   plan_.trial_count));
     }
     out[r.trial] = std::move(r);
   }
   return out;
 }
 
-std::optional<sim::Artifact> ResultStore::artifact(int trial, const std::string& name) const {
+std::optional<sim::Artifact> ResultStore::read_artifact(int trial, const std::string& name) const {
   silence_hdf5();
   Handle h5 = checked(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open " + path_.string());
   Handle trials = open_group(h5.get(), "trials");
@@ -334,7 +334,7 @@ std::optional<sim::Artifact> ResultStore::artifact(int trial, const std::string&
   return out;
 }
 
-std::vector<ConfirmationRecord> ResultStore::confirmations() const {
+std::vector<ConfirmationRecord> ResultStore::read_confirmations() const {
   silence_hdf5();
   Handle h5 = checked(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open " + path_.string());
   std::vector<ConfirmationRecord> out;
@@ -374,6 +374,30 @@ void ResultStore::commit(const std::vector<TrialRecord>& records) {
     Handle trials = open_group(h5, "trials");
     for (const auto& record : records) write_record(trials.get(), record, count);
   });
+}
+
+// The readers with the file's name on any failure (a damaged file fails deep in HDF5).
+template <typename F>
+auto ResultStore::naming_file(F&& read) const {
+  try {
+    return read();
+  } catch (const StoreError& error) {
+    const std::string what = error.what();
+    if (what.rfind(path_.string(), 0) == 0) throw;
+    throw StoreError(path_.string() + ": " + what);
+  }
+}
+
+std::map<int, TrialRecord> ResultStore::trials() const {
+  return naming_file([&] { return read_trials(); });
+}
+
+std::optional<sim::Artifact> ResultStore::artifact(int trial, const std::string& name) const {
+  return naming_file([&] { return read_artifact(trial, name); });
+}
+
+std::vector<ConfirmationRecord> ResultStore::confirmations() const {
+  return naming_file([&] { return read_confirmations(); });
 }
 
 }  // namespace ptdoe::doe

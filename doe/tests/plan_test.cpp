@@ -323,6 +323,13 @@ TEST(Plan, TextMustBeUtf8AndNamesOneLine) {
   EXPECT_EQ(plan.name, "µm² étude 漢字");
 }
 
+// A level whose products would overflow the regression in double precision is refused.
+TEST(Plan, LevelsBeyondWhatTheAnalysisHoldsAreRefused) {
+  const auto e = first_error(replace(kJanssen, "levels: [5, 10, 20]", "levels: [1e-200, 10, 20]"));
+  EXPECT_EQ(e.path, "factors[1].levels[0]");
+  EXPECT_NE(e.message.find("beyond what the analysis can hold"), std::string::npos) << e.message;
+}
+
 // --fidelity for an engine that has no presets is a mistake to report, not to ignore.
 TEST(Plan, FidelityForAnEngineWithoutPresetsIsRefused) {
   try {

@@ -102,6 +102,11 @@ class ResultStore {
 
  private:
   explicit ResultStore(std::filesystem::path path) : path_(std::move(path)) {}
+  std::map<int, TrialRecord> read_trials() const;
+  std::optional<sim::Artifact> read_artifact(int trial, const std::string& name) const;
+  std::vector<ConfirmationRecord> read_confirmations() const;
+  template <typename F>
+  auto naming_file(F&& read) const;
   std::filesystem::path path_;
   StoredPlan plan_;
 };
