@@ -325,4 +325,35 @@ TEST_F(Hostile, TextThatIsNotUtf8IsRefusedWhereItIs) {
   EXPECT_FALSE(fs::exists(dir_ / "out.json")) << "a failed command left an output file";
 }
 
+// A damaged results file never gives other numbers and never crashes: with one byte changed at
+// each of a few hundred places, doe export prints what it printed before or refuses the file with
+// an error naming it (the store's metadata carries checksums; its artifacts' chunks too).
+TEST_F(Hostile, ADamagedStoreIsRefusedNeverMisread) {
+  const fs::path plan = write("plan.yaml", hostile_plan("damage", "twice", "-"));
+  const fs::path run = dir_ / "run";
+  ASSERT_EQ(run_doe({"run", plan.string(), "-o", run.string(), "-q"}).status, 0);
+  const std::string good = read(run / "results.h5");
+  const ProcessResult reference = run_doe({"export", run.string()});
+  ASSERT_EQ(reference.status, 0);
+  const std::string numbers = reference.output;
+  const fs::path damaged = dir_ / "damaged.h5";
+  int refused = 0, same = 0;
+  for (std::size_t at = 3; at < good.size(); at += 41) {
+    std::string bytes = good;
+    bytes[at] = static_cast<char>(bytes[at] ^ 0x5a);
+    std::ofstream(damaged, std::ios::binary) << bytes;
+    const ProcessResult r = run_doe({"export", damaged.string()});
+    if (r.status == 0) {
+      // Only the wall times may not matter: everything printed must be what the good file gives.
+      EXPECT_EQ(r.output, numbers) << "byte " << at << " changed the numbers";
+      ++same;
+    } else {
+      EXPECT_EQ(r.status, 1) << "byte " << at << ": " << r.output;
+      EXPECT_NE(r.output.find(damaged.string()), std::string::npos) << "byte " << at << ": " << r.output;
+      ++refused;
+    }
+  }
+  EXPECT_GT(refused, same) << "most damage should be detected";
+}
+
 }  // namespace

@@ -56,6 +56,7 @@ void write_artifact(hid_t parent, const sim::Artifact& artifact) {
     chunk[0] = std::max<hsize_t>(1, std::min<hsize_t>(dims[0], (hsize_t{1} << 17) / std::max<hsize_t>(1, per_row)));
     check(H5Pset_chunk(properties.get(), static_cast<int>(chunk.size()), chunk.data()), "set chunking");
     check(H5Pset_deflate(properties.get(), 4), "set compression");
+    check(H5Pset_fletcher32(properties.get()), "set checksums");  // a damaged chunk is an error, not wrong numbers
   }
   Handle set = checked(H5Dcreate2(parent, artifact.name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT,
                                   properties.get(), H5P_DEFAULT),
@@ -151,6 +152,16 @@ void sync_path(const fs::path& path, bool directory) {
 
 fs::path temporary_of(const fs::path& file) { return fs::path(file.string() + ".tmp"); }
 
+// Files are written in HDF5's 1.8 format (readable by HDF5 1.8 and later), whose superblock,
+// object headers, groups and attribute heaps carry checksums: a damaged file is refused when
+// read instead of its garbage being parsed (HDF5 1.10.8 reads a damaged 1.6-format object header
+// out of bounds, a finding of the store fuzzer).
+Handle checksummed_access() {
+  Handle access = checked(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "create file access properties");
+  check(H5Pset_libver_bounds(access.get(), H5F_LIBVER_V18, H5F_LIBVER_V18), "choose the file format");
+  return access;
+}
+
 // Applies `change` to a copy of `file` (or a new file) and renames the copy over it.
 void atomic_update(const fs::path& file, bool exists, const std::function<void(hid_t)>& change) {
   silence_hdf5();
@@ -159,11 +170,12 @@ void atomic_update(const fs::path& file, bool exists, const std::function<void(h
   fs::remove(temporary, ignored);
   {
     Handle handle;
+    const Handle access = checksummed_access();
     if (exists) {
       fs::copy_file(file, temporary, fs::copy_options::overwrite_existing);
-      handle = checked(H5Fopen(temporary.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, "reopen " + file.string());
+      handle = checked(H5Fopen(temporary.c_str(), H5F_ACC_RDWR, access.get()), H5Fclose, "reopen " + file.string());
     } else {
-      handle = checked(H5Fcreate(temporary.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
+      handle = checked(H5Fcreate(temporary.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, access.get()), H5Fclose,
                        "create " + temporary.string());
     }
     try {

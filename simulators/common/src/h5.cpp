@@ -40,7 +40,13 @@ void silence_hdf5() {
 }
 
 Handle create_group(hid_t parent, const std::string& name) {
-  return checked(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+  // Links and attributes stay in the group's object header, which carries a checksum in the 1.8
+  // format, rather than moving to "dense" heaps past 8 of them: HDF5 1.10.8 double-frees while it
+  // rejects a damaged link heap (found by changing bytes of a store one at a time).
+  Handle properties = checked(H5Pcreate(H5P_GROUP_CREATE), H5Pclose, "create group properties");
+  check(H5Pset_link_phase_change(properties.get(), 65535, 65535), "keep links compact");
+  check(H5Pset_attr_phase_change(properties.get(), 65535, 65535), "keep attributes compact");
+  return checked(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, properties.get(), H5P_DEFAULT), H5Gclose,
                  "create group " + name);
 }
 
