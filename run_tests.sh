@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# The README's second command: installs what is missing, builds, and runs the whole test suite.
+# The README's second command: installs what is missing, builds, runs the whole test suite, then
+# replays the fuzzers briefly (a fixed number of inputs per reader, under ASan and UBSan).
 set -euo pipefail
 cd "$(dirname "$0")"
 scripts/dependencies.sh
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)"
+scripts/fuzz.sh --ci

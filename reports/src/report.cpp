@@ -375,8 +375,10 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
         data.push_back({fmt::format("{:.10g}", w.indicator[i]), fmt::format("{:.10g}", w.fit.weighted_mean[i])});
       }
       const std::string block = plot.block(data);
-      plot.raw() << fmt::format("set xlabel {}\nset ylabel 'weighted mean'\nplot {} using 1:2 with points ls 1, {} * x + {} with lines ls 2\n",
-                                quoted(w.against), block, w.fit.line.slope, w.fit.line.intercept)
+      // The fitted line only where it is a number (gnuplot stops the whole script at "nan * x").
+      const bool line = std::isfinite(w.fit.line.slope) && std::isfinite(w.fit.line.intercept);
+      plot.raw() << fmt::format("set xlabel {}\nset ylabel 'weighted mean'\nplot {} using 1:2 with points ls 1{}\n", quoted(w.against), block,
+                                line ? fmt::format(", {:.17g} * x + {:.17g} with lines ls 2", w.fit.line.slope, w.fit.line.intercept) : "")
                  << "unset xlabel\nunset ylabel\n";
       doc.figure(path, fmt::format("weighted mean against {}: WM = {:.4f} {} {:+.4f}, R^2 = {:.4f}", w.against, w.fit.line.slope,
                                    w.against, w.fit.line.intercept, w.fit.line.r2));
