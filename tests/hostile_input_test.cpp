@@ -344,7 +344,7 @@ TEST_F(Hostile, ADamagedStoreIsRefusedNeverMisread) {
     std::ofstream(damaged, std::ios::binary) << bytes;
     const ProcessResult r = run_doe({"export", damaged.string()});
     if (r.status == 0) {
-      // Only the wall times may not matter: everything printed must be what the good file gives.
+      // Everything printed (numbers, statuses, wall times) must be what the good file gives.
       EXPECT_EQ(r.output, numbers) << "byte " << at << " changed the numbers";
       ++same;
     } else {

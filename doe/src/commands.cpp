@@ -498,13 +498,7 @@ LoadedScene parse_scene_checked(const std::string& text, const std::string& scen
 }  // namespace
 
 LoadedScene parse_scene(const std::string& text, const std::string& scene_path, const std::string& fidelity) {
-  try {
-    return parse_scene_checked(text, scene_path, fidelity);
-  } catch (const YAML::Exception& error) {
-    sim::Diagnostics d;
-    d.add(sim::SourceMark{error.mark.line + 1, error.mark.column + 1}, "", "cannot read this part of the scene: " + error.msg);
-    throw sim::ValidationError(scene_path, d);
-  }
+  return sim::locating_yaml_errors(scene_path, "scene", [&] { return parse_scene_checked(text, scene_path, fidelity); });
 }
 
 namespace {

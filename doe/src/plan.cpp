@@ -803,14 +803,7 @@ Plan parse_plan_checked(const std::string& text, const std::string& file, const 
 }  // namespace
 
 Plan parse_plan(const std::string& text, const std::string& file, const std::string& fidelity) {
-  try {
-    return parse_plan_checked(text, file, fidelity);
-  } catch (const YAML::Exception& error) {
-    // A shape the checks did not foresee still gets its place in the file, not a library message.
-    Diagnostics d;
-    d.add(SourceMark{error.mark.line + 1, error.mark.column + 1}, "", "cannot read this part of the plan: " + error.msg);
-    throw sim::ValidationError(file, d);
-  }
+  return sim::locating_yaml_errors(file, "plan", [&] { return parse_plan_checked(text, file, fidelity); });
 }
 
 namespace {

@@ -55,6 +55,19 @@ class ValidationError : public std::runtime_error {
   Diagnostics diagnostics_;
 };
 
+// Runs `read` (a document's checks) and turns a yaml-cpp exception that escaped them, from a
+// shape no check foresaw, into a ValidationError at its place in `file`.
+template <typename Read>
+auto locating_yaml_errors(const std::string& file, const std::string& what, Read&& read) {
+  try {
+    return read();
+  } catch (const YAML::Exception& error) {
+    Diagnostics d;
+    d.add(SourceMark{error.mark.line + 1, error.mark.column + 1}, "", "cannot read this part of the " + what + ": " + error.msg);
+    throw ValidationError(file, d);
+  }
+}
+
 enum class FieldType { Real, Integer, Boolean, String, Choice, Quantity, List, Object, Any };
 
 struct Field {
