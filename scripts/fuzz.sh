@@ -19,9 +19,9 @@ findings=build-fuzz/findings
 mkdir -p "$findings"
 # A huge allocation fails as it does without the sanitizer (malloc returns null, new throws), so
 # that HDF5 can refuse a damaged file as it does in production; HDF5's own leaks on those error
-# paths are suppressed (tests/fuzz/lsan.supp), ours are not.
+# paths are suppressed (tests/lsan.supp), ours are not.
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:allocator_may_return_null=1
-export LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp
+export LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 total=0
 failed=0
