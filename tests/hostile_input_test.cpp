@@ -356,4 +356,25 @@ TEST_F(Hostile, ADamagedStoreIsRefusedNeverMisread) {
   EXPECT_GT(refused, same) << "most damage should be detected";
 }
 
+// The README's exit-status table lists the statuses the program names in its help, no more and
+// no fewer (each is produced by a test: 1 and 2 above, 3 by the failing derived response, 130 by
+// the interrupt test of cli_test).
+TEST_F(Hostile, TheReadmeExitTableIsTheProgramsOwn) {
+  const std::string readme = read(std::string(PTDOE_SOURCE_DIR) + "/README.md");
+  const auto table = readme.find("| exit status | meaning |");
+  ASSERT_NE(table, std::string::npos);
+  std::vector<std::string> listed;
+  std::stringstream rows(readme.substr(table));
+  std::string line;
+  std::getline(rows, line);
+  std::getline(rows, line);  // the separator
+  while (std::getline(rows, line) && line.rfind("| ", 0) == 0) listed.push_back(line.substr(2, line.find(' ', 2) - 2));
+  EXPECT_EQ(listed, (std::vector<std::string>{"0", "1", "2", "3", "130"}));
+  const ProcessResult help = run_doe({"--help"});
+  EXPECT_NE(help.output.find("Exit status: 0 success, 1 an error (printed), 2 a mistake on the command line, 3 some trials failed, "
+                             "130 interrupted."),
+            std::string::npos)
+      << help.output;
+}
+
 }  // namespace
