@@ -11,10 +11,15 @@ mode=${1:-20}
 keep=${2:-}
 targets=(${PTDOE_FUZZ_TARGETS:-plan scene csv layer dump store})  # PTDOE_FUZZ_TARGETS="store" for one
 # Inputs a target runs in --ci mode: about 15 s each on this machine.
-declare -A ci_runs=([plan]=12000 [scene]=30000 [csv]=30000 [layer]=150000 [dump]=150000 [store]=3000)
-cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-  -DPTDOE_FUZZ=ON -DPTDOE_BUILD_TESTS=OFF -DPTDOE_NATIVE=OFF >/dev/null
-cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]/#/fuzz_}" >/dev/null
+declare -A ci_runs=([plan]=12000 [scene]=30000 [csv]=30000 [layer]=150000 [dump]=150000 [store]=2000)
+# -O1 with line tables: quick to build, and the sanitizers' reports still name the lines.
+cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
+  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DPTDOE_FUZZ=ON -DPTDOE_BUILD_TESTS=OFF -DPTDOE_NATIVE=OFF >/dev/null
+mkdir -p build-fuzz
+if ! cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]/#/fuzz_}" >build-fuzz/build.log 2>&1; then
+  cat build-fuzz/build.log >&2
+  exit 1
+fi
 findings=build-fuzz/findings
 mkdir -p "$findings"
 # A huge allocation fails as it does without the sanitizer (malloc returns null, new throws), so

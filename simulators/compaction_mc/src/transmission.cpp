@@ -14,8 +14,6 @@ namespace ptdoe::compaction_mc {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 std::uint64_t splitmix64(std::uint64_t& x) {
   std::uint64_t z = (x += 0x9e3779b97f4a7c15ULL);
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
