@@ -3,7 +3,7 @@
 add_library(ptdoe_dem_spreading src/spreading_scene.cpp src/surface_metrics.cpp)
 add_library(ptdoe::dem_spreading ALIAS ptdoe_dem_spreading)
 target_include_directories(ptdoe_dem_spreading PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(ptdoe_dem_spreading PUBLIC ptdoe::sim PRIVATE ptdoe::dem fmt::fmt)
+target_link_libraries(ptdoe_dem_spreading PUBLIC ptdoe::sim ptdoe::dem PRIVATE fmt::fmt)
 
 ptdoe_add_test(surface_metrics_tests SOURCES tests/surface_metrics_test.cpp LIBS ptdoe::dem_spreading)
 ptdoe_add_test(spreading_tests SOURCES tests/spreading_test.cpp LIBS ptdoe::dem_spreading ptdoe::dem yaml-cpp)

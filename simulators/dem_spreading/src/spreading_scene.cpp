@@ -55,10 +55,6 @@ std::vector<std::pair<double, double>> blade_profile(double length, double heigh
   return corners;
 }
 
-double blade_bottom(double h_th, double amplitude, double frequency, double s) {
-  return h_th + 0.5 * amplitude * (1.0 - std::cos(2.0 * kPi * frequency * s));
-}
-
 namespace {
 
 // Keys that only the blade's run depends on: a heap built for one trial serves every trial that
@@ -97,6 +93,18 @@ Wall blade_wall(const Geometry& g, double flat, double relief, double amplitude)
   blade.motion().phase = -0.5 * kPi;  // the bottom starts at h_th
   return blade;
 }
+
+}  // namespace
+
+Wall trial_blade(const sim::ParameterSet& p, double start) {
+  Wall blade = blade_wall(geometry_of(p), p.number("blade.flat"), p.number("theta_rel"), p.number("A_vib"));
+  blade.motion().velocity = {p.number("u_tr"), 0.0, 0.0};
+  blade.motion().frequency = p.number("f_vib");
+  blade.motion().start = start;
+  return blade;
+}
+
+namespace {
 
 // The settled heap: an engine ready for the blade (which rests, a flat-bottomed blade in place).
 struct Heap {
@@ -301,12 +309,8 @@ class SpreadingScene final : public sim::Simulator {
     engine.set_wake_speed(p.flag("skip.freeze") ? p.number("skip.freeze_speed") : 0.0);
 
     // The blade of this trial: its relief, its vibration, its start now.
-    const double u = p.number("u_tr"), amplitude = p.number("A_vib"), frequency = p.number("f_vib");
-    Wall blade = blade_wall(g, p.number("blade.flat"), p.number("theta_rel"), amplitude);
-    blade.motion().velocity = {u, 0.0, 0.0};
-    blade.motion().frequency = frequency;
-    blade.motion().start = engine.time();
-    engine.replace_wall(kBladeWall, blade);
+    const double u = p.number("u_tr");
+    engine.replace_wall(kBladeWall, trial_blade(p, engine.time()));
     const double dt = engine.settings().time_step;
     const double travel = g.length + g.blade_length;  // until the rear has passed the far end
     const double duration = travel / u + p.number("relax_time");

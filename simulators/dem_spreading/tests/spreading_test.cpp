@@ -30,18 +30,6 @@ TEST(Blade, ProfileCorners) {
   EXPECT_THROW(blade_profile(1e-3, 1e-3, 2e-3, 0.0), std::invalid_argument);
 }
 
-TEST(Blade, BottomOscillatesBetweenTheGapAndTheGapPlusTheAmplitude) {
-  const double h = 100e-6, a = 5e-6, f = 2000.0;
-  EXPECT_DOUBLE_EQ(blade_bottom(h, a, f, 0.0), h);
-  EXPECT_NEAR(blade_bottom(h, a, f, 0.5 / f), h + a, 1e-18);
-  for (int k = 0; k < 100; ++k) {
-    const double z = blade_bottom(h, a, f, k * 1e-5);
-    EXPECT_GE(z, h);
-    EXPECT_LE(z, h + a);
-  }
-  EXPECT_DOUBLE_EQ(blade_bottom(h, a, 0.0, 1e-3), h);  // no frequency: no vibration
-}
-
 // The blade as the engine sees it: a sphere under the flat strip touches the bottom face; one
 // under the relief face touches the inclined plane, at the distance of closed-form geometry; one
 // ahead of the front face at mid-height touches the front.
@@ -101,6 +89,61 @@ sim::TrialOutcome run_scene(const sim::ParameterSet& p, std::uint64_t seed) {
   sim::TrialContext context;
   context.seed = seed;
   return info.make()->run(p, context);
+}
+
+// The trial's blade inside the engine, stepped over two vibration periods: a probe sphere under the
+// flat strip finds the bottom at h_th + A/2 (1 - cos 2 pi f s) and one ahead of the front face finds
+// the face at x_start + u s; the wall's velocity, which enters the contacts, is (u, 0,
+// pi A f sin 2 pi f s). A doubled or halved amplitude, a phase that starts the bottom at the
+// midpoint or a frequency off by 2 pi moves the bottom by a micrometre or more; the tolerance is
+// round-off on micrometre lengths.
+TEST(Blade, TheTrialsBladeOscillatesInsideTheEngine) {
+  const sim::EngineInfo info = engine_info();
+  const sim::ParameterSet p = tiny_scene(info, "f_vib: 2000\nA_vib: 5e-6\nu_tr: 0.1\n");
+  const double h = p.number("h_th"), a = p.number("A_vib"), f = p.number("f_vib"), u = p.number("u_tr");
+  const double x_start = -0.5 * p.number("sample.length"), flat = p.number("blade.flat");
+  dem::EngineSettings settings;
+  settings.gravity = {};
+  settings.time_step = 1e-7;
+  const dem::Material alumina{3820.0, 2.6e7, 0.3}, steel{8000.0, 193e9, 0.275};
+  const dem::Interaction any{0.5, 0.3, 0.0, 0.0};
+  dem::Engine engine({alumina, steel}, {{any, any}, {any, any}}, settings);
+  engine.add_particle({0.0, 0.0, 1.0e-3}, 20e-6, 0);  // far above everything: the engine needs one to step
+  for (long k = 0; k < 300; ++k) engine.step();
+  const double start = engine.time();  // the blade starts after the heap's time, as in a trial
+  const std::size_t blade = engine.add_wall(trial_blade(p, start));
+  double lowest = 1.0, highest = 0.0;
+  const long period_steps = std::lround(1.0 / f / settings.time_step);
+  for (long k = 0; k <= 2 * period_steps; ++k) {
+    if (k % 50 == 0) {
+      const double t = engine.time(), s = t - start;
+      const dem::Wall& wall = engine.walls()[blade];
+      const double front = x_start + u * s;
+      const double radius = 50e-6;
+      // Under the middle of the flat strip, 40 um below the gap: the bottom is 40-45 um above its centre.
+      const dem::Vec3 below{front - 0.5 * flat, 0.0, h - 40e-6};
+      const auto bottom = wall.touch(below, radius, t);
+      ASSERT_TRUE(bottom) << "step " << k;
+      EXPECT_NEAR(bottom->normal.z, -1.0, 1e-12);
+      const double z = below.z + radius - bottom->overlap;
+      const double expected = h + 0.5 * a * (1.0 - std::cos(2.0 * kPi * f * s));
+      EXPECT_NEAR(z, expected, 1e-12) << "s = " << s;
+      lowest = std::min(lowest, z);
+      highest = std::max(highest, z);
+      // Ahead of the front face at mid-height of the blade.
+      const dem::Vec3 ahead{front + 30e-6, 0.0, h + 200e-6};
+      const auto face = wall.touch(ahead, radius, t);
+      ASSERT_TRUE(face);
+      EXPECT_NEAR(ahead.x - (radius - face->overlap), front, 1e-12);
+      const dem::Vec3 v = wall.motion().speed(t);
+      EXPECT_NEAR(v.x, u, 1e-12);
+      EXPECT_NEAR(v.y, 0.0, 1e-15);
+      EXPECT_NEAR(v.z, kPi * a * f * std::sin(2.0 * kPi * f * s), 1e-9);
+    }
+    engine.step();
+  }
+  EXPECT_NEAR(lowest, h, 1e-12);
+  EXPECT_NEAR(highest, h + a, 1e-3 * a);  // sampled every 50 steps of 5000 per period: the crest within 1e-3 of A
 }
 
 TEST(SpreadingScene, SpreadsALayerUnderTheGap) {

@@ -11,6 +11,27 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+// Closed forms for a lattice of touching equal spheres resting on the substrate, covering a
+// fraction phi of the area (pi / 4 square, pi / (2 sqrt 3) hexagonal). Over a disc, with
+// t = sqrt(1 - (rho / r)^2), the height is r (1 + t) and the area element 2 pi r^2 t dt, so the raw
+// moments are E[h^n] = 2 phi r^n I_n with I_n = int_0^1 t (1 + t)^n dt (I_1..I_4 = 5/6, 17/12,
+// 49/20, 43/10); the uncovered rest has h = 0. Sa needs the absolute deviation: the mean m lies
+// between r and 2 r, so with c = m / r - 1 the disc part is 2 phi r int_0^1 t |t - c| dt =
+// 2 phi r (1/3 - c/2 + c^3/3) and the bare substrate adds (1 - phi) m.
+struct LatticeMoments {
+  double mean, sa, sq, ssk, sku;
+};
+LatticeMoments lattice_moments(double phi, double r) {
+  const double h1 = 2 * phi * r * 5.0 / 6.0, h2 = 2 * phi * r * r * 17.0 / 12.0;
+  const double h3 = 2 * phi * r * r * r * 49.0 / 20.0, h4 = 2 * phi * r * r * r * r * 43.0 / 10.0;
+  const double m = h1, c = m / r - 1.0;
+  const double mu2 = h2 - m * m;
+  const double mu3 = h3 - 3 * m * h2 + 2 * m * m * m;
+  const double mu4 = h4 - 4 * m * h3 + 6 * m * m * h2 - 3 * m * m * m * m;
+  const double sa = (1.0 - phi) * m + 2 * phi * r * (1.0 / 3.0 - c / 2.0 + c * c * c / 3.0);
+  return {m, sa, std::sqrt(mu2), mu3 / std::pow(mu2, 1.5), mu4 / (mu2 * mu2)};
+}
+
 // Touching equal spheres resting on the substrate in a square lattice filling the square exactly.
 // Per 2r x 2r cell the disc covers pi/4; heights are r + sqrt(r^2 - rho^2) there and 0 elsewhere, so
 // mean = (pi r^3 + 2 pi r^3 / 3) / (4 r^2) = 5 pi r / 12, E[h^2] = 17 pi r^2 / 24, and the volume
@@ -32,6 +53,14 @@ TEST(SurfaceMetrics, SquareLatticeClosedForm) {
   const double sq = r * std::sqrt(17.0 * kPi / 24.0 - 25.0 * kPi * kPi / 144.0);
   EXPECT_NEAR(m.sq, sq, 0.005 * sq);
   EXPECT_NEAR(m.pd_tr, 0.8, 0.005 * 0.8);
+  // The other roughness parameters from the same disc integrals. Ssk and Sku divide by Sq^3 and
+  // Sq^4, which triples and quadruples the rim's sampling error (seen: Ssk 0.6 %, Sku 0.7 % off), hence
+  // 1.5 % there; the mutations these guard against (a sign, a factor 0.8 or 1.5) are far beyond.
+  const LatticeMoments exact = lattice_moments(kPi / 4.0, r);
+  EXPECT_NEAR(exact.sq, sq, 1e-12 * sq);  // the helper agrees with the formula above
+  EXPECT_NEAR(m.sa, exact.sa, 0.005 * exact.sa);
+  EXPECT_NEAR(m.ssk, exact.ssk, 0.015 * std::abs(exact.ssk));
+  EXPECT_NEAR(m.sku, exact.sku, 0.015 * exact.sku);
   EXPECT_NEAR(m.ltd, m.mean_height - 100e-6, 1e-15);
   EXPECT_NEAR(m.layer_mass, 400 * 3820.0 * 4.0 / 3.0 * kPi * r * r * r, 1e-9 * m.layer_mass);
 }
@@ -55,6 +84,50 @@ TEST(SurfaceMetrics, HexagonalLatticeClosedForm) {
   EXPECT_NEAR(m.mean_height, mean, 0.01 * mean);
   const double sq = std::sqrt(17.0 * kPi * r * r / (12.0 * std::sqrt(3.0)) - mean * mean);
   EXPECT_NEAR(m.sq, sq, 0.01 * sq);
+  const LatticeMoments exact = lattice_moments(kPi / (2 * std::sqrt(3.0)), r);
+  // 10 um spheres on the 1 um grid sample their rims more coarsely (seen: Sa 0.7 %, Ssk 0.5 %, Sku 1.2 % off).
+  EXPECT_NEAR(m.sa, exact.sa, 0.01 * exact.sa);
+  EXPECT_NEAR(m.ssk, exact.ssk, 0.02 * std::abs(exact.ssk));
+  EXPECT_NEAR(m.sku, exact.sku, 0.02 * exact.sku);
+}
+
+// A bed of two heights, a fraction q of the area at height a above the rest (spheres far bigger
+// than the sample, so that each node sees a flat cap): the two-point distribution gives
+// Sa = 2 q (1 - q) a, Sq = a sqrt(q (1 - q)), Ssk = (1 - 2 q) / sqrt(q (1 - q)) and
+// Sku = (1 - 3 q (1 - q)) / (q (1 - q)). Its skewness is positive for q < 1/2 and negative
+// beyond, so a flipped sign or a power off by one fails at once.
+TEST(SurfaceMetrics, TwoLevelFieldClosedForm) {
+  MetricSettings settings;
+  settings.square = 1e-4;
+  settings.grid = 1e-6;
+  const GridShape g = grid_shape(settings);
+  for (const double q : {0.2, 0.7}) {
+    const double a = 3e-6;
+    std::vector<double> heights(g.size());
+    std::vector<unsigned char> covered(g.size(), 1);
+    // Columns i < q (nx - 1) raised: with the trapezoid weights the raised share is exactly q when
+    // the step falls midway between two nodes; the columns are placed so.
+    const long step = std::lround(q * static_cast<double>(g.nx - 1));
+    double raised = 0.0, total = 0.0;
+    for (long j = 0; j < g.ny; ++j) {
+      for (long i = 0; i < g.nx; ++i) {
+        const double w = (i == 0 || i == g.nx - 1 ? 1.0 : 2.0) * (j == 0 || j == g.ny - 1 ? 1.0 : 2.0);
+        const bool up = i < step;
+        heights[static_cast<std::size_t>(j * g.nx + i)] = 10e-6 + (up ? a : 0.0);
+        raised += up ? w : 0.0;
+        total += w;
+      }
+    }
+    const double share = raised / total;  // the weighted share, within 1 / nx of q
+    ASSERT_NEAR(share, q, 0.02);
+    const SurfaceMetrics m = metrics_of(heights, covered, {}, settings);
+    const double v = share * (1.0 - share);
+    EXPECT_NEAR(m.mean_height, 10e-6 + share * a, 1e-18);
+    EXPECT_NEAR(m.sa, 2.0 * v * a, 1e-12 * a);
+    EXPECT_NEAR(m.sq, a * std::sqrt(v), 1e-12 * a);
+    EXPECT_NEAR(m.ssk, (1.0 - 2.0 * share) / std::sqrt(v), 1e-9);
+    EXPECT_NEAR(m.sku, (1.0 - 3.0 * v) / v, 1e-9);
+  }
 }
 
 // Random layers: the rasterised height map equals one ray per node against every particle, and so
@@ -87,7 +160,6 @@ TEST(SurfaceMetrics, RasterisationMatchesRayCasting) {
                       {m.sa, reference.sa}, {m.ssk, reference.ssk}, {m.sku, reference.sku}, {m.pd_tr, reference.pd_tr}}) {
     EXPECT_NEAR(a, b, 1e-12 * std::abs(b));
   }
-  EXPECT_LT(m.ssk, 0.0 + 10.0);  // defined (finite)
 }
 
 // The square lattice over a 1 mm x 0.4 mm rectangle: the same closed forms hold per cell.

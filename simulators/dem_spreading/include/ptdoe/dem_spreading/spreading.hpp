@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "ptdoe/dem/walls.hpp"
 #include "ptdoe/sim/simulator.hpp"
 
 namespace ptdoe::dem_spreading {
@@ -16,9 +17,10 @@ namespace ptdoe::dem_spreading {
 // zero gives a flat bottom over the whole length.
 std::vector<std::pair<double, double>> blade_profile(double length, double height, double flat, double relief);
 
-// Where the blade's bottom is at time s after it started (z of the front bottom corner above the
-// substrate): between h_th and h_th + amplitude, starting at h_th (amplitude peak to peak).
-double blade_bottom(double h_th, double amplitude, double frequency, double s);
+// The blade of one trial, as the scene hands it to the engine: its front face over the start end of
+// the sample, moving along +x at u_tr from `start` on while its bottom oscillates between h_th and
+// h_th + A_vib (A_vib peak to peak) at f_vib, starting at h_th.
+dem::Wall trial_blade(const sim::ParameterSet& p, double start);
 
 sim::EngineInfo engine_info();
 
