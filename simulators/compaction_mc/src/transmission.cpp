@@ -216,6 +216,19 @@ Eigen::Matrix3d particle_frame(const Vec3& direction) {
   return frame;
 }
 
+double wall_hold_probability(double wall_friction, const Vec3& direction, const Eigen::Vector2d& outward) {
+  const double axial = std::abs(direction.z());
+  if (!(axial > 0.0)) return 1.0;  // nothing to carry along the wall
+  const double normal = std::abs(direction.x() * outward.x() + direction.y() * outward.y());
+  return std::min(1.0, wall_friction * normal / axial);
+}
+
+Vec3 slid_off_wall(const Vec3& direction, const Eigen::Vector2d& outward) {
+  const double normal = direction.x() * outward.x() + direction.y() * outward.y();
+  if (!(normal > 0.0)) return direction;  // already heading back inside
+  return {direction.x() - 2.0 * normal * outward.x(), direction.y() - 2.0 * normal * outward.y(), direction.z()};
+}
+
 double surface_spacing(double mean_diameter, double voidage) {
   if (!(voidage >= 0.0 && voidage < 1.0)) throw std::invalid_argument("voidage must lie in [0, 1)");
   return mean_diameter / (1.0 - voidage);  // 2 r / (1 - e), appendix 3.3
@@ -536,25 +549,19 @@ struct Walker {
         const double normal = direction_.x() * out.x() + direction_.y() * out.y();
         const int slice = w_.slice_of(position_.z());
         t.wall_normal[static_cast<std::size_t>(slice)] += magnitude_ * std::abs(normal);
-        // Wall friction holds the quantum when mu |F_n| covers its axial part; otherwise it slides
-        // off the wall back into the powder (radial part reversed, position mirrored inside).
-        const double axial = std::abs(direction_.z());
-        const double hold = axial > 0.0 ? settings.wall_friction * std::abs(normal) / axial : 1.0;
-        if (random_.uniform() < hold) {
+        if (random_.uniform() < wall_hold_probability(settings.wall_friction, direction_, out)) {
           t.wall += 1;
           t.batch_wall[batch_] += 1.0;
           t.wall_absorbed[static_cast<std::size_t>(slice)] += magnitude_;
           t.deposited += magnitude_;
           return false;
         }
+        // Not held: it slides off the wall back into the powder, mirrored inside.
         const double mirrored = std::max(0.0, 2.0 * radius - r);
         position_.x() = out.x() * mirrored;
         position_.y() = out.y() * mirrored;
         r_here_ = mirrored;
-        if (normal > 0.0) {
-          direction_.x() -= 2.0 * normal * out.x();
-          direction_.y() -= 2.0 * normal * out.y();
-        }
+        direction_ = slid_off_wall(direction_, out);
       }
       return true;
     }

@@ -89,6 +89,103 @@ TEST(ParticleFrame, MatchesTheThesisRotations) {
   }
 }
 
+// Six contacts whose equilibrium follows from statics by hand: three push straight down at (a, 0),
+// (-b, c) and (-b, -c) (all at depth h), three push tangentially (around the axis) at radius R'.
+// Force x, y and the moment about z involve only the tangential three, and their three equations
+// are independent, so those carry nothing; the vertical three then share the load by the lever
+// rule: f1 = b / (a + b), f2 = f3 = a / (2 (a + b)).
+TEST(Balance, LeverRuleOfSixContacts) {
+  const double a = 60e-6, b = 30e-6, c = 50e-6, h = 120e-6, rt = 80e-6;
+  ContactSet set;
+  set.count = 6;
+  set.position[0] = Vec3(a, 0.0, h);
+  set.position[1] = Vec3(-b, c, h);
+  set.position[2] = Vec3(-b, -c, h);
+  for (int j = 0; j < 3; ++j) set.normal[j] = Vec3::UnitZ();
+  for (int j = 0; j < 3; ++j) {
+    const double phi = 2.0 * kPi * j / 3.0 + 0.4;
+    set.position[3 + j] = Vec3(rt * std::cos(phi), rt * std::sin(phi), 0.5 * h);
+    set.normal[3 + j] = Vec3(-std::sin(phi), std::cos(phi), 0.0);
+  }
+  const Balance balance = solve_balance(set, TensileContacts::Reverse);
+  ASSERT_TRUE(balance.solved);
+  EXPECT_NEAR(balance.force[0], b / (a + b), 1e-12);
+  EXPECT_NEAR(balance.force[1], a / (2.0 * (a + b)), 1e-12);
+  EXPECT_NEAR(balance.force[2], a / (2.0 * (a + b)), 1e-12);
+  for (int j = 3; j < 6; ++j) EXPECT_NEAR(balance.force[j], 0.0, 1e-12);
+}
+
+// The wall rule by hand: a quantum 30 degrees off the axis heading straight at the wall has
+// |d . n| / |d_z| = tan 30; at 60 degrees of azimuth from the wall's normal only cos 60 of its
+// radial part presses; the hold is capped at 1, is 1 for a quantum moving flat along the wall
+// and 0 without friction.
+TEST(WallRule, HoldProbabilityHandDerived) {
+  const double g = 30.0 * kPi / 180.0;
+  const Eigen::Vector2d out(1.0, 0.0);
+  const Vec3 straight(std::sin(g), 0.0, std::cos(g));
+  EXPECT_NEAR(wall_hold_probability(0.5, straight, out), 0.5 * std::tan(g), 1e-15);
+  EXPECT_NEAR(wall_hold_probability(0.5, Vec3(-straight.x(), 0.0, -straight.z()), out), 0.5 * std::tan(g), 1e-15);  // up and inward: magnitudes count
+  const Vec3 slanted(std::sin(g) * std::cos(kPi / 3.0), std::sin(g) * std::sin(kPi / 3.0), std::cos(g));
+  EXPECT_NEAR(wall_hold_probability(0.5, slanted, out), 0.5 * 0.5 * std::tan(g), 1e-15);
+  EXPECT_EQ(wall_hold_probability(3.0, straight, out), 1.0);  // 3 tan 30 > 1
+  EXPECT_EQ(wall_hold_probability(0.1, Vec3(1.0, 0.0, 0.0), out), 1.0);
+  EXPECT_EQ(wall_hold_probability(0.0, straight, out), 0.0);
+  // Sliding off reverses the outward part only.
+  const Vec3 back = slid_off_wall(slanted, out);
+  EXPECT_NEAR(back.x(), -slanted.x(), 1e-15);
+  EXPECT_EQ(back.y(), slanted.y());
+  EXPECT_EQ(back.z(), slanted.z());
+  const Vec3 inward(-0.3, 0.1, 0.9);
+  EXPECT_EQ(slid_off_wall(inward, out), inward);
+}
+
+// A whole walk with a closed form: a column one particle wide (D = 20 um against 250 um particles),
+// every particle turning the force 10 degrees further from the axis (a pool of one response). From
+// the axis each particle carries the quantum to r = l sin(k theta) > D / 2, so it meets the wall at
+// every particle, is held with probability mu tan(k theta), else slides back onto the axis with its
+// radial part reversed. With H = 3.2 l the fourth particle reaches the bottom (l (cos 10 + cos 20 +
+// cos 30) < H < l (... + cos 40)), so the bottom gets prod_k (1 - mu tan k theta), k = 1..3, the
+// wall the rest at the depths l (cos 10 + ... + cos k theta), and the quanta that arrive have moved
+// l sin 40 sideways. Tolerance: 4 binomial standard errors of 40 000 walks (0.01); the frame
+// rotation, the wall rule and the depth of each hold all enter.
+TEST(Walks, OneParticleWideColumnFollowsTheClosedForm) {
+  const double theta = 10.0 * kPi / 180.0, step = 250e-6, mu = 0.5;
+  ParticlePool pool;
+  pool.responses.resize(1);
+  auto& response = pool.responses[0];
+  const double local[3] = {std::sin(theta), 0.0, std::cos(theta)};
+  for (int d = 0; d < 3; ++d) {
+    response.direction[d] = static_cast<float>(local[d]);
+    response.offset[d] = static_cast<float>(step * local[d]);
+  }
+  response.force = 1.0f;
+  WalkSettings s;
+  s.diameter = 20e-6;
+  s.height = 3.2 * step;
+  s.wall_friction = mu;
+  s.model = ContactModel::Sphere;
+  s.profile_slices = 40;
+  const long walks = 40000;
+  const Tally t = run_walks(s, nullptr, 5, 0, walks, 1, 16, &pool);
+  double through = 1.0, depth = 0.0, expected_steps = 0.0;
+  std::vector<double> held(static_cast<std::size_t>(s.profile_slices), 0.0);
+  for (int k = 1; k <= 3; ++k) {
+    const double hold = mu * std::tan(k * theta);
+    depth += step * std::cos(k * theta);
+    held[static_cast<std::size_t>(depth / s.height * s.profile_slices)] += through * hold;
+    expected_steps += k * through * hold;
+    through *= 1.0 - hold;
+  }
+  expected_steps += 4.0 * through;
+  ASSERT_NEAR(through, 0.5306, 1e-4);  // the arithmetic above, done by hand
+  EXPECT_EQ(t.walks, walks);
+  EXPECT_EQ(t.bottom + t.wall, walks);
+  EXPECT_NEAR(static_cast<double>(t.bottom) / walks, through, 0.01);
+  for (std::size_t k = 0; k < held.size(); ++k) EXPECT_NEAR(t.wall_absorbed[k] / walks, held[k], 0.01) << "slice " << k;
+  EXPECT_NEAR(static_cast<double>(t.steps) / walks, expected_steps, 0.02);
+  EXPECT_NEAR(t.spread_sq / static_cast<double>(t.bottom), std::pow(step * std::sin(4.0 * theta), 2), 1e-6 * step * step);
+}
+
 TEST(SurfaceParticles, SpacingFromVoidage) {
   EXPECT_NEAR(surface_spacing(250e-6, 0.5), 500e-6, 1e-18);
   // A 1 inch punch with 0.5 mm spacing: about pi R^2 / s^2 = 2027 sites.

@@ -68,6 +68,15 @@ Balance solve_balance(ContactSet& contacts, TensileContacts tensile, double sing
 // plane).
 Eigen::Matrix3d particle_frame(const Vec3& direction);
 
+// The die wall (the README's Monte Carlo section): a quantum that reaches the wall travelling along the unit
+// `direction` is held there by friction with probability min(1, mu |d . n| / |d_z|), n the wall's
+// outward horizontal normal: the Coulomb limit mu F_n against the axial part the wall would have
+// to carry. 1 for a quantum with no axial part.
+double wall_hold_probability(double wall_friction, const Vec3& direction, const Eigen::Vector2d& outward);
+// A quantum not held slides off: its outward radial part is reversed (one already heading inside
+// keeps its direction).
+Vec3 slid_off_wall(const Vec3& direction, const Eigen::Vector2d& outward);
+
 enum class Mode { Stable, Faithful };
 
 struct WalkSettings {
