@@ -76,6 +76,7 @@ function(ptdoe_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE
     PTDOE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PTDOE_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"

@@ -6,11 +6,14 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <fstream>
 #include <regex>
 #include <sstream>
 
 #include <gtest/gtest.h>
+
+#include "temp_dir.hpp"
 #include <nlohmann/json.hpp>
 
 #include "ptdoe/janssen/janssen.hpp"
@@ -48,11 +51,12 @@ const std::string kSpreading = std::string(PTDOE_SOURCE_DIR) + "/plans/spreading
 class Analysis : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ptdoe_analysis_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    temp_ = std::make_unique<ptdoe::testing::TempDir>("ptdoe_analysis");
+    dir_ = temp_->path();
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override { temp_.reset(); }
   std::string write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << text;
     return (dir_ / name).string();
@@ -63,6 +67,7 @@ class Analysis : public ::testing::Test {
     text << in.rdbuf();
     return text.str();
   }
+  std::unique_ptr<ptdoe::testing::TempDir> temp_;
   fs::path dir_;
 };
 

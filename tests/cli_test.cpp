@@ -9,11 +9,14 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <fstream>
 #include <sstream>
 #include <thread>
 
 #include <gtest/gtest.h>
+
+#include "temp_dir.hpp"
 
 extern char** environ;
 
@@ -57,15 +60,17 @@ std::string source(const std::string& relative) { return std::string(PTDOE_SOURC
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ptdoe_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    temp_ = std::make_unique<ptdoe::testing::TempDir>("ptdoe_cli");
+    dir_ = temp_->path();
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override { temp_.reset(); }
   fs::path write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << text;
     return dir_ / name;
   }
+  std::unique_ptr<ptdoe::testing::TempDir> temp_;
   fs::path dir_;
 };
 
@@ -172,18 +177,6 @@ TEST_F(Cli, RunStatusAndExport) {
   EXPECT_EQ(doe("status " + (dir_ / "nothing").string()).status, 1);
 }
 
-// A plan whose trials take a while (about 0.1 s each: a 2e7-interval quadrature), so that a run
-// can be killed part-way.
-std::string slow_plan(int replicates) {
-  return "simulator: compaction.janssen\narray: L9\nseed: 5\nreplicates: " + std::to_string(replicates) +
-         "\nfactors:\n"
-         "  - {name: wall_friction, levels: [0.05, 0.10, 0.15]}\n"
-         "  - {name: internal_friction, levels: [0.25, 0.35, 0.45]}\n"
-         "  - {name: height, unit: mm, levels: [5, 10, 20]}\n"
-         "  - {name: diameter, unit: mm, levels: [10, 20, 30]}\n"
-         "scene:\n  method: quadrature\n  slices: 2e7\n";
-}
-
 // Everything but the wall-time column, which differs from run to run.
 std::string without_wall_time(const std::string& csv) {
   std::stringstream in(csv);
@@ -202,58 +195,156 @@ std::string without_wall_time(const std::string& csv) {
   return out;
 }
 
+// The Monte Carlo plan with a few hundred walks a trial and three replicates: every trial's
+// numbers depend on its own seed, so a resumed run that mixed up seeds, ran a trial twice or lost
+// one would not export the same table.
+std::string seeded_plan() {
+  std::ifstream in(source("plans/compaction_mc_l9.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string plan = text.str();
+  const auto at = plan.find("walks: 20000");
+  if (at == std::string::npos) return "";
+  plan.replace(at, 12, "walks: 400");
+  const auto threads = plan.find("threads: 2");
+  if (threads != std::string::npos) plan.replace(threads, 10, "threads: 1");
+  return plan + "replicates: 3\n";
+}
+
+// The number of finished trials the run's progress lines last reported (they are written after
+// each commit to the store), or -1 before the first.
+int reported_trials(const fs::path& log) {
+  std::ifstream in(log);
+  int last = -1;
+  for (std::string line; std::getline(in, line);) {
+    const auto open = line.rfind('[');
+    const auto slash = line.find('/', open == std::string::npos ? 0 : open);
+    if (open != std::string::npos && slash != std::string::npos) {
+      try {
+        last = std::stoi(line.substr(open + 1, slash - open - 1));
+      } catch (const std::exception&) {
+      }
+    }
+  }
+  return last;
+}
+
+// Killed (SIGKILL) twice, each time once the store has reported a few more finished trials than
+// before (not after a fixed time, so a fast or a slow machine kills at the same point), then
+// finished with --resume on another -j: the store held some but not all trials at each kill, and
+// the finished table equals an uninterrupted run's, bit for bit but for wall times.
 TEST_F(Cli, KilledRunResumesToTheSameResults) {
-  const fs::path plan = write("slow.yaml", slow_plan(3));
+  const std::string text = seeded_plan();
+  ASSERT_FALSE(text.empty());
+  const fs::path plan = write("mc.yaml", text);
   const fs::path reference = dir_ / "reference";
   const Result full = doe("run " + plan.string() + " -o " + reference.string() + " -j 2 -q");
   ASSERT_EQ(full.status, 0) << full.output;
 
   const fs::path killed = dir_ / "killed";
-  int kills = 0;
-  for (int attempt = 0; attempt < 40; ++attempt) {
-    std::vector<std::string> args = {"run", plan.string(), "-o", killed.string(), "-j", "2", "-q"};
+  int held = 0;
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const fs::path log = dir_ / ("log" + std::to_string(attempt) + ".txt");
+    std::vector<std::string> args = {"run", plan.string(), "-o", killed.string(), "-j", attempt == 0 ? "2" : "1"};
     if (attempt > 0) args.push_back("--resume");
-    const pid_t pid = spawn_doe(args, dir_ / "log.txt");
-    std::this_thread::sleep_for(std::chrono::milliseconds(350));
+    const pid_t pid = spawn_doe(args, log);
     int status = 0;
-    if (waitpid(pid, &status, WNOHANG) == pid) {
-      ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
-      break;  // finished before the kill
+    bool exited = false;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+    while (reported_trials(log) < held + 3 && std::chrono::steady_clock::now() < deadline) {
+      if (waitpid(pid, &status, WNOHANG) == pid) {
+        exited = true;
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
+    ASSERT_FALSE(exited) << "the run ended before it was killed";
     kill(pid, SIGKILL);
     waitpid(pid, &status, 0);
-    ++kills;
-    // Whatever the moment of the kill, the store opens and reports its state.
     const Result after = doe("status " + killed.string());
     ASSERT_EQ(after.status, 0) << after.output;
+    const auto at = after.output.find("done ");
+    ASSERT_NE(at, std::string::npos) << after.output;
+    const int done = std::stoi(after.output.substr(at + 5));
+    EXPECT_GE(done, held + 3) << "the store lost trials it had reported";
+    EXPECT_LT(done, 27) << "the kill came after the last trial";
+    held = done;
   }
-  EXPECT_GE(kills, 2) << "the run ended before it could be killed twice";
-  const Result finish = doe("run " + plan.string() + " -o " + killed.string() + " --resume -q");
+  const Result finish = doe("run " + plan.string() + " -o " + killed.string() + " --resume -j 2 -q");
   ASSERT_EQ(finish.status, 0) << finish.output;
   const Result status = doe("status " + killed.string());
   EXPECT_NE(status.output.find("done 27, failed 0, pending 0"), std::string::npos) << status.output;
-  EXPECT_EQ(without_wall_time(doe("export " + killed.string()).output),
-            without_wall_time(doe("export " + reference.string()).output));
+  const std::string resumed = without_wall_time(doe("export " + killed.string()).output);
+  EXPECT_EQ(resumed, without_wall_time(doe("export " + reference.string()).output));
+  // The table's trials differ from one another (the seeds matter), so equal tables mean equal trials.
+  const auto bottom = column(doe("export " + killed.string()).output, "bottom_fraction");
+  ASSERT_EQ(bottom.size(), 27u);
+  EXPECT_NE(bottom[0], bottom[9]);  // trial 1 and its replicate
 }
 
+// Starts a run of the seeded plan and waits until the store has reported `trials` finished ones;
+// the pid, or -1 if the run ended first.
+pid_t run_until_reported(const fs::path& plan, const fs::path& out, const fs::path& log, int trials) {
+  const pid_t pid = spawn_doe({"run", plan.string(), "-o", out.string(), "-j", "2"}, log);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  while (reported_trials(log) < trials && std::chrono::steady_clock::now() < deadline) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) return -1;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return pid;
+}
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Ctrl-C once: the trials in flight are cancelled, what finished is kept, exit 130 with the
+// command that resumes.
 TEST_F(Cli, InterruptStopsCleanlyAndSaysHowToResume) {
-  const fs::path plan = write("slow.yaml", slow_plan(3));
+  const fs::path plan = write("mc.yaml", seeded_plan());
   const fs::path out = dir_ / "run";
-  const pid_t pid = spawn_doe({"run", plan.string(), "-o", out.string(), "-j", "2"}, dir_ / "log.txt");
-  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  const pid_t pid = run_until_reported(plan, out, dir_ / "log.txt", 2);
+  ASSERT_GT(pid, 0) << "the run ended before the interrupt";
   kill(pid, SIGINT);
   int status = 0;
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
-  std::ifstream log(dir_ / "log.txt");
-  std::stringstream text;
-  text << log.rdbuf();
-  if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the run finished before the interrupt";
-  EXPECT_EQ(WEXITSTATUS(status), 130) << text.str();
-  EXPECT_NE(text.str().find("--resume"), std::string::npos) << text.str();
+  const std::string text = read_text(dir_ / "log.txt");
+  EXPECT_EQ(WEXITSTATUS(status), 130) << text;
+  EXPECT_NE(text.find("--resume"), std::string::npos) << text;
   const Result report = doe("status " + out.string());
   EXPECT_EQ(report.status, 0);
   EXPECT_NE(report.output.find("pending"), std::string::npos) << report.output;
+  const int done = std::stoi(report.output.substr(report.output.find("done ") + 5));
+  EXPECT_GE(done, 2);
+  EXPECT_LT(done, 27);
+}
+
+// Ctrl-C twice: the second ends the program at once (exit 130, no waiting for the trials in
+// flight), and the store still opens with every trial it had reported; --resume finishes it.
+TEST_F(Cli, SecondInterruptEndsAtOnceAndLosesNothingCommitted) {
+  const fs::path plan = write("mc.yaml", seeded_plan());
+  const fs::path out = dir_ / "run";
+  const pid_t pid = run_until_reported(plan, out, dir_ / "log.txt", 2);
+  ASSERT_GT(pid, 0) << "the run ended before the interrupt";
+  const int reported = reported_trials(dir_ / "log.txt");
+  kill(pid, SIGINT);
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << read_text(dir_ / "log.txt");
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const Result report = doe("status " + out.string());
+  ASSERT_EQ(report.status, 0) << report.output;
+  const int done = std::stoi(report.output.substr(report.output.find("done ") + 5));
+  EXPECT_GE(done, reported);
+  const Result finish = doe("run " + plan.string() + " -o " + out.string() + " --resume -q");
+  EXPECT_EQ(finish.status, 0) << finish.output;
+  EXPECT_NE(doe("status " + out.string()).output.find("done 27, failed 0, pending 0"), std::string::npos);
 }
 
 }  // namespace

@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+
+#include "temp_dir.hpp"
 #include <nlohmann/json.hpp>
 
 namespace {
@@ -31,8 +33,9 @@ Result doe(const std::string& arguments) {
 }
 
 nlohmann::json run_scene(const std::string& text, const std::string& name) {
-  const fs::path scene = fs::temp_directory_path() / (name + ".yaml");
-  const fs::path json = fs::temp_directory_path() / (name + ".json");
+  const ptdoe::testing::TempDir temp("ptdoe_scene");
+  const fs::path scene = temp / (name + ".yaml");
+  const fs::path json = temp / (name + ".json");
   std::ofstream(scene) << text;
   const Result r = doe("sim " + scene.string() + " --json " + json.string());
   EXPECT_EQ(r.status, 0) << r.output;
@@ -137,8 +140,9 @@ TEST(DemScenes, ReposeOfAColumnThatStands) {
 // doe metrics on a layer file in the paper's Table 5 layout: a square lattice of touching 50 um
 // spheres (closed forms in surface_metrics_test: SCR = pi/4, PD_tr = 80%), with every JSON key.
 TEST(DemScenes, MetricsCommandOnALatticeLayer) {
-  const fs::path layer = fs::temp_directory_path() / "ptdoe_layer.csv";
-  const fs::path json = fs::temp_directory_path() / "ptdoe_layer.json";
+  const ptdoe::testing::TempDir temp("ptdoe_layer");
+  const fs::path layer = temp / "ptdoe_layer.csv";
+  const fs::path json = temp / "ptdoe_layer.json";
   {
     std::ofstream out(layer);
     out << "id,diameter,x,y,z\n";
@@ -167,7 +171,8 @@ TEST(DemScenes, MetricsCommandOnALatticeLayer) {
 }
 
 TEST(DemScenes, BadScenesAreReportedWithTheirLine) {
-  const fs::path scene = fs::temp_directory_path() / "ptdoe_bad_scene.yaml";
+  const ptdoe::testing::TempDir temp("ptdoe_bad_scene");
+  const fs::path scene = temp / "ptdoe_bad_scene.yaml";
   std::ofstream(scene) << "simulator: dem.bed\nscene:\n  particles: {count: 10, d10: 30 um}\n";
   const Result r = doe("sim " + scene.string());
   EXPECT_EQ(r.status, 1);

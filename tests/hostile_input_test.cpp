@@ -2,10 +2,13 @@
 // names that must not shift a table's columns, inputs that must not give silently wrong numbers.
 
 #include <filesystem>
+#include <memory>
 #include <fstream>
 #include <sstream>
 
 #include <gtest/gtest.h>
+
+#include "temp_dir.hpp"
 #include <nlohmann/json.hpp>
 
 #include "support/process.hpp"
@@ -19,11 +22,12 @@ using ptdoe::testing::run_program;
 class Hostile : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ptdoe_hostile_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    temp_ = std::make_unique<ptdoe::testing::TempDir>("ptdoe_hostile");
+    dir_ = temp_->path();
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "markers");
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override { temp_.reset(); }
   fs::path write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name, std::ios::binary) << text;
     return dir_ / name;
@@ -41,6 +45,7 @@ class Hostile : public ::testing::Test {
     for (const auto& entry : fs::directory_iterator(dir_ / "markers")) out.push_back(entry.path().filename().string());
     return out;
   }
+  std::unique_ptr<ptdoe::testing::TempDir> temp_;
   fs::path dir_;
 };
 

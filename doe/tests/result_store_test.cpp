@@ -1,8 +1,11 @@
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <fstream>
 
 #include <gtest/gtest.h>
+
+#include "temp_dir.hpp"
 
 #include "ptdoe/doe/dispatcher.hpp"
 #include "ptdoe/doe/result_store.hpp"
@@ -28,10 +31,12 @@ responses:
 class StoreTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ptdoe_store_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    temp_ = std::make_unique<ptdoe::testing::TempDir>("ptdoe_store");
+    dir_ = temp_->path();
     fs::remove_all(dir_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override { temp_.reset(); }
+  std::unique_ptr<ptdoe::testing::TempDir> temp_;
   fs::path dir_;
   std::atomic<bool> no_stop_{false};
 };

@@ -2,10 +2,13 @@
 // written and never runs as a command, in gnuplot, Markdown or HTML.
 
 #include <filesystem>
+#include <memory>
 #include <fstream>
 #include <sstream>
 
 #include <gtest/gtest.h>
+
+#include "temp_dir.hpp"
 
 #include "ptdoe/reports/document.hpp"
 #include "ptdoe/reports/gnuplot.hpp"
@@ -36,13 +39,15 @@ std::string as_svg_text(const std::string& text) {
 class HostileReport : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("ptdoe_report_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    temp_ = std::make_unique<ptdoe::testing::TempDir>("ptdoe_report");
+    dir_ = temp_->path();
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  void TearDown() override { temp_.reset(); }
   // A shell command that leaves a file named `marker` in the test folder if anything runs it.
   std::string touch(const std::string& marker) const { return "touch " + (dir_ / marker).string(); }
+  std::unique_ptr<ptdoe::testing::TempDir> temp_;
   fs::path dir_;
 };
 

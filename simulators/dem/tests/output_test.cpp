@@ -8,6 +8,8 @@
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "temp_dir.hpp"
 #include <omp.h>
 
 #include "ptdoe/dem/engine.hpp"
@@ -69,7 +71,8 @@ void expect_same_bits(const Engine& first, const Engine& second) {
 // Runs the scene 4000 steps straight and 2000 + 2000 through a restart file; they must agree
 // exactly: the same operations in the same order on the same bits.
 void expect_restart_continues_bit_for_bit(int sort_every, const std::string& name, int threads = 1, int resumed_threads = 0) {
-  const fs::path dir = fs::temp_directory_path() / name;
+  const ptdoe::testing::TempDir temp(name);
+  const fs::path dir = temp.path();
   fs::create_directories(dir);
   Engine reference = make_scene(sort_every, threads);
   reference.run(4000);
@@ -247,7 +250,8 @@ TEST(SpatialSort, SlabsFollowTheSpreadNotAFewStrayParticles) {
 }
 
 TEST(Snapshots, HdfAndXdmfDescribeEverySnapshot) {
-  const fs::path dir = fs::temp_directory_path() / "ptdoe_snapshot_test";
+  const ptdoe::testing::TempDir temp("ptdoe_snapshot_test");
+  const fs::path dir = temp / "series";
   fs::remove_all(dir);
   Engine engine = make_scene();
   SnapshotSeries series(dir, "cloud");
@@ -276,7 +280,8 @@ TEST(Snapshots, HdfAndXdmfDescribeEverySnapshot) {
 // A series name with XML's special characters is escaped in the index; one that is not a plain
 // file name (a separator, a control character) is refused.
 TEST(Snapshots, NamesAreEscapedInTheIndexAndMustBePlainFileNames) {
-  const fs::path dir = fs::temp_directory_path() / "ptdoe_snapshot_names";
+  const ptdoe::testing::TempDir temp("ptdoe_snapshot_names");
+  const fs::path dir = temp / "series";
   fs::remove_all(dir);
   Engine engine = make_scene();
   SnapshotSeries series(dir, "a&b<\"c'>");

@@ -1,4 +1,5 @@
 // spreading_bench [OUT_DIR] [--presets quick,standard,fine] [--seeds N] [--geometry strip|paper] [--heaps N]
+//                 [--ablations N]
 //
 // Run time against error for dem.spreading (DESIGN section 10, the paper's Table 7 as the model):
 // the paper's trial 9 (0.01 m/s, 2000 Hz, 5 um, 5 deg) at every fidelity preset over several heap
@@ -8,6 +9,10 @@
 // `--geometry strip` (default) gives every preset the quick preset's small periodic strip, so the
 // presets differ in stiffness and step only and the finest still runs in tens of minutes;
 // `--geometry paper` runs each preset as it is (hours a trial for standard and fine).
+// `--ablations N` adds, for each skip switch (resting far particles, removing the spill, leaving
+// out air drag), the quick preset with and without it on the same N heaps: the paired difference
+// of every response with its standard error and what the skip saves in wall time. The suite only
+// checks that each switch does what it says; whether its error is worth its saving is decided here.
 // Writes OUT_DIR/report.md, report.html and the plot; two runs at a time (one per core).
 #include <chrono>
 #include <cmath>
@@ -141,16 +146,18 @@ int main(int argc, char** argv) {
   fs::path dir = "runs/spreading_bench";
   std::vector<std::string> presets = {"quick", "standard", "fine"};
   std::string geometry = "strip";
-  int seeds = 2, heaps = 3;
+  int seeds = 2, heaps = 3, ablations = 0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--presets" && i + 1 < argc) presets = split(argv[++i]);
     else if (a == "--seeds" && i + 1 < argc) seeds = std::max(1, std::atoi(argv[++i]));
     else if (a == "--heaps" && i + 1 < argc) heaps = std::max(0, std::atoi(argv[++i]));
     else if (a == "--geometry" && i + 1 < argc) geometry = argv[++i];
+    else if (a == "--ablations" && i + 1 < argc) ablations = std::max(0, std::atoi(argv[++i]));
     else if (a[0] != '-') dir = a;
     else {
-      std::cerr << "usage: spreading_bench [OUT_DIR] [--presets quick,standard,fine] [--seeds N] [--geometry strip|paper] [--heaps N]\n";
+      std::cerr << "usage: spreading_bench [OUT_DIR] [--presets quick,standard,fine] [--seeds N] [--geometry strip|paper] [--heaps N] "
+                   "[--ablations N]\n";
       return 1;
     }
   }
@@ -251,6 +258,57 @@ int main(int argc, char** argv) {
     }
     heap_rows.push_back({"wall time [s]", g(stat(fall_wall).mean), g(stat(compact_wall).mean), ""});
     doc.table({"response", "fall: mean (scatter)", "compact: mean (scatter)", "difference / standard error"}, heap_rows);
+  }
+  if (ablations > 0) {
+    // Each skip against its reference on the same heaps (heap seeds 301..): paired differences.
+    struct Ablation {
+      const char* name;
+      const char* with;
+      const char* without;
+    };
+    const Ablation list[] = {
+        {"resting far particles (200 um)", "skip: {freeze: true}\n", "skip: {freeze: false}\n"},
+        {"removing the spill", "skip: {remove_spilled: true}\n", "skip: {remove_spilled: false}\n"},
+        {"leaving out air drag", "air_drag: false\n", "air_drag: true\n"},
+    };
+    doc.heading(2, "Skips: the error each one makes against what it saves");
+    doc.paragraph(fmt::format("The quick preset with and without each skip on the same {} heaps: mean paired difference (with - "
+                              "without) and its standard error, and the ratio of wall times (with / without).",
+                              ablations));
+    std::vector<std::vector<std::string>> ablation_rows;
+    for (const Ablation& a : list) {
+      const std::vector<Run> pair_runs = run_all({{"quick", a.with}, {"quick", a.without}}, "strip", 301, ablations);
+      std::vector<std::string> row = {a.name};
+      double with_wall = 0.0, without_wall = 0.0;
+      for (const auto& n : shown_names) {
+        std::vector<double> d;
+        for (int s = 0; s < ablations; ++s) {
+          const Run& on = pair_runs[static_cast<std::size_t>(s)];
+          const Run& off = pair_runs[static_cast<std::size_t>(ablations + s)];
+          if (!on.error.empty() || !off.error.empty()) continue;
+          d.push_back(on.responses.at(n) - off.responses.at(n));
+        }
+        const Stat st = stat(d);
+        row.push_back(fmt::format("{:+.3g} ({})", st.mean, g(st.sd / std::sqrt(static_cast<double>(std::max<std::size_t>(1, d.size()))), 2)));
+      }
+      for (int s = 0; s < ablations; ++s) {
+        const Run& on = pair_runs[static_cast<std::size_t>(s)];
+        const Run& off = pair_runs[static_cast<std::size_t>(ablations + s)];
+        if (!on.error.empty()) errors.push_back(std::string(a.name) + " on: " + on.error);
+        if (!off.error.empty()) errors.push_back(std::string(a.name) + " off: " + off.error);
+        with_wall += on.wall_s;
+        without_wall += off.wall_s;
+      }
+      row.push_back(g(with_wall / without_wall, 3));
+      std::cout << "skip " << a.name << ":";
+      for (std::size_t k = 1; k < row.size(); ++k) std::cout << "  " << row[k];
+      std::cout << '\n';
+      ablation_rows.push_back(row);
+    }
+    std::vector<std::string> ablation_header = {"skip"};
+    for (const auto& n : shown_names) ablation_header.push_back(n + " difference (se)");
+    ablation_header.push_back("wall time ratio");
+    doc.table(ablation_header, ablation_rows);
   }
   if (!errors.empty()) {
     doc.heading(2, "Runs that failed");

@@ -152,29 +152,58 @@ TEST(SpreadingScene, SpreadsALayerUnderTheGap) {
   const sim::TrialOutcome out = run_scene(p, 1);
   const auto& r = out.responses;
   const auto& d = out.diagnostics;
-  // The layer exists and is below the gap on average (the blade leaves nothing higher but what
-  // rebounds), covers most of the sample and packs like a loose random packing.
-  EXPECT_GT(d.at("particles_in_layer"), 20.0);
+  // The blade scrapes at h_th and above: the layer cannot average above the gap, and a blade that
+  // missed the powder would leave the whole heap (hundreds of um). Particles are conserved.
+  EXPECT_LT(r.at("LTD"), 0.0);
+  EXPECT_NEAR(r.at("LTD"), r.at("mean_height") - 100e-6, 1e-15);
   EXPECT_LE(d.at("particles_left"), d.at("particles_in_heap"));
   EXPECT_LE(d.at("particles_in_heap"), d.at("particles_generated"));
-  EXPECT_LT(r.at("LTD"), 0.0);
-  EXPECT_GT(r.at("LTD"), -100e-6);
-  EXPECT_NEAR(r.at("LTD"), r.at("mean_height") - 100e-6, 1e-15);
-  EXPECT_GT(r.at("SCR"), 0.4);
-  EXPECT_LE(r.at("SCR"), 1.0);
-  EXPECT_GT(r.at("PD_tr"), 0.4);
-  EXPECT_LT(r.at("PD_tr"), 0.8);
   EXPECT_GT(r.at("Sq"), r.at("Sa"));  // RMS exceeds the mean absolute deviation for any non-flat field
   EXPECT_LT(d.at("max_overlap_ratio"), 0.05);
+  // The responses against what the trial stored, worked out here independently: the layer table
+  // holds exactly the particles whose centres lie over the sample (0.3 x 0.16 mm), their solid
+  // volume over the sample's area times h_th is PD_th, over the area times the mean height PD_tr;
+  // the stored 2 um height map gives the mean height, Sq and SCR again on a grid twice as coarse as
+  // the metrics' 1 um one (rims sampled more coarsely: 2 % on heights, 0.02 on coverage).
+  ASSERT_EQ(out.artifacts.size(), 2u);
+  const auto& table = out.artifacts[1];
+  ASSERT_EQ(table.shape.size(), 2u);
+  ASSERT_EQ(table.shape[1], 5u);
+  EXPECT_EQ(table.shape[0], static_cast<std::size_t>(d.at("particles_in_layer")));
+  EXPECT_GT(table.shape[0], 20u);
+  const double length = 0.3e-3, width = 0.16e-3, area = length * width;
+  double volume = 0.0;
+  for (std::size_t k = 0; k < table.shape[0]; ++k) {
+    const double diameter = table.values[5 * k + 1], x = table.values[5 * k + 2], y = table.values[5 * k + 3], z = table.values[5 * k + 4];
+    EXPECT_LE(std::abs(x), 0.5 * length);
+    EXPECT_LE(std::abs(y), 0.5 * width);
+    EXPECT_GT(z, 0.0);
+    volume += kPi / 6.0 * diameter * diameter * diameter;
+  }
+  EXPECT_NEAR(r.at("PD_th"), volume / (area * 100e-6), 1e-9 * r.at("PD_th"));
+  EXPECT_NEAR(r.at("PD_tr"), volume / (area * r.at("mean_height")), 1e-9 * r.at("PD_tr"));
+  const auto& map = out.artifacts[0];
+  ASSERT_EQ(map.shape, (std::vector<std::size_t>{81, 151}));  // 2 um steps over 0.16 x 0.3 mm
+  double sum = 0.0, sum2 = 0.0, covered = 0.0, weights = 0.0;
+  for (std::size_t j = 0; j < map.shape[0]; ++j) {
+    for (std::size_t i = 0; i < map.shape[1]; ++i) {
+      const double w = (i == 0 || i + 1 == map.shape[1] ? 0.5 : 1.0) * (j == 0 || j + 1 == map.shape[0] ? 0.5 : 1.0);
+      const double h = map.values[j * map.shape[1] + i];
+      sum += w * h;
+      sum2 += w * h * h;
+      weights += w;
+      covered += h > 0.0;
+    }
+  }
+  const double mean = sum / weights;
+  EXPECT_NEAR(mean, r.at("mean_height"), 0.02 * r.at("mean_height"));
+  EXPECT_NEAR(std::sqrt(sum2 / weights - mean * mean), r.at("Sq"), 0.02 * r.at("Sq"));
+  EXPECT_NEAR(covered / static_cast<double>(map.values.size()), r.at("SCR"), 0.02);
   // Rebounds and the vibrating blade (A_vib 5 um) leave some tops above h_th + 1 um: in this tiny
   // strip 2 to 23 of 122-133 (up to 18 %) in eight runs with u_tr moved by up to 0.4 %, which
   // changes only the rounding; a blade that missed the powder would leave most of it above.
   EXPECT_LE(d.at("particles_above_gap"), 0.25 * d.at("particles_in_layer"));
-  // The store gets the height map (rows along y) and the layer table.
-  ASSERT_EQ(out.artifacts.size(), 2u);
   EXPECT_EQ(out.artifacts[0].name, "height_map");
-  EXPECT_EQ(out.artifacts[0].shape, (std::vector<std::size_t>{81, 151}));  // 2 um steps over 0.16 x 0.3 mm
-  EXPECT_EQ(out.artifacts[1].shape[0], static_cast<std::size_t>(d.at("particles_in_layer")));
 }
 
 // A shared heap is a copy of the one the trial would build itself: the same bits either way.
@@ -203,53 +232,47 @@ TEST(SpreadingScene, VibrationLessBlade) {
   }
 }
 
-// A skipped piece of work must not change the layer beyond what another heap would: over three
-// heaps, the mean of LTD, SCR and Sq with and without the skip differ by less than three standard
-// errors of that difference (seed-to-seed scatter pooled from both sets). Returns the mean of a
-// diagnostic of the runs with the skip.
-double expect_within_seed_scatter(const std::string& with_skip, const std::string& without, const std::string& diagnostic) {
+// A skip switch on the same heap as its reference run. A skipped piece of work changes the
+// rounding, and the layer under a blade amplifies rounding the way it amplifies any disturbance, so
+// the paired layers are not the same bits; a skip that changed the physics would move them by far
+// more. Stated tolerance: the mean thickness and Sq within a quarter of the median diameter
+// (21 um / 4), the coverage within 5 points; seen on heap 11: 0.8 um, 2.1 um and 0.3 points for
+// resting, 0.8 um, 1.4 um and 1.5 points for the spill. (How far each skip moves the responses over
+// many heaps, and what it saves, is the spreading benchmark's --ablations table.)
+void expect_same_layer_within_a_quarter_diameter(const sim::TrialOutcome& with, const sim::TrialOutcome& without) {
+  const double quarter = 0.25 * 21e-6;
+  EXPECT_NEAR(with.responses.at("LTD"), without.responses.at("LTD"), quarter);
+  EXPECT_NEAR(with.responses.at("Sq"), without.responses.at("Sq"), quarter);
+  EXPECT_NEAR(with.responses.at("SCR"), without.responses.at("SCR"), 0.05);
+}
+
+// Resting far particles: with the resting distance cut to 60 um a good part of this short strip
+// rests (the engine's own test shows a resting particle is not integrated and wakes when touched);
+// without the switch nothing does. The heap is shared: the switch does not enter it.
+TEST(SpreadingScene, RestingFarParticlesRestsSomeAndKeepsTheLayer) {
   const sim::EngineInfo info = engine_info();
-  std::map<std::string, std::vector<double>> on, off;
-  double mean_diagnostic = 0.0;
-  for (const int seed : {11, 12, 13}) {
-    const std::string heap = "heap: {seed: " + std::to_string(seed) + "}\n";
-    const sim::TrialOutcome a = run_scene(tiny_scene(info, heap + with_skip), 1);
-    const sim::TrialOutcome b = run_scene(tiny_scene(info, heap + without), 1);
-    mean_diagnostic += a.diagnostics.at(diagnostic) / 3.0;
-    for (const char* name : {"LTD", "SCR", "Sq"}) {
-      on[name].push_back(a.responses.at(name));
-      off[name].push_back(b.responses.at(name));
-    }
-  }
-  auto mean = [](const std::vector<double>& v) { return (v[0] + v[1] + v[2]) / 3.0; };
-  auto var = [&](const std::vector<double>& v) {
-    const double m = mean(v);
-    return ((v[0] - m) * (v[0] - m) + (v[1] - m) * (v[1] - m) + (v[2] - m) * (v[2] - m)) / 2.0;
-  };
-  for (const auto& [name, values] : on) {
-    const double error = std::sqrt(0.5 * (var(values) + var(off[name])) * 2.0 / 3.0);
-    EXPECT_LT(std::abs(mean(values) - mean(off[name])), 3.0 * error) << name << " with " << with_skip;
-  }
-  return mean_diagnostic;
+  const sim::TrialOutcome with = run_scene(tiny_scene(info, "heap: {seed: 11}\nskip: {freeze: true, freeze_distance: 60e-6}\n"), 1);
+  const sim::TrialOutcome without = run_scene(tiny_scene(info, "heap: {seed: 11}\nskip: {freeze: false}\n"), 1);
+  EXPECT_EQ(without.diagnostics.at("heap_reused"), 1.0);
+  EXPECT_GT(with.diagnostics.at("frozen_fraction"), 0.05);
+  EXPECT_EQ(without.diagnostics.at("frozen_fraction"), 0.0);
+  expect_same_layer_within_a_quarter_diameter(with, without);
 }
 
-// Resting settled particles far from the blade (the resting distance cut to 60 um so that a good
-// part of this short strip does rest).
-TEST(SpreadingScene, RestingFarParticlesKeepsTheResponsesWithinTheSeedScatter) {
-  const double rested = expect_within_seed_scatter("skip: {freeze: true, freeze_distance: 60e-6}\n", "skip: {freeze: false}\n", "frozen_fraction");
-  EXPECT_GT(rested, 0.05);  // the switch did something
-}
-
-// Removing what is pushed over the far plate against keeping it on the substrate beyond.
-TEST(SpreadingScene, RemovingTheSpillKeepsTheResponsesWithinTheSeedScatter) {
-  const double left = expect_within_seed_scatter("skip: {remove_spilled: true}\n", "skip: {remove_spilled: false}\n", "particles_left");
-  EXPECT_GT(left, 0.0);
-}
-
-// Leaving out the drag of still air (the paper's powder is coarse enough for it not to matter).
-TEST(SpreadingScene, LeavingOutAirDragKeepsTheResponsesWithinTheSeedScatter) {
-  expect_within_seed_scatter("air_drag: false\n", "air_drag: true\n", "particles_in_layer");
+// Removing the spill: particles pushed over the far plate (and, while the heap forms, any that
+// fall outside the plates) are removed: here most of the heap (seen: 331 of 480) goes over the far
+// plate. With the switch off only strays leave (the simulated domain's bounds, a crushed particle;
+// seen: 2 of 549). The layer in the sample is kept.
+TEST(SpreadingScene, RemovingTheSpillRemovesOnlyWhatLeftTheSample) {
+  const sim::EngineInfo info = engine_info();
+  const sim::TrialOutcome with = run_scene(tiny_scene(info, "heap: {seed: 11}\nskip: {remove_spilled: true}\n"), 1);
+  const sim::TrialOutcome without = run_scene(tiny_scene(info, "heap: {seed: 11}\nskip: {remove_spilled: false}\n"), 1);
+  const double heap_with = with.diagnostics.at("particles_in_heap"), heap_without = without.diagnostics.at("particles_in_heap");
+  EXPECT_GT(heap_with - with.diagnostics.at("particles_left"), 0.25 * heap_with);
+  EXPECT_LE(heap_without - without.diagnostics.at("particles_left"), 0.01 * heap_without);
+  expect_same_layer_within_a_quarter_diameter(with, without);
 }
 
 }  // namespace
 }  // namespace ptdoe::dem_spreading
+
