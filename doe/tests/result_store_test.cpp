@@ -185,10 +185,14 @@ TEST_F(StoreTest, StopRequestLeavesAResumableStore) {
   std::atomic<bool> stop{true};  // stopped before anything finishes
   const RunSummary summary = run_plan(plan, dir_, {}, stop);
   EXPECT_TRUE(summary.interrupted);
-  EXPECT_LE(summary.done, 9);
+  // Trials already under way when the stop is seen may finish; every trial is accounted for, and
+  // the resumed run runs exactly those the stopped one did not finish.
+  EXPECT_EQ(summary.done + summary.failed + summary.pending, 9);
   RunOptions resume;
   resume.resume = true;
-  EXPECT_EQ(run_plan(plan, dir_, resume, no_stop_).done, 9);
+  const RunSummary resumed = run_plan(plan, dir_, resume, no_stop_);
+  EXPECT_EQ(resumed.ran, 9 - summary.done);
+  EXPECT_EQ(resumed.done, 9);
 }
 
 TEST_F(StoreTest, ArtifactsAreStoredCompressed) {
