@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -50,13 +49,6 @@ const std::string kSpreading = std::string(PTDOE_SOURCE_DIR) + "/plans/spreading
 
 class Analysis : public ::testing::Test {
  protected:
-  void SetUp() override {
-    temp_ = std::make_unique<ptdoe::testing::TempDir>("ptdoe_analysis");
-    dir_ = temp_->path();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { temp_.reset(); }
   std::string write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << text;
     return (dir_ / name).string();
@@ -67,8 +59,8 @@ class Analysis : public ::testing::Test {
     text << in.rdbuf();
     return text.str();
   }
-  std::unique_ptr<ptdoe::testing::TempDir> temp_;
-  fs::path dir_;
+  const ptdoe::testing::TempDir temp_{"ptdoe_analysis"};
+  const fs::path dir_ = temp_.path();
 };
 
 double term(const nlohmann::json& response, const std::string& name, const char* key) {

@@ -9,7 +9,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -59,19 +58,12 @@ std::string source(const std::string& relative) { return std::string(PTDOE_SOURC
 
 class Cli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    temp_ = std::make_unique<ptdoe::testing::TempDir>("ptdoe_cli");
-    dir_ = temp_->path();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { temp_.reset(); }
   fs::path write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << text;
     return dir_ / name;
   }
-  std::unique_ptr<ptdoe::testing::TempDir> temp_;
-  fs::path dir_;
+  const ptdoe::testing::TempDir temp_{"ptdoe_cli"};
+  const fs::path dir_ = temp_.path();
 };
 
 // Column `name` of a CSV text, by header.

@@ -2,7 +2,6 @@
 // names that must not shift a table's columns, inputs that must not give silently wrong numbers.
 
 #include <filesystem>
-#include <memory>
 #include <fstream>
 #include <sstream>
 
@@ -21,13 +20,7 @@ using ptdoe::testing::run_program;
 
 class Hostile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    temp_ = std::make_unique<ptdoe::testing::TempDir>("ptdoe_hostile");
-    dir_ = temp_->path();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_ / "markers");
-  }
-  void TearDown() override { temp_.reset(); }
+  void SetUp() override { fs::create_directories(dir_ / "markers"); }
   fs::path write(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name, std::ios::binary) << text;
     return dir_ / name;
@@ -45,8 +38,8 @@ class Hostile : public ::testing::Test {
     for (const auto& entry : fs::directory_iterator(dir_ / "markers")) out.push_back(entry.path().filename().string());
     return out;
   }
-  std::unique_ptr<ptdoe::testing::TempDir> temp_;
-  fs::path dir_;
+  const ptdoe::testing::TempDir temp_{"ptdoe_hostile"};
+  const fs::path dir_ = temp_.path();
 };
 
 // A closed-form study (seconds) whose plan name, derived response names and units hold what a

@@ -30,14 +30,8 @@ responses:
 
 class StoreTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    temp_ = std::make_unique<ptdoe::testing::TempDir>("ptdoe_store");
-    dir_ = temp_->path();
-    fs::remove_all(dir_);
-  }
-  void TearDown() override { temp_.reset(); }
-  std::unique_ptr<ptdoe::testing::TempDir> temp_;
-  fs::path dir_;
+  const ptdoe::testing::TempDir temp_{"ptdoe_store"};
+  const fs::path dir_ = temp_ / "run";  // the run folder, not there yet
   std::atomic<bool> no_stop_{false};
 };
 

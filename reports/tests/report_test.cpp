@@ -2,7 +2,6 @@
 // written and never runs as a command, in gnuplot, Markdown or HTML.
 
 #include <filesystem>
-#include <memory>
 #include <fstream>
 #include <sstream>
 
@@ -38,17 +37,10 @@ std::string as_svg_text(const std::string& text) {
 
 class HostileReport : public ::testing::Test {
  protected:
-  void SetUp() override {
-    temp_ = std::make_unique<ptdoe::testing::TempDir>("ptdoe_report");
-    dir_ = temp_->path();
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { temp_.reset(); }
   // A shell command that leaves a file named `marker` in the test folder if anything runs it.
   std::string touch(const std::string& marker) const { return "touch " + (dir_ / marker).string(); }
-  std::unique_ptr<ptdoe::testing::TempDir> temp_;
-  fs::path dir_;
+  const ptdoe::testing::TempDir temp_{"ptdoe_report"};
+  const fs::path dir_ = temp_.path();
 };
 
 // A 3 x 3 full factorial (both columns of the "array"), two factors and three responses whose
