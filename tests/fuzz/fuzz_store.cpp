@@ -2,8 +2,6 @@
 // confirmations readable, its plan valid) or gives a StoreError (which HDF5's failures are too)
 // or the stored plan's ValidationError.
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -11,6 +9,7 @@
 #include <string>
 
 #include "expected.hpp"
+#include "temp_dir.hpp"
 #include "ptdoe/doe/analysis_input.hpp"
 #include "ptdoe/doe/result_store.hpp"
 #include "ptdoe/sim/h5.hpp"
@@ -39,7 +38,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // so the fuzzer keeps to the format this program writes. The replay test reads every file.
   if (const int version = superblock_version(data, size); version >= 0 && version < 2) return 0;
 #endif
-  static const std::filesystem::path file = std::filesystem::temp_directory_path() / ("ptdoe_fuzz_store_" + std::to_string(getpid()) + ".h5");
+  // One file per process in its own folder, rewritten for every input and removed at exit.
+  static const ptdoe::testing::TempDir folder("ptdoe_fuzz_store");
+  static const std::filesystem::path file = folder / "store.h5";
   if (std::FILE* out = std::fopen(file.c_str(), "wb")) {
     std::fwrite(data, 1, size, out);
     std::fclose(out);
