@@ -229,6 +229,18 @@ Vec3 slid_off_wall(const Vec3& direction, const Eigen::Vector2d& outward) {
   return {direction.x() - 2.0 * normal * outward.x(), direction.y() - 2.0 * normal * outward.y(), direction.z()};
 }
 
+int force_share_choice(const double* force, int count, double u) {
+  double total = 0.0;
+  for (int j = 0; j < count; ++j) total += force[j];
+  double left = u * total;
+  int chosen = 0;
+  for (; chosen < count - 1; ++chosen) {
+    left -= force[chosen];
+    if (left < 0.0) break;
+  }
+  return chosen;
+}
+
 double surface_spacing(double mean_diameter, double voidage) {
   if (!(voidage >= 0.0 && voidage < 1.0)) throw std::invalid_argument("voidage must lie in [0, 1)");
   return mean_diameter / (1.0 - voidage);  // 2 r / (1 - e), appendix 3.3
@@ -411,13 +423,7 @@ LocalResponse draw_response(const WalkSettings& settings, const SectionSampler* 
   if (settings.mode == Mode::Stable) {
     // Stable: a contact is followed with probability equal to its share of the transmitted force,
     // so the quantum keeps its weight.
-    double total = 0.0;
-    for (int j = 0; j < contacts.count; ++j) total += balance.force[j];
-    double u = random.uniform() * total;
-    for (chosen = 0; chosen < contacts.count - 1; ++chosen) {
-      u -= balance.force[chosen];
-      if (u < 0.0) break;
-    }
+    chosen = force_share_choice(balance.force.data(), contacts.count, random.uniform());
   }
   return {contacts.position[chosen], contacts.normal[chosen], balance.force[chosen]};
 }

@@ -186,6 +186,90 @@ TEST(Walks, OneParticleWideColumnFollowsTheClosedForm) {
   EXPECT_NEAR(t.spread_sq / static_cast<double>(t.bottom), std::pow(step * std::sin(4.0 * theta), 2), 1e-6 * step * step);
 }
 
+// The wall pressure of the same column: every quantum that reaches the k-th particle meets the
+// wall travelling at k theta from the axis, so slice(depth_k) records a normal force through_(k-1)
+// sin(k theta) per unit load, and p_wall / p0 = (N / (pi D dz)) / (F / (pi D^2 / 4)) = N / F D /
+// (4 dz). Tolerance: 4 binomial standard errors of the fraction reaching each depth (0.01), times
+// D / (4 dz) sin(k theta).
+TEST(Walks, OneParticleWideColumnWallPressureFollowsTheClosedForm) {
+  const double theta = 10.0 * kPi / 180.0, step = 250e-6, mu = 0.5;
+  ParticlePool pool;
+  pool.responses.resize(1);
+  const double local[3] = {std::sin(theta), 0.0, std::cos(theta)};
+  for (int d = 0; d < 3; ++d) {
+    pool.responses[0].direction[d] = static_cast<float>(local[d]);
+    pool.responses[0].offset[d] = static_cast<float>(step * local[d]);
+  }
+  pool.responses[0].force = 1.0f;
+  WalkSettings s;
+  s.diameter = 20e-6;
+  s.height = 3.2 * step;
+  s.wall_friction = mu;
+  s.model = ContactModel::Sphere;
+  s.profile_slices = 40;
+  const Summary m = summarise(run_walks(s, nullptr, 9, 0, 40000, 1, 16, &pool), s);
+  const double dz = s.height / s.profile_slices, scale = s.diameter / (4.0 * dz);
+  std::vector<double> expected(static_cast<std::size_t>(s.profile_slices), 0.0);
+  double reaching = 1.0, depth = 0.0;
+  for (int k = 1; k <= 3; ++k) {
+    depth += step * std::cos(k * theta);
+    expected[static_cast<std::size_t>(depth / dz)] += reaching * std::sin(k * theta) * scale;
+    reaching *= 1.0 - mu * std::tan(k * theta);
+  }
+  ASSERT_EQ(m.profile.wall_pressure.size(), expected.size());
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    EXPECT_NEAR(m.profile.wall_pressure[k], expected[k], 0.01 * scale) << "slice " << k;
+  }
+}
+
+// A quantum that slides off the wall re-enters as far inside the wall as it had gone past it
+// (r -> 2R - r, same azimuth). A pool of one response that carries the force straight down but
+// shifts it 0.4 R sideways each particle: from the axis it goes 0.4 R, 0.8 R, 1.2 R (mirrored to
+// 0.8 R; a straight-down force has no normal part, so it is never held), 1.2 R (0.8 R), and the
+// fifth particle reaches the bottom (H = 4.5 layers) at 1.2 R along its azimuth, every walk alike.
+TEST(Walks, QuantumSlidingOffTheWallIsMirroredInside) {
+  const double radius = 10e-6, layer = 50e-6, azimuth = 30.0 * kPi / 180.0;
+  ParticlePool pool;
+  pool.responses.resize(1);
+  auto& response = pool.responses[0];
+  const double offset[3] = {0.4 * radius * std::cos(azimuth), 0.4 * radius * std::sin(azimuth), layer};
+  for (int d = 0; d < 3; ++d) {
+    response.direction[d] = d == 2 ? 1.0f : 0.0f;
+    response.offset[d] = static_cast<float>(offset[d]);
+  }
+  response.force = 1.0f;
+  WalkSettings s;
+  s.diameter = 2.0 * radius;
+  s.surface_spacing = s.diameter;  // one starting site, on the axis
+  s.height = 4.5 * layer;
+  s.wall_friction = 0.5;
+  s.model = ContactModel::Sphere;
+  s.profile_slices = 9;
+  const long walks = 16;
+  const Tally t = run_walks(s, nullptr, 1, 0, walks, 1, 4, &pool);
+  EXPECT_EQ(t.bottom, walks);
+  EXPECT_EQ(t.wall, 0);
+  EXPECT_EQ(t.steps, 5 * walks);
+  // float offsets: 1.2 R to a relative 1e-7, squared 2e-7.
+  EXPECT_NEAR(t.spread_sq / walks, std::pow(1.2 * radius, 2), 1e-6 * radius * radius);
+}
+
+// The stable scheme follows contact j with probability f_j / sum f: for shares 1 : 2 : 3 the
+// cumulative bounds are 1/6 and 1/2.
+TEST(StableScheme, FollowsAContactWithItsForceShare) {
+  const double force[3] = {1.0, 2.0, 3.0};
+  EXPECT_EQ(force_share_choice(force, 3, 0.0), 0);
+  EXPECT_EQ(force_share_choice(force, 3, 0.16), 0);
+  EXPECT_EQ(force_share_choice(force, 3, 0.17), 1);
+  EXPECT_EQ(force_share_choice(force, 3, 0.49), 1);
+  EXPECT_EQ(force_share_choice(force, 3, 0.51), 2);
+  EXPECT_EQ(force_share_choice(force, 3, 0.999999), 2);
+  const double carried_by_one[4] = {0.0, 0.0, 5.0, 0.0};  // zero shares are never chosen
+  for (double u : {0.0, 0.3, 0.7, 0.999}) EXPECT_EQ(force_share_choice(carried_by_one, 4, u), 2);
+  const double single[1] = {0.7};
+  EXPECT_EQ(force_share_choice(single, 1, 0.5), 0);
+}
+
 TEST(SurfaceParticles, SpacingFromVoidage) {
   EXPECT_NEAR(surface_spacing(250e-6, 0.5), 500e-6, 1e-18);
   // A 1 inch punch with 0.5 mm spacing: about pi R^2 / s^2 = 2027 sites.

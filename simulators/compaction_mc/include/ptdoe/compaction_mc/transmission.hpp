@@ -77,6 +77,10 @@ double wall_hold_probability(double wall_friction, const Vec3& direction, const 
 // keeps its direction).
 Vec3 slid_off_wall(const Vec3& direction, const Eigen::Vector2d& outward);
 
+// The stable scheme's choice of the contact a quantum follows: contact j with probability
+// force[j] / sum(force), for u uniform in [0, 1). Returns the index; the last one for rounding.
+int force_share_choice(const double* force, int count, double u);
+
 enum class Mode { Stable, Faithful };
 
 struct WalkSettings {
