@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -235,6 +237,233 @@ TEST_F(Analysis, PlanChecksAnalysisSettings) {
 }
 
 // doe confirm runs the engine at the predicted optimum; the stored run is the engine's closed form.
+// The Taguchi side of the analysis on the whole L27 (not a toy L9): the response tables of means
+// and of S/N ratios per level, and the categorical ANOVA of means and of S/N with the plan's three
+// interactions, against R (stats/tests/golden/make_taguchi_golden.R: aov's sequential SS with the
+// factors as R factors); and the weighted-mean fits against Ssk and Sku against a grid search in
+// R. Both sides compute in doubles from the same 27 rows: 1e-9 relative.
+TEST_F(Analysis, Table6TaguchiTablesAndWeightedMeansMatchR) {
+  const std::string json_path = (dir_ / "out.json").string();
+  const Result r = doe("analyze --csv " + kTable6 + " --plan " + kSpreading + " --json " + json_path);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(read(json_path));
+  std::ifstream golden(std::string(PTDOE_SOURCE_DIR) + "/stats/tests/golden/taguchi.csv");
+  ASSERT_TRUE(golden) << "taguchi.csv";
+  std::string line;
+  std::getline(golden, line);  // header: response,kind,source,level,value
+  auto near = [](double actual, double expected) { return std::abs(actual - expected) <= 1e-9 * std::max(1.0, std::abs(expected)); };
+  int checked = 0;
+  while (std::getline(golden, line)) {
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) f.push_back(cell);
+    if (f.size() == 4) f.push_back("");
+    ASSERT_EQ(f.size(), 5u) << line;
+    const std::string &response = f[0], &kind = f[1], &source = f[2];
+    const int level = std::stoi(f[3]);
+    const double expected = std::stod(f[4]);
+    double actual = std::nan("");
+    if (kind == "mean" || kind == "sn") {
+      const auto& t = j["responses"][response]["taguchi"][kind == "mean" ? "means" : "sn"][source];
+      actual = t["values"][static_cast<std::size_t>(level - 1)].get<double>();
+    } else if (kind == "anova_means_ss" || kind == "anova_sn_ss") {
+      for (const auto& row : j["responses"][response]["taguchi"][kind == "anova_means_ss" ? "anova_means" : "anova_sn"]) {
+        if (row["source"] == source) {
+          EXPECT_EQ(row["dof"].get<int>(), level) << line;  // the golden's level column holds the DF
+          actual = row["ss"].get<double>();
+        }
+      }
+    } else if (kind == "wm_weight") {
+      actual = j["weighted_mean"][response]["weights"][source].get<double>();
+    } else if (kind == "wm_slope" || kind == "wm_intercept" || kind == "wm_r2") {
+      actual = j["weighted_mean"][response][kind.substr(3)].get<double>();
+    } else {
+      FAIL() << "unknown kind in " << line;
+    }
+    EXPECT_TRUE(near(actual, expected)) << line << ": got " << actual;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 132);  // 3 responses x (24 level means + 16 ANOVA rows) + 2 fits x 6
+  // Ranks follow the deltas of the S/N table (R's level means give u_tr, A_vib, f_vib, theta_rel
+  // for |LTD|).
+  const auto& sn = j["responses"]["absLTD"]["taguchi"]["sn"];
+  EXPECT_EQ(sn["u_tr"]["rank"], 1);
+  EXPECT_EQ(sn["A_vib"]["rank"], 2);
+  EXPECT_EQ(sn["f_vib"]["rank"], 3);
+  EXPECT_EQ(sn["theta_rel"]["rank"], 4);
+}
+
+// The half-unit of the last digit a printed number carries ("87.49%" 0.005, "8.56e-08" 5e-11,
+// "1138.48" 0.005): how far the report may round the value it was given.
+double printed_tolerance(std::string text) {
+  if (!text.empty() && text.back() == '%') text.pop_back();
+  const auto e = text.find_first_of("eE");
+  const std::string mantissa = text.substr(0, e);
+  const int exponent = e == std::string::npos ? 0 : std::stoi(text.substr(e + 1));
+  const auto dot = mantissa.find('.');
+  const int decimals = dot == std::string::npos ? 0 : static_cast<int>(mantissa.size() - dot - 1);
+  return 0.5 * std::pow(10.0, exponent - decimals) * (1.0 + 1e-9);
+}
+
+std::string unescape_markdown(std::string text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\\' && i + 1 < text.size()) ++i;
+    out += text[i];
+  }
+  return out;
+}
+
+// The cells of the first Markdown table after `heading` inside the section that starts at
+// `section` (a line that begins with it), header row first, separator row left out; cells
+// unescaped.
+std::vector<std::vector<std::string>> markdown_table(const std::string& md, const std::string& section, const std::string& heading) {
+  std::size_t at = md.find("\n" + section);
+  if (at == std::string::npos) throw std::out_of_range("no section " + section);
+  const std::size_t end = md.find("\n## ", at + 1);
+  at = md.find("\n" + heading, at);
+  if (at == std::string::npos || at > end) throw std::out_of_range("no " + heading + " in " + section);
+  std::vector<std::vector<std::string>> rows;
+  std::stringstream lines(md.substr(at + 1, end == std::string::npos ? std::string::npos : end - at - 1));
+  std::string line;
+  std::getline(lines, line);  // the heading
+  while (std::getline(lines, line)) {
+    if (line.rfind("|", 0) != 0) {
+      if (rows.empty()) continue;  // text between the heading and its table
+      break;
+    }
+    if (line.rfind("| :---", 0) == 0) continue;
+    std::vector<std::string> cells;
+    std::size_t from = 1;
+    for (std::size_t k = 1; k < line.size(); ++k) {
+      if (line[k] == '|' && line[k - 1] != '\\') {
+        std::string cell = line.substr(from, k - from);
+        cell.erase(0, cell.find_first_not_of(' '));
+        cell.erase(cell.find_last_not_of(' ') + 1);
+        cells.push_back(unescape_markdown(cell));
+        from = k + 1;
+      }
+    }
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+#define EXPECT_PRINTED(cell, value) \
+  EXPECT_NEAR(std::stod(cell), (value), printed_tolerance(cell)) << "printed " << (cell)
+
+// The report prints the analysis it was given: every number of the optimum table, of each goal
+// response's regression ANOVA, response tables and categorical ANOVA equals the analysis JSON of
+// the same table and plan to the digits printed (half a unit of the last one), and the design
+// table holds the CSV's rows. A report that printed the adjusted SS as sequential, a row or a
+// level shifted, or a stale number fails.
+TEST_F(Analysis, ReportPrintsTheNumbersOfTheAnalysis) {
+  const std::string json_path = (dir_ / "out.json").string();
+  ASSERT_EQ(doe("analyze --csv " + kTable6 + " --plan " + kSpreading + " --json " + json_path).status, 0);
+  const Result made = doe("report --csv " + kTable6 + " --plan " + kSpreading + " -o " + (dir_ / "report").string());
+  ASSERT_EQ(made.status, 0) << made.output;
+  const nlohmann::json j = nlohmann::json::parse(read(json_path));
+  const std::string md = read(dir_ / "report" / "report.md");
+  const std::vector<std::string> factors = {"u_tr", "f_vib", "A_vib", "theta_rel"};
+
+  // The design: the CSV's 27 rows, with the plan's derived |LTD| and |Ssk|.
+  const auto design = markdown_table(md, "## Design and results", "## Design and results");
+  ASSERT_EQ(design.size(), 28u);
+  std::ifstream csv(kTable6);
+  std::string line;
+  std::getline(csv, line);  // trial,u_tr,f_vib,A_vib,theta_rel,LTD,absLTD,SCR,Sq,PD_tr,Sa,Ssk,Sku
+  for (std::size_t trial = 1; trial <= 27; ++trial) {
+    ASSERT_TRUE(std::getline(csv, line));
+    std::vector<double> v;
+    std::stringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) v.push_back(std::stod(cell));
+    ASSERT_EQ(v.size(), 13u);
+    const std::vector<double> expected = {v[0], v[1], v[2], v[3], v[4], v[5], std::abs(v[5]), v[7], v[8], v[9], v[10], v[11], std::abs(v[11]), v[12]};
+    ASSERT_EQ(design[trial].size(), expected.size());
+    for (std::size_t c = 0; c < expected.size(); ++c) EXPECT_PRINTED(design[trial][c], expected[c]) << " trial " << trial;
+  }
+
+  int checked = 0;
+  for (const auto& row : markdown_table(md, "## Optimum levels", "## Optimum levels")) {
+    if (row[0] == "response") continue;
+    const std::string name = row[0].substr(0, row[0].find(' '));
+    const nlohmann::json* optimum = nullptr;
+    if (j["responses"].contains(name)) optimum = &j["responses"][name]["optimum"];
+    if (row[0] == "weighted mean (Ssk fit)") optimum = &j["weighted_mean"]["Ssk"]["optimum"];
+    if (row[0] == "weighted mean (Sku fit)") optimum = &j["weighted_mean"]["Sku"]["optimum"];
+    ASSERT_NE(optimum, nullptr) << row[0];
+    for (std::size_t f = 0; f < factors.size(); ++f) EXPECT_PRINTED(row[3 + f], (*optimum)["values"][factors[f]].get<double>());
+    EXPECT_PRINTED(row[7], (*optimum)["predicted_additive"].get<double>());
+    if (!(*optimum)["predicted_regression"].is_null()) {
+      EXPECT_PRINTED(row[8], (*optimum)["predicted_regression"].get<double>());
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 7);
+
+  for (const std::string name : {"absLTD", "SCR", "Sq", "PD_tr", "Sa"}) {
+    SCOPED_TRACE(name);
+    const auto& res = j["responses"][name];
+    const std::string section = "## " + std::regex_replace(std::string(name), std::regex("_"), "\\_") + " ";
+    // Regression ANOVA: Source | DF | Seq SS | Contribution | Adj SS | Adj MS | F | P.
+    const auto anova = markdown_table(md, section, "### Regression ANOVA");
+    ASSERT_EQ(anova.size(), 1u + 1u + res["regression"]["terms"].size() + 2u);
+    for (const auto& row : anova) {
+      const auto& reg = res["regression"];
+      if (row[0] == "Source") continue;
+      if (row[0] == "Regression" || row[0] == "Error") {
+        const auto& part = reg[row[0] == "Regression" ? "regression" : "error"];
+        EXPECT_EQ(std::stoi(row[1]), part["dof"].get<int>());
+        EXPECT_PRINTED(row[2], part["ss"].get<double>());
+        EXPECT_PRINTED(row[3], part["contribution_pct"].get<double>());
+        EXPECT_PRINTED(row[5], part["ms"].get<double>());
+      } else if (row[0] == "Total") {
+        EXPECT_PRINTED(row[2], reg["total"]["ss"].get<double>());
+      } else {
+        EXPECT_EQ(std::stoi(row[1]), term(res, row[0], "dof"));
+        EXPECT_PRINTED(row[2], term(res, row[0], "seq_ss"));
+        EXPECT_PRINTED(row[3], term(res, row[0], "contribution_pct"));
+        EXPECT_PRINTED(row[4], term(res, row[0], "adj_ss"));
+        EXPECT_PRINTED(row[5], term(res, row[0], "adj_ms"));
+        EXPECT_PRINTED(row[6], term(res, row[0], "f"));
+        EXPECT_PRINTED(row[7], term(res, row[0], "p"));
+      }
+    }
+    // Response tables: Level | factors..., rows 1-3, Delta, Rank.
+    for (const auto& [heading, key] : {std::pair{"### Response table for means", "means"}, std::pair{"### Response table for S/N", "sn"}}) {
+      const auto table = markdown_table(md, section, heading);
+      ASSERT_EQ(table.size(), 6u) << heading;
+      for (std::size_t f = 0; f < factors.size(); ++f) {
+        ASSERT_EQ(table[0][1 + f], factors[f]);
+        const auto& t = res["taguchi"][key][factors[f]];
+        for (std::size_t level = 0; level < 3; ++level) EXPECT_PRINTED(table[1 + level][1 + f], t["values"][level].get<double>());
+        EXPECT_PRINTED(table[4][1 + f], t["delta"].get<double>());
+        EXPECT_EQ(std::stoi(table[5][1 + f]), t["rank"].get<int>()) << heading << " " << factors[f];
+      }
+    }
+    // Categorical ANOVA of means: Source | DF | SS | MS | F | P | Contribution.
+    const auto categorical = markdown_table(md, section, "### Analysis of variance for means");
+    int rows = 0;
+    for (const auto& source : res["taguchi"]["anova_means"]) {
+      for (const auto& row : categorical) {
+        if (row[0] != source["source"].get<std::string>()) continue;
+        ++rows;
+        EXPECT_EQ(std::stoi(row[1]), source["dof"].get<int>());
+        EXPECT_PRINTED(row[2], source["ss"].get<double>());
+        if (row[0] == "Total") continue;
+        EXPECT_PRINTED(row[3], source["ms"].get<double>());
+        if (row[0] != "Error") {
+          EXPECT_PRINTED(row[4], source["f"].get<double>());
+          EXPECT_PRINTED(row[5], source["p"].get<double>());
+        }
+        EXPECT_PRINTED(row[6], source["contribution_pct"].get<double>());
+      }
+    }
+    EXPECT_EQ(rows, static_cast<int>(res["taguchi"]["anova_means"].size()));
+    EXPECT_EQ(rows + 1, static_cast<int>(categorical.size()));
+  }
+}
+
 TEST_F(Analysis, ConfirmRunsTheEngineAtTheOptimum) {
   const fs::path out = dir_ / "run";
   ASSERT_EQ(doe("run " + std::string(PTDOE_SOURCE_DIR) + "/plans/compaction_janssen_l9.yaml -o " + out.string() + " -q").status, 0);
@@ -247,7 +476,44 @@ TEST_F(Analysis, ConfirmRunsTheEngineAtTheOptimum) {
   EXPECT_NE(c.output.find(fmt_number(expected)), std::string::npos) << c.output << " expected " << expected;
   const Result report = doe("report " + out.string() + " -o " + (dir_ / "report").string());
   ASSERT_EQ(report.status, 0) << report.output;
-  EXPECT_NE(read(dir_ / "report" / "report.md").find("## Confirmation runs"), std::string::npos);
+  // The report's confirmation table: the point, the engine's values against the closed forms
+  // (friction loss 1 - p_H / p0, side-wall pressure beta p0 exp(-2 mu beta H / D) at mid-height),
+  // the regression's prediction at that point from the analysis JSON's coefficients, and the
+  // deviation recomputed from those two; each to the digits printed.
+  const std::string json_path = (dir_ / "analysis.json").string();
+  ASSERT_EQ(doe("analyze " + out.string() + " --json " + json_path).status, 0);
+  const nlohmann::json j = nlohmann::json::parse(read(json_path));
+  const auto table = markdown_table(read(dir_ / "report" / "report.md"), "## Confirmation runs", "## Confirmation runs");
+  ASSERT_EQ(table.size(), 4u);
+  const std::vector<std::string> header = {"point", "wall_friction", "internal_friction", "height", "diameter", "response", "predicted", "simulated", "deviation"};
+  EXPECT_EQ(table[0], header);
+  const std::map<std::string, double> point = {{"wall_friction", 0.05}, {"internal_friction", 0.45}, {"height", 5.0}, {"diameter", 30.0}};
+  const std::map<std::string, double> closed_form = {
+      {"bottom_fraction", expected}, {"friction_loss_fraction", 1.0 - expected},
+      {"wall_pressure_mid", 38.7 * beta * std::exp(-2.0 * 0.05 * beta * 5.0 / 30.0)}};
+  std::set<std::string> seen;
+  for (std::size_t k = 1; k < table.size(); ++k) {
+    const auto& row = table[k];
+    SCOPED_TRACE(row[5]);
+    EXPECT_EQ(row[0], "optimum for bottom_fraction, optimum for friction_loss_fraction");
+    for (std::size_t f = 1; f <= 4; ++f) EXPECT_PRINTED(row[f], point.at(header[f]));
+    seen.insert(row[5]);
+    double predicted = 0.0;
+    for (const auto& [name, coefficient] : j["responses"][row[5]]["regression"]["coefficients"].items()) {
+      double x = 1.0;
+      if (name != "(Intercept)") {
+        std::stringstream factors(name);
+        for (std::string factor; std::getline(factors, factor, '*');) x *= point.at(factor);
+      }
+      predicted += coefficient.get<double>() * x;
+    }
+    EXPECT_PRINTED(row[6], predicted);
+    EXPECT_PRINTED(row[7], closed_form.at(row[5]));
+    EXPECT_PRINTED(row[8], 100.0 * (closed_form.at(row[5]) - predicted) / predicted);
+  }
+  EXPECT_EQ(seen.size(), 3u);
+  EXPECT_NEAR(j["responses"]["bottom_fraction"]["optimum"]["predicted_regression"].get<double>(),
+              std::stod(table[1][5] == "bottom_fraction" ? table[1][6] : table[2][6]), printed_tolerance(table[1][6]));
 }
 
 }  // namespace

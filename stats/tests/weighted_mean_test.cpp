@@ -1,3 +1,6 @@
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "ptdoe/stats/csv.hpp"
@@ -35,6 +38,35 @@ TEST(WeightedMean, ReproducesThePapersSskFit) {
   EXPECT_NEAR(fit.line.intercept, 0.9549, 5e-5);
   EXPECT_NEAR(fit.line.r2, 0.8869, 5e-5);
   EXPECT_EQ(fit.combinations, 171);  // compositions of 20 steps into 3 parts of at least 1
+}
+
+// Against Sku the same criteria give weights 0.60 / 0.05 / 0.35 (the paper prints 0.40 / 0.20 /
+// 0.40 with R^2 = 0.9499, which Table 6 does not reproduce): slope, intercept and R^2 from a grid
+// search and lm() in R (golden/make_taguchi_golden.R), to 1e-9.
+TEST(WeightedMean, SkuFitOfTable6MatchesR) {
+  const CsvTable t = read_csv(std::string(PTDOE_SHARED_DIR) + "/reference/spreading_l27_table6.csv");
+  std::vector<double> ltd, scr, sq, sku;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    ltd.push_back(std::abs(t.number(r, t.column("LTD"))));
+    scr.push_back(100.0 - t.number(r, t.column("SCR")));
+    sq.push_back(t.number(r, t.column("Sq")));
+    sku.push_back(t.number(r, t.column("Sku")));
+  }
+  const WeightedMeanFit fit = fit_weighted_mean({ltd, scr, sq}, sku, 0.05, 0.05);
+  ASSERT_EQ(fit.weights.size(), 3u);
+  EXPECT_NEAR(fit.weights[0], 0.60, 1e-12);
+  EXPECT_NEAR(fit.weights[1], 0.05, 1e-12);
+  EXPECT_NEAR(fit.weights[2], 0.35, 1e-12);
+  EXPECT_NEAR(fit.line.slope, -0.24135512723912464, 1e-9);
+  EXPECT_NEAR(fit.line.intercept, 1.4644739632142629, 1e-9);
+  EXPECT_NEAR(fit.line.r2, 0.93202584998402249, 1e-9);
+  // The weighted mean itself, trial 1: 0.60 n(|LTD|) + 0.05 n(100 - SCR) + 0.35 n(Sq), with
+  // n(v) = (v - min) / (max - min) over the 27 trials.
+  auto normalised = [](const std::vector<double>& v, std::size_t i) {
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    return (v[i] - *lo) / (*hi - *lo);
+  };
+  EXPECT_NEAR(fit.weighted_mean[0], 0.60 * normalised(ltd, 0) + 0.05 * normalised(scr, 0) + 0.35 * normalised(sq, 0), 1e-12);
 }
 
 }  // namespace

@@ -547,6 +547,108 @@ TEST(Engine, SjkrSlidingSphereFeelsTheHertzLoad) {
   EXPECT_NEAR(decel, mu * press / m, 0.01 * mu * press / m);
 }
 
+// JKR's zero-load state, from Johnson, Kendall and Roberts' relations with the work of adhesion w:
+// a0^3 = 9 pi w R*^2 / (2 E*) and delta = a^2 / R* - sqrt(2 pi w a / E*), which at a0 is
+// a0^2 / (3 R*). Written out here, not taken from the engine's kernels.
+double jkr_zero_load_approach(double r_star, double e_star, double work_of_adhesion) {
+  const double a0 = std::cbrt(9.0 * kPi * work_of_adhesion * r_star * r_star / (2.0 * e_star));
+  return a0 * a0 / r_star - std::sqrt(2.0 * kPi * work_of_adhesion * a0 / e_star);
+}
+
+double hand_effective_modulus(const Material& a, const Material& b) {
+  return 1.0 / ((1.0 - a.poisson_ratio * a.poisson_ratio) / a.youngs_modulus +
+                (1.0 - b.poisson_ratio * b.poisson_ratio) / b.youngs_modulus);
+}
+
+// Two JKR pairs without gravity snap together from first touch and, damped, come to rest at the
+// zero-load approach: an alumina pair (R* = r / 2, the pair's own Gamma) and a mixed pair of an
+// alumina and a smaller glass-like sphere (R* = r1 r2 / (r1 + r2), E* from both materials, the
+// mixed entry's Gamma; each material's own Gamma differs, so taking the wrong entry of the table,
+// the wrong radius or one material's modulus moves the rest state by 10 % or more). Tolerance
+// 1e-6 of the approach: the Newton solve's and the settling's residue.
+TEST(Engine, JkrPairsComeToRestAtTheZeroLoadApproach) {
+  const Material glass{2500.0, 6.0e7, 0.22};
+  const double r = 10e-6, r_glass = 6e-6;
+  const double gamma_alumina = 2e-3, gamma_mixed = 0.8e-3, gamma_glass = 4e-3;
+  EngineSettings settings;
+  settings.gravity = {};
+  settings.time_step = 0.1 * rayleigh_time(r_glass, glass);
+  settings.diagnostics_every = 0;
+  const Interaction alumina_pair{0.5, 0.34, 0.05, gamma_alumina}, mixed{0.5, 0.34, 0.05, gamma_mixed},
+      glass_pair{0.5, 0.34, 0.05, gamma_glass};
+  Engine engine({kAlumina, glass}, {{alumina_pair, mixed}, {mixed, glass_pair}}, settings);
+  engine.add_particle({0, 0, 0}, r, 0);
+  engine.add_particle({2 * r - 1e-12, 0, 0}, r, 0);  // touching: the contact attaches
+  engine.add_particle({0, 1e-4, 0}, r, 0);
+  engine.add_particle({r + r_glass - 1e-12, 1e-4, 0}, r_glass, 1);
+  engine.run(60000);
+  const auto& p = engine.particles();
+  const double same = jkr_zero_load_approach(r / 2, hand_effective_modulus(kAlumina, kAlumina), gamma_alumina);
+  const double both = jkr_zero_load_approach(r * r_glass / (r + r_glass), hand_effective_modulus(kAlumina, glass), gamma_mixed);
+  ASSERT_GT(same, 1e-9);
+  EXPECT_NEAR(2 * r - (p.x[1] - p.x[0]), same, 1e-6 * same);
+  EXPECT_NEAR(r + r_glass - (p.x[3] - p.x[2]), both, 1e-6 * both);
+  EXPECT_EQ(engine.diagnostics().contacts, 2u);
+}
+
+// Friction under JKR: the Coulomb limit takes the effective load |F_JKR + 2 F_po| (Thornton and
+// Yin), so a sphere held to a wall by adhesion alone (no gravity, resting at the zero-load approach,
+// F_JKR = 0) slides at mu 2 F_po / m = mu 3 pi r Gamma / m, 24 g here, where the Hertz part alone
+// would give nothing. Rolling friction off; the first half of the slide (it rolls once
+// v = omega r) within 1 %, as for the slides above.
+TEST(Engine, JkrSphereSlidesOnTheEffectiveLoad) {
+  const double r = 10e-6, gamma = 2e-4, mu = 0.34, v0 = 0.05;
+  const double m = mass_of(r), load = 2.0 * 1.5 * kPi * r * gamma;
+  const double rest = jkr_zero_load_approach(r, hand_effective_modulus(kAlumina, kSteel), gamma);
+  EngineSettings settings;
+  settings.gravity = {};
+  settings.time_step = 0.05 * rayleigh_time(r, kAlumina);
+  settings.diagnostics_every = 0;
+  const Interaction contact{0.5, mu, 0.0, gamma};
+  Engine engine({kAlumina, kSteel}, {{contact, contact}, {contact, contact}}, settings);
+  Wall floor = Wall::plane({0, 0, 0}, {0, 0, 1});
+  floor.material = 1;
+  engine.add_wall(floor);
+  engine.add_particle({0, 0, r - rest}, r, 0, {v0, 0, 0});
+  const double decel = mu * load / m;
+  ASSERT_GT(decel, 20.0 * 9.81);
+  const double slide_time = v0 / (3.5 * decel);
+  engine.run(static_cast<long>(0.5 * slide_time / settings.time_step));
+  EXPECT_NEAR((v0 - engine.particles().vx[0]) / engine.time(), decel, 0.01 * decel);
+  EXPECT_NEAR(r - engine.particles().z[0], rest, 0.01 * rest);  // still at rest normally
+}
+
+// Rolling friction between two particles: a JKR pair at rest (no gravity) spun in opposite senses
+// about the same axis, so that the surfaces roll on each other without slipping. The constant
+// rolling torque mu_r R* L (R* = r / 2, L = 2 F_po = 3 pi R* Gamma) spins each down at
+// mu_r R* L / I, I = 2/5 m r^2, and stops both at the same time. At half that time each spins at
+// half its start (within 1 %: the cap that stops the torque from reversing acts only in the last
+// step); the centres do not move (no tangential force without slip).
+TEST(Engine, CounterRotatingPairRollsToAStopAtTheRollingTorque) {
+  const double r = 10e-6, gamma = 2e-4, mu_r = 0.05, spin = 2000.0;
+  const double r_star = r / 2, load = 3.0 * kPi * r_star * gamma, inertia = 0.4 * mass_of(r) * r * r;
+  const double rate = mu_r * r_star * load / inertia, stop = spin / rate;
+  const double rest = jkr_zero_load_approach(r_star, hand_effective_modulus(kAlumina, kAlumina), gamma);
+  EngineSettings settings;
+  settings.gravity = {};
+  settings.time_step = 0.1 * rayleigh_time(r, kAlumina);
+  settings.diagnostics_every = 0;
+  ASSERT_GT(stop, 1000.0 * settings.time_step);
+  const Interaction contact{0.5, 0.34, mu_r, gamma};
+  Engine engine({kAlumina}, {{contact}}, settings);
+  engine.add_particle({0, 0, 0}, r, 0, {}, {0, 0, spin});
+  engine.add_particle({2 * r - rest, 0, 0}, r, 0, {}, {0, 0, -spin});
+  engine.run(std::lround(0.5 * stop / settings.time_step));
+  const auto& p = engine.particles();
+  const double expected = spin - rate * engine.time();
+  EXPECT_NEAR(p.wz[0], expected, 0.01 * expected);
+  EXPECT_NEAR(p.wz[1], -expected, 0.01 * expected);
+  engine.run(std::lround(0.6 * stop / settings.time_step));
+  EXPECT_NEAR(p.wz[0], 0.0, 1e-3 * spin);
+  EXPECT_NEAR(p.wz[1], 0.0, 1e-3 * spin);
+  for (std::size_t i = 0; i < 2; ++i) EXPECT_LT(std::hypot(p.vx[i], p.vy[i], p.vz[i]), 1e-3 * spin * r) << i;
+}
+
 TEST(Engine, ParticlesLeavingTheDomainAreRemoved) {
   EngineSettings settings;
   settings.remove_outside = true;
