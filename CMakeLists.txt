@@ -68,12 +68,13 @@ if(PTDOE_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
-# ptdoe_add_test(NAME SOURCES... LIBS ...): one GoogleTest executable, each TEST registered with CTest.
+# ptdoe_add_test(NAME SOURCES... LIBS ... [LABELS ...]): one GoogleTest executable, each TEST registered
+# with CTest (with the labels given: `ctest -L physics` runs those, `-LE physics` leaves them out).
 function(ptdoe_add_test name)
   if(NOT PTDOE_BUILD_TESTS)
     return()
   endif()
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
@@ -81,7 +82,11 @@ function(ptdoe_add_test name)
     PTDOE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PTDOE_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
     PTDOE_DOE_EXE="$<TARGET_FILE:doe>")
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  if(T_LABELS)
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+  else()
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 add_subdirectory(stats)

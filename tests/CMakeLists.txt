@@ -11,6 +11,11 @@ ptdoe_add_test(dem_cli_tests SOURCES dem_cli_test.cpp LIBS nlohmann_json::nlohma
 if(TARGET dem_cli_tests)
   add_dependencies(dem_cli_tests doe)
 endif()
+# The repose heap at the calibrated Gamma (minutes): label `physics`, outside the default suite.
+ptdoe_add_test(dem_physics_tests SOURCES dem_physics_test.cpp LIBS nlohmann_json::nlohmann_json LABELS physics)
+if(TARGET dem_physics_tests)
+  add_dependencies(dem_physics_tests doe)
+endif()
 ptdoe_add_test(hostile_input_tests SOURCES hostile_input_test.cpp LIBS nlohmann_json::nlohmann_json)
 if(TARGET hostile_input_tests)
   add_dependencies(hostile_input_tests doe)

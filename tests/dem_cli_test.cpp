@@ -80,7 +80,13 @@ TEST(DemScenes, SmallPouredBedPacksWithoutLosses) {
   EXPECT_LT(phi, 0.66);
   EXPECT_EQ(j["diagnostics"]["particles"].get<double>(), 200);
   EXPECT_LT(j["diagnostics"]["max_overlap_ratio"].get<double>(), 0.05);
-  EXPECT_GT(j["diagnostics"]["particle_steps_per_s"].get<double>(), 0.0);
+  // The speed figure is what the run did over the time it took: particles x steps / wall time,
+  // the steps covering the 4 ms asked for to one step.
+  const auto& d = j["diagnostics"];
+  EXPECT_NEAR(d["steps"].get<double>() * d["time_step"].get<double>(), 4e-3, d["time_step"].get<double>());
+  EXPECT_NEAR(d["particle_steps_per_s"].get<double>(),
+              d["particles"].get<double>() * d["steps"].get<double>() / d["wall_time_s"].get<double>(),
+              1e-9 * d["particle_steps_per_s"].get<double>());
 }
 
 // dem.drum end to end on a bed glued solid (Gamma 50 mJ/m2, friction 1, rolling friction 0.5):

@@ -7,6 +7,8 @@ target_link_libraries(ptdoe_dem_spreading PUBLIC ptdoe::sim ptdoe::dem PRIVATE f
 
 ptdoe_add_test(surface_metrics_tests SOURCES tests/surface_metrics_test.cpp LIBS ptdoe::dem_spreading)
 ptdoe_add_test(spreading_tests SOURCES tests/spreading_test.cpp LIBS ptdoe::dem_spreading ptdoe::dem yaml-cpp)
+# Whole trials on several heaps (minutes): label `physics`, outside the default suite.
+ptdoe_add_test(spreading_physics_tests SOURCES tests/spreading_physics_test.cpp LIBS ptdoe::dem_spreading yaml-cpp LABELS physics)
 
 # Benchmark (not a test): run time against error over the fidelity presets, and the two heap builds.
 add_executable(spreading_bench bench/spreading_bench.cpp)
