@@ -1,5 +1,5 @@
 // spreading_bench [OUT_DIR] [--presets quick,standard,fine] [--seeds N] [--geometry strip|paper] [--heaps N]
-//                 [--ablations N]
+//                 [--ablations N] [--skips freeze,spill,drag]
 //
 // Run time against error for dem.spreading (DESIGN section 10, the paper's Table 7 as the model):
 // the paper's trial 9 (0.01 m/s, 2000 Hz, 5 um, 5 deg) at every fidelity preset over several heap
@@ -11,9 +11,12 @@
 // `--geometry paper` runs each preset as it is (hours a trial for standard and fine).
 // `--ablations N` adds, for each skip switch (resting far particles, removing the spill, leaving
 // out air drag), the quick preset with and without it on the same N heaps: the paired difference
-// of every response with its standard error and what the skip saves in wall time. The suite only
-// checks that each switch does what it says; whether its error is worth its saving is decided here.
+// of every response with its standard error and what the skip saves in the blade's wall time (the
+// heap's build left out: heaps the two runs share are built by whichever comes first). `--skips`
+// picks some of the three. The suite only checks that each switch does what it says; whether its
+// error is worth its saving is decided here.
 // Writes OUT_DIR/report.md, report.html and the plot; two runs at a time (one per core).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -49,6 +52,7 @@ double shown(const std::string& name, double si) {
 struct Run {
   std::map<std::string, double> responses;  // plan units
   double wall_s = 0.0;
+  double heap_s = 0.0;  // the heap's build inside wall_s (0 when it was reused)
   double time_step = 0.0;
   double particles = 0.0;
   std::string error;
@@ -89,6 +93,7 @@ Run run_one(const std::string& preset, const std::string& geometry, const std::s
     run.responses["absLTD"] = std::abs(run.responses["LTD"]);
     run.time_step = out.diagnostics.at("time_step");
     run.particles = out.diagnostics.at("particles_in_heap");
+    run.heap_s = out.diagnostics.at("heap_wall_time_s");
   } catch (const std::exception& error) {
     run.error = error.what();
   }
@@ -147,6 +152,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> presets = {"quick", "standard", "fine"};
   std::string geometry = "strip";
   int seeds = 2, heaps = 3, ablations = 0;
+  std::vector<std::string> skips = {"freeze", "spill", "drag"};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--presets" && i + 1 < argc) presets = split(argv[++i]);
@@ -154,10 +160,11 @@ int main(int argc, char** argv) {
     else if (a == "--heaps" && i + 1 < argc) heaps = std::max(0, std::atoi(argv[++i]));
     else if (a == "--geometry" && i + 1 < argc) geometry = argv[++i];
     else if (a == "--ablations" && i + 1 < argc) ablations = std::max(0, std::atoi(argv[++i]));
+    else if (a == "--skips" && i + 1 < argc) skips = split(argv[++i]);
     else if (a[0] != '-') dir = a;
     else {
       std::cerr << "usage: spreading_bench [OUT_DIR] [--presets quick,standard,fine] [--seeds N] [--geometry strip|paper] [--heaps N] "
-                   "[--ablations N]\n";
+                   "[--ablations N] [--skips freeze,spill,drag]\n";
       return 1;
     }
   }
@@ -262,21 +269,24 @@ int main(int argc, char** argv) {
   if (ablations > 0) {
     // Each skip against its reference on the same heaps (heap seeds 301..): paired differences.
     struct Ablation {
+      const char* id;
       const char* name;
       const char* with;
       const char* without;
     };
     const Ablation list[] = {
-        {"resting far particles (200 um)", "skip: {freeze: true}\n", "skip: {freeze: false}\n"},
-        {"removing the spill", "skip: {remove_spilled: true}\n", "skip: {remove_spilled: false}\n"},
-        {"leaving out air drag", "air_drag: false\n", "air_drag: true\n"},
+        {"freeze", "resting far particles (200 um)", "skip: {freeze: true}\n", "skip: {freeze: false}\n"},
+        {"spill", "removing the spill", "skip: {remove_spilled: true}\n", "skip: {remove_spilled: false}\n"},
+        {"drag", "leaving out air drag", "air_drag: false\n", "air_drag: true\n"},
     };
     doc.heading(2, "Skips: the error each one makes against what it saves");
     doc.paragraph(fmt::format("The quick preset with and without each skip on the same {} heaps: mean paired difference (with - "
-                              "without) and its standard error, and the ratio of wall times (with / without).",
+                              "without) and its standard error, and the ratio of the blade's wall times (with / without; the "
+                              "heap's build left out).",
                               ablations));
     std::vector<std::vector<std::string>> ablation_rows;
     for (const Ablation& a : list) {
+      if (std::find(skips.begin(), skips.end(), a.id) == skips.end()) continue;
       const std::vector<Run> pair_runs = run_all({{"quick", a.with}, {"quick", a.without}}, "strip", 301, ablations);
       std::vector<std::string> row = {a.name};
       double with_wall = 0.0, without_wall = 0.0;
@@ -296,8 +306,8 @@ int main(int argc, char** argv) {
         const Run& off = pair_runs[static_cast<std::size_t>(ablations + s)];
         if (!on.error.empty()) errors.push_back(std::string(a.name) + " on: " + on.error);
         if (!off.error.empty()) errors.push_back(std::string(a.name) + " off: " + off.error);
-        with_wall += on.wall_s;
-        without_wall += off.wall_s;
+        with_wall += on.wall_s - on.heap_s;
+        without_wall += off.wall_s - off.heap_s;
       }
       row.push_back(g(with_wall / without_wall, 3));
       std::cout << "skip " << a.name << ":";
@@ -307,7 +317,7 @@ int main(int argc, char** argv) {
     }
     std::vector<std::string> ablation_header = {"skip"};
     for (const auto& n : shown_names) ablation_header.push_back(n + " difference (se)");
-    ablation_header.push_back("wall time ratio");
+    ablation_header.push_back("blade wall time ratio");
     doc.table(ablation_header, ablation_rows);
   }
   if (!errors.empty()) {
