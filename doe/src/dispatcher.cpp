@@ -60,7 +60,7 @@ TrialRecord run_trial(const Plan& plan, const Trial& trial, const std::atomic<bo
   const auto start = Clock::now();
   try {
     auto simulator = plan.engine->make();
-    sim::TrialContext context{trial.number, trial.seed, &cancel};
+    sim::TrialContext context{trial.number, trial.seed, &cancel, sim::replicate_seed(plan.seed, trial.replicate)};
     sim::TrialOutcome outcome = simulator->run(plan.parameters_for(trial), context);
     std::string problem;
     for (const auto& response : plan.responses) {

@@ -63,4 +63,9 @@ std::uint64_t trial_seed(std::uint64_t plan_seed, int trial) {
   return splitmix64(splitmix64(plan_seed) ^ static_cast<std::uint64_t>(trial));
 }
 
+std::uint64_t replicate_seed(std::uint64_t plan_seed, int replicate) {
+  const std::uint64_t s = splitmix64(splitmix64(plan_seed ^ 0x5245504c49434154ULL) ^ static_cast<std::uint64_t>(replicate));
+  return s != 0 ? s : 1;
+}
+
 }  // namespace ptdoe::sim

@@ -96,6 +96,11 @@ Wall blade_wall(const Geometry& g, double flat, double relief, double amplitude)
 
 }  // namespace
 
+std::uint64_t heap_seed(long setting, const sim::TrialContext& context) {
+  if (setting > 0) return static_cast<std::uint64_t>(setting);
+  return setting == 0 ? context.common_seed() : context.seed;
+}
+
 Wall trial_blade(const sim::ParameterSet& p, double start) {
   Wall blade = blade_wall(geometry_of(p), p.number("blade.flat"), p.number("theta_rel"), p.number("A_vib"));
   blade.motion().velocity = {p.number("u_tr"), 0.0, 0.0};
@@ -295,7 +300,7 @@ class SpreadingScene final : public sim::Simulator {
   sim::TrialOutcome run(const sim::ParameterSet& p, const sim::TrialContext& context) override {
     const auto start = std::chrono::steady_clock::now();
     const Geometry g = geometry_of(p);
-    const std::uint64_t heap_seed = p.integer("heap.seed") > 0 ? static_cast<std::uint64_t>(p.integer("heap.seed")) : context.seed;
+    const std::uint64_t heap_seed = dem_spreading::heap_seed(p.integer("heap.seed"), context);
     bool reused = false;
     std::shared_ptr<const Heap> heap;
     if (p.flag("heap.share")) {
@@ -498,7 +503,10 @@ sim::EngineInfo engine_info() {
           sim::quantity_field("rest_speed", Dimension::Velocity, "mm/s", "the heap is settled when 99 % of the particles are slower").above(0.0).def(5e-3),
           sim::quantity_field("min_settle_time", Dimension::Time, "ms", "settle at least this long").at_least(0.0).def(1e-3),
           sim::quantity_field("settle_time", Dimension::Time, "ms", "settle at most this long").above(0.0).def(40e-3),
-          sim::integer_field("seed", "random seed of the powder (0: the trial's seed, a new heap per trial)").at_least(0).def(1.0),
+          sim::integer_field("seed", "random seed of the powder: 0 the run's (from the plan's seed; the trials of a replicate share one heap, "
+                                     "replicates spread independent ones), -1 a new heap every trial, N > 0 this heap in every run")
+              .at_least(-1)
+              .def(0.0),
           sim::boolean_field("share", "build a heap once and copy it for every trial that shares powder, seed and geometry").def(1.0),
       }, "how the heap in front of the blade is made"),
       dem::material_fields("material", 3820.0, 1e7, 0.3, "particle material (alumina at the paper's reduced G; E = 2 G (1 + nu))"),

@@ -1,6 +1,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <set>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -84,10 +85,11 @@ sim::ParameterSet tiny_scene(const sim::EngineInfo& info, const std::string& ext
   return p;
 }
 
-sim::TrialOutcome run_scene(const sim::ParameterSet& p, std::uint64_t seed) {
+sim::TrialOutcome run_scene(const sim::ParameterSet& p, std::uint64_t seed, std::uint64_t shared_seed = 0) {
   const sim::EngineInfo info = engine_info();
   sim::TrialContext context;
   context.seed = seed;
+  context.shared_seed = shared_seed;
   return info.make()->run(p, context);
 }
 
@@ -206,18 +208,42 @@ TEST(SpreadingScene, SpreadsALayerUnderTheGap) {
   EXPECT_EQ(out.artifacts[0].name, "height_map");
 }
 
-// A shared heap is a copy of the one the trial would build itself: the same bits either way.
+// A shared heap is a copy of the one the trial would build itself: the same bits either way. By
+// default the heap follows the seed the trials of a replicate share (the plan's), not the trial's.
 TEST(SpreadingScene, SharedHeapGivesTheSameTrialAsItsOwn) {
   const sim::EngineInfo info = engine_info();
-  const sim::ParameterSet shared = tiny_scene(info, "heap: {seed: 7}\n");
-  const sim::ParameterSet own = tiny_scene(info, "heap: {seed: 7, share: false}\n");
-  const sim::TrialOutcome first = run_scene(shared, 1);
-  const sim::TrialOutcome second = run_scene(shared, 2);  // the trial seed does not enter: the heap's does
-  const sim::TrialOutcome alone = run_scene(own, 3);
+  const sim::ParameterSet shared = tiny_scene(info);
+  const sim::ParameterSet own = tiny_scene(info, "heap: {share: false}\n");
+  const sim::TrialOutcome first = run_scene(shared, 1, 7);
+  const sim::TrialOutcome second = run_scene(shared, 2, 7);  // the trial seed does not enter: the replicate's does
+  const sim::TrialOutcome alone = run_scene(own, 3, 7);
   EXPECT_EQ(second.diagnostics.at("heap_reused"), 1.0);
   for (const auto& [name, value] : first.responses) {
     EXPECT_EQ(value, second.responses.at(name)) << name;
     EXPECT_EQ(value, alone.responses.at(name)) << name;
+  }
+}
+
+// Which seed builds the heap: a fixed one, the replicate's (the default), or the trial's own.
+TEST(SpreadingScene, HeapSeedFollowsTheReplicateUnlessFixed) {
+  sim::TrialContext in_plan;
+  in_plan.seed = 11;
+  in_plan.shared_seed = 29;
+  EXPECT_EQ(heap_seed(0, in_plan), 29u);
+  EXPECT_EQ(heap_seed(-1, in_plan), 11u);
+  EXPECT_EQ(heap_seed(5, in_plan), 5u);
+  sim::TrialContext alone;  // doe sim, a test: no replicate, the scene's seed
+  alone.seed = 3;
+  EXPECT_EQ(heap_seed(0, alone), 3u);
+  // The plan's seeds: every replicate its own, none a trial's, none 0.
+  std::set<std::uint64_t> seen;
+  for (std::uint64_t plan = 1; plan <= 50; ++plan) {
+    for (int replicate = 1; replicate <= 20; ++replicate) {
+      const std::uint64_t s = sim::replicate_seed(plan, replicate);
+      EXPECT_NE(s, 0u);
+      EXPECT_TRUE(seen.insert(s).second) << plan << " " << replicate;
+      for (int trial = 1; trial <= 81; ++trial) EXPECT_NE(s, sim::trial_seed(plan, trial));
+    }
   }
 }
 

@@ -39,6 +39,11 @@ struct TrialContext {
   int trial = 0;            // 1-based trial number within the plan
   std::uint64_t seed = 0;   // deterministic per trial, independent of scheduling
   const std::atomic<bool>* cancel = nullptr;
+  // Shared by every trial of one replicate of a plan, so that what the trials should have in common
+  // (the spreading scene's heap: common random numbers) follows the plan's seed and differs between
+  // replicates. 0 outside a plan: engines then take `seed`.
+  std::uint64_t shared_seed = 0;
+  std::uint64_t common_seed() const { return shared_seed != 0 ? shared_seed : seed; }
   bool cancelled() const { return cancel != nullptr && cancel->load(std::memory_order_relaxed); }
   void throw_if_cancelled() const {
     if (cancelled()) throw Cancelled();
@@ -100,5 +105,8 @@ YAML::Node with_preset(const EngineInfo& engine, const YAML::Node& scene, const 
 // The per-trial seed: a SplitMix64 mix of the plan seed and the trial number, so that a trial's
 // random stream depends on nothing but these two (not on the thread that runs it).
 std::uint64_t trial_seed(std::uint64_t plan_seed, int trial);
+// The seed the trials of one replicate (1-based) share: another SplitMix64 stream of the plan seed,
+// never equal to a trial's for the same plan (different mixing constant), and never 0.
+std::uint64_t replicate_seed(std::uint64_t plan_seed, int replicate);
 
 }  // namespace ptdoe::sim
