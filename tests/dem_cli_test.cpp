@@ -110,26 +110,6 @@ TEST(DemScenes, GluedBedTurnsWithTheDrum) {
   EXPECT_LT(j["diagnostics"]["time_step_rayleigh_fraction"].get<double>(), 0.29);
 }
 
-// dem.drum on cohesionless spheres (20 um, friction 0.34, rolling friction 0.05) turned at 30 rpm
-// for 54 degrees: the surface steepens, fails and avalanches again and again. Asserted: at least
-// two avalanches, each falling more than the 2 degree threshold (avalanche angle above the rest
-// angle), at an angle in the range frictional spheres show in drums (20-40 degrees; this run
-// gives 29.5 against a rest angle of 26.9), and a Froude number that keeps it quasi-static.
-TEST(DemScenes, DrumAvalanchesOfFrictionalSpheres) {
-  const nlohmann::json j = run_scene(
-      "simulator: dem.drum\nseed: 2\nscene:\n  drum: {radius: 0.25 mm, width: 0.05 mm, sides: 48}\n  fill: 0.2\n"
-      "  particles: {d10: 18 um, d50: 20 um, d90: 22 um, d_min: 15 um, d_max: 25 um}\n  material: {shear_modulus: 1 MPa}\n"
-      "  rotation: {speed: 30 rpm, revolutions: 0.15}\n",
-      "ptdoe_avalanching_drum");
-  const double avalanche = j["responses"]["avalanche_angle"].get<double>() * 180.0 / M_PI;
-  const double rest = j["responses"]["rest_angle"].get<double>() * 180.0 / M_PI;
-  EXPECT_GE(j["diagnostics"]["avalanches"].get<double>(), 2.0);
-  EXPECT_GT(avalanche, rest + 2.0);
-  EXPECT_GT(avalanche, 20.0);
-  EXPECT_LT(avalanche, 40.0);
-  EXPECT_LT(j["diagnostics"]["froude_number"].get<double>(), 1e-3);
-}
-
 // dem.repose on a column glued solid (Gamma 50 mJ/m2): when the ring is lifted away the column
 // stands by itself, and the scene says so (90 deg, the column's flank) instead of fitting a slope
 // to its flat top.

@@ -1,6 +1,6 @@
-// The repose heap end to end at the calibrated work of adhesion, through `doe sim`: minutes on one
-// core, so this file carries the CTest label `physics` and stays out of the default suite (README,
-// Testing).
+// Whole DEM scenes through `doe sim` that take minutes on one core: the repose heap at the
+// calibrated work of adhesion and the drum's avalanches. This file carries the CTest label
+// `physics` and stays out of the default suite (README, Testing).
 
 #include <sys/wait.h>
 
@@ -11,6 +11,7 @@
 #include <iostream>
 #include <numbers>
 #include <sstream>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -19,6 +20,24 @@
 
 namespace {
 namespace fs = std::filesystem;
+
+nlohmann::json run_scene(const std::string& text, const std::string& name) {
+  const ptdoe::testing::TempDir temp("ptdoe_scene");
+  const fs::path scene = temp / (name + ".yaml");
+  const fs::path json = temp / (name + ".json");
+  std::ofstream(scene) << text;
+  FILE* pipe = popen((std::string(PTDOE_DOE_EXE) + " sim " + scene.string() + " --json " + json.string() + " 2>&1").c_str(), "r");
+  std::string output;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
+  const int status = pclose(pipe);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
+  std::ifstream in(json);
+  std::stringstream body;
+  body << in.rdbuf();
+  return nlohmann::json::parse(body.str());
+}
+
 
 // The heap the spreading scene's Gamma was calibrated on (scenes/repose_large.yaml: 0.4 mm ring,
 // about 8 950 particles, G = 1 MPa, Gamma 0.2 mJ/m2 between particles and 0.05 against steel)
@@ -49,6 +68,26 @@ TEST(DemPhysics, ReposeHeapAtTheCalibratedGammaGivesTheMeasuredAngle) {
   EXPECT_NEAR(angle, 25.8, 5.0);
   EXPECT_GT(j["responses"]["heap_radius"].get<double>(), 1.05 * 0.4e-3);
   EXPECT_GT(j["responses"]["fit_r2"].get<double>(), 0.5);
+}
+
+// dem.drum on cohesionless spheres (20 um, friction 0.34, rolling friction 0.05) turned at 30 rpm
+// for 54 degrees: the surface steepens, fails and avalanches again and again. Asserted: at least
+// two avalanches, each falling more than the 2 degree threshold (avalanche angle above the rest
+// angle), at an angle in the range frictional spheres show in drums (20-40 degrees; this run
+// gives 29.5 against a rest angle of 26.9), and a Froude number that keeps it quasi-static.
+TEST(DemPhysics, DrumAvalanchesOfFrictionalSpheres) {
+  const nlohmann::json j = run_scene(
+      "simulator: dem.drum\nseed: 2\nscene:\n  drum: {radius: 0.25 mm, width: 0.05 mm, sides: 48}\n  fill: 0.2\n"
+      "  particles: {d10: 18 um, d50: 20 um, d90: 22 um, d_min: 15 um, d_max: 25 um}\n  material: {shear_modulus: 1 MPa}\n"
+      "  rotation: {speed: 30 rpm, revolutions: 0.15}\n",
+      "ptdoe_avalanching_drum");
+  const double avalanche = j["responses"]["avalanche_angle"].get<double>() * 180.0 / M_PI;
+  const double rest = j["responses"]["rest_angle"].get<double>() * 180.0 / M_PI;
+  EXPECT_GE(j["diagnostics"]["avalanches"].get<double>(), 2.0);
+  EXPECT_GT(avalanche, rest + 2.0);
+  EXPECT_GT(avalanche, 20.0);
+  EXPECT_LT(avalanche, 40.0);
+  EXPECT_LT(j["diagnostics"]["froude_number"].get<double>(), 1e-3);
 }
 
 }  // namespace

@@ -525,8 +525,9 @@ sim::EngineInfo engine_info() {
       sim::object_field("skip", {
           sim::boolean_field("freeze",
                              "rest settled particles far from the blade (not integrated, no pair of two resting ones evaluated); a moving "
-                             "particle that touches one, or one pressed into it, wakes it")
-              .def(1.0),
+                             "particle that touches one, or one pressed into it, wakes it. Off: on the quick strip it saved nothing and moved "
+                             "SCR by a point (README)")
+              .def(0.0),
           sim::quantity_field("freeze_distance", Dimension::Length, "um", "distance along x from the blade beyond which particles may rest").above(0.0).def(200e-6),
           sim::quantity_field("freeze_speed", Dimension::Velocity, "mm/s", "particles slower than this may rest").above(0.0).def(1e-3),
           sim::quantity_field("check_interval", Dimension::Time, "ms", "how often resting particles are chosen").above(0.0).def(0.1e-3),

@@ -62,7 +62,8 @@ TEST(SpreadingPhysics, FasterBladeLeavesAThinnerLayerThatCoversLess) {
     thinner.push_back(1e6 * (ltd_fast - ltd_slow));
     less_cover.push_back(100.0 * (slow.responses.at("SCR") - fast.responses.at("SCR")));
     std::cout << "heap " << heap << ": |LTD| " << 1e6 * ltd_slow << " -> " << 1e6 * ltd_fast << " um, SCR "
-              << 100.0 * slow.responses.at("SCR") << " -> " << 100.0 * fast.responses.at("SCR") << " %\n";
+              << 100.0 * slow.responses.at("SCR") << " -> " << 100.0 * fast.responses.at("SCR") << " %, Sq "
+              << 1e6 * slow.responses.at("Sq") << " -> " << 1e6 * fast.responses.at("Sq") << " um\n";
   }
   const Paired ltd = paired(thinner), scr = paired(less_cover);
   std::cout << "|LTD| fast - slow: " << ltd.mean << " +- " << ltd.standard_error << " um; SCR slow - fast: " << scr.mean
