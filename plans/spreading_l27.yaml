@@ -2,8 +2,8 @@
 # 1, 2, 5 and 9 of L27(3^13), keeping the interactions of the blade speed with the other three
 # factors free. The scene is the paper's (fidelity standard: hours a trial); `doe run ... --fidelity
 # quick` runs the whole plan on a small periodic strip in minutes (the README's main job). Every
-# trial spreads a copy of the same settled heap (heap.seed), so the factors' effects are not
-# mixed with heap-to-heap scatter.
+# trial spreads a copy of the same settled heap, drawn from the plan's seed (another seed, another
+# heap; each replicate its own), so the factors' effects are not mixed with heap-to-heap scatter.
 name: spreading_l27
 description: Doctor-blade spreading of alumina powder, paper's L27 design
 simulator: dem.spreading

@@ -105,8 +105,9 @@ YAML::Node with_preset(const EngineInfo& engine, const YAML::Node& scene, const 
 // The per-trial seed: a SplitMix64 mix of the plan seed and the trial number, so that a trial's
 // random stream depends on nothing but these two (not on the thread that runs it).
 std::uint64_t trial_seed(std::uint64_t plan_seed, int trial);
-// The seed the trials of one replicate (1-based) share: another SplitMix64 stream of the plan seed,
-// never equal to a trial's for the same plan (different mixing constant), and never 0.
+// The seed the trials of one replicate (1-based) share: another SplitMix64 stream of the plan seed
+// (a different mixing constant from the trials', so it does not repeat one of theirs: a test checks
+// thousands), never 0.
 std::uint64_t replicate_seed(std::uint64_t plan_seed, int replicate);
 
 }  // namespace ptdoe::sim
