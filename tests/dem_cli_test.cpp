@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "doe_sim.hpp"
 #include "temp_dir.hpp"
 #include <nlohmann/json.hpp>
 
@@ -32,20 +33,7 @@ Result doe(const std::string& arguments) {
   return result;
 }
 
-nlohmann::json run_scene(const std::string& text, const std::string& name) {
-  const ptdoe::testing::TempDir temp("ptdoe_scene");
-  const fs::path scene = temp / (name + ".yaml");
-  const fs::path json = temp / (name + ".json");
-  std::ofstream(scene) << text;
-  const Result r = doe("sim " + scene.string() + " --json " + json.string());
-  EXPECT_EQ(r.status, 0) << r.output;
-  std::ifstream in(json);
-  std::stringstream body;
-  body << in.rdbuf();
-  fs::remove(scene);
-  fs::remove(json);
-  return nlohmann::json::parse(body.str());
-}
+using ptdoe::testing::run_scene;
 
 std::string measured_scene(const std::string& file) {
   return "simulator: dem.bed\nscene:\n  box: {x: 1 mm, y: 1 mm, z: 1.2 mm, periodic_y: true}\n  particles: {from_file: " +
@@ -58,7 +46,7 @@ std::string measured_scene(const std::string& file) {
 // 2.6-2.7 contacts per particle. Measured by this code on LIGGGHTS's bed, after one step: the
 // fraction within 0.002 (the third printed digit) and the contacts (walls included) in that range.
 TEST(DemScenes, BedMeasuresAgreeWithLiggghtsOnItsOwnBed) {
-  const nlohmann::json j = run_scene(measured_scene("bed_coh.txt"), "ptdoe_bed_coh");
+  const nlohmann::json j = run_scene(measured_scene("bed_coh.txt"));
   EXPECT_NEAR(j["responses"]["packing_fraction"].get<double>(), 0.615, 0.002);
   EXPECT_GE(j["responses"]["coordination_with_walls"].get<double>(), 2.6);
   EXPECT_LE(j["responses"]["coordination_with_walls"].get<double>(), 2.7);
@@ -73,8 +61,7 @@ TEST(DemScenes, SmallPouredBedPacksWithoutLosses) {
   const nlohmann::json j = run_scene(
       "simulator: dem.bed\nseed: 3\nscene:\n  box: {x: 0.25 mm, y: 0.25 mm, z: 0.4 mm}\n  particles: {count: 200}\n"
       "  insertion: {z_low: 0.02 mm, z_high: 0.4 mm, velocity_z: -0.3 m/s}\n  duration: 4 ms\n"
-      "  measure: {z_low: 0.02 mm, z_high: 0.05 mm}\n",
-      "ptdoe_small_bed");
+      "  measure: {z_low: 0.02 mm, z_high: 0.05 mm}\n");
   const double phi = j["responses"]["packing_fraction"].get<double>();
   EXPECT_GT(phi, 0.50);
   EXPECT_LT(phi, 0.66);
@@ -100,8 +87,7 @@ TEST(DemScenes, GluedBedTurnsWithTheDrum) {
       "  particles: {d10: 18 um, d50: 20 um, d90: 22 um, d_min: 15 um, d_max: 25 um}\n  material: {shear_modulus: 1 MPa}\n"
       "  contact: {friction: 1.0, rolling_friction: 0.5, work_of_adhesion: 0.05 J/m2}\n"
       "  wall_contact: {friction: 1.0, rolling_friction: 0.5, work_of_adhesion: 0.05 J/m2}\n"
-      "  rotation: {speed: 200 rpm, revolutions: 0.05556}\n  measure: {require_avalanche: false}\n",
-      "ptdoe_glued_drum");
+      "  rotation: {speed: 200 rpm, revolutions: 0.05556}\n  measure: {require_avalanche: false}\n");
   const double turned = (j["responses"]["avalanche_angle"].get<double>() - j["diagnostics"]["initial_angle"].get<double>()) * 180.0 / M_PI;
   EXPECT_NEAR(turned, 20.0, 3.0);
   EXPECT_EQ(j["diagnostics"]["avalanches"].get<double>(), 0.0);
@@ -117,8 +103,7 @@ TEST(DemScenes, ReposeOfAColumnThatStands) {
   const nlohmann::json j = run_scene(
       "simulator: dem.repose\nseed: 1\nscene:\n  cylinder: {radius: 0.1 mm, height: 0.6 mm}\n"
       "  particles: {count: 300, d10: 18 um, d50: 20 um, d90: 22 um, d_min: 15 um, d_max: 25 um}\n  material: {shear_modulus: 1 MPa}\n"
-      "  contact: {work_of_adhesion: 0.05 J/m2}\n  wall_contact: {work_of_adhesion: 0.001 J/m2}\n",
-      "ptdoe_standing_column");
+      "  contact: {work_of_adhesion: 0.05 J/m2}\n  wall_contact: {work_of_adhesion: 0.001 J/m2}\n");
   EXPECT_NEAR(j["responses"]["repose_angle"].get<double>(), M_PI / 2, 1e-12);
   EXPECT_LT(j["responses"]["heap_radius"].get<double>(), 1.05e-4);
 }

@@ -2,42 +2,20 @@
 // calibrated work of adhesion and the drum's avalanches. This file carries the CTest label
 // `physics` and stays out of the default suite (README, Testing).
 
-#include <sys/wait.h>
-
-#include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <numbers>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "temp_dir.hpp"
+#include "doe_sim.hpp"
 #include <nlohmann/json.hpp>
 
 namespace {
 namespace fs = std::filesystem;
-
-nlohmann::json run_scene(const std::string& text, const std::string& name) {
-  const ptdoe::testing::TempDir temp("ptdoe_scene");
-  const fs::path scene = temp / (name + ".yaml");
-  const fs::path json = temp / (name + ".json");
-  std::ofstream(scene) << text;
-  FILE* pipe = popen((std::string(PTDOE_DOE_EXE) + " sim " + scene.string() + " --json " + json.string() + " 2>&1").c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
-  const int status = pclose(pipe);
-  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
-  std::ifstream in(json);
-  std::stringstream body;
-  body << in.rdbuf();
-  return nlohmann::json::parse(body.str());
-}
-
+using ptdoe::testing::run_scene;
+using ptdoe::testing::simulate;
 
 // The heap the spreading scene's Gamma was calibrated on (scenes/repose_large.yaml: 0.4 mm ring,
 // about 8 950 particles, G = 1 MPa, Gamma 0.2 mJ/m2 between particles and 0.05 against steel)
@@ -48,20 +26,7 @@ nlohmann::json run_scene(const std::string& text, const std::string& name) {
 // (not a standing column, reported as 90 deg) into a cone wider than the ring, its flank fitted
 // by a straight line (r2 above 0.5).
 TEST(DemPhysics, ReposeHeapAtTheCalibratedGammaGivesTheMeasuredAngle) {
-  const ptdoe::testing::TempDir temp("ptdoe_repose");
-  const fs::path json = temp / "repose.json";
-  const std::string command = std::string(PTDOE_DOE_EXE) + " sim " + PTDOE_SOURCE_DIR + "/scenes/repose_large.yaml --json " +
-                              json.string() + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) output += buffer;
-  const int status = pclose(pipe);
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << output;
-  std::ifstream in(json);
-  std::stringstream body;
-  body << in.rdbuf();
-  const nlohmann::json j = nlohmann::json::parse(body.str());
+  const nlohmann::json j = simulate(fs::path(PTDOE_SOURCE_DIR) / "scenes/repose_large.yaml");
   const double angle = j["responses"]["repose_angle"].get<double>() * 180.0 / std::numbers::pi;
   std::cout << "repose angle " << angle << " deg, heap radius " << 1e3 * j["responses"]["heap_radius"].get<double>()
             << " mm, fit r2 " << j["responses"]["fit_r2"].get<double>() << "\n";
@@ -79,8 +44,7 @@ TEST(DemPhysics, DrumAvalanchesOfFrictionalSpheres) {
   const nlohmann::json j = run_scene(
       "simulator: dem.drum\nseed: 2\nscene:\n  drum: {radius: 0.25 mm, width: 0.05 mm, sides: 48}\n  fill: 0.2\n"
       "  particles: {d10: 18 um, d50: 20 um, d90: 22 um, d_min: 15 um, d_max: 25 um}\n  material: {shear_modulus: 1 MPa}\n"
-      "  rotation: {speed: 30 rpm, revolutions: 0.15}\n",
-      "ptdoe_avalanching_drum");
+      "  rotation: {speed: 30 rpm, revolutions: 0.15}\n");
   const double avalanche = j["responses"]["avalanche_angle"].get<double>() * 180.0 / M_PI;
   const double rest = j["responses"]["rest_angle"].get<double>() * 180.0 / M_PI;
   EXPECT_GE(j["diagnostics"]["avalanches"].get<double>(), 2.0);

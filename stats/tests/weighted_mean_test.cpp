@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -18,18 +20,28 @@ TEST(LineFit, ExactLine) {
   EXPECT_THROW(min_max_normalise({4, 4, 4}), std::invalid_argument);
 }
 
+// Table 6's criteria of the paper's weighted mean (|LTD|, 100 - SCR, Sq) and one indicator column.
+struct Table6Criteria {
+  std::vector<double> ltd, scr, sq, indicator;
+};
+
+Table6Criteria table6_criteria(const std::string& indicator) {
+  const CsvTable t = read_csv(std::string(PTDOE_SHARED_DIR) + "/reference/spreading_l27_table6.csv");
+  Table6Criteria c;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    c.ltd.push_back(std::abs(t.number(r, t.column("LTD"))));
+    c.scr.push_back(100.0 - t.number(r, t.column("SCR")));
+    c.sq.push_back(t.number(r, t.column("Sq")));
+    c.indicator.push_back(t.number(r, t.column(indicator)));
+  }
+  return c;
+}
+
 // The paper's section 4 (from its Table 6): weights 0.35, 0.05, 0.60, WM = 0.6449 Ssk + 0.9549,
 // R^2 = 0.8869, printed to four decimals (so agreement to 5e-5).
 TEST(WeightedMean, ReproducesThePapersSskFit) {
-  const CsvTable t = read_csv(std::string(PTDOE_SHARED_DIR) + "/reference/spreading_l27_table6.csv");
-  std::vector<double> ltd, scr, sq, ssk;
-  for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    ltd.push_back(std::abs(t.number(r, t.column("LTD"))));
-    scr.push_back(100.0 - t.number(r, t.column("SCR")));
-    sq.push_back(t.number(r, t.column("Sq")));
-    ssk.push_back(t.number(r, t.column("Ssk")));
-  }
-  const WeightedMeanFit fit = fit_weighted_mean({ltd, scr, sq}, ssk, 0.05, 0.05);
+  const Table6Criteria c = table6_criteria("Ssk");
+  const WeightedMeanFit fit = fit_weighted_mean({c.ltd, c.scr, c.sq}, c.indicator, 0.05, 0.05);
   ASSERT_EQ(fit.weights.size(), 3u);
   EXPECT_NEAR(fit.weights[0], 0.35, 1e-12);
   EXPECT_NEAR(fit.weights[1], 0.05, 1e-12);
@@ -44,15 +56,8 @@ TEST(WeightedMean, ReproducesThePapersSskFit) {
 // 0.40 with R^2 = 0.9499, which Table 6 does not reproduce): slope, intercept and R^2 from a grid
 // search and lm() in R (golden/make_taguchi_golden.R), to 1e-9.
 TEST(WeightedMean, SkuFitOfTable6MatchesR) {
-  const CsvTable t = read_csv(std::string(PTDOE_SHARED_DIR) + "/reference/spreading_l27_table6.csv");
-  std::vector<double> ltd, scr, sq, sku;
-  for (std::size_t r = 0; r < t.rows.size(); ++r) {
-    ltd.push_back(std::abs(t.number(r, t.column("LTD"))));
-    scr.push_back(100.0 - t.number(r, t.column("SCR")));
-    sq.push_back(t.number(r, t.column("Sq")));
-    sku.push_back(t.number(r, t.column("Sku")));
-  }
-  const WeightedMeanFit fit = fit_weighted_mean({ltd, scr, sq}, sku, 0.05, 0.05);
+  const Table6Criteria c = table6_criteria("Sku");
+  const WeightedMeanFit fit = fit_weighted_mean({c.ltd, c.scr, c.sq}, c.indicator, 0.05, 0.05);
   ASSERT_EQ(fit.weights.size(), 3u);
   EXPECT_NEAR(fit.weights[0], 0.60, 1e-12);
   EXPECT_NEAR(fit.weights[1], 0.05, 1e-12);
@@ -66,7 +71,7 @@ TEST(WeightedMean, SkuFitOfTable6MatchesR) {
     const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
     return (v[i] - *lo) / (*hi - *lo);
   };
-  EXPECT_NEAR(fit.weighted_mean[0], 0.60 * normalised(ltd, 0) + 0.05 * normalised(scr, 0) + 0.35 * normalised(sq, 0), 1e-12);
+  EXPECT_NEAR(fit.weighted_mean[0], 0.60 * normalised(c.ltd, 0) + 0.05 * normalised(c.scr, 0) + 0.35 * normalised(c.sq, 0), 1e-12);
 }
 
 }  // namespace

@@ -139,6 +139,38 @@ TEST(WallRule, HoldProbabilityHandDerived) {
   EXPECT_EQ(slid_off_wall(inward, out), inward);
 }
 
+// A pool of one response: every particle passes the quantum along `direction` (unit, local frame)
+// and moves it by `offset`, carrying the whole force.
+ParticlePool one_response(const double (&direction)[3], const double (&offset)[3]) {
+  ParticlePool pool;
+  pool.responses.resize(1);
+  for (int d = 0; d < 3; ++d) {
+    pool.responses[0].direction[d] = static_cast<float>(direction[d]);
+    pool.responses[0].offset[d] = static_cast<float>(offset[d]);
+  }
+  pool.responses[0].force = 1.0f;
+  return pool;
+}
+
+// The column of the two tests below: 20 um wide, 3.2 particles of 250 um tall, every particle
+// turning the force `theta` further from the axis.
+struct Column {
+  ParticlePool pool;
+  WalkSettings settings;
+};
+
+Column one_particle_column(double theta, double step, double mu) {
+  const double local[3] = {std::sin(theta), 0.0, std::cos(theta)};
+  const double offset[3] = {step * local[0], step * local[1], step * local[2]};
+  Column c{one_response(local, offset), {}};
+  c.settings.diameter = 20e-6;
+  c.settings.height = 3.2 * step;
+  c.settings.wall_friction = mu;
+  c.settings.model = ContactModel::Sphere;
+  c.settings.profile_slices = 40;
+  return c;
+}
+
 // A whole walk with a closed form: a column one particle wide (D = 20 um against 250 um particles),
 // every particle turning the force 10 degrees further from the axis (a pool of one response). From
 // the axis each particle carries the quantum to r = l sin(k theta) > D / 2, so it meets the wall at
@@ -150,23 +182,10 @@ TEST(WallRule, HoldProbabilityHandDerived) {
 // rotation, the wall rule and the depth of each hold all enter.
 TEST(Walks, OneParticleWideColumnFollowsTheClosedForm) {
   const double theta = 10.0 * kPi / 180.0, step = 250e-6, mu = 0.5;
-  ParticlePool pool;
-  pool.responses.resize(1);
-  auto& response = pool.responses[0];
-  const double local[3] = {std::sin(theta), 0.0, std::cos(theta)};
-  for (int d = 0; d < 3; ++d) {
-    response.direction[d] = static_cast<float>(local[d]);
-    response.offset[d] = static_cast<float>(step * local[d]);
-  }
-  response.force = 1.0f;
-  WalkSettings s;
-  s.diameter = 20e-6;
-  s.height = 3.2 * step;
-  s.wall_friction = mu;
-  s.model = ContactModel::Sphere;
-  s.profile_slices = 40;
+  const Column column = one_particle_column(theta, step, mu);
+  const WalkSettings& s = column.settings;
   const long walks = 40000;
-  const Tally t = run_walks(s, nullptr, 5, 0, walks, 1, 16, &pool);
+  const Tally t = run_walks(s, nullptr, 5, 0, walks, 1, 16, &column.pool);
   double through = 1.0, depth = 0.0, expected_steps = 0.0;
   std::vector<double> held(static_cast<std::size_t>(s.profile_slices), 0.0);
   for (int k = 1; k <= 3; ++k) {
@@ -193,21 +212,9 @@ TEST(Walks, OneParticleWideColumnFollowsTheClosedForm) {
 // D / (4 dz) sin(k theta).
 TEST(Walks, OneParticleWideColumnWallPressureFollowsTheClosedForm) {
   const double theta = 10.0 * kPi / 180.0, step = 250e-6, mu = 0.5;
-  ParticlePool pool;
-  pool.responses.resize(1);
-  const double local[3] = {std::sin(theta), 0.0, std::cos(theta)};
-  for (int d = 0; d < 3; ++d) {
-    pool.responses[0].direction[d] = static_cast<float>(local[d]);
-    pool.responses[0].offset[d] = static_cast<float>(step * local[d]);
-  }
-  pool.responses[0].force = 1.0f;
-  WalkSettings s;
-  s.diameter = 20e-6;
-  s.height = 3.2 * step;
-  s.wall_friction = mu;
-  s.model = ContactModel::Sphere;
-  s.profile_slices = 40;
-  const Summary m = summarise(run_walks(s, nullptr, 9, 0, 40000, 1, 16, &pool), s);
+  const Column column = one_particle_column(theta, step, mu);
+  const WalkSettings& s = column.settings;
+  const Summary m = summarise(run_walks(s, nullptr, 9, 0, 40000, 1, 16, &column.pool), s);
   const double dz = s.height / s.profile_slices, scale = s.diameter / (4.0 * dz);
   std::vector<double> expected(static_cast<std::size_t>(s.profile_slices), 0.0);
   double reaching = 1.0, depth = 0.0;
@@ -229,15 +236,9 @@ TEST(Walks, OneParticleWideColumnWallPressureFollowsTheClosedForm) {
 // fifth particle reaches the bottom (H = 4.5 layers) at 1.2 R along its azimuth, every walk alike.
 TEST(Walks, QuantumSlidingOffTheWallIsMirroredInside) {
   const double radius = 10e-6, layer = 50e-6, azimuth = 30.0 * kPi / 180.0;
-  ParticlePool pool;
-  pool.responses.resize(1);
-  auto& response = pool.responses[0];
+  const double down[3] = {0.0, 0.0, 1.0};
   const double offset[3] = {0.4 * radius * std::cos(azimuth), 0.4 * radius * std::sin(azimuth), layer};
-  for (int d = 0; d < 3; ++d) {
-    response.direction[d] = d == 2 ? 1.0f : 0.0f;
-    response.offset[d] = static_cast<float>(offset[d]);
-  }
-  response.force = 1.0f;
+  const ParticlePool pool = one_response(down, offset);
   WalkSettings s;
   s.diameter = 2.0 * radius;
   s.surface_spacing = s.diameter;  // one starting site, on the axis
