@@ -14,6 +14,7 @@ while [[ $# -gt 0 && $1 != -- ]]; do seeds+=("$1"); shift; done
 [[ ${#seeds[@]} -eq 0 ]] && seeds=(2 3 4)
 name=$(basename "$plan" .yaml)
 for seed in "${seeds[@]}"; do
+  [[ $seed =~ ^[0-9]+$ ]] || { echo "seed_study: a seed is a whole number, not '$seed'" >&2; exit 2; }
   dir=runs/seed_study/$name/seed_$seed
   rm -rf "$dir"
   mkdir -p "$dir"

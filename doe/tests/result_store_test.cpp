@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <memory>
 #include <fstream>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -172,6 +173,37 @@ TEST_F(StoreTest, FailingTrialsAreRecordedAndTheOthersGoOn) {
   const RunSummary again = run_plan(sound, dir_, retry, no_stop_);
   EXPECT_EQ(again.ran, 2);
   EXPECT_EQ(again.done, 9);
+}
+
+// The real Janssen engine, keeping the seed each trial was told its replicate shares.
+class SeedRecordingJanssen final : public sim::Simulator {
+ public:
+  explicit SeedRecordingJanssen(std::map<int, std::uint64_t>* seen) : seen_(seen) {}
+  sim::TrialOutcome run(const sim::ParameterSet& p, const sim::TrialContext& context) override {
+    (*seen_)[context.trial] = context.shared_seed;
+    return janssen::engine_info().make()->run(p, context);
+  }
+
+ private:
+  std::map<int, std::uint64_t>* seen_;
+};
+
+// The dispatcher hands every trial its replicate's shared seed (what the spreading scene draws its
+// heap from): the same within a replicate, another for the next, following the plan's seed.
+TEST_F(StoreTest, TrialsOfAReplicateShareTheirSeed) {
+  Plan plan = parse_plan(kPlan, "p.yaml");
+  plan.replicates = 2;
+  std::map<int, std::uint64_t> seen;
+  sim::EngineInfo recording = *plan.engine;
+  recording.make = [&seen] { return std::make_unique<SeedRecordingJanssen>(&seen); };
+  plan.engine = &recording;
+  for (const Trial& trial : plan.trials()) {
+    ASSERT_EQ(run_trial(plan, trial, no_stop_).status, "done");
+    EXPECT_EQ(seen.at(trial.number), sim::replicate_seed(plan.seed, trial.replicate)) << trial.number;
+  }
+  ASSERT_EQ(seen.size(), 18u);
+  EXPECT_EQ(seen.at(1), seen.at(9));
+  EXPECT_NE(seen.at(1), seen.at(10));
 }
 
 TEST_F(StoreTest, StopRequestLeavesAResumableStore) {
