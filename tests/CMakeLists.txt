@@ -16,6 +16,8 @@ ptdoe_add_test(dem_physics_tests SOURCES dem_physics_test.cpp LIBS nlohmann_json
 if(TARGET dem_physics_tests)
   add_dependencies(dem_physics_tests doe)
 endif()
+# The main job's noise against the README's table (minutes of trials): label `physics`.
+ptdoe_add_test(main_job_noise_tests SOURCES main_job_noise_test.cpp LIBS ptdoe::doe Boost::headers LABELS physics)
 ptdoe_add_test(hostile_input_tests SOURCES hostile_input_test.cpp LIBS nlohmann_json::nlohmann_json)
 if(TARGET hostile_input_tests)
   add_dependencies(hostile_input_tests doe)

@@ -308,6 +308,7 @@ class SpreadingScene final : public sim::Simulator {
     } else {
       heap = std::make_shared<const Heap>(build_heap(p, heap_seed, context));
     }
+    const auto blade_start = std::chrono::steady_clock::now();  // a trial that waited for its heap counts from here
     dem::Engine engine = heap->engine;  // this trial's copy
     const std::size_t in_heap = engine.particles().size();
     // The resting rule is the trial's own (the heap may have been built for another trial).
@@ -410,6 +411,7 @@ class SpreadingScene final : public sim::Simulator {
     out.diagnostics["particles_crushed"] = static_cast<double>(d.crushed);
     const double wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     out.diagnostics["wall_time_s"] = wall_time;
+    out.diagnostics["blade_wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - blade_start).count();
     const auto& t = engine.timings();
     out.notes["time_split"] = fmt::format("blade phase: neighbour {:.2f} s, contacts {:.2f} s, walls {:.2f} s, integration {:.2f} s",
                                           t.neighbour_s - heap->engine.timings().neighbour_s, t.contacts_s - heap->engine.timings().contacts_s,
