@@ -1,5 +1,7 @@
 #include "ptdoe/dem/contact.hpp"
 
+#include "ptdoe/dem/contact_laws.hpp"
+
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -20,16 +22,15 @@ double effective_shear_modulus(const Material& a, const Material& b) {
                 2.0 * (2.0 - b.poisson_ratio) * (1.0 + b.poisson_ratio) / b.youngs_modulus);
 }
 
-double hertz_force(double e_star, double r_star, double overlap) {
-  return overlap > 0.0 ? 4.0 / 3.0 * e_star * std::sqrt(r_star) * overlap * std::sqrt(overlap) : 0.0;
-}
+// The engine's kernels (contact_laws.hpp), zero out of contact.
+double hertz_force(double e_star, double r_star, double overlap) { return overlap > 0.0 ? hertz_normal(e_star, r_star, overlap).elastic : 0.0; }
 
 double normal_stiffness(double e_star, double r_star, double overlap) {
-  return overlap > 0.0 ? 2.0 * e_star * std::sqrt(r_star * overlap) : 0.0;
+  return overlap > 0.0 ? mindlin_normal_stiffness(e_star, hertz_normal(e_star, r_star, overlap).contact_radius) : 0.0;
 }
 
 double tangential_stiffness(double g_star, double r_star, double overlap) {
-  return overlap > 0.0 ? 8.0 * g_star * std::sqrt(r_star * overlap) : 0.0;
+  return overlap > 0.0 ? mindlin_tangential_stiffness(g_star, std::sqrt(r_star * overlap)) : 0.0;
 }
 
 double restitution_for_damping_ratio(double zeta) {

@@ -18,38 +18,6 @@ constexpr double kPi = std::numbers::pi;
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-// The tangential force of a contact: the spring (sx, sy, sz) is turned into the current tangent
-// plane keeping its length, stretched by the slip over the step (the half-step tangential velocity
-// times dt: the displacement between the two positions), and the force -k s - c vt, with vt the
-// velocity the damping sees, is held to the Coulomb limit, the spring then shortened to match.
-// Selects in place of branches, so that it vectorises in the pair kernel (x * 1.0 is x, bit for bit).
-struct TangentialForce {
-  double x, y, z;
-};
-
-inline TangentialForce tangential_force(double& sx, double& sy, double& sz, double nx, double ny, double nz, double slip_x,
-                                        double slip_y, double slip_z, double vtx, double vty, double vtz, double stiffness,
-                                        double damping, double limit) {
-  const double old = sx * sx + sy * sy + sz * sz;
-  const double sdn = sx * nx + sy * ny + sz * nz;
-  sx -= sdn * nx; sy -= sdn * ny; sz -= sdn * nz;
-  const double now = sx * sx + sy * sy + sz * sz;
-  const double keep = now > 0.0 ? std::sqrt(old / now) : 1.0;
-  sx *= keep; sy *= keep; sz *= keep;
-  sx += slip_x; sy += slip_y; sz += slip_z;
-  TangentialForce f{-stiffness * sx - damping * vtx, -stiffness * sy - damping * vty, -stiffness * sz - damping * vtz};
-  const double f2 = f.x * f.x + f.y * f.y + f.z * f.z;
-  const bool slides = f2 > limit * limit;
-  const double cut = slides ? limit / std::sqrt(f2) : 1.0;
-  f.x *= cut; f.y *= cut; f.z *= cut;
-  const bool shorten = slides && stiffness > 0.0;
-  const double compliance = -1.0 / stiffness;
-  sx = shorten ? f.x * compliance : sx;
-  sy = shorten ? f.y * compliance : sy;
-  sz = shorten ? f.z * compliance : sz;
-  return f;
-}
-
 // The parts of the cut that the calling thread of a parallel region takes: its own, or several in
 // turn when the team is smaller than asked for (a region nested in another runs on one thread).
 // For a range-for, so that the loop bodies stay in place (and vectorise).
@@ -123,6 +91,7 @@ Engine::Engine(std::vector<Material> materials, std::vector<std::vector<Interact
       m.tear_off_factor = std::cbrt(27.0 * kPi * kPi * m.gamma * m.gamma / (64.0 * m.e_star * m.e_star));
       m.tangential_damping_factor = std::sqrt(4.0 * m.g_star / m.e_star);
       if (m.gamma > 0.0) m.jkr = JkrConstants(m.e_star, m.gamma);
+      m.cohesion = m.gamma > 0.0 ? Cohesion::jkr : m.sjkr > 0.0 ? Cohesion::sjkr : Cohesion::none;
       models_[a * n + b] = m;
     }
   }
@@ -557,7 +526,7 @@ void Engine::cache_tear_off(std::span<Contact> pairs) const {
   // The tear-off distance of each cohesive pair, once per build rather than every step.
   for (auto& c : pairs) {
     const PairModel& m = model(p_.material[c.i], p_.material[c.j]);
-    if (m.gamma > 0.0) c.tear_off = static_cast<float>(m.tear_off_factor * std::cbrt(p_.radius[c.i] * p_.radius[c.j] / (p_.radius[c.i] + p_.radius[c.j])));
+    if (m.cohesion == Cohesion::jkr) c.tear_off = static_cast<float>(m.tear_off_factor * std::cbrt(p_.radius[c.i] * p_.radius[c.j] / (p_.radius[c.i] + p_.radius[c.j])));
   }
 }
 
@@ -671,7 +640,7 @@ void Engine::cut_pairs() {
 const Engine::PairModel* Engine::plain_pair_model() const {
   if (shared_material_ < 0 || settings_.wake_speed > 0.0 || settings_.remove_crushed) return nullptr;
   const PairModel& m = model(shared_material_, shared_material_);
-  return m.gamma > 0.0 ? nullptr : &m;
+  return m.cohesion == Cohesion::jkr ? nullptr : &m;
 }
 
 std::pair<long, long> Engine::owned_particles(int thread, int threads) const {
@@ -763,8 +732,8 @@ void Engine::pair_forces_team() {
     // Pass 2: cohesion, tear-off, waking, crushing, the worst overlap; what the forces need.
     int kept = 0;
     if (plain) {
-      // Hertz (and SJKR) of one pair model, nothing to branch on: vectorised, the same operations
-      // as the branching pass below, so the same bits. The worst overlap ratio of the batch is
+      // Hertz (and SJKR) of one pair model, nothing to branch on: vectorised, the same kernels as
+      // the branching pass below, so the same bits. The worst overlap ratio of the batch is
       // found after the loop (the ratios parked in b.fx, which pass 3 writes later).
       const PairModel& m = *plain;
       const double e_star = m.e_star, g_star = m.g_star, k_sjkr = m.sjkr, friction = m.friction, rolling = m.rolling;
@@ -778,23 +747,20 @@ void Engine::pair_forces_team() {
           const double dist = std::sqrt(b.dist[q]);
           const double overlap = sum - dist;
           const double r_star = ri * rj / sum;
-          const double contact_radius = std::sqrt(r_star * overlap);
-          const double hertz = 4.0 / 3.0 * e_star * contact_radius * overlap;
-          const double load = std::max(hertz, 0.0);  // SJKR's attraction left out, as LIGGGHTS does
-          double elastic = hertz;
-          if constexpr (kSjkr) elastic -= k_sjkr * sjkr_contact_area(overlap, dist, ri, rj);
+          NormalForce normal = hertz_normal(e_star, r_star, overlap);
+          if constexpr (kSjkr) add_sjkr_attraction(normal, k_sjkr, sjkr_contact_area(overlap, dist, ri, rj));
           const double ratio = overlap / std::min(ri, rj);
           b.fx[q] = ratio;
           batch_worst = std::max(batch_worst, ratio);
           b.dist[q] = dist;
-          b.sn[q] = 2.0 * e_star * contact_radius;
-          b.st[q] = 8.0 * g_star * contact_radius;
+          b.sn[q] = mindlin_normal_stiffness(e_star, normal.contact_radius);
+          b.st[q] = mindlin_tangential_stiffness(g_star, normal.contact_radius);
           b.zeta[q] = zeta;
           b.tangential_damping[q] = tangential_damping;
-          b.elastic[q] = elastic;
-          b.limit[q] = friction * load;
+          b.elastic[q] = normal.elastic;
+          b.limit[q] = coulomb_limit(friction, normal.load);
           b.rolls[q] = rolls;
-          b.rolling_limit[q] = rolling * r_star * load;
+          b.rolling_limit[q] = rolling_torque_limit(rolling, r_star, normal.load);
         }
       };
       if (k_sjkr > 0.0) plain_pass.template operator()<true>();
@@ -817,7 +783,6 @@ void Engine::pair_forces_team() {
       const double ri = radius[i], rj = radius[j];
       const double sum = ri + rj, dist2 = b.dist[q];
       const PairModel& m = model(p_.material[i], p_.material[j]);
-      const bool cohesive = m.gamma > 0.0;
       if (frozen[i] != frozen[j] && wake_speed > 0.0) {
         // A moving or pressing particle touches a resting one: wake it (only ever set to 1, so
         // threads agree).
@@ -831,27 +796,17 @@ void Engine::pair_forces_team() {
       const double dist = std::sqrt(dist2);
       const double overlap = sum - dist;
       const double r_star = ri * rj / sum;
-      // The Coulomb and rolling limits' load: for JKR the effective load |F_JKR + 2 F_po| (never
-      // negative), else the Hertz force, without SJKR's attraction (as LIGGGHTS 3.8 takes it).
-      double elastic = 0.0, contact_radius = 0.0, pull_off = 0.0, load = 0.0;
-      if (cohesive) {
-        if (overlap >= 0.0) c.attached = true;
-        if (overlap < -static_cast<double>(c.tear_off)) {
-          c.attached = false;
+      NormalForce normal;
+      if (m.cohesion == Cohesion::jkr) {
+        if (!jkr_holds(overlap, static_cast<double>(c.tear_off), c.attached)) {
           c.sx = c.sy = c.sz = 0.0;
           c.radius = 0.0;
           continue;
         }
-        const JkrContact jkr = jkr_contact_fast(overlap, r_star, m.jkr, c.radius);
-        contact_radius = c.radius = jkr.radius;
-        elastic = jkr.force;
-        pull_off = jkr_pull_off_force(r_star, m.gamma);
-        load = std::abs(elastic + 2.0 * pull_off);
+        normal = jkr_normal(overlap, r_star, m.jkr, jkr_pull_off_force(r_star, m.gamma), c.radius);
       } else {
-        contact_radius = std::sqrt(r_star * overlap);
-        elastic = 4.0 / 3.0 * m.e_star * contact_radius * overlap;  // = 4/3 E* sqrt(R*) delta^1.5
-        load = std::max(elastic, 0.0);
-        if (m.sjkr > 0.0) elastic -= m.sjkr * sjkr_contact_area(overlap, dist, ri, rj);
+        normal = hertz_normal(m.e_star, r_star, overlap);
+        if (m.cohesion == Cohesion::sjkr) add_sjkr_attraction(normal, m.sjkr, sjkr_contact_area(overlap, dist, ri, rj));
       }
       // Overlap relative to the smaller radius, divided out only for a new worst.
       const double r_small = std::min(ri, rj);
@@ -867,14 +822,14 @@ void Engine::pair_forces_team() {
       b.i[kept] = c.i; b.j[kept] = c.j;
       b.dx[kept] = b.dx[q]; b.dy[kept] = b.dy[q]; b.dz[kept] = b.dz[q]; b.dist[kept] = dist;
       b.ri[kept] = ri; b.rj[kept] = rj;
-      b.sn[kept] = 2.0 * m.e_star * contact_radius;
-      b.st[kept] = 8.0 * m.g_star * contact_radius;
+      b.sn[kept] = mindlin_normal_stiffness(m.e_star, normal.contact_radius);
+      b.st[kept] = mindlin_tangential_stiffness(m.g_star, normal.contact_radius);
       b.zeta[kept] = m.zeta;
       b.tangential_damping[kept] = m.tangential_damping_factor;
-      b.elastic[kept] = elastic;
-      b.limit[kept] = m.friction * load;
+      b.elastic[kept] = normal.elastic;
+      b.limit[kept] = coulomb_limit(m.friction, normal.load);
       b.rolls[kept] = m.rolling > 0.0 ? 1.0 : 0.0;
-      b.rolling_limit[kept] = m.rolling * r_star * load;
+      b.rolling_limit[kept] = rolling_torque_limit(m.rolling, r_star, normal.load);
       b.sx[kept] = c.sx; b.sy[kept] = c.sy; b.sz[kept] = c.sz;
       ++kept;
     }
@@ -928,9 +883,8 @@ void Engine::pair_forces_team() {
       // within one step (which would make it chatter).
       const double rwx = ox[i] - ox[j], rwy = oy[i] - oy[j], rwz = oz[i] - oz[j];
       const double w = std::sqrt(rwx * rwx + rwy * rwy + rwz * rwz);
-      const double cap = w / (dt * (inverse_inertia[i] + inverse_inertia[j]));
-      const double torque = std::min(b.rolling_limit[q], cap) / w;
-      b.rolls[q] = b.rolls[q] > 0.0 && w > 0.0 ? 1.0 : 0.0;
+      const double torque = rolling_torque_per_rate(b.rolling_limit[q], w, dt, inverse_inertia[i] + inverse_inertia[j]);
+      b.rolls[q] = b.rolls[q] > 0.0 && w > 0.0 ? 1.0 : 0.0;  // w = 0 left its torque NaN
       b.rx[q] = torque * rwx; b.ry[q] = torque * rwy; b.rz[q] = torque * rwz;
     }
     // Pass 4: into the particles' sums, pair after pair.
@@ -1038,7 +992,7 @@ void Engine::wall_forces_team() {
       const std::uint32_t i = candidates[static_cast<std::size_t>(kk)];
       if (p_.frozen[i]) continue;
       const PairModel& m = model(p_.material[i], wall.material);
-      const bool cohesive = m.gamma > 0.0;
+      const bool cohesive = m.cohesion == Cohesion::jkr;
       const double ri = p_.radius[i];
       const double reach = cohesive ? m.tear_off_factor * std::cbrt(ri) : 0.0;
       WallState& s = states[i];
@@ -1047,26 +1001,19 @@ void Engine::wall_forces_team() {
         s = WallState{};
         continue;
       }
-      const double overlap = hit->overlap - reach;
-      double elastic = 0.0, contact_radius = 0.0, pull_off = 0.0, load = 0.0;  // load: as for pairs
+      const double overlap = hit->overlap - reach;  // >= -reach: the tear-off distance is the reach
+      NormalForce normal;
       if (cohesive) {
-        if (overlap >= 0.0) s.active = true;
-        if (!s.active) continue;
-        const JkrContact jkr = jkr_contact_fast(overlap, ri, m.jkr, s.radius);
-        contact_radius = s.radius = jkr.radius;
-        elastic = jkr.force;
-        pull_off = jkr_pull_off_force(ri, m.gamma);
-        load = std::abs(elastic + 2.0 * pull_off);
+        if (!jkr_holds(overlap, reach, s.active)) continue;
+        normal = jkr_normal(overlap, ri, m.jkr, jkr_pull_off_force(ri, m.gamma), s.radius);
       } else {
         if (overlap <= 0.0) {
           s = WallState{};
           continue;
         }
         s.active = true;
-        contact_radius = std::sqrt(ri * overlap);
-        elastic = 4.0 / 3.0 * m.e_star * contact_radius * overlap;
-        load = std::max(elastic, 0.0);
-        if (m.sjkr > 0.0) elastic -= m.sjkr * sjkr_wall_contact_area(overlap, ri);
+        normal = hertz_normal(m.e_star, ri, overlap);
+        if (m.cohesion == Cohesion::sjkr) add_sjkr_attraction(normal, m.sjkr, sjkr_wall_contact_area(overlap, ri));
       }
       if (remove_crushed && overlap > crush_ratio * ri) {
         std::atomic_ref<unsigned char>(crushed_[i]).store(1, std::memory_order_relaxed);
@@ -1085,8 +1032,8 @@ void Engine::wall_forces_team() {
       const double vrz = uz_[i] - wall_velocity.z + (ox_[i] * -ri * nrm.y - oy_[i] * -ri * nrm.x);
       const double vn = -(vrx * nrm.x + vry * nrm.y + vrz * nrm.z);  // > 0 while approaching
       const double mass = p_.mass[i];
-      const double sn = 2.0 * m.e_star * contact_radius, st = 8.0 * m.g_star * contact_radius;
-      const double normal = elastic + damping_coefficient(m.zeta, sn, mass) * vn;  // along +n
+      const double sn = mindlin_normal_stiffness(m.e_star, normal.contact_radius), st = mindlin_tangential_stiffness(m.g_star, normal.contact_radius);
+      const double normal_force = normal.elastic + damping_coefficient(m.zeta, sn, mass) * vn;  // along +n
       const double ct = damping_coefficient(m.zeta, st, mass);
       // The slip over the step, about the mid-step normal in the synchronised scheme (as for pairs):
       // a prism's edge turns the normal as the sphere rolls round it.
@@ -1105,11 +1052,11 @@ void Engine::wall_forces_team() {
       double sx = s.sx, sy = s.sy, sz = s.sz;
       const auto [ftx, fty, ftz] = tangential_force(sx, sy, sz, nrm.x, nrm.y, nrm.z, slip_x, slip_y, slip_z,
                                                     vrx + vn * nrm.x, vry + vn * nrm.y, vrz + vn * nrm.z, st,
-                                                    ct, m.friction * load);
+                                                    ct, coulomb_limit(m.friction, normal.load));
       s.sx = sx; s.sy = sy; s.sz = sz;
-      p_.fx[i] += normal * nrm.x + ftx;
-      p_.fy[i] += normal * nrm.y + fty;
-      p_.fz[i] += normal * nrm.z + ftz;
+      p_.fx[i] += normal_force * nrm.x + ftx;
+      p_.fy[i] += normal_force * nrm.y + fty;
+      p_.fz[i] += normal_force * nrm.z + ftz;
       // Torque (-r n) x F_t.
       p_.tx[i] += -ri * (nrm.y * ftz - nrm.z * fty);
       p_.ty[i] += -ri * (nrm.z * ftx - nrm.x * ftz);
@@ -1118,8 +1065,7 @@ void Engine::wall_forces_team() {
         const double w2 = ox_[i] * ox_[i] + oy_[i] * oy_[i] + oz_[i] * oz_[i];
         if (w2 > 0.0) {
           const double w = std::sqrt(w2);
-          const double cap = w / (dt * p_.inverse_inertia[i]);
-          const double torque = std::min(m.rolling * ri * load, cap) / w;
+          const double torque = rolling_torque_per_rate(rolling_torque_limit(m.rolling, ri, normal.load), w, dt, p_.inverse_inertia[i]);
           p_.tx[i] -= torque * ox_[i]; p_.ty[i] -= torque * oy_[i]; p_.tz[i] -= torque * oz_[i];
         }
       }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "ptdoe/dem/contact.hpp"
+#include "ptdoe/dem/contact_laws.hpp"
 
 namespace ptdoe::dem {
 namespace {
@@ -182,6 +183,54 @@ TEST(Sjkr, ContactAreaIsTheCircleWhereTheSurfacesCut) {
   const double plane = kPi * (r * r - (r - overlap) * (r - overlap));
   EXPECT_NEAR(sjkr_wall_contact_area(overlap, r), plane, 1e-9 * plane);
   EXPECT_NEAR(sjkr_contact_area(overlap, r + 1e6 * r - overlap, r, 1e6 * r), plane, 2e-6 * plane);
+}
+
+// The slot kernels the engine's passes call (contact_laws.hpp), on hand-derived values.
+TEST(ContactLaws, JkrHoldsFromTouchToTearOff) {
+  const double tear_off = 2e-8;
+  bool attached = false;
+  EXPECT_FALSE(jkr_holds(-1e-8, tear_off, attached));  // approaching, not touched yet: no force
+  EXPECT_TRUE(jkr_holds(0.0, tear_off, attached));     // touching attaches
+  EXPECT_TRUE(jkr_holds(-1.9e-8, tear_off, attached));  // pulled apart short of the tear-off: holds
+  EXPECT_FALSE(jkr_holds(-2.1e-8, tear_off, attached));  // beyond it: breaks
+  EXPECT_FALSE(attached);
+  EXPECT_FALSE(jkr_holds(-1e-8, tear_off, attached));  // and stays broken until the next touch
+}
+
+TEST(ContactLaws, JkrLoadIsTheForceFromThePullOffPoint) {
+  // At the zero-load approach a0^2 / (3 R*) (a0^3 = 9 pi Gamma R*^2 / (2 E*)) the JKR force is 0
+  // and the limits' load |F + 2 F_po| is 2 F_po; the contact radius is a0.
+  const double e = 1e6, r = 1e-5, gamma = 2e-4;
+  const double a0 = std::cbrt(9.0 * kPi * gamma * r * r / (2.0 * e));
+  const double pull_off = jkr_pull_off_force(r, gamma);
+  double radius = a0;
+  const NormalForce n = jkr_normal(a0 * a0 / (3.0 * r), r, JkrConstants(e, gamma), pull_off, radius);
+  EXPECT_NEAR(n.elastic, 0.0, 1e-9 * pull_off);
+  EXPECT_NEAR(n.load, 2.0 * pull_off, 1e-9 * pull_off);
+  EXPECT_NEAR(n.contact_radius, a0, 1e-9 * a0);
+  EXPECT_EQ(radius, n.contact_radius);  // the history slot carries the radius to the next step
+}
+
+TEST(ContactLaws, SimplifiedJkrAttractsWithoutChangingTheLoad) {
+  const double e = 1e7, r = 1e-5, d = 1e-7, k = 5e4, area = 2e-12;
+  NormalForce n = hertz_normal(e, r, d);
+  const double hertz = 4.0 / 3.0 * e * std::sqrt(r) * std::pow(d, 1.5);
+  EXPECT_NEAR(n.elastic, hertz, 1e-12 * hertz);
+  EXPECT_NEAR(n.contact_radius, std::sqrt(r * d), 1e-15);
+  add_sjkr_attraction(n, k, area);
+  EXPECT_NEAR(n.elastic, hertz - k * area, 1e-12 * hertz);
+  EXPECT_NEAR(n.load, hertz, 1e-12 * hertz);  // the Coulomb and rolling limits see Hertz alone
+}
+
+TEST(ContactLaws, RollingTorqueIsCappedAtWhatStopsTheRotationInOneStep) {
+  // Limit mu_r R* F = 0.05 * 1e-5 m * 1e-3 N = 5e-10 N m. A body of inverse inertia 1e9 /(kg m2)
+  // turning at 2 rad/s needs 2 / (1e-7 * 1e9) = 2e-2 N m to stop within a 1e-7 s step, so the
+  // limit acts; at 1e-12 rad/s that cap is 1e-14 N m and binds.
+  const double limit = rolling_torque_limit(0.05, 1e-5, 1e-3);
+  EXPECT_NEAR(limit, 5e-10, 1e-24);
+  EXPECT_NEAR(rolling_torque_per_rate(limit, 2.0, 1e-7, 1e9) * 2.0, 5e-10, 1e-24);
+  EXPECT_NEAR(rolling_torque_per_rate(limit, 1e-12, 1e-7, 1e9) * 1e-12, 1e-14, 1e-28);
+  EXPECT_NEAR(coulomb_limit(0.34, 1e-3), 3.4e-4, 1e-18);
 }
 
 TEST(Drag, StokesLimitAndTerminalVelocity) {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "ptdoe/dem/contact.hpp"
+#include "ptdoe/dem/contact_laws.hpp"
 #include "ptdoe/dem/vec3.hpp"
 #include "ptdoe/dem/walls.hpp"
 
@@ -167,6 +168,7 @@ class Engine {
     double sjkr;  // simplified JKR's cohesion energy density k [J/m3] (0: none)
     double tangential_damping_factor;  // c_t / c_n = sqrt(S_t / S_n) = sqrt(4 G* / E*)
     JkrConstants jkr;
+    Cohesion cohesion = Cohesion::none;  // the cohesion slot's model (contact_laws.hpp)
   };
   struct Contact {
     std::uint32_t i, j;
