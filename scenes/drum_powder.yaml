@@ -7,7 +7,7 @@ simulator: dem.drum
 seed: 1
 scene:
   material: {shear_modulus: 1 MPa}
-  contact: {work_of_adhesion: 2e-4 J/m2}
-  wall_contact: {work_of_adhesion: 5e-5 J/m2}
+  contact: {cohesion: jkr, work_of_adhesion: 2e-4 J/m2}
+  wall_contact: {cohesion: jkr, work_of_adhesion: 5e-5 J/m2}
   rotation: {speed: 30 rpm, revolutions: 0.3}
   threads: 2

@@ -85,8 +85,8 @@ TEST(DemScenes, GluedBedTurnsWithTheDrum) {
   const nlohmann::json j = run_scene(
       "simulator: dem.drum\nseed: 2\nscene:\n  drum: {radius: 0.25 mm, width: 0.05 mm, sides: 48}\n  fill: 0.2\n"
       "  particles: {d10: 18 um, d50: 20 um, d90: 22 um, d_min: 15 um, d_max: 25 um}\n  material: {shear_modulus: 1 MPa}\n"
-      "  contact: {friction: 1.0, rolling_friction: 0.5, work_of_adhesion: 0.05 J/m2}\n"
-      "  wall_contact: {friction: 1.0, rolling_friction: 0.5, work_of_adhesion: 0.05 J/m2}\n"
+      "  contact: {friction: 1.0, rolling_friction: 0.5, cohesion: jkr, work_of_adhesion: 0.05 J/m2}\n"
+      "  wall_contact: {friction: 1.0, rolling_friction: 0.5, cohesion: jkr, work_of_adhesion: 0.05 J/m2}\n"
       "  rotation: {speed: 200 rpm, revolutions: 0.05556}\n  measure: {require_avalanche: false}\n");
   const double turned = (j["responses"]["avalanche_angle"].get<double>() - j["diagnostics"]["initial_angle"].get<double>()) * 180.0 / M_PI;
   EXPECT_NEAR(turned, 20.0, 3.0);
@@ -103,7 +103,7 @@ TEST(DemScenes, ReposeOfAColumnThatStands) {
   const nlohmann::json j = run_scene(
       "simulator: dem.repose\nseed: 1\nscene:\n  cylinder: {radius: 0.1 mm, height: 0.6 mm}\n"
       "  particles: {count: 300, d10: 18 um, d50: 20 um, d90: 22 um, d_min: 15 um, d_max: 25 um}\n  material: {shear_modulus: 1 MPa}\n"
-      "  contact: {work_of_adhesion: 0.05 J/m2}\n  wall_contact: {work_of_adhesion: 0.001 J/m2}\n");
+      "  contact: {cohesion: jkr, work_of_adhesion: 0.05 J/m2}\n  wall_contact: {cohesion: jkr, work_of_adhesion: 0.001 J/m2}\n");
   EXPECT_NEAR(j["responses"]["repose_angle"].get<double>(), M_PI / 2, 1e-12);
   EXPECT_LT(j["responses"]["heap_radius"].get<double>(), 1.05e-4);
 }
@@ -150,11 +150,22 @@ TEST(DemScenes, BadScenesAreReportedWithTheirLine) {
   EXPECT_NE(r.output.find("d10 < d50 < d90"), std::string::npos) << r.output;
   std::ofstream(scene) << "simulator: dem.bed\nscene:\n  insertion: {z_high: 2 mm}\n";
   EXPECT_NE(doe("sim " + scene.string()).output.find("insertion.z_high lies above the box"), std::string::npos);
-  std::ofstream(scene) << "simulator: dem.bed\nscene:\n  contact: {work_of_adhesion: 1 mJ/m2, cohesion_energy_density: 5e4 J/m3}\n";
+  // The contact law is chosen by name: a model's parameter given for another model is an error at its
+  // line, never ignored; a named model without its parameter is one too.
+  std::ofstream(scene) << "simulator: dem.bed\nscene:\n  contact:\n    cohesion: sjkr\n    work_of_adhesion: 1 mJ/m2\n"
+                          "    cohesion_energy_density: 5e4 J/m3\n  wall_contact: {work_of_adhesion: 1 mJ/m2}\n";
   const Result both = doe("sim " + scene.string());
   EXPECT_EQ(both.status, 1);
-  EXPECT_NE(both.output.find("contact.work_of_adhesion (JKR) and contact.cohesion_energy_density (simplified JKR) are both set"),
+  EXPECT_NE(both.output.find(":5:5: scene.contact.work_of_adhesion: 'work_of_adhesion' belongs to cohesion: jkr, but cohesion is 'sjkr' here"),
             std::string::npos) << both.output;
+  EXPECT_NE(both.output.find("scene.wall_contact.work_of_adhesion: 'work_of_adhesion' belongs to cohesion: jkr, but cohesion is 'none' here "
+                             "(its default)"),
+            std::string::npos) << both.output;
+  EXPECT_EQ(both.output.find("cohesion_energy_density"), std::string::npos) << both.output;
+  std::ofstream(scene) << "simulator: dem.bed\nscene:\n  contact: {cohesion: jkr}\n";
+  const Result unset = doe("sim " + scene.string());
+  EXPECT_EQ(unset.status, 1);
+  EXPECT_NE(unset.output.find("contact.cohesion is jkr but contact.work_of_adhesion is 0"), std::string::npos) << unset.output;
   std::ofstream(scene) << "simulator: dem.bed\nscene:\n  partikles: {count: 10}\n";
   const Result typo = doe("sim " + scene.string());
   EXPECT_NE(typo.output.find(":3:3: scene.partikles: unknown key 'partikles' (did you mean 'particles'?)"), std::string::npos) << typo.output;

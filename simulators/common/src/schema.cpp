@@ -252,6 +252,26 @@ void check_object(const Field& schema, const YAML::Node& node, const std::string
     }
     check_value(*field, it->second, key_path, diagnostics);
   }
+  // A model's parameter given, at other than its default, while its sibling choice names another
+  // model (a resolved plan writes every default, so the default is no mistake).
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    if (!it->first.IsScalar()) continue;
+    const Field* field = schema.member(it->first.Scalar());
+    if (field == nullptr || field->only_with_key.empty()) continue;
+    if (is_numeric(*field) && field->default_number) {
+      const NumberOrError given = read_number(*field, it->second);
+      if (!given.value || *given.value == *field->default_number) continue;  // unreadable: reported above
+    }
+    const Field* choice = schema.member(field->only_with_key);
+    std::string chosen = choice != nullptr && choice->default_text ? *choice->default_text : "";
+    if (const YAML::Node given = node[field->only_with_key]; given && given.IsScalar()) chosen = given.Scalar();
+    if (std::find(field->only_with_values.begin(), field->only_with_values.end(), chosen) != field->only_with_values.end()) continue;
+    const std::string key_path = path.empty() ? field->name : path + "." + field->name;
+    diagnostics.add(it->first, key_path,
+                    fmt::format("'{}' belongs to {}: {}, but {} is '{}' here{}", field->name, field->only_with_key,
+                                fmt::join(field->only_with_values, " or "), field->only_with_key, chosen,
+                                node[field->only_with_key] ? "" : " (its default)"));
+  }
   for (const auto& field : schema.fields) {
     if (field.required && !seen.contains(field.name)) {
       diagnostics.add(node, path.empty() ? field.name : path + "." + field.name,
@@ -431,6 +451,7 @@ std::string comment_of(const Field& field) {
     comment += ", " + range;
   }
   if (field.required) comment += ", required";
+  if (!field.only_with_key.empty()) comment += fmt::format(", with {}: {}", field.only_with_key, fmt::join(field.only_with_values, " or "));
   return comment + ". " + field.doc;
 }
 

@@ -36,6 +36,29 @@ TEST(Schema, UnknownKeySuggestsTheNearestAndGivesTheLine) {
   EXPECT_NE(d.items()[0].message.find("did you mean 'friction'"), std::string::npos) << d.items()[0].message;
 }
 
+// A model's parameter belongs to its model: given at other than its default while the sibling
+// choice names another model, it is an error at its line (a resolved plan writes every default,
+// which is no mistake); with its model chosen, or by default, it is accepted.
+TEST(Schema, AModelsParameterGivenForAnotherModelIsAnError) {
+  const Field contact = object_field("contact", {
+      choice_field("cohesion", {"none", "jkr"}, "model").def(std::string("none")),
+      real_field("gamma", "JKR's work of adhesion").at_least(0.0).def(0.0).only_with("cohesion", {"jkr"}),
+  }, "contact");
+  auto diagnose = [&](const std::string& yaml) {
+    Diagnostics d;
+    check_object(contact, YAML::Load(yaml), "contact", d);
+    return d;
+  };
+  EXPECT_TRUE(diagnose("cohesion: jkr\ngamma: 0.2\n").empty());
+  EXPECT_TRUE(diagnose("gamma: 0\n").empty());
+  const Diagnostics d = diagnose("cohesion: none\ngamma: 0.2\n");
+  ASSERT_EQ(d.items().size(), 1u);
+  EXPECT_EQ(d.items()[0].mark.line, 2);
+  EXPECT_NE(d.format("f").find("contact.gamma: 'gamma' belongs to cohesion: jkr, but cohesion is 'none' here"), std::string::npos)
+      << d.format("f");
+  EXPECT_NE(diagnose("gamma: 0.2\n").format("f").find("(its default)"), std::string::npos);
+}
+
 TEST(Schema, WrongTypesAndRangesAreReported) {
   const Diagnostics d = check("height: -2 mm\nfriction: high\nslices: 2.5\nmethod: fast\ndrag: maybe\n");
   ASSERT_EQ(d.items().size(), 5u);

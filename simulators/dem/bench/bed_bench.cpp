@@ -56,7 +56,9 @@ int main(int argc, char** argv_in) {
   settings.period_low_y = 0.0;
   settings.period_high_y = 0.001;
   const Material alumina{3820.0, 2.6e7, 0.3};
-  const Interaction pair{0.5, friction, rolling, gamma, energy_density};
+  const Interaction pair = gamma > 0.0            ? jkr_interaction(0.5, friction, rolling, gamma)
+                           : energy_density > 0.0 ? sjkr_interaction(0.5, friction, rolling, energy_density)
+                                                  : hertz_interaction(0.5, friction, rolling);
   Engine engine({alumina}, {{pair}}, settings);
   for (const auto& [point, normal] : std::vector<std::pair<Vec3, Vec3>>{{{0, 0, 0}, {0, 0, 1}}, {{0, 0, 0.0012}, {0, 0, -1}},
                                                                          {{0, 0, 0}, {1, 0, 0}}, {{0.001, 0, 0}, {-1, 0, 0}}}) {

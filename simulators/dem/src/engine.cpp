@@ -80,18 +80,23 @@ Engine::Engine(std::vector<Material> materials, std::vector<std::vector<Interact
       m.g_star = effective_shear_modulus(materials_[a], materials_[b]);
       m.zeta = damping_ratio_for_restitution(i.restitution);
       m.friction = i.friction;
-      m.rolling = i.rolling_friction;
+      m.rolling = i.rolling == Rolling::cdt ? i.rolling_friction : 0.0;
       m.gamma = i.work_of_adhesion;
       m.sjkr = i.cohesion_energy_density;
       if (!(m.sjkr >= 0.0) || !(m.gamma >= 0.0)) throw std::invalid_argument("cohesion parameters must not be negative");
-      if (m.sjkr > 0.0 && m.gamma > 0.0) {
-        throw std::invalid_argument("a pair of materials takes one cohesion model: work_of_adhesion (JKR) or cohesion_energy_density (SJKR)");
+      // The model is the one named; its parameter set and the others' zero (nothing is guessed).
+      if (i.cohesion == Cohesion::jkr ? !(m.gamma > 0.0) || m.sjkr != 0.0
+                                      : i.cohesion == Cohesion::sjkr ? !(m.sjkr > 0.0) || m.gamma != 0.0 : m.gamma != 0.0 || m.sjkr != 0.0) {
+        throw std::invalid_argument(
+            "the cohesion model and its parameter disagree: jkr takes work_of_adhesion > 0, sjkr cohesion_energy_density > 0, none "
+            "neither");
       }
+      if (i.rolling == Rolling::none && i.rolling_friction != 0.0) throw std::invalid_argument("rolling_friction is set without a rolling model");
       // Tear-off distance = factor * cbrt(R*), from eq. 5 with F_po = 1.5 pi R* Gamma.
       m.tear_off_factor = std::cbrt(27.0 * kPi * kPi * m.gamma * m.gamma / (64.0 * m.e_star * m.e_star));
       m.tangential_damping_factor = std::sqrt(4.0 * m.g_star / m.e_star);
       if (m.gamma > 0.0) m.jkr = JkrConstants(m.e_star, m.gamma);
-      m.cohesion = m.gamma > 0.0 ? Cohesion::jkr : m.sjkr > 0.0 ? Cohesion::sjkr : Cohesion::none;
+      m.cohesion = i.cohesion;
       models_[a * n + b] = m;
     }
   }

@@ -19,15 +19,27 @@ Material material_of(const sim::ParameterSet& p, const std::string& prefix) {
 }
 
 Interaction interaction_of(const sim::ParameterSet& p, const std::string& prefix) {
-  return {p.number(prefix + ".restitution"), p.number(prefix + ".friction"), p.number(prefix + ".rolling_friction"),
-          p.number(prefix + ".work_of_adhesion"), p.number(prefix + ".cohesion_energy_density")};
+  Interaction i;
+  i.restitution = p.number(prefix + ".restitution");
+  i.friction = p.number(prefix + ".friction");
+  const std::string cohesion = p.text(prefix + ".cohesion"), rolling = p.text(prefix + ".rolling");
+  i.cohesion = cohesion == "jkr" ? Cohesion::jkr : cohesion == "sjkr" ? Cohesion::sjkr : Cohesion::none;
+  i.rolling = rolling == "cdt" ? Rolling::cdt : Rolling::none;
+  // Only the chosen models' parameters reach the engine (the others keep their schema defaults).
+  if (i.cohesion == Cohesion::jkr) i.work_of_adhesion = p.number(prefix + ".work_of_adhesion");
+  if (i.cohesion == Cohesion::sjkr) i.cohesion_energy_density = p.number(prefix + ".cohesion_energy_density");
+  if (i.rolling == Rolling::cdt) i.rolling_friction = p.number(prefix + ".rolling_friction");
+  return i;
 }
 
 void check_interaction(const sim::ParameterSet& p, const std::string& prefix) {
-  if (p.number(prefix + ".work_of_adhesion") > 0.0 && p.number(prefix + ".cohesion_energy_density") > 0.0) {
-    throw sim::InvalidParameters(fmt::format("{0}.work_of_adhesion (JKR) and {0}.cohesion_energy_density (simplified JKR) are both set: "
-                                             "a contact takes one cohesion model, set the other to 0",
-                                             prefix));
+  const std::string cohesion = p.text(prefix + ".cohesion");
+  if (cohesion == "jkr" && !(p.number(prefix + ".work_of_adhesion") > 0.0)) {
+    throw sim::InvalidParameters(fmt::format("{0}.cohesion is jkr but {0}.work_of_adhesion is 0: give Gamma, or cohesion: none", prefix));
+  }
+  if (cohesion == "sjkr" && !(p.number(prefix + ".cohesion_energy_density") > 0.0)) {
+    throw sim::InvalidParameters(
+        fmt::format("{0}.cohesion is sjkr but {0}.cohesion_energy_density is 0: give k, or cohesion: none", prefix));
   }
 }
 
@@ -44,14 +56,22 @@ sim::Field interaction_fields(const std::string& name, double restitution, doubl
   return sim::object_field(name, {
       sim::real_field("restitution", "coefficient of restitution").above(0.0).at_most(1.0).def(restitution),
       sim::real_field("friction", "Coulomb friction coefficient").at_least(0.0).at_most(10.0).def(friction),
-      sim::real_field("rolling_friction", "rolling friction coefficient (torque = mu_r R* F_n)").at_least(0.0).at_most(1.0).def(rolling),
-      sim::quantity_field("work_of_adhesion", Dimension::SurfaceEnergy, "J/m2", "JKR work of adhesion Gamma (0: no cohesion)")
-          .at_least(0.0).at_most(100.0).def(work_of_adhesion),
+      sim::choice_field("cohesion", {"none", "jkr", "sjkr"},
+                        "cohesion model: none (Hertz), jkr (Johnson-Kendall-Roberts: attaches on touch, holds to the tear-off "
+                        "approach; seed 002), sjkr (LIGGGHTS's simplified JKR: an attraction k A on top of Hertz)")
+          .def(std::string(work_of_adhesion > 0.0 ? "jkr" : "none")),
+      sim::choice_field("rolling", {"none", "cdt"},
+                        "rolling resistance model: none, or cdt (a constant torque mu_r R* F_n against the relative rotation, capped "
+                        "so that it cannot reverse it within a step)")
+          .def(std::string("cdt")),
+      sim::real_field("rolling_friction", "rolling friction coefficient (torque = mu_r R* F_n)").at_least(0.0).at_most(1.0).def(rolling)
+          .only_with("rolling", {"cdt"}),
+      sim::quantity_field("work_of_adhesion", Dimension::SurfaceEnergy, "J/m2", "JKR work of adhesion Gamma")
+          .at_least(0.0).at_most(100.0).def(work_of_adhesion).only_with("cohesion", {"jkr"}),
       sim::quantity_field("cohesion_energy_density", Dimension::Pressure, "J/m3",
-                          "simplified JKR (LIGGGHTS's sjkr) instead: an attraction k A while the surfaces overlap, A the area where "
-                          "they cut; friction and rolling limits on the Hertz force alone, as in LIGGGHTS (0: none; not with "
-                          "work_of_adhesion)")
-          .at_least(0.0).at_most(1e9).def(0.0),
+                          "simplified JKR's k: an attraction k A while the surfaces overlap, A the area where they cut; friction and "
+                          "rolling limits on the Hertz force alone, as in LIGGGHTS")
+          .at_least(0.0).at_most(1e9).def(0.0).only_with("cohesion", {"sjkr"}),
   }, doc);
 }
 

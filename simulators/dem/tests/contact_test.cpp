@@ -308,14 +308,14 @@ TEST(Contact, SynchronizedStepStabilityLimit) {
 // contacts; none without cohesion; a tenfold Gamma shortens it by 10^(1/6).
 TEST(Contact, CohesiveTimeStepFollowsTheZeroLoadContact) {
   const Material soft{3820.0, 2.6e6, 0.3};
-  const Interaction glue{0.5, 0.34, 0.05, 5e-3};
+  const Interaction glue = jkr_interaction(0.5, 0.34, 0.05, 5e-3);
   const double r = 7.5e-6;
   const double e_star = effective_youngs_modulus(soft, soft), g_star = effective_shear_modulus(soft, soft);
   const double a0 = std::cbrt(9.0 * kPi * 5e-3 * r * r / (2.0 * e_star));
   const double omega = std::sqrt(6.0 * 3.5 * 8.0 * g_star * a0 / (4.0 / 3.0 * kPi * r * r * r * 3820.0));
   const double zeta_mode = std::sqrt(5.0 / 6.0) * std::sqrt(3.5) * damping_ratio_for_restitution(0.5);
   EXPECT_NEAR(cohesive_time_step(r, soft, soft, glue), synchronized_stability_limit(zeta_mode) / omega, 1e-12 / omega);
-  EXPECT_TRUE(std::isinf(cohesive_time_step(r, soft, soft, Interaction{0.5, 0.34, 0.05, 0.0})));
+  EXPECT_TRUE(std::isinf(cohesive_time_step(r, soft, soft, hertz_interaction(0.5, 0.34, 0.05))));
   Interaction stronger = glue;
   stronger.work_of_adhesion = 5e-2;
   EXPECT_NEAR(cohesive_time_step(r, soft, soft, glue) / cohesive_time_step(r, soft, soft, stronger), std::pow(10.0, 1.0 / 6.0), 1e-9);

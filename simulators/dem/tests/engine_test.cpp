@@ -18,8 +18,8 @@ const Material kSteel{8000.0, 193e9, 0.275};
 
 // Materials 0 (alumina) and 1 (steel) with the seed's pair properties.
 Engine make_engine(EngineSettings settings, double gamma = 0.0, double friction = 0.34, double rolling = 0.05) {
-  Interaction pp{0.5, friction, rolling, gamma};
-  Interaction pw{0.52, friction, rolling, gamma};
+  const Interaction pp = gamma > 0.0 ? jkr_interaction(0.5, friction, rolling, gamma) : hertz_interaction(0.5, friction, rolling);
+  const Interaction pw = gamma > 0.0 ? jkr_interaction(0.52, friction, rolling, gamma) : hertz_interaction(0.52, friction, rolling);
   return Engine({kAlumina, kSteel}, {{pp, pw}, {pw, pw}}, settings);
 }
 
@@ -215,7 +215,7 @@ TEST(Engine, SmallSphereRollsOutOfTheGrooveBetweenTwoLargeOnes) {
     settings.time_step = step_fraction * rayleigh_time(r, soft);
     settings.integrator = integrator;
     settings.diagnostics_every = 0;
-    Engine engine({soft}, {{Interaction{0.5, mu, 0.0, 0.0}}}, settings);
+    Engine engine({soft}, {{hertz_interaction(0.5, mu, 0.0)}}, settings);
     const double y = 0.02 * z0;  // off the crest
     engine.add_particle({big, y, std::sqrt(z0 * z0 - y * y)}, r, 0);
     engine.add_particle({0, 0, 0}, big, 0);
@@ -276,7 +276,7 @@ TEST(Engine, SphereRollsOffAnEdgeAtTheClosedFormAngle) {
     settings.time_step = 0.2 * rayleigh_time(r, soft);
     settings.integrator = integrator;
     settings.diagnostics_every = 0;
-    const Interaction grip{0.5, 10.0, 0.0, 0.0};
+    const Interaction grip = hertz_interaction(0.5, 10.0, 0.0);
     Engine engine({soft, soft}, {{grip, grip}, {grip, grip}}, settings);
     // The table: (x, z) in [-1 mm, 0]^2, extruded along y; its edge is the y axis.
     engine.add_wall(Wall::prism({0, 0, 0}, {1, 0, 0}, {0, 0, 1}, {{-1e-3, -1e-3}, {0, -1e-3}, {0, 0}, {-1e-3, 0}}, -1e-3, 1e-3));
@@ -376,7 +376,7 @@ TEST(Engine, CohesiveContactStaysStableAndBound) {
 // At cohesive_time_step it comes to rest. The bound is asserted to lie below the unstable step.
 TEST(Engine, StronglyCohesivePileSettlesAtTheCohesiveStepOnly) {
   const Material soft{3820.0, 2.6e6, 0.3};
-  const Interaction glue{0.5, 10.0, 0.0, 5e-3};
+  const Interaction glue = jkr_interaction(0.5, 10.0, 0.0, 5e-3);
   const double r_min = 7.5e-6;
   const double rayleigh = 0.3 * rayleigh_time(r_min, soft);
   const double bound = std::min(cohesive_time_step(r_min, soft, soft, glue), cohesive_time_step(r_min, soft, kSteel, glue));
@@ -427,7 +427,7 @@ TEST(Engine, SphereHangingFromACeilingLetsGoAtThePullOffForce) {
   settings.time_step = 0.05 * rayleigh_time(r, kAlumina);
   settings.gravity = {0, 0, -0.5 * g_critical};
   settings.diagnostics_every = 0;
-  Interaction pp{0.5, 0.34, 0.0, gamma};
+  const Interaction pp = jkr_interaction(0.5, 0.34, 0.0, gamma);
   Engine engine({kAlumina, kSteel}, {{pp, pp}, {pp, pp}}, settings);
   Wall ceiling = Wall::plane({0, 0, 0}, {0, 0, -1});
   ceiling.material = 1;
@@ -455,7 +455,7 @@ TEST(Engine, SjkrPairSettlesWhereHertzBalancesTheAttraction) {
   settings.gravity = {};
   settings.time_step = 0.1 * rayleigh_time(r, kAlumina);
   settings.diagnostics_every = 0;
-  const Interaction pp{0.5, 0.34, 0.05, 0.0, k};
+  const Interaction pp = sjkr_interaction(0.5, 0.34, 0.05, k);
   Engine engine({kAlumina}, {{pp}}, settings);
   engine.add_particle({0, 0, 0}, r, 0);
   engine.add_particle({2 * r - 1e-12, 0, 0}, r, 0);  // just overlapping: the attraction acts
@@ -496,7 +496,7 @@ TEST(Engine, SjkrSphereHangingFromACeilingLetsGoAtTheLargestAttraction) {
   EngineSettings settings;
   settings.time_step = 0.05 * rayleigh_time(r, kAlumina);
   settings.diagnostics_every = 0;
-  const Interaction pw{0.5, 0.34, 0.0, 0.0, k};
+  const Interaction pw = sjkr_interaction(0.5, 0.34, 0.0, k);
   Engine engine({kAlumina, kSteel}, {{pw, pw}, {pw, pw}}, settings);
   Wall ceiling = Wall::plane({0, 0, 0}, {0, 0, -1});
   ceiling.material = 1;
@@ -535,7 +535,7 @@ TEST(Engine, SjkrSlidingSphereFeelsTheHertzLoad) {
   EngineSettings settings;
   settings.time_step = 0.05 * rayleigh_time(r, kAlumina);
   settings.diagnostics_every = 0;
-  const Interaction contact{0.5, mu, 0.0, 0.0, k};
+  const Interaction contact = sjkr_interaction(0.5, mu, 0.0, k);
   Engine engine({kAlumina, kSteel}, {{contact, contact}, {contact, contact}}, settings);
   Wall floor = Wall::plane({0, 0, 0}, {0, 0, 1});
   floor.material = 1;
@@ -574,8 +574,8 @@ TEST(Engine, JkrPairsComeToRestAtTheZeroLoadApproach) {
   settings.gravity = {};
   settings.time_step = 0.1 * rayleigh_time(r_glass, glass);
   settings.diagnostics_every = 0;
-  const Interaction alumina_pair{0.5, 0.34, 0.05, gamma_alumina}, mixed{0.5, 0.34, 0.05, gamma_mixed},
-      glass_pair{0.5, 0.34, 0.05, gamma_glass};
+  const Interaction alumina_pair = jkr_interaction(0.5, 0.34, 0.05, gamma_alumina), mixed = jkr_interaction(0.5, 0.34, 0.05, gamma_mixed),
+                    glass_pair = jkr_interaction(0.5, 0.34, 0.05, gamma_glass);
   Engine engine({kAlumina, glass}, {{alumina_pair, mixed}, {mixed, glass_pair}}, settings);
   engine.add_particle({0, 0, 0}, r, 0);
   engine.add_particle({2 * r - 1e-12, 0, 0}, r, 0);  // touching: the contact attaches
@@ -604,7 +604,7 @@ TEST(Engine, JkrSphereSlidesOnTheEffectiveLoad) {
   settings.gravity = {};
   settings.time_step = 0.05 * rayleigh_time(r, kAlumina);
   settings.diagnostics_every = 0;
-  const Interaction contact{0.5, mu, 0.0, gamma};
+  const Interaction contact = jkr_interaction(0.5, mu, 0.0, gamma);
   Engine engine({kAlumina, kSteel}, {{contact, contact}, {contact, contact}}, settings);
   Wall floor = Wall::plane({0, 0, 0}, {0, 0, 1});
   floor.material = 1;
@@ -634,7 +634,7 @@ TEST(Engine, CounterRotatingPairRollsToAStopAtTheRollingTorque) {
   settings.time_step = 0.1 * rayleigh_time(r, kAlumina);
   settings.diagnostics_every = 0;
   ASSERT_GT(stop, 1000.0 * settings.time_step);
-  const Interaction contact{0.5, 0.34, mu_r, gamma};
+  const Interaction contact = jkr_interaction(0.5, 0.34, mu_r, gamma);
   Engine engine({kAlumina}, {{contact}}, settings);
   engine.add_particle({0, 0, 0}, r, 0, {}, {0, 0, spin});
   engine.add_particle({2 * r - rest, 0, 0}, r, 0, {}, {0, 0, -spin});
@@ -709,7 +709,7 @@ TEST(Engine, RunawayEnergyStopsTheTrial) {
   settings.max_overlap_ratio = 1e9;
   const double r = 10e-6;
   settings.time_step = 0.3 * r / 0.2;  // 0.3 radius of closing per step at 0.2 m/s
-  Engine engine({kAlumina}, {{Interaction{1.0, 0.0, 0.0, 0.0}}}, settings);
+  Engine engine({kAlumina}, {{hertz_interaction(1.0, 0.0, 0.0)}}, settings);
   engine.add_particle({0, 0, 0}, r, 0, {0.1, 0, 0});
   engine.add_particle({2.2 * r, 0, 0}, r, 0, {-0.1, 0, 0});
   try {

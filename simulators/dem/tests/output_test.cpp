@@ -28,7 +28,7 @@ std::string fmt_time(double t) {
 }
 
 // A small falling, colliding, cohesive cloud on a vibrating floor: every kind of state is exercised.
-Engine make_scene(int sort_every = 0, int threads = 1, Interaction pp = Interaction{0.5, 0.34, 0.05, 0.05}) {
+Engine make_scene(int sort_every = 0, int threads = 1, Interaction pp = jkr_interaction(0.5, 0.34, 0.05, 0.05)) {
   EngineSettings settings;
   settings.sort_every = sort_every;
   settings.threads = threads;
@@ -121,7 +121,7 @@ TEST(Threads, ThreeThreadsMoveTheCloudExactlyAsOneDoes) {
 // simplified JKR (k = 2e5 J/m3, which glues this cloud's particles).
 TEST(PairLoop, VectorisedSecondPassGivesTheBranchingPassBits) {
   for (const double k : {0.0, 2e5}) {
-    const Interaction pp{k > 0.0 ? 0.5 : 0.1, 0.34, 0.05, 0.0, k};
+    const Interaction pp = k > 0.0 ? sjkr_interaction(0.5, 0.34, 0.05, k) : hertz_interaction(0.1, 0.34, 0.05);
     Engine vectorised = make_scene(1, 1, pp);
     Engine branching = make_scene(1, 1, pp);
     branching.set_wake_speed(1e-30);
@@ -189,7 +189,7 @@ Engine sorted_cloud(int count, Vec3 low, Vec3 high, int strays, Vec3 stray_low, 
   settings.max_overlap_ratio = 1e9;  // random positions overlap; only the order is tested
   settings.periodic_y = true;
   settings.period_high_y = period_y;
-  Engine engine({Material{}}, {{Interaction{0.5, 0.34, 0.05, 0.0}}}, settings);
+  Engine engine({Material{}}, {{hertz_interaction(0.5, 0.34, 0.05)}}, settings);
   std::mt19937_64 random(5);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   r_max = 0.0;

@@ -13,5 +13,5 @@ scene:
   particles: {count: 12000}
   material: {shear_modulus: 1 MPa}
   time_step_fraction: 0.3
-  contact: {work_of_adhesion: 2e-4 J/m2}
-  wall_contact: {work_of_adhesion: 5e-5 J/m2}
+  contact: {cohesion: jkr, work_of_adhesion: 2e-4 J/m2}
+  wall_contact: {cohesion: jkr, work_of_adhesion: 5e-5 J/m2}

@@ -12,5 +12,5 @@ scene:
   particles: {count: 1500}
   material: {shear_modulus: 1 MPa}
   time_step_fraction: 0.3
-  contact: {work_of_adhesion: 1e-4 J/m2}
-  wall_contact: {work_of_adhesion: 5e-5 J/m2}
+  contact: {cohesion: jkr, work_of_adhesion: 1e-4 J/m2}
+  wall_contact: {cohesion: jkr, work_of_adhesion: 5e-5 J/m2}

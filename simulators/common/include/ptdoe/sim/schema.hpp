@@ -86,6 +86,10 @@ struct Field {
   std::vector<std::string> choices;
   std::vector<Field> fields;  // members of an object
   std::vector<Field> item;    // the one element type of a list
+  // A model's parameter: the key applies only while the sibling choice `only_with_key` has one of
+  // `only_with_values`; given with another, it is an error (never silently ignored).
+  std::string only_with_key;
+  std::vector<std::string> only_with_values;
 
   // Chainable refinements.
   Field& req() { required = true; return *this; }
@@ -95,6 +99,11 @@ struct Field {
   Field& at_least(double value) { min = value; min_exclusive = false; return *this; }
   Field& below(double value) { max = value; max_exclusive = true; return *this; }
   Field& at_most(double value) { max = value; max_exclusive = false; return *this; }
+  Field& only_with(std::string sibling, std::vector<std::string> values) {
+    only_with_key = std::move(sibling);
+    only_with_values = std::move(values);
+    return *this;
+  }
 
   const Field* member(const std::string& key) const;
 };

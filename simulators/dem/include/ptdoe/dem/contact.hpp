@@ -14,7 +14,13 @@ struct Material {
   double poisson_ratio = 0.3;
 };
 
-// What a pair of materials shares in contact.
+// The models of the contact law's cohesion and rolling slots (contact_laws.hpp), chosen by name in
+// a scene (`cohesion: jkr`, `rolling: cdt`).
+enum class Cohesion { none, jkr, sjkr };
+enum class Rolling { none, cdt };  // cdt: constant torque against the relative rotation (LIGGGHTS's name)
+
+// What a pair of materials shares in contact. A cohesion model's parameter must be zero unless that
+// model is chosen (the engine refuses it otherwise).
 struct Interaction {
   double restitution = 0.5;
   double friction = 0.34;          // Coulomb (static = dynamic)
@@ -24,7 +30,20 @@ struct Interaction {
   // area of the circle where they cut; k [J/m3], 0 = none. Exclusive with work_of_adhesion. The
   // Coulomb and rolling limits take the Hertz force without it, as LIGGGHTS 3.8 does by default.
   double cohesion_energy_density = 0.0;
+  Cohesion cohesion = Cohesion::none;
+  Rolling rolling = Rolling::cdt;
 };
+
+// Interactions for C++ callers, each naming its cohesion model (rolling: cdt).
+inline Interaction hertz_interaction(double restitution, double friction, double rolling_friction) {
+  return {restitution, friction, rolling_friction, 0.0, 0.0, Cohesion::none};
+}
+inline Interaction jkr_interaction(double restitution, double friction, double rolling_friction, double work_of_adhesion) {
+  return {restitution, friction, rolling_friction, work_of_adhesion, 0.0, Cohesion::jkr};
+}
+inline Interaction sjkr_interaction(double restitution, double friction, double rolling_friction, double energy_density) {
+  return {restitution, friction, rolling_friction, 0.0, energy_density, Cohesion::sjkr};
+}
 
 // Effective moduli of a pair: 1/E* = sum (1 - nu^2) / E, 1/G* = sum 2 (2 - nu)(1 + nu) / E.
 double effective_youngs_modulus(const Material& a, const Material& b);

@@ -14,8 +14,9 @@
 // The geometry stays with the pass (a pair's centre line, a wall's touch): what the laws take of it
 // is the overlap, R* (the sphere's radius against a wall), and for the simplified JKR the area
 // where the surfaces cut (`sjkr_contact_area`, `sjkr_wall_contact_area`). Adding a model to a slot:
-// a kernel here with its closed-form test (contact_test.cpp), its value in the slot's enum below,
-// and its case where the engine dispatches on the slot (Engine::PairModel).
+// a kernel here with its closed-form test (contact_test.cpp), its value in the slot's enum
+// (contact.hpp), its name in the scene's choice (scene_parts.cpp) and its case where the engine
+// dispatches on the slot (Engine::PairModel).
 
 #include <algorithm>
 #include <cmath>
@@ -23,9 +24,6 @@
 #include "ptdoe/dem/contact.hpp"
 
 namespace ptdoe::dem {
-
-// The cohesion slot's models.
-enum class Cohesion { none, jkr, sjkr };
 
 // What the normal slot (with its cohesion) gives a contact: the normal elastic force (positive
 // repulsive), the contact radius that Mindlin's stiffnesses S_n = 2 E* a and S_t = 8 G* a take, and
