@@ -53,12 +53,13 @@ struct PairBatch {
   std::uint32_t pair[kPairBatch], i[kPairBatch], j[kPairBatch];
   alignas(64) double dx[kPairBatch], dy[kPairBatch], dz[kPairBatch], dist[kPairBatch], ri[kPairBatch], rj[kPairBatch];
   alignas(64) double sn[kPairBatch], st[kPairBatch], zeta[kPairBatch], tangential_damping[kPairBatch];
-  alignas(64) double elastic[kPairBatch], limit[kPairBatch], rolling_limit[kPairBatch], rolls[kPairBatch];
+  alignas(64) double elastic[kPairBatch], limit[kPairBatch], rolling_limit[kPairBatch], rolls[kPairBatch], own_rolling[kPairBatch];
   // Out: the force on i, the torques of the tangential force on i and j, the rolling torque on i
   // (applied where `rolls`), the spring after the step (in place of the one before).
   alignas(64) double fx[kPairBatch], fy[kPairBatch], fz[kPairBatch];
   alignas(64) double tix[kPairBatch], tiy[kPairBatch], tiz[kPairBatch], tjx[kPairBatch], tjy[kPairBatch], tjz[kPairBatch];
   alignas(64) double rx[kPairBatch], ry[kPairBatch], rz[kPairBatch];
+  alignas(64) double qx[kPairBatch], qy[kPairBatch], qz[kPairBatch];  // EDEM's rolling: the torque added on j
   alignas(64) double sx[kPairBatch], sy[kPairBatch], sz[kPairBatch];
 };
 // One per thread (OpenMP's threads persist), so engines on different threads never share one.
@@ -80,7 +81,9 @@ Engine::Engine(std::vector<Material> materials, std::vector<std::vector<Interact
       m.g_star = effective_shear_modulus(materials_[a], materials_[b]);
       m.zeta = damping_ratio_for_restitution(i.restitution);
       m.friction = i.friction;
-      m.rolling = i.rolling == Rolling::cdt ? i.rolling_friction : 0.0;
+      m.rolling = i.rolling == Rolling::none ? 0.0 : i.rolling_friction;
+      m.own_rolling = i.rolling == Rolling::edem;
+      own_rolling_any_ = own_rolling_any_ || m.own_rolling;
       m.gamma = i.work_of_adhesion;
       m.sjkr = i.cohesion_energy_density;
       if (!(m.sjkr >= 0.0) || !(m.gamma >= 0.0)) throw std::invalid_argument("cohesion parameters must not be negative");
@@ -743,6 +746,7 @@ void Engine::pair_forces_team() {
       const PairModel& m = *plain;
       const double e_star = m.e_star, g_star = m.g_star, k_sjkr = m.sjkr, friction = m.friction, rolling = m.rolling;
       const double zeta = m.zeta, tangential_damping = m.tangential_damping_factor, rolls = m.rolling > 0.0 ? 1.0 : 0.0;
+      const double own_rolling = m.own_rolling ? 1.0 : 0.0;
       double batch_worst = 0.0;
       auto plain_pass = [&]<bool kSjkr>() {
 #pragma omp simd reduction(max : batch_worst)
@@ -765,6 +769,7 @@ void Engine::pair_forces_team() {
           b.elastic[q] = normal.elastic;
           b.limit[q] = coulomb_limit(friction, normal.load);
           b.rolls[q] = rolls;
+          b.own_rolling[q] = own_rolling;
           b.rolling_limit[q] = rolling_torque_limit(rolling, r_star, normal.load);
         }
       };
@@ -834,6 +839,7 @@ void Engine::pair_forces_team() {
       b.elastic[kept] = normal.elastic;
       b.limit[kept] = coulomb_limit(m.friction, normal.load);
       b.rolls[kept] = m.rolling > 0.0 ? 1.0 : 0.0;
+      b.own_rolling[kept] = m.own_rolling ? 1.0 : 0.0;
       b.rolling_limit[kept] = rolling_torque_limit(m.rolling, r_star, normal.load);
       b.sx[kept] = c.sx; b.sy[kept] = c.sy; b.sz[kept] = c.sz;
       ++kept;
@@ -892,6 +898,27 @@ void Engine::pair_forces_team() {
       b.rolls[q] = b.rolls[q] > 0.0 && w > 0.0 ? 1.0 : 0.0;  // w = 0 left its torque NaN
       b.rx[q] = torque * rwx; b.ry[q] = torque * rwy; b.rz[q] = torque * rwz;
     }
+    // EDEM's rolling friction where a pair's model names it: each particle's own torque mu_r L R
+    // (its own radius) against its own rotation, capped to stop that rotation within a step, in
+    // place of the shared torque against the relative rotation (pass 3's, kept for the others).
+    const double *rjx = b.rx, *rjy = b.ry, *rjz = b.rz;
+    if (own_rolling_any_) {
+      rjx = b.qx; rjy = b.qy; rjz = b.qz;
+      for (int q = 0; q < kept; ++q) {
+        b.qx[q] = b.rx[q]; b.qy[q] = b.ry[q]; b.qz[q] = b.rz[q];
+        if (b.own_rolling[q] == 0.0) continue;
+        const std::uint32_t i = b.i[q], j = b.j[q];
+        const double ri = b.ri[q], rj = b.rj[q];
+        const double per_lever = b.rolling_limit[q] * (ri + rj) / (ri * rj);  // mu_r L (the limit held mu_r R* L)
+        const double wi = std::sqrt(ox[i] * ox[i] + oy[i] * oy[i] + oz[i] * oz[i]);
+        const double wj = std::sqrt(ox[j] * ox[j] + oy[j] * oy[j] + oz[j] * oz[j]);
+        const double ti = wi > 0.0 ? rolling_torque_per_rate(per_lever * ri, wi, dt, inverse_inertia[i]) : 0.0;
+        const double tj = wj > 0.0 ? rolling_torque_per_rate(per_lever * rj, wj, dt, inverse_inertia[j]) : 0.0;
+        b.rx[q] = ti * ox[i]; b.ry[q] = ti * oy[i]; b.rz[q] = ti * oz[i];     // taken from i
+        b.qx[q] = -tj * ox[j]; b.qy[q] = -tj * oy[j]; b.qz[q] = -tj * oz[j];  // added to j
+        b.rolls[q] = per_lever > 0.0 ? 1.0 : 0.0;
+      }
+    }
     // Pass 4: into the particles' sums, pair after pair.
     for (int q = 0; q < kept; ++q) {
       Contact& c = pairs_[b.pair[q]];
@@ -909,11 +936,11 @@ void Engine::pair_forces_team() {
       if (j < owned_end && !deferred[j]) {
         fx[j] -= b.fx[q]; fy[j] -= b.fy[q]; fz[j] -= b.fz[q];
         tx[j] += b.tjx[q]; ty[j] += b.tjy[q]; tz[j] += b.tjz[q];
-        if (rolls) { tx[j] += b.rx[q]; ty[j] += b.ry[q]; tz[j] += b.rz[q]; }
+        if (rolls) { tx[j] += rjx[q]; ty[j] += rjy[q]; tz[j] += rjz[q]; }
       } else {
         (j < owned_end ? deferral : spill)
             .push_back({static_cast<std::uint32_t>(j), false, rolls, {b.fx[q], b.fy[q], b.fz[q]}, {b.tjx[q], b.tjy[q], b.tjz[q]},
-                        {b.rx[q], b.ry[q], b.rz[q]}});
+                        {rjx[q], rjy[q], rjz[q]}});
       }
     }
   }

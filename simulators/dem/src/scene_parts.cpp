@@ -24,11 +24,11 @@ Interaction interaction_of(const sim::ParameterSet& p, const std::string& prefix
   i.friction = p.number(prefix + ".friction");
   const std::string cohesion = p.text(prefix + ".cohesion"), rolling = p.text(prefix + ".rolling");
   i.cohesion = cohesion == "jkr" ? Cohesion::jkr : cohesion == "sjkr" ? Cohesion::sjkr : Cohesion::none;
-  i.rolling = rolling == "cdt" ? Rolling::cdt : Rolling::none;
+  i.rolling = rolling == "cdt" ? Rolling::cdt : rolling == "edem" ? Rolling::edem : Rolling::none;
   // Only the chosen models' parameters reach the engine (the others keep their schema defaults).
   if (i.cohesion == Cohesion::jkr) i.work_of_adhesion = p.number(prefix + ".work_of_adhesion");
   if (i.cohesion == Cohesion::sjkr) i.cohesion_energy_density = p.number(prefix + ".cohesion_energy_density");
-  if (i.rolling == Rolling::cdt) i.rolling_friction = p.number(prefix + ".rolling_friction");
+  if (i.rolling != Rolling::none) i.rolling_friction = p.number(prefix + ".rolling_friction");
   return i;
 }
 
@@ -60,12 +60,13 @@ sim::Field interaction_fields(const std::string& name, double restitution, doubl
                         "cohesion model: none (Hertz), jkr (Johnson-Kendall-Roberts: attaches on touch, holds to the tear-off "
                         "approach; seed 002), sjkr (LIGGGHTS's simplified JKR: an attraction k A on top of Hertz)")
           .def(std::string(work_of_adhesion > 0.0 ? "jkr" : "none")),
-      sim::choice_field("rolling", {"none", "cdt"},
-                        "rolling resistance model: none, or cdt (a constant torque mu_r R* F_n against the relative rotation, capped "
-                        "so that it cannot reverse it within a step)")
+      sim::choice_field("rolling", {"none", "cdt", "edem"},
+                        "rolling resistance model: none; cdt (one constant torque mu_r R* F_n against the relative rotation, "
+                        "LIGGGHTS's); edem (EDEM's standard: each particle's own torque mu_r R_i F_n against its own rotation, the "
+                        "model of seed 002's EDEM runs); both capped so that they cannot reverse a rotation within a step")
           .def(std::string("cdt")),
-      sim::real_field("rolling_friction", "rolling friction coefficient (torque = mu_r R* F_n)").at_least(0.0).at_most(1.0).def(rolling)
-          .only_with("rolling", {"cdt"}),
+      sim::real_field("rolling_friction", "rolling friction coefficient mu_r").at_least(0.0).at_most(1.0).def(rolling)
+          .only_with("rolling", {"cdt", "edem"}),
       sim::quantity_field("work_of_adhesion", Dimension::SurfaceEnergy, "J/m2", "JKR work of adhesion Gamma")
           .at_least(0.0).at_most(100.0).def(work_of_adhesion).only_with("cohesion", {"jkr"}),
       sim::quantity_field("cohesion_energy_density", Dimension::Pressure, "J/m3",

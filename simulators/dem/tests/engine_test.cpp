@@ -649,6 +649,45 @@ TEST(Engine, CounterRotatingPairRollsToAStopAtTheRollingTorque) {
   for (std::size_t i = 0; i < 2; ++i) EXPECT_LT(std::hypot(p.vx[i], p.vy[i], p.vz[i]), 1e-3 * spin * r) << i;
 }
 
+// EDEM's rolling friction (rolling: edem) against LIGGGHTS's cdt on a JKR pair of radii r and 2r
+// at rest, both spun at S about their centre line (a twist: no slip, so no tangential force). The
+// pair does not turn relative to itself, so cdt's torque against the relative rotation is zero and
+// both keep S. EDEM's acts on each particle's own rotation with its own radius: mu_r L R_k with
+// L = 2 F_po = 3 pi R* Gamma (R* = 2r/3), spinning each down at mu_r L R_k / I_k, the small one 16
+// times faster (torque ~ R, I ~ R^5). At half the small one's stop time it spins at S/2 and the
+// large one at S (1 - 1/32) (to 1 % of S/2: the cap acts only in the last step).
+TEST(Engine, EdemRollingActsOnEachParticlesOwnRotation) {
+  const double r = 10e-6, gamma = 2e-4, mu_r = 0.05, spin = 2000.0;
+  const double r_star = 2.0 * r / 3.0, load = 3.0 * kPi * r_star * gamma;
+  const double inertia_small = 0.4 * mass_of(r) * r * r, inertia_large = 0.4 * mass_of(2.0 * r) * 4.0 * r * r;
+  const double rate_small = mu_r * load * r / inertia_small, rate_large = mu_r * load * 2.0 * r / inertia_large;
+  const double stop = spin / rate_small;
+  const double rest = jkr_zero_load_approach(r_star, hand_effective_modulus(kAlumina, kAlumina), gamma);
+  EngineSettings settings;
+  settings.gravity = {};
+  settings.time_step = 0.1 * rayleigh_time(r, kAlumina);
+  settings.diagnostics_every = 0;
+  ASSERT_GT(stop, 1000.0 * settings.time_step);
+  for (const Rolling model : {Rolling::cdt, Rolling::edem}) {
+    Interaction contact = jkr_interaction(0.5, 0.34, mu_r, gamma);
+    contact.rolling = model;
+    Engine engine({kAlumina}, {{contact}}, settings);
+    engine.add_particle({0, 0, 0}, r, 0, {}, {spin, 0, 0});
+    engine.add_particle({3 * r - rest, 0, 0}, 2 * r, 0, {}, {spin, 0, 0});
+    engine.run(std::lround(0.5 * stop / settings.time_step));
+    const auto& p = engine.particles();
+    if (model == Rolling::cdt) {
+      EXPECT_NEAR(p.wx[0], spin, 1e-9 * spin);
+      EXPECT_NEAR(p.wx[1], spin, 1e-9 * spin);
+    } else {
+      EXPECT_NEAR(p.wx[0], spin - rate_small * engine.time(), 0.01 * spin / 2);
+      EXPECT_NEAR(p.wx[1], spin - rate_large * engine.time(), 0.01 * spin / 2);
+      engine.run(std::lround(0.6 * stop / settings.time_step));
+      EXPECT_NEAR(p.wx[0], 0.0, 1e-3 * spin);  // stopped, not reversed
+    }
+  }
+}
+
 TEST(Engine, ParticlesLeavingTheDomainAreRemoved) {
   EngineSettings settings;
   settings.remove_outside = true;

@@ -17,7 +17,9 @@ struct Material {
 // The models of the contact law's cohesion and rolling slots (contact_laws.hpp), chosen by name in
 // a scene (`cohesion: jkr`, `rolling: cdt`).
 enum class Cohesion { none, jkr, sjkr };
-enum class Rolling { none, cdt };  // cdt: constant torque against the relative rotation (LIGGGHTS's name)
+// cdt: one constant torque mu_r R* F_n against the relative rotation (LIGGGHTS's name); edem: EDEM's
+// standard rolling friction, each particle's own torque mu_r R_i F_n against its own rotation.
+enum class Rolling { none, cdt, edem };
 
 // What a pair of materials shares in contact. A cohesion model's parameter must be zero unless that
 // model is chosen (the engine refuses it otherwise).

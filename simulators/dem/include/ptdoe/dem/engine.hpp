@@ -169,6 +169,7 @@ class Engine {
     double tangential_damping_factor;  // c_t / c_n = sqrt(S_t / S_n) = sqrt(4 G* / E*)
     JkrConstants jkr;
     Cohesion cohesion = Cohesion::none;  // the cohesion slot's model (contact_laws.hpp)
+    bool own_rolling = false;            // the rolling slot's EDEM model: each particle's own torque (else cdt)
   };
   struct Contact {
     std::uint32_t i, j;
@@ -234,6 +235,7 @@ class Engine {
 
   std::vector<Material> materials_;
   std::vector<PairModel> models_;
+  bool own_rolling_any_ = false;  // some pair model rolls by EDEM's rule (the pair pass's extra step)
   // The one material all particles share, or -1 (found at each neighbour build): with it, and
   // without JKR, waking or crushing, the pair loop's second pass has nothing to branch on and runs
   // vectorised (plain_pair_model).
