@@ -156,9 +156,9 @@ TEST(DemScenes, BadScenesAreReportedWithTheirLine) {
                           "    cohesion_energy_density: 5e4 J/m3\n  wall_contact: {work_of_adhesion: 1 mJ/m2}\n";
   const Result both = doe("sim " + scene.string());
   EXPECT_EQ(both.status, 1);
-  EXPECT_NE(both.output.find(":5:5: scene.contact.work_of_adhesion: 'work_of_adhesion' belongs to cohesion: jkr, but cohesion is 'sjkr' here"),
+  EXPECT_NE(both.output.find(":5:5: scene.contact.work_of_adhesion: 'work_of_adhesion' belongs to cohesion: jkr or dmt, but cohesion is 'sjkr' here"),
             std::string::npos) << both.output;
-  EXPECT_NE(both.output.find("scene.wall_contact.work_of_adhesion: 'work_of_adhesion' belongs to cohesion: jkr, but cohesion is 'none' here "
+  EXPECT_NE(both.output.find("scene.wall_contact.work_of_adhesion: 'work_of_adhesion' belongs to cohesion: jkr or dmt, but cohesion is 'none' here "
                              "(its default)"),
             std::string::npos) << both.output;
   EXPECT_EQ(both.output.find("cohesion_energy_density"), std::string::npos) << both.output;

@@ -88,17 +88,19 @@ Engine::Engine(std::vector<Material> materials, std::vector<std::vector<Interact
       m.sjkr = i.cohesion_energy_density;
       if (!(m.sjkr >= 0.0) || !(m.gamma >= 0.0)) throw std::invalid_argument("cohesion parameters must not be negative");
       // The model is the one named; its parameter set and the others' zero (nothing is guessed).
-      if (i.cohesion == Cohesion::jkr ? !(m.gamma > 0.0) || m.sjkr != 0.0
-                                      : i.cohesion == Cohesion::sjkr ? !(m.sjkr > 0.0) || m.gamma != 0.0 : m.gamma != 0.0 || m.sjkr != 0.0) {
+      const bool takes_gamma = i.cohesion == Cohesion::jkr || i.cohesion == Cohesion::dmt;
+      if (takes_gamma ? !(m.gamma > 0.0) || m.sjkr != 0.0
+                      : i.cohesion == Cohesion::sjkr ? !(m.sjkr > 0.0) || m.gamma != 0.0 : m.gamma != 0.0 || m.sjkr != 0.0) {
         throw std::invalid_argument(
-            "the cohesion model and its parameter disagree: jkr takes work_of_adhesion > 0, sjkr cohesion_energy_density > 0, none "
-            "neither");
+            "the cohesion model and its parameter disagree: jkr and dmt take work_of_adhesion > 0, sjkr cohesion_energy_density > 0, "
+            "none neither");
       }
       if (i.rolling == Rolling::none && i.rolling_friction != 0.0) throw std::invalid_argument("rolling_friction is set without a rolling model");
       // Tear-off distance = factor * cbrt(R*), from eq. 5 with F_po = 1.5 pi R* Gamma.
-      m.tear_off_factor = std::cbrt(27.0 * kPi * kPi * m.gamma * m.gamma / (64.0 * m.e_star * m.e_star));
+      // (JKR's alone: DMT's attraction ends where the surfaces part.)
+      m.tear_off_factor = i.cohesion == Cohesion::jkr ? std::cbrt(27.0 * kPi * kPi * m.gamma * m.gamma / (64.0 * m.e_star * m.e_star)) : 0.0;
       m.tangential_damping_factor = std::sqrt(4.0 * m.g_star / m.e_star);
-      if (m.gamma > 0.0) m.jkr = JkrConstants(m.e_star, m.gamma);
+      if (i.cohesion == Cohesion::jkr) m.jkr = JkrConstants(m.e_star, m.gamma);
       m.cohesion = i.cohesion;
       models_[a * n + b] = m;
     }
@@ -648,7 +650,7 @@ void Engine::cut_pairs() {
 const Engine::PairModel* Engine::plain_pair_model() const {
   if (shared_material_ < 0 || settings_.wake_speed > 0.0 || settings_.remove_crushed) return nullptr;
   const PairModel& m = model(shared_material_, shared_material_);
-  return m.cohesion == Cohesion::jkr ? nullptr : &m;
+  return m.cohesion == Cohesion::jkr || m.cohesion == Cohesion::dmt ? nullptr : &m;
 }
 
 std::pair<long, long> Engine::owned_particles(int thread, int threads) const {
@@ -817,6 +819,7 @@ void Engine::pair_forces_team() {
       } else {
         normal = hertz_normal(m.e_star, r_star, overlap);
         if (m.cohesion == Cohesion::sjkr) add_sjkr_attraction(normal, m.sjkr, sjkr_contact_area(overlap, dist, ri, rj));
+        if (m.cohesion == Cohesion::dmt) add_dmt_attraction(normal, dmt_pull_off_force(r_star, m.gamma));
       }
       // Overlap relative to the smaller radius, divided out only for a new worst.
       const double r_small = std::min(ri, rj);
@@ -1046,6 +1049,7 @@ void Engine::wall_forces_team() {
         s.active = true;
         normal = hertz_normal(m.e_star, ri, overlap);
         if (m.cohesion == Cohesion::sjkr) add_sjkr_attraction(normal, m.sjkr, sjkr_wall_contact_area(overlap, ri));
+        if (m.cohesion == Cohesion::dmt) add_dmt_attraction(normal, dmt_pull_off_force(ri, m.gamma));
       }
       if (remove_crushed && overlap > crush_ratio * ri) {
         std::atomic_ref<unsigned char>(crushed_[i]).store(1, std::memory_order_relaxed);

@@ -23,10 +23,10 @@ Interaction interaction_of(const sim::ParameterSet& p, const std::string& prefix
   i.restitution = p.number(prefix + ".restitution");
   i.friction = p.number(prefix + ".friction");
   const std::string cohesion = p.text(prefix + ".cohesion"), rolling = p.text(prefix + ".rolling");
-  i.cohesion = cohesion == "jkr" ? Cohesion::jkr : cohesion == "sjkr" ? Cohesion::sjkr : Cohesion::none;
+  i.cohesion = cohesion == "jkr" ? Cohesion::jkr : cohesion == "sjkr" ? Cohesion::sjkr : cohesion == "dmt" ? Cohesion::dmt : Cohesion::none;
   i.rolling = rolling == "cdt" ? Rolling::cdt : rolling == "edem" ? Rolling::edem : Rolling::none;
   // Only the chosen models' parameters reach the engine (the others keep their schema defaults).
-  if (i.cohesion == Cohesion::jkr) i.work_of_adhesion = p.number(prefix + ".work_of_adhesion");
+  if (i.cohesion == Cohesion::jkr || i.cohesion == Cohesion::dmt) i.work_of_adhesion = p.number(prefix + ".work_of_adhesion");
   if (i.cohesion == Cohesion::sjkr) i.cohesion_energy_density = p.number(prefix + ".cohesion_energy_density");
   if (i.rolling != Rolling::none) i.rolling_friction = p.number(prefix + ".rolling_friction");
   return i;
@@ -34,8 +34,9 @@ Interaction interaction_of(const sim::ParameterSet& p, const std::string& prefix
 
 void check_interaction(const sim::ParameterSet& p, const std::string& prefix) {
   const std::string cohesion = p.text(prefix + ".cohesion");
-  if (cohesion == "jkr" && !(p.number(prefix + ".work_of_adhesion") > 0.0)) {
-    throw sim::InvalidParameters(fmt::format("{0}.cohesion is jkr but {0}.work_of_adhesion is 0: give Gamma, or cohesion: none", prefix));
+  if ((cohesion == "jkr" || cohesion == "dmt") && !(p.number(prefix + ".work_of_adhesion") > 0.0)) {
+    throw sim::InvalidParameters(
+        fmt::format("{0}.cohesion is {1} but {0}.work_of_adhesion is 0: give Gamma, or cohesion: none", prefix, cohesion));
   }
   if (cohesion == "sjkr" && !(p.number(prefix + ".cohesion_energy_density") > 0.0)) {
     throw sim::InvalidParameters(
@@ -56,9 +57,10 @@ sim::Field interaction_fields(const std::string& name, double restitution, doubl
   return sim::object_field(name, {
       sim::real_field("restitution", "coefficient of restitution").above(0.0).at_most(1.0).def(restitution),
       sim::real_field("friction", "Coulomb friction coefficient").at_least(0.0).at_most(10.0).def(friction),
-      sim::choice_field("cohesion", {"none", "jkr", "sjkr"},
+      sim::choice_field("cohesion", {"none", "jkr", "sjkr", "dmt"},
                         "cohesion model: none (Hertz), jkr (Johnson-Kendall-Roberts: attaches on touch, holds to the tear-off "
-                        "approach; seed 002), sjkr (LIGGGHTS's simplified JKR: an attraction k A on top of Hertz)")
+                        "approach; seed 002), sjkr (LIGGGHTS's simplified JKR: an attraction k A on top of Hertz), dmt "
+                        "(Derjaguin-Muller-Toporov: a constant attraction 2 pi R* Gamma on top of Hertz while touching)")
           .def(std::string(work_of_adhesion > 0.0 ? "jkr" : "none")),
       sim::choice_field("rolling", {"none", "cdt", "edem"},
                         "rolling resistance model: none; cdt (one constant torque mu_r R* F_n against the relative rotation, "
@@ -67,8 +69,8 @@ sim::Field interaction_fields(const std::string& name, double restitution, doubl
           .def(std::string("cdt")),
       sim::real_field("rolling_friction", "rolling friction coefficient mu_r").at_least(0.0).at_most(1.0).def(rolling)
           .only_with("rolling", {"cdt", "edem"}),
-      sim::quantity_field("work_of_adhesion", Dimension::SurfaceEnergy, "J/m2", "JKR work of adhesion Gamma")
-          .at_least(0.0).at_most(100.0).def(work_of_adhesion).only_with("cohesion", {"jkr"}),
+      sim::quantity_field("work_of_adhesion", Dimension::SurfaceEnergy, "J/m2", "work of adhesion Gamma (JKR, DMT)")
+          .at_least(0.0).at_most(100.0).def(work_of_adhesion).only_with("cohesion", {"jkr", "dmt"}),
       sim::quantity_field("cohesion_energy_density", Dimension::Pressure, "J/m3",
                           "simplified JKR's k: an attraction k A while the surfaces overlap, A the area where they cut; friction and "
                           "rolling limits on the Hertz force alone, as in LIGGGHTS")

@@ -591,6 +591,33 @@ TEST(Engine, JkrPairsComeToRestAtTheZeroLoadApproach) {
   EXPECT_EQ(engine.diagnostics().contacts, 2u);
 }
 
+// DMT cohesion: a pair at rest (no gravity) settles where Hertz balances the constant attraction
+// 2 pi R* Gamma, 4/3 E* sqrt(R*) delta^1.5 = 2 pi R* Gamma, so delta = (3 pi Gamma sqrt(R*) /
+// (2 E*))^(2/3) (1e-6: the damped approach has died out); a sphere at rest on a wall (R* = r) at
+// (3 pi Gamma sqrt(r) / (2 E*))^(2/3) with E* against steel. JKR at the same Gamma rests nearer
+// (its zero-load radius is 3^(1/3) times DMT's resting one, its approach a^2 / (3 R*) instead of
+// a^2 / R*: 3^(-1/3) of DMT's), which tells the two models apart.
+TEST(Engine, DmtPairAndWallContactRestWhereHertzBalancesThePullOff) {
+  const double r = 10e-6, gamma = 2e-3;
+  EngineSettings settings;
+  settings.gravity = {};
+  settings.time_step = 0.1 * rayleigh_time(r, kAlumina);
+  settings.diagnostics_every = 0;
+  const Interaction contact = dmt_interaction(0.5, 0.34, 0.05, gamma);
+  Engine engine({kAlumina, kSteel}, {{contact, contact}, {contact, contact}}, settings);
+  engine.add_wall(Wall::plane({0, 0, 0}, {0, 0, 1}));
+  engine.add_particle({0, 0, 5 * r}, r, 0);
+  engine.add_particle({2 * r - 1e-12, 0, 5 * r}, r, 0);  // just touching: the attraction acts
+  engine.add_particle({0, 1e-4, r - 1e-12}, r, 0);          // just touching the wall
+  engine.run(60000);
+  const auto& p = engine.particles();
+  const double pair = std::pow(3.0 * kPi * gamma * std::sqrt(r / 2) / (2.0 * hand_effective_modulus(kAlumina, kAlumina)), 2.0 / 3.0);
+  const double wall = std::pow(3.0 * kPi * gamma * std::sqrt(r) / (2.0 * hand_effective_modulus(kAlumina, kSteel)), 2.0 / 3.0);
+  EXPECT_NEAR(2 * r - (p.x[1] - p.x[0]), pair, 1e-6 * pair);
+  EXPECT_NEAR(r - p.z[2], wall, 1e-6 * wall);
+  EXPECT_NEAR(jkr_zero_load_approach(r / 2, hand_effective_modulus(kAlumina, kAlumina), gamma) / pair, std::cbrt(1.0 / 3.0), 1e-9);
+}
+
 // Friction under JKR: the Coulomb limit takes the effective load |F_JKR + 2 F_po| (Thornton and
 // Yin), so a sphere held to a wall by adhesion alone (no gravity, resting at the zero-load approach,
 // F_JKR = 0) slides at mu 2 F_po / m = mu 3 pi r Gamma / m, 24 g here, where the Hertz part alone

@@ -16,7 +16,7 @@ struct Material {
 
 // The models of the contact law's cohesion and rolling slots (contact_laws.hpp), chosen by name in
 // a scene (`cohesion: jkr`, `rolling: cdt`).
-enum class Cohesion { none, jkr, sjkr };
+enum class Cohesion { none, jkr, sjkr, dmt };
 // cdt: one constant torque mu_r R* F_n against the relative rotation (LIGGGHTS's name); edem: EDEM's
 // standard rolling friction, each particle's own torque mu_r R_i F_n against its own rotation.
 enum class Rolling { none, cdt, edem };
@@ -45,6 +45,9 @@ inline Interaction jkr_interaction(double restitution, double friction, double r
 }
 inline Interaction sjkr_interaction(double restitution, double friction, double rolling_friction, double energy_density) {
   return {restitution, friction, rolling_friction, 0.0, energy_density, Cohesion::sjkr};
+}
+inline Interaction dmt_interaction(double restitution, double friction, double rolling_friction, double work_of_adhesion) {
+  return {restitution, friction, rolling_friction, work_of_adhesion, 0.0, Cohesion::dmt};
 }
 
 // Effective moduli of a pair: 1/E* = sum (1 - nu^2) / E, 1/G* = sum 2 (2 - nu)(1 + nu) / E.

@@ -5,7 +5,8 @@
 // slots in this order:
 //   normal      Hertz: the elastic force, the contact radius Mindlin's stiffnesses use, the load
 //   cohesion    none | JKR (replaces Hertz; attaches on touch, holds to the tear-off approach) |
-//               simplified JKR (an attraction k A on top of Hertz, the load left as Hertz's)
+//               simplified JKR (an attraction k A on top of Hertz, the load left as Hertz's) |
+//               DMT (a constant attraction 2 pi R* Gamma on top of Hertz while touching)
 //   damping     viscous, 2 sqrt(5/6) zeta sqrt(S m*) for both directions
 //   tangential  the history spring turned into the tangent plane, stretched by the slip, held to
 //               the Coulomb limit mu * load
@@ -42,6 +43,13 @@ inline NormalForce hertz_normal(double e_star, double r_star, double overlap) {
 // Simplified JKR on top of Hertz: the attraction k A, A the area where the surfaces cut; the load
 // stays Hertz's (as LIGGGHTS 3.8 takes it).
 inline void add_sjkr_attraction(NormalForce& normal, double energy_density, double area) { normal.elastic -= energy_density * area; }
+
+// DMT (Derjaguin-Muller-Toporov, the stiff-sphere limit of adhesion that seed 002's Table 4 weighs
+// against JKR): the attraction 2 pi R* Gamma, the pull-off force, acts on top of Hertz while the
+// surfaces touch, with no hysteresis. The contact itself carries the Hertz load (the adhesion acts
+// around it), so the Coulomb and rolling limits take Hertz's.
+inline double dmt_pull_off_force(double r_star, double work_of_adhesion) { return 2.0 * 3.14159265358979324 * r_star * work_of_adhesion; }
+inline void add_dmt_attraction(NormalForce& normal, double pull_off) { normal.elastic -= pull_off; }
 
 // JKR's hysteresis: a contact attaches when its surfaces touch and holds until the approach passes
 // the tear-off distance; true while it holds.
