@@ -262,6 +262,7 @@ void check_object(const Field& schema, const YAML::Node& node, const std::string
       const NumberOrError given = read_number(*field, it->second);
       if (!given.value || *given.value == *field->default_number) continue;  // unreadable: reported above
     }
+    if (field->default_text && it->second.IsScalar() && it->second.Scalar() == *field->default_text) continue;
     const Field* choice = schema.member(field->only_with_key);
     std::string chosen = choice != nullptr && choice->default_text ? *choice->default_text : "";
     if (const YAML::Node given = node[field->only_with_key]; given && given.IsScalar()) chosen = given.Scalar();

@@ -83,6 +83,7 @@ Engine::Engine(std::vector<Material> materials, std::vector<std::vector<Interact
       m.friction = i.friction;
       m.rolling = i.rolling == Rolling::none ? 0.0 : i.rolling_friction;
       m.own_rolling = i.rolling == Rolling::edem;
+      m.jkr_repulsive_load = i.jkr_load == JkrLoad::repulsive;
       own_rolling_any_ = own_rolling_any_ || m.own_rolling;
       m.gamma = i.work_of_adhesion;
       m.sjkr = i.cohesion_energy_density;
@@ -815,7 +816,7 @@ void Engine::pair_forces_team() {
           c.radius = 0.0;
           continue;
         }
-        normal = jkr_normal(overlap, r_star, m.jkr, jkr_pull_off_force(r_star, m.gamma), c.radius);
+        normal = jkr_normal(overlap, r_star, m.jkr, jkr_pull_off_force(r_star, m.gamma), c.radius, m.jkr_repulsive_load);
       } else {
         normal = hertz_normal(m.e_star, r_star, overlap);
         if (m.cohesion == Cohesion::sjkr) add_sjkr_attraction(normal, m.sjkr, sjkr_contact_area(overlap, dist, ri, rj));
@@ -1040,7 +1041,7 @@ void Engine::wall_forces_team() {
       NormalForce normal;
       if (cohesive) {
         if (!jkr_holds(overlap, reach, s.active)) continue;
-        normal = jkr_normal(overlap, ri, m.jkr, jkr_pull_off_force(ri, m.gamma), s.radius);
+        normal = jkr_normal(overlap, ri, m.jkr, jkr_pull_off_force(ri, m.gamma), s.radius, m.jkr_repulsive_load);
       } else {
         if (overlap <= 0.0) {
           s = WallState{};

@@ -25,6 +25,7 @@ Interaction interaction_of(const sim::ParameterSet& p, const std::string& prefix
   const std::string cohesion = p.text(prefix + ".cohesion"), rolling = p.text(prefix + ".rolling");
   i.cohesion = cohesion == "jkr" ? Cohesion::jkr : cohesion == "sjkr" ? Cohesion::sjkr : cohesion == "dmt" ? Cohesion::dmt : Cohesion::none;
   i.rolling = rolling == "cdt" ? Rolling::cdt : rolling == "edem" ? Rolling::edem : Rolling::none;
+  i.jkr_load = p.text(prefix + ".jkr_load") == "repulsive" ? JkrLoad::repulsive : JkrLoad::effective;
   // Only the chosen models' parameters reach the engine (the others keep their schema defaults).
   if (i.cohesion == Cohesion::jkr || i.cohesion == Cohesion::dmt) i.work_of_adhesion = p.number(prefix + ".work_of_adhesion");
   if (i.cohesion == Cohesion::sjkr) i.cohesion_energy_density = p.number(prefix + ".cohesion_energy_density");
@@ -62,6 +63,11 @@ sim::Field interaction_fields(const std::string& name, double restitution, doubl
                         "approach; seed 002), sjkr (LIGGGHTS's simplified JKR: an attraction k A on top of Hertz), dmt "
                         "(Derjaguin-Muller-Toporov: a constant attraction 2 pi R* Gamma on top of Hertz while touching)")
           .def(std::string(work_of_adhesion > 0.0 ? "jkr" : "none")),
+      sim::choice_field("jkr_load", {"effective", "repulsive"},
+                        "the load JKR's Coulomb and rolling limits see: effective, |F + 2 F_po| (Thornton and Yin: an adhesion-held "
+                        "contact resists sliding), or repulsive, max(F, 0) (EDEM's: none at zero applied load)")
+          .def(std::string("effective"))
+          .only_with("cohesion", {"jkr"}),
       sim::choice_field("rolling", {"none", "cdt", "edem"},
                         "rolling resistance model: none; cdt (one constant torque mu_r R* F_n against the relative rotation, "
                         "LIGGGHTS's); edem (EDEM's standard: each particle's own torque mu_r R_i F_n against its own rotation, the "

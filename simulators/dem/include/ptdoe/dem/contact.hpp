@@ -20,6 +20,10 @@ enum class Cohesion { none, jkr, sjkr, dmt };
 // cdt: one constant torque mu_r R* F_n against the relative rotation (LIGGGHTS's name); edem: EDEM's
 // standard rolling friction, each particle's own torque mu_r R_i F_n against its own rotation.
 enum class Rolling { none, cdt, edem };
+// The load JKR's Coulomb and rolling limits see: effective, |F_JKR + 2 F_po| (Thornton and Yin: the
+// force measured from the pull-off point, so an adhesion-held contact resists sliding); repulsive,
+// max(F_JKR, 0) (EDEM's: the repulsive part alone, no resistance at zero applied load).
+enum class JkrLoad { effective, repulsive };
 
 // What a pair of materials shares in contact. A cohesion model's parameter must be zero unless that
 // model is chosen (the engine refuses it otherwise).
@@ -34,6 +38,7 @@ struct Interaction {
   double cohesion_energy_density = 0.0;
   Cohesion cohesion = Cohesion::none;
   Rolling rolling = Rolling::cdt;
+  JkrLoad jkr_load = JkrLoad::effective;
 };
 
 // Interactions for C++ callers, each naming its cohesion model (rolling: cdt).

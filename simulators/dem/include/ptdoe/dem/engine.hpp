@@ -170,6 +170,7 @@ class Engine {
     JkrConstants jkr;
     Cohesion cohesion = Cohesion::none;  // the cohesion slot's model (contact_laws.hpp)
     bool own_rolling = false;            // the rolling slot's EDEM model: each particle's own torque (else cdt)
+    bool jkr_repulsive_load = false;     // JKR's limits on max(F, 0) (EDEM's) instead of |F + 2 F_po|
   };
   struct Contact {
     std::uint32_t i, j;
