@@ -20,9 +20,9 @@
 // twice as wide) at the paper's trial 9 settings with the slowest and the fastest blade (trials 9
 // and 25 differ in more than the speed; the speed alone is what the main job's share measures) on
 // heaps 1..N, each heap spread at both speeds. It prints each response's mean and heap-to-heap
-// standard deviation at both speeds, the effect of the speed in units of the pooled deviation, the
-// blade speed's share of the main job's regression that this ratio alone predicts, and what a main
-// job on the candidate would cost; it writes OUT_DIR/noise.yaml (the reference file the noise test
+// standard deviation at both speeds, the scatter of a trial about its heap (what the main job's
+// regression sees), the effect of the speed in units of each, the blade speed's share of the main
+// job's regression that such a ratio alone predicts, and what a main job on the candidate costs; it writes OUT_DIR/noise.yaml (the reference file the noise test
 // reads: plans/reference-runs/spreading_noise.yaml).
 // Writes OUT_DIR/report.md, report.html and the plot; two runs at a time (one per core).
 #include <algorithm>
