@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -18,30 +21,86 @@ Material material_of(const sim::ParameterSet& p, const std::string& prefix) {
   return {p.number(prefix + ".density"), 2.0 * p.number(prefix + ".shear_modulus") * (1.0 + poisson), poisson};
 }
 
+namespace {
+
+// A slot's models as the registry lists them (contact_models.inc).
+struct Model {
+  int id;
+  const char* name;
+  const char* doc;
+  const char* parameter;
+};
+#define PTDOE_COHESION_MODEL(id, name, doc, parameter) {static_cast<int>(Cohesion::id), name, doc, parameter},
+#define PTDOE_ROLLING_MODEL(id, name, doc, parameter)
+const Model kCohesionModels[] = {
+#include "ptdoe/dem/contact_models.inc"
+};
+#undef PTDOE_COHESION_MODEL
+#undef PTDOE_ROLLING_MODEL
+#define PTDOE_COHESION_MODEL(id, name, doc, parameter)
+#define PTDOE_ROLLING_MODEL(id, name, doc, parameter) {static_cast<int>(Rolling::id), name, doc, parameter},
+const Model kRollingModels[] = {
+#include "ptdoe/dem/contact_models.inc"
+};
+#undef PTDOE_COHESION_MODEL
+#undef PTDOE_ROLLING_MODEL
+
+template <std::size_t N>
+const Model& model_named(const Model (&models)[N], const std::string& name) {
+  for (const Model& m : models) {
+    if (name == m.name) return m;
+  }
+  throw std::invalid_argument("no contact model '" + name + "'");  // the schema's choice lets none through
+}
+
+template <std::size_t N>
+std::vector<std::string> names_of(const Model (&models)[N]) {
+  std::vector<std::string> out;
+  for (const Model& m : models) out.emplace_back(m.name);
+  return out;
+}
+
+// The models that take `parameter` (the keys only_with ties to them).
+template <std::size_t N>
+std::vector<std::string> models_taking(const Model (&models)[N], const std::string& parameter) {
+  std::vector<std::string> out;
+  for (const Model& m : models) {
+    if (parameter == m.parameter) out.emplace_back(m.name);
+  }
+  return out;
+}
+
+template <std::size_t N>
+std::string documentation(const std::string& what, const Model (&models)[N]) {
+  std::string text = what + ":";
+  for (std::size_t k = 0; k < N; ++k) text += fmt::format("{} {} ({})", k == 0 ? "" : ";", models[k].name, models[k].doc);
+  return text;
+}
+
+}  // namespace
+
 Interaction interaction_of(const sim::ParameterSet& p, const std::string& prefix) {
   Interaction i;
   i.restitution = p.number(prefix + ".restitution");
   i.friction = p.number(prefix + ".friction");
-  const std::string cohesion = p.text(prefix + ".cohesion"), rolling = p.text(prefix + ".rolling");
-  i.cohesion = cohesion == "jkr" ? Cohesion::jkr : cohesion == "sjkr" ? Cohesion::sjkr : cohesion == "dmt" ? Cohesion::dmt : Cohesion::none;
-  i.rolling = rolling == "cdt" ? Rolling::cdt : rolling == "edem" ? Rolling::edem : Rolling::none;
+  const Model& cohesion = model_named(kCohesionModels, p.text(prefix + ".cohesion"));
+  const Model& rolling = model_named(kRollingModels, p.text(prefix + ".rolling"));
+  i.cohesion = static_cast<Cohesion>(cohesion.id);
+  i.rolling = static_cast<Rolling>(rolling.id);
   i.jkr_load = p.text(prefix + ".jkr_load") == "repulsive" ? JkrLoad::repulsive : JkrLoad::effective;
   // Only the chosen models' parameters reach the engine (the others keep their schema defaults).
-  if (i.cohesion == Cohesion::jkr || i.cohesion == Cohesion::dmt) i.work_of_adhesion = p.number(prefix + ".work_of_adhesion");
-  if (i.cohesion == Cohesion::sjkr) i.cohesion_energy_density = p.number(prefix + ".cohesion_energy_density");
-  if (i.rolling != Rolling::none) i.rolling_friction = p.number(prefix + ".rolling_friction");
+  if (std::string(cohesion.parameter) == "work_of_adhesion") i.work_of_adhesion = p.number(prefix + ".work_of_adhesion");
+  if (std::string(cohesion.parameter) == "cohesion_energy_density") i.cohesion_energy_density = p.number(prefix + ".cohesion_energy_density");
+  if (std::string(rolling.parameter) == "rolling_friction") i.rolling_friction = p.number(prefix + ".rolling_friction");
   return i;
 }
 
 void check_interaction(const sim::ParameterSet& p, const std::string& prefix) {
-  const std::string cohesion = p.text(prefix + ".cohesion");
-  if ((cohesion == "jkr" || cohesion == "dmt") && !(p.number(prefix + ".work_of_adhesion") > 0.0)) {
-    throw sim::InvalidParameters(
-        fmt::format("{0}.cohesion is {1} but {0}.work_of_adhesion is 0: give Gamma, or cohesion: none", prefix, cohesion));
-  }
-  if (cohesion == "sjkr" && !(p.number(prefix + ".cohesion_energy_density") > 0.0)) {
-    throw sim::InvalidParameters(
-        fmt::format("{0}.cohesion is sjkr but {0}.cohesion_energy_density is 0: give k, or cohesion: none", prefix));
+  // A chosen cohesion model needs its parameter (a rolling coefficient of 0 is merely no resistance).
+  const Model& cohesion = model_named(kCohesionModels, p.text(prefix + ".cohesion"));
+  const std::string parameter = cohesion.parameter;
+  if (!parameter.empty() && !(p.number(prefix + "." + parameter) > 0.0)) {
+    throw sim::InvalidParameters(fmt::format("{0}.cohesion is {1} but {0}.{2} is 0: give it, or cohesion: none", prefix, cohesion.name, parameter));
   }
 }
 
@@ -58,29 +117,24 @@ sim::Field interaction_fields(const std::string& name, double restitution, doubl
   return sim::object_field(name, {
       sim::real_field("restitution", "coefficient of restitution").above(0.0).at_most(1.0).def(restitution),
       sim::real_field("friction", "Coulomb friction coefficient").at_least(0.0).at_most(10.0).def(friction),
-      sim::choice_field("cohesion", {"none", "jkr", "sjkr", "dmt"},
-                        "cohesion model: none (Hertz), jkr (Johnson-Kendall-Roberts: attaches on touch, holds to the tear-off "
-                        "approach; seed 002), sjkr (LIGGGHTS's simplified JKR: an attraction k A on top of Hertz), dmt "
-                        "(Derjaguin-Muller-Toporov: a constant attraction 2 pi R* Gamma on top of Hertz while touching)")
+      sim::choice_field("cohesion", names_of(kCohesionModels), documentation("cohesion model", kCohesionModels))
           .def(std::string(work_of_adhesion > 0.0 ? "jkr" : "none")),
       sim::choice_field("jkr_load", {"effective", "repulsive"},
                         "the load JKR's Coulomb and rolling limits see: effective, |F + 2 F_po| (Thornton and Yin: an adhesion-held "
                         "contact resists sliding), or repulsive, max(F, 0) (EDEM's: none at zero applied load)")
           .def(std::string("effective"))
           .only_with("cohesion", {"jkr"}),
-      sim::choice_field("rolling", {"none", "cdt", "edem"},
-                        "rolling resistance model: none; cdt (one constant torque mu_r R* F_n against the relative rotation, "
-                        "LIGGGHTS's); edem (EDEM's standard: each particle's own torque mu_r R_i F_n against its own rotation, the "
-                        "model of seed 002's EDEM runs); both capped so that they cannot reverse a rotation within a step")
+      sim::choice_field("rolling", names_of(kRollingModels),
+                        documentation("rolling resistance model, capped so that it cannot reverse a rotation within a step", kRollingModels))
           .def(std::string("cdt")),
       sim::real_field("rolling_friction", "rolling friction coefficient mu_r").at_least(0.0).at_most(1.0).def(rolling)
-          .only_with("rolling", {"cdt", "edem"}),
+          .only_with("rolling", models_taking(kRollingModels, "rolling_friction")),
       sim::quantity_field("work_of_adhesion", Dimension::SurfaceEnergy, "J/m2", "work of adhesion Gamma (JKR, DMT)")
-          .at_least(0.0).at_most(100.0).def(work_of_adhesion).only_with("cohesion", {"jkr", "dmt"}),
+          .at_least(0.0).at_most(100.0).def(work_of_adhesion).only_with("cohesion", models_taking(kCohesionModels, "work_of_adhesion")),
       sim::quantity_field("cohesion_energy_density", Dimension::Pressure, "J/m3",
                           "simplified JKR's k: an attraction k A while the surfaces overlap, A the area where they cut; friction and "
                           "rolling limits on the Hertz force alone, as in LIGGGHTS")
-          .at_least(0.0).at_most(1e9).def(0.0).only_with("cohesion", {"sjkr"}),
+          .at_least(0.0).at_most(1e9).def(0.0).only_with("cohesion", models_taking(kCohesionModels, "cohesion_energy_density")),
   }, doc);
 }
 

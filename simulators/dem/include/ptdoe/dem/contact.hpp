@@ -16,10 +16,23 @@ struct Material {
 
 // The models of the contact law's cohesion and rolling slots (contact_laws.hpp), chosen by name in
 // a scene (`cohesion: jkr`, `rolling: cdt`).
-enum class Cohesion { none, jkr, sjkr, dmt };
+// The values come from the registry, contact_models.inc.
+#define PTDOE_COHESION_MODEL(id, name, doc, parameter) id,
+#define PTDOE_ROLLING_MODEL(id, name, doc, parameter)
+enum class Cohesion {
+#include "ptdoe/dem/contact_models.inc"
+};
+#undef PTDOE_COHESION_MODEL
+#undef PTDOE_ROLLING_MODEL
+#define PTDOE_COHESION_MODEL(id, name, doc, parameter)
+#define PTDOE_ROLLING_MODEL(id, name, doc, parameter) id,
 // cdt: one constant torque mu_r R* F_n against the relative rotation (LIGGGHTS's name); edem: EDEM's
 // standard rolling friction, each particle's own torque mu_r R_i F_n against its own rotation.
-enum class Rolling { none, cdt, edem };
+enum class Rolling {
+#include "ptdoe/dem/contact_models.inc"
+};
+#undef PTDOE_COHESION_MODEL
+#undef PTDOE_ROLLING_MODEL
 // The load JKR's Coulomb and rolling limits see: effective, |F_JKR + 2 F_po| (Thornton and Yin: the
 // force measured from the pull-off point, so an adhesion-held contact resists sliding); repulsive,
 // max(F_JKR, 0) (EDEM's: the repulsive part alone, no resistance at zero applied load).

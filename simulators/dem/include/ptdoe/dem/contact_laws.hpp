@@ -14,10 +14,8 @@
 //               cannot reverse it within a step
 // The geometry stays with the pass (a pair's centre line, a wall's touch): what the laws take of it
 // is the overlap, R* (the sphere's radius against a wall), and for the simplified JKR the area
-// where the surfaces cut (`sjkr_contact_area`, `sjkr_wall_contact_area`). Adding a model to a slot:
-// a kernel here with its closed-form test (contact_test.cpp), its value in the slot's enum
-// (contact.hpp), its name in the scene's choice (scene_parts.cpp) and its case where the engine
-// dispatches on the slot (Engine::PairModel).
+// where the surfaces cut (`sjkr_contact_area`, `sjkr_wall_contact_area`). The models are registered
+// in contact_models.inc, whose header says how to add one.
 
 #include <algorithm>
 #include <cmath>

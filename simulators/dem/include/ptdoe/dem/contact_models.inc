@@ -1,0 +1,25 @@
+// The registry of the contact law's models: one line per model, by slot. Each line gives the
+// model's C++ name (its value in the slot's enum, contact.hpp), its name in a scene
+// (`contact: {cohesion: NAME}`), its documentation for `doe schema`, and the scene key of the one
+// parameter it needs (> 0 when the model is chosen; "" for none). The scene's choices, their
+// documentation, which keys belong to which model and the check that a chosen model has its
+// parameter all come from here.
+//
+// To add a model: its stateless kernel in contact_laws.hpp with a closed-form test
+// (contact_test.cpp or engine_test.cpp), one line here, and its case where Engine dispatches on
+// the slot (the pair model built in Engine's constructor and the passes in engine.cpp); a new
+// parameter key also needs its field in interaction_fields (scene_parts.cpp).
+//
+// PTDOE_COHESION_MODEL(id, name, doc, parameter)
+PTDOE_COHESION_MODEL(none, "none", "Hertz alone", "")
+PTDOE_COHESION_MODEL(jkr, "jkr", "Johnson-Kendall-Roberts, seed 002's: attaches on touch, holds to the tear-off approach",
+                     "work_of_adhesion")
+PTDOE_COHESION_MODEL(sjkr, "sjkr", "LIGGGHTS's simplified JKR: an attraction k A on top of Hertz", "cohesion_energy_density")
+PTDOE_COHESION_MODEL(dmt, "dmt", "Derjaguin-Muller-Toporov: a constant attraction 2 pi R* Gamma on top of Hertz while touching",
+                     "work_of_adhesion")
+// PTDOE_ROLLING_MODEL(id, name, doc, parameter)
+PTDOE_ROLLING_MODEL(none, "none", "no rolling resistance", "")
+PTDOE_ROLLING_MODEL(cdt, "cdt", "one constant torque mu_r R* F_n against the relative rotation (LIGGGHTS's)", "rolling_friction")
+PTDOE_ROLLING_MODEL(edem, "edem",
+                    "EDEM's standard, that of seed 002's EDEM runs: each particle's own torque mu_r R_i F_n against its own rotation",
+                    "rolling_friction")
