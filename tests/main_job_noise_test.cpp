@@ -41,8 +41,6 @@ Sample sample(const std::vector<double>& v) {
 std::map<std::string, double> cut_trial(const doe::Plan& plan, double speed_plan_units, int heap) {
   const std::vector<doe::Trial> trials = plan.trials();
   doe::Trial trial = trials.at(8);
-  const doe::Factor* speed = plan.factor("u_tr");
-  EXPECT_NE(speed, nullptr);
   for (std::size_t k = 0; k < plan.factors.size(); ++k) {
     if (plan.factors[k].name == "u_tr") trial.values[k] = speed_plan_units;
   }
@@ -68,7 +66,6 @@ TEST(MainJobNoise, IsWhatTheReadmeStates) {
   ASSERT_NE(speed, nullptr);
   const double slow = speed->levels.front(), fast = speed->levels.back();
   const int first_heap = 101, heaps = 6;  // the reference used heaps 1..8
-  std::vector<std::future<std::map<std::string, double>>> slow_runs, fast_runs;
   std::map<std::string, std::map<std::string, std::vector<double>>> measured;  // speed -> response -> values
   for (int k = 0; k < heaps; k += 2) {
     // Two heaps at a time (one per core); each heap's two speeds share it through the scene's cache.

@@ -25,6 +25,15 @@ Engine make_engine(EngineSettings settings, double gamma = 0.0, double friction 
 
 double mass_of(double r) { return 4.0 / 3.0 * kPi * r * r * r * kAlumina.density; }
 
+// Settings for a few particles in free space: no gravity, no diagnostics, the given step.
+EngineSettings weightless(double time_step) {
+  EngineSettings settings;
+  settings.gravity = {};
+  settings.time_step = time_step;
+  settings.diagnostics_every = 0;
+  return settings;
+}
+
 TEST(Engine, MultiLevelGridFindsExactlyTheBruteForcePairs) {
   EngineSettings settings;
   settings.gravity = {};
@@ -451,10 +460,7 @@ TEST(Engine, SphereHangingFromACeilingLetsGoAtThePullOffForce) {
 // (seen: 1e-13; the positions' rounding is 1e-21 m against an overlap of 1.4e-9 m).
 TEST(Engine, SjkrPairSettlesWhereHertzBalancesTheAttraction) {
   const double r = 10e-6, k = 5e4;
-  EngineSettings settings;
-  settings.gravity = {};
-  settings.time_step = 0.1 * rayleigh_time(r, kAlumina);
-  settings.diagnostics_every = 0;
+  EngineSettings settings = weightless(0.1 * rayleigh_time(r, kAlumina));
   const Interaction pp = sjkr_interaction(0.5, 0.34, 0.05, k);
   Engine engine({kAlumina}, {{pp}}, settings);
   engine.add_particle({0, 0, 0}, r, 0);
@@ -570,10 +576,7 @@ TEST(Engine, JkrPairsComeToRestAtTheZeroLoadApproach) {
   const Material glass{2500.0, 6.0e7, 0.22};
   const double r = 10e-6, r_glass = 6e-6;
   const double gamma_alumina = 2e-3, gamma_mixed = 0.8e-3, gamma_glass = 4e-3;
-  EngineSettings settings;
-  settings.gravity = {};
-  settings.time_step = 0.1 * rayleigh_time(r_glass, glass);
-  settings.diagnostics_every = 0;
+  EngineSettings settings = weightless(0.1 * rayleigh_time(r_glass, glass));
   const Interaction alumina_pair = jkr_interaction(0.5, 0.34, 0.05, gamma_alumina), mixed = jkr_interaction(0.5, 0.34, 0.05, gamma_mixed),
                     glass_pair = jkr_interaction(0.5, 0.34, 0.05, gamma_glass);
   Engine engine({kAlumina, glass}, {{alumina_pair, mixed}, {mixed, glass_pair}}, settings);
@@ -599,10 +602,7 @@ TEST(Engine, JkrPairsComeToRestAtTheZeroLoadApproach) {
 // a^2 / R*: 3^(-1/3) of DMT's), which tells the two models apart.
 TEST(Engine, DmtPairAndWallContactRestWhereHertzBalancesThePullOff) {
   const double r = 10e-6, gamma = 2e-3;
-  EngineSettings settings;
-  settings.gravity = {};
-  settings.time_step = 0.1 * rayleigh_time(r, kAlumina);
-  settings.diagnostics_every = 0;
+  EngineSettings settings = weightless(0.1 * rayleigh_time(r, kAlumina));
   const Interaction contact = dmt_interaction(0.5, 0.34, 0.05, gamma);
   Engine engine({kAlumina, kSteel}, {{contact, contact}, {contact, contact}}, settings);
   engine.add_wall(Wall::plane({0, 0, 0}, {0, 0, 1}));
@@ -628,10 +628,7 @@ TEST(Engine, JkrSphereSlidesOnTheEffectiveLoad) {
   const double r = 10e-6, gamma = 2e-4, mu = 0.34, v0 = 0.05;
   const double m = mass_of(r), load = 2.0 * 1.5 * kPi * r * gamma;
   const double rest = jkr_zero_load_approach(r, hand_effective_modulus(kAlumina, kSteel), gamma);
-  EngineSettings settings;
-  settings.gravity = {};
-  settings.time_step = 0.05 * rayleigh_time(r, kAlumina);
-  settings.diagnostics_every = 0;
+  EngineSettings settings = weightless(0.05 * rayleigh_time(r, kAlumina));
   const double decel = mu * load / m;
   ASSERT_GT(decel, 20.0 * 9.81);
   const double slide_time = v0 / (3.5 * decel);
@@ -662,10 +659,7 @@ TEST(Engine, CounterRotatingPairRollsToAStopAtTheRollingTorque) {
   const double r_star = r / 2, load = 3.0 * kPi * r_star * gamma, inertia = 0.4 * mass_of(r) * r * r;
   const double rate = mu_r * r_star * load / inertia, stop = spin / rate;
   const double rest = jkr_zero_load_approach(r_star, hand_effective_modulus(kAlumina, kAlumina), gamma);
-  EngineSettings settings;
-  settings.gravity = {};
-  settings.time_step = 0.1 * rayleigh_time(r, kAlumina);
-  settings.diagnostics_every = 0;
+  EngineSettings settings = weightless(0.1 * rayleigh_time(r, kAlumina));
   ASSERT_GT(stop, 1000.0 * settings.time_step);
   const Interaction contact = jkr_interaction(0.5, 0.34, mu_r, gamma);
   Engine engine({kAlumina}, {{contact}}, settings);
@@ -696,10 +690,7 @@ TEST(Engine, EdemRollingActsOnEachParticlesOwnRotation) {
   const double rate_small = mu_r * load * r / inertia_small, rate_large = mu_r * load * 2.0 * r / inertia_large;
   const double stop = spin / rate_small;
   const double rest = jkr_zero_load_approach(r_star, hand_effective_modulus(kAlumina, kAlumina), gamma);
-  EngineSettings settings;
-  settings.gravity = {};
-  settings.time_step = 0.1 * rayleigh_time(r, kAlumina);
-  settings.diagnostics_every = 0;
+  EngineSettings settings = weightless(0.1 * rayleigh_time(r, kAlumina));
   ASSERT_GT(stop, 1000.0 * settings.time_step);
   for (const Rolling model : {Rolling::cdt, Rolling::edem}) {
     Interaction contact = jkr_interaction(0.5, 0.34, mu_r, gamma);

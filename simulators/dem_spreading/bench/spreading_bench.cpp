@@ -31,7 +31,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <future>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -117,23 +116,6 @@ Run run_one(const std::string& preset, const std::string& geometry, const std::s
   return run;
 }
 
-// Runs every (preset, seed) two at a time.
-std::vector<Run> run_all(const std::vector<std::pair<std::string, std::string>>& jobs, const std::string& geometry, int seed0, int seeds) {
-  std::vector<Run> out;
-  std::vector<std::future<Run>> running;
-  for (const auto& [preset, extra] : jobs) {
-    for (int s = 0; s < seeds; ++s) {
-      running.push_back(std::async(std::launch::async, run_one, preset, geometry, extra, seed0 + s));
-      if (running.size() == 2) {
-        for (auto& f : running) out.push_back(f.get());
-        running.clear();
-      }
-    }
-  }
-  for (auto& f : running) out.push_back(f.get());
-  return out;
-}
-
 // Runs the jobs (preset, extra, seed) in order on two workers, each taking the next job when it
 // is free: a heap seed's two speeds are neighbours, so the second finds the first's heap cached.
 std::vector<Run> run_queue(const std::vector<std::tuple<std::string, std::string, int>>& jobs, const std::string& geometry) {
@@ -149,6 +131,15 @@ std::vector<Run> run_queue(const std::vector<std::tuple<std::string, std::string
   a.join();
   b.join();
   return out;
+}
+
+// Runs every (preset, seed) on the two workers, in that order.
+std::vector<Run> run_all(const std::vector<std::pair<std::string, std::string>>& jobs, const std::string& geometry, int seed0, int seeds) {
+  std::vector<std::tuple<std::string, std::string, int>> queue;
+  for (const auto& [preset, extra] : jobs) {
+    for (int s = 0; s < seeds; ++s) queue.emplace_back(preset, extra, seed0 + s);
+  }
+  return run_queue(queue, geometry);
 }
 
 struct Stat {
@@ -170,6 +161,7 @@ Stat stat(const std::vector<double>& v) {
 }
 
 std::string g(double v, int digits = 4) { return std::isfinite(v) ? fmt::format("{:.{}g}", v, digits) : "-"; }
+std::string percent(double fraction) { return std::isfinite(fraction) ? fmt::format("{:.0f} %", 100.0 * fraction) : "-"; }
 
 // The blade speed's share of the main job's regression ANOVA that an effect alone predicts: the
 // L27 holds 9 trials at each of 0.01, 0.05 and 0.1 m/s, so a response linear in u_tr whose change
@@ -265,11 +257,11 @@ void noise_study(reports::Document& doc, const fs::path& dir, std::vector<std::p
       for (std::size_t k = 0; k < at_slow[n].size(); ++k) differences.push_back(at_fast[n][k] - at_slow[n][k]);
       const double within = stat(differences).sd / std::sqrt(2.0), r_within = std::abs(f.mean - s.mean) / within;
       rows.push_back({candidates[c].first, n + " [" + units.at(n) + "]", g(stat(layer).mean, 3), fmt::format("{} ({})", g(s.mean), g(s.sd, 2)),
-                      fmt::format("{} ({})", g(f.mean), g(f.sd, 2)), g(r, 2), fmt::format("{:.0f} %", 100.0 * predicted_share(r)),
-                      g(within, 2), g(r_within, 2), fmt::format("{:.0f} %", 100.0 * predicted_share(r_within)), fmt::format("{:.0f}", main_job)});
-      std::cout << fmt::format("  {:>6}: slow {} ({})  fast {} ({})  r {}  predicted share {:.0f} %;  within a heap sd {}  r {}  share {:.0f} %\n",
-                               n, g(s.mean), g(s.sd, 2), g(f.mean), g(f.sd, 2), g(r, 2), 100.0 * predicted_share(r), g(within, 2),
-                               g(r_within, 2), 100.0 * predicted_share(r_within));
+                      fmt::format("{} ({})", g(f.mean), g(f.sd, 2)), g(r, 2), percent(predicted_share(r)), g(within, 2),
+                      g(r_within, 2), percent(predicted_share(r_within)), fmt::format("{:.0f}", main_job)});
+      std::cout << fmt::format("  {:>6}: slow {} ({})  fast {} ({})  r {}  predicted share {};  within a heap sd {}  r {}  share {}\n", n,
+                               g(s.mean), g(s.sd, 2), g(f.mean), g(f.sd, 2), g(r, 2), percent(predicted_share(r)), g(within, 2),
+                               g(r_within, 2), percent(predicted_share(r_within)));
       yaml << YAML::Key << n << YAML::Value << YAML::BeginMap << YAML::Key << "unit" << YAML::Value << units.at(n);
       for (const auto& [speed, values] : {std::pair{"slow", &at_slow[n]}, std::pair{"fast", &at_fast[n]}}) {
         yaml << YAML::Key << speed << YAML::Value << YAML::Flow << YAML::BeginSeq;
