@@ -12,4 +12,4 @@ ptdoe_add_test(spreading_physics_tests SOURCES tests/spreading_physics_test.cpp 
 
 # Benchmark (not a test): run time against error over the fidelity presets, and the two heap builds.
 add_executable(spreading_bench bench/spreading_bench.cpp)
-target_link_libraries(spreading_bench PRIVATE ptdoe::dem_spreading ptdoe::reports yaml-cpp fmt::fmt)
+target_link_libraries(spreading_bench PRIVATE ptdoe::dem_spreading ptdoe::reports ptdoe::stats yaml-cpp fmt::fmt)

@@ -1,5 +1,6 @@
 #include "ptdoe/stats/regression.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -168,6 +169,18 @@ RegressionResult regression_anova(const Eigen::MatrixXd& factors, const Eigen::V
   out.fitted.assign(fitted.data(), fitted.data() + n);
   for (Eigen::Index i = 0; i < n; ++i) out.residuals.push_back(y(i) - fitted(i));
   return out;
+}
+
+double expected_linear_share(const std::vector<double>& levels, int runs_per_level, double r) {
+  if (levels.size() < 2 || runs_per_level < 1) throw std::invalid_argument("expected_linear_share needs two levels and a run at each");
+  double mean = 0.0;
+  for (double u : levels) mean += u / static_cast<double>(levels.size());
+  double sxx = 0.0;
+  for (double u : levels) sxx += runs_per_level * (u - mean) * (u - mean);
+  const auto [low, high] = std::minmax_element(levels.begin(), levels.end());
+  const double k = sxx / ((*high - *low) * (*high - *low));
+  const double n = static_cast<double>(levels.size()) * runs_per_level;
+  return (k * r * r + 1.0) / (k * r * r + n - 1.0);
 }
 
 }  // namespace ptdoe::stats

@@ -218,5 +218,17 @@ TEST(RegressionAnova, SingularAndDegenerateModels) {
   EXPECT_THROW(regression_anova(x1.topRows(2), y.head(2), {parse_term("a", names)}), SingularModel);
 }
 
+// The share a lone linear effect is expected to take, on hand-derived cases: with no effect every
+// one of the n - 1 degrees of freedom takes an equal part (1/26 on an L27); two runs leave the
+// term everything; the main job's design (9 runs at 0.01, 0.05 and 0.1) has k = 9 * 0.0040667 /
+// 0.0081 = 4.5185, so r = 3.7 gives (4.5185 * 13.69 + 1) / (4.5185 * 13.69 + 26) = 0.71545.
+TEST(ExpectedLinearShare, HandDerivedCases) {
+  EXPECT_NEAR(expected_linear_share({0.01, 0.05, 0.1}, 9, 0.0), 1.0 / 26.0, 1e-15);
+  EXPECT_NEAR(expected_linear_share({0.0, 1.0}, 1, 2.5), 1.0, 1e-15);
+  EXPECT_NEAR(expected_linear_share({0.01, 0.05, 0.1}, 9, 3.7), 0.71545, 2e-5);
+  EXPECT_NEAR(expected_linear_share({0.1, 0.05, 0.01}, 9, 3.7), 0.71545, 2e-5);  // order does not matter
+  EXPECT_THROW(expected_linear_share({1.0}, 9, 1.0), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace ptdoe::stats

@@ -45,6 +45,7 @@
 #include "ptdoe/dem_spreading/spreading.hpp"
 #include "ptdoe/reports/document.hpp"
 #include "ptdoe/reports/line_plot.hpp"
+#include "ptdoe/stats/regression.hpp"
 
 namespace fs = std::filesystem;
 using namespace ptdoe;
@@ -163,19 +164,10 @@ Stat stat(const std::vector<double>& v) {
 std::string g(double v, int digits = 4) { return std::isfinite(v) ? fmt::format("{:.{}g}", v, digits) : "-"; }
 std::string percent(double fraction) { return std::isfinite(fraction) ? fmt::format("{:.0f} %", 100.0 * fraction) : "-"; }
 
-// The blade speed's share of the main job's regression ANOVA that an effect alone predicts: the
-// L27 holds 9 trials at each of 0.01, 0.05 and 0.1 m/s, so a response linear in u_tr whose change
-// from the slowest to the fastest blade is r heap standard deviations gets an expected sequential
-// sum of squares of 4.52 r^2 + 1 (in units of the variance) out of 4.52 r^2 + 26 in all, the other
-// factors taken as having no effect. It tells how large r must be: 2.4 for 50 %, 3.7 for 70 %.
-double predicted_share(double r) {
-  const double levels[] = {0.01, 0.05, 0.1};
-  double mean = 0.0, sxx = 0.0;
-  for (double u : levels) mean += u / 3.0;
-  for (double u : levels) sxx += 9.0 * (u - mean) * (u - mean);
-  const double k = sxx / ((levels[2] - levels[0]) * (levels[2] - levels[0]));
-  return (k * r * r + 1.0) / (k * r * r + 26.0);
-}
+// The blade speed's share of the main job's regression ANOVA that an effect of r standard
+// deviations alone predicts: the L27 holds 9 trials at each of 0.01, 0.05 and 0.1 m/s (2.3 for
+// 50 %, 3.7 for 70 %).
+double predicted_share(double r) { return stats::expected_linear_share({0.01, 0.05, 0.1}, 9, r); }
 
 std::vector<std::string> split(const std::string& text) {
   std::vector<std::string> out;

@@ -66,4 +66,12 @@ RegressionResult regression_anova(const Eigen::MatrixXd& factors, const Eigen::V
 // accurate far below the double epsilon (down to about 1e-300).
 double f_upper_tail(double f, double d1, double d2);
 
+// The share of the total sum of squares that a single first regression term is expected to take
+// when the response is linear in its factor and nothing else acts: `runs_per_level` runs at each of
+// `levels`, the response changing by r noise standard deviations from the lowest to the highest
+// level. E[SS_term] = k r^2 + 1 and E[SS_total] = k r^2 + n - 1 (in units of the noise variance),
+// k = runs_per_level * sum (u - mean u)^2 / (u_max - u_min)^2. Tells how large an effect a
+// design needs for its contribution table to show it (the spreading noise study).
+double expected_linear_share(const std::vector<double>& levels, int runs_per_level, double r);
+
 }  // namespace ptdoe::stats
