@@ -1,5 +1,6 @@
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -195,6 +196,34 @@ TEST(Plan, FidelityPresetsFillTheSceneAndTravelWithTheStoredPlan) {
   } catch (const sim::ValidationError& error) {
     EXPECT_NE(std::string(error.what()).find("did you mean 'quick'"), std::string::npos) << error.what();
   }
+}
+
+// A mistake in the scene of an engine with presets is reported where it stands, the preset merged
+// in or not (merging once copied the scene and every error read line 1), nested keys included.
+TEST(Plan, SceneMistakesUnderAPresetKeepTheirLine) {
+  const std::string text = "simulator: dem.spreading\narray: L9\nfactors:\n  - {name: u_tr, unit: m/s, levels: [0.01, 0.05, 0.1]}\n"
+                           "scene:\n  fidelity: quick\n  A_vib: 5000 um\n  sample: {width: -0.3 mm}\n  heap: {seeed: 3}\n";
+  try {
+    parse_plan(text, "q.yaml", "standard");
+    FAIL() << "the plan was accepted";
+  } catch (const sim::ValidationError& error) {
+    std::map<std::string, int> line_of;
+    for (const auto& item : error.diagnostics().items()) line_of[item.path] = item.mark.line;
+    EXPECT_EQ(line_of["scene.A_vib"], 7) << error.what();
+    EXPECT_EQ(line_of["scene.sample.width"], 8) << error.what();
+    EXPECT_EQ(line_of["scene.heap.seeed"], 9) << error.what();
+  }
+  // The merge leaves the caller's scene as written (--fidelity does not overwrite its key).
+  const YAML::Node scene = YAML::Load("fidelity: quick\nmaterial: {density: 3900 kg/m^3}\n");
+  sim::Diagnostics d;
+  const sim::EngineInfo* engine = parse_plan(replace(text, "  A_vib: 5000 um\n  sample: {width: -0.3 mm}\n  heap: {seeed: 3}\n", ""), "ok.yaml").engine;
+  ASSERT_NE(engine, nullptr);
+  const YAML::Node merged = sim::with_preset(*engine, scene, "fine", d, "scene");
+  EXPECT_EQ(merged["fidelity"].as<std::string>(), "fine");
+  EXPECT_EQ(merged["material"]["density"].as<std::string>(), "3900 kg/m^3");
+  EXPECT_TRUE(merged["material"]["shear_modulus"].IsDefined());  // the preset's, beside the scene's own
+  EXPECT_EQ(scene["fidelity"].as<std::string>(), "quick");
+  EXPECT_FALSE(scene["material"]["shear_modulus"].IsDefined());
 }
 
 TEST(Plan, FactorAlsoInSceneIsAnError) {

@@ -6,17 +6,24 @@
 namespace ptdoe::sim {
 namespace {
 
-// Copies into `target` every key of `source` it lacks; maps present in both are merged.
-void fill_missing(YAML::Node target, const YAML::Node& source) {
-  for (const auto& item : source) {
-    const std::string key = item.first.Scalar();
-    YAML::Node mine = target[key];
-    if (!mine.IsDefined() || mine.IsNull()) {
-      target[key] = YAML::Clone(item.second);
-    } else if (mine.IsMap() && item.second.IsMap()) {
-      fill_missing(mine, item.second);
-    }
+// `written` with every key of `defaults` it lacks (or leaves null) added; maps present in both are
+// merged. The written keys and values are the parsed nodes themselves, not copies: a copy loses
+// where it stood in the file, and a mistake in it would then be reported at line 1. Only the maps
+// merged here are new (the caller's nodes are not changed).
+YAML::Node merged_with(const YAML::Node& written, const YAML::Node& defaults) {
+  YAML::Node out(YAML::NodeType::Map);
+  for (const auto& item : written) {
+    const YAML::Node fallback = defaults[item.first.Scalar()];
+    const YAML::Node& value = item.second;
+    // Chosen, not assigned: assigning to a yaml-cpp node rewrites the node it refers to.
+    if (fallback.IsDefined() && value.IsNull()) out.force_insert(item.first, YAML::Clone(fallback));
+    else if (fallback.IsDefined() && value.IsMap() && fallback.IsMap()) out.force_insert(item.first, merged_with(value, fallback));
+    else out.force_insert(item.first, value);
   }
+  for (const auto& item : defaults) {
+    if (!written[item.first.Scalar()].IsDefined()) out[item.first.Scalar()] = YAML::Clone(item.second);
+  }
+  return out;
 }
 
 std::uint64_t splitmix64(std::uint64_t x) {
@@ -37,8 +44,11 @@ YAML::Node with_preset(const EngineInfo& engine, const YAML::Node& scene, const 
     }
     return scene;
   }
-  YAML::Node out = scene.IsMap() ? YAML::Clone(scene) : YAML::Node(YAML::NodeType::Map);
-  if (!override_name.empty()) out["fidelity"] = override_name;
+  YAML::Node out = scene.IsMap() ? merged_with(scene, YAML::Node(YAML::NodeType::Map)) : YAML::Node(YAML::NodeType::Map);
+  if (!override_name.empty()) {
+    out.remove("fidelity");  // not assigned over: the value node is the caller's
+    out["fidelity"] = override_name;
+  }
   std::string name;
   if (out["fidelity"].IsDefined() && out["fidelity"].IsScalar()) {
     name = out["fidelity"].Scalar();
@@ -49,8 +59,7 @@ YAML::Node with_preset(const EngineInfo& engine, const YAML::Node& scene, const 
   for (const auto& preset : engine.presets) {
     names.push_back(preset.name);
     if (preset.name != name) continue;
-    fill_missing(out, YAML::Load(preset.yaml));
-    return out;
+    return merged_with(out, YAML::Load(preset.yaml));
   }
   std::string message = fmt::format("unknown fidelity '{}'{}; {} offers:", name, did_you_mean(name, names), engine.kind);
   for (const auto& n : names) message += " " + n;
