@@ -5,8 +5,11 @@ add_library(ptdoe::dem ALIAS ptdoe_dem)
 target_include_directories(ptdoe_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 target_link_libraries(ptdoe_dem PUBLIC ptdoe::sim PRIVATE Boost::headers fmt::fmt OpenMP::OpenMP_CXX)
-# sqrt without the errno check, so that the contact loop vectorises (no result changes: errno only).
-target_compile_options(ptdoe_dem PRIVATE -fno-math-errno)
+# sqrt without the errno check, and arithmetic under a condition that may be computed for every
+# lane (a select in place of a branch), so that the contact loops vectorise. Neither changes a
+# result: the first drops errno, the second the promise that a masked lane raises no FP trap (the
+# project enables none); the arithmetic stays IEEE (no reassociation, no FMA).
+target_compile_options(ptdoe_dem PRIVATE -fno-math-errno -fno-trapping-math)
 
 ptdoe_add_test(dem_tests SOURCES tests/contact_test.cpp tests/size_distribution_test.cpp tests/engine_test.cpp tests/packing_test.cpp tests/output_test.cpp LIBS ptdoe::dem OpenMP::OpenMP_CXX)
 

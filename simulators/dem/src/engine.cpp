@@ -848,7 +848,9 @@ void Engine::pair_forces_team() {
       b.sx[kept] = c.sx; b.sy[kept] = c.sy; b.sz[kept] = c.sz;
       ++kept;
     }
-    // Pass 3, vectorised: the forces of the batch, without branches.
+    // Pass 3, vectorised: the forces of the batch, without branches (the integrator's choice is a
+    // template argument: a branch in the loop, even an invariant one, keeps it scalar).
+    auto force_pass = [&]<bool kSync>() {
 #pragma omp simd
     for (int q = 0; q < kept; ++q) {
       const std::uint32_t i = b.i[q], j = b.j[q];
@@ -871,7 +873,7 @@ void Engine::pair_forces_team() {
       // normal, and a small sphere rolling between large ones then gains a spurious slip of order
       // omega r |dn| per step that wedges it in (Vyas et al. 2025; a test).
       double mx = nx, my = ny, mz = nz;
-      if (sync) {
+      if constexpr (kSync) {
         const double gx = vx[j] - vx[i], gy = vy[j] - vy[i], gz = vz[j] - vz[i];
         const double gn = gx * nx + gy * ny + gz * nz, turn = 0.5 * dt * inverse_dist;
         mx -= turn * (gx - gn * nx); my -= turn * (gy - gn * ny); mz -= turn * (gz - gn * nz);
@@ -881,7 +883,7 @@ void Engine::pair_forces_team() {
       const double hz = vz[i] - vz[j] + (wx[i] * ri + wx[j] * rj) * my - (wy[i] * ri + wy[j] * rj) * mx;
       const double hm = hx * mx + hy * my + hz * mz;
       double slip_x = (hx - hm * mx) * dt, slip_y = (hy - hm * my) * dt, slip_z = (hz - hm * mz) * dt;
-      if (sync) {  // into the new tangent plane
+      if constexpr (kSync) {  // into the new tangent plane
         const double slip_n = slip_x * nx + slip_y * ny + slip_z * nz;
         slip_x -= slip_n * nx; slip_y -= slip_n * ny; slip_z -= slip_n * nz;
       }
@@ -899,9 +901,12 @@ void Engine::pair_forces_team() {
       const double rwx = ox[i] - ox[j], rwy = oy[i] - oy[j], rwz = oz[i] - oz[j];
       const double w = std::sqrt(rwx * rwx + rwy * rwy + rwz * rwz);
       const double torque = rolling_torque_per_rate(b.rolling_limit[q], w, dt, inverse_inertia[i] + inverse_inertia[j]);
-      b.rolls[q] = b.rolls[q] > 0.0 && w > 0.0 ? 1.0 : 0.0;  // w = 0 left its torque NaN
+      b.rolls[q] = (b.rolls[q] > 0.0) & (w > 0.0) ? 1.0 : 0.0;  // w = 0 left its torque NaN
       b.rx[q] = torque * rwx; b.ry[q] = torque * rwy; b.rz[q] = torque * rwz;
     }
+    };
+    if (sync) force_pass.template operator()<true>();
+    else force_pass.template operator()<false>();
     // EDEM's rolling friction where a pair's model names it: each particle's own torque mu_r L R
     // (its own radius) against its own rotation, capped to stop that rotation within a step, in
     // place of the shared torque against the relative rotation (pass 3's, kept for the others).
