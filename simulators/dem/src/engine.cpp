@@ -65,6 +65,49 @@ struct PairBatch {
 // One per thread (OpenMP's threads persist), so engines on different threads never share one.
 thread_local PairBatch pair_batch;
 
+// The JKR contacts of a batch, gathered by the branching pass and solved together: Newton's steps
+// (jkr_newton_step) run over all of them in vector lanes while any still moves; the few it leaves
+// (state -1 or 0) go to the robust solver one by one. Each lane does what the scalar
+// jkr_contact_fast does for it, so the bits are the same.
+struct JkrBatch {
+  int count = 0;
+  int slot[kPairBatch];    // the pair's place in the batch's kept list (-1: crushed, solved for its radius only)
+  int model[kPairBatch];   // its pair model's index
+  int state[kPairBatch];   // jkr_newton_step's: 1 converged, 0 going on, -1 for the robust solver
+  std::uint32_t pair[kPairBatch];
+  alignas(64) double overlap[kPairBatch], r_star[kPairBatch], inverse_r[kPairBatch], e_star[kPairBatch], c[kPairBatch];
+  alignas(64) double guess[kPairBatch], s[kPairBatch], root[kPairBatch];
+};
+thread_local JkrBatch jkr_batch;
+
+// Newton's steps from each contact's last radius (`guess`; none: state -1 for the robust solver),
+// until every lane has converged or failed, or kJkrNewtonSteps.
+void run_jkr_newton(JkrBatch& jb) {
+#pragma omp simd
+  for (int q = 0; q < jb.count; ++q) {
+    const double guess = jb.guess[q];
+    jb.inverse_r[q] = 1.0 / jb.r_star[q];
+    jb.s[q] = std::sqrt(guess > 0.0 ? guess : 1.0);
+    jb.state[q] = guess > 0.0 ? 0 : -1;
+    jb.root[q] = 0.0;
+  }
+  bool running = true;
+  for (int step = 0; step < kJkrNewtonSteps && running; ++step) {
+    int moving = 0;
+#pragma omp simd reduction(| : moving)
+    for (int q = 0; q < jb.count; ++q) {
+      double s = jb.s[q], root = jb.root[q];
+      const int now = jkr_newton_step(s, jb.overlap[q], jb.inverse_r[q], jb.c[q], root);
+      const bool active = jb.state[q] == 0;
+      jb.s[q] = active ? s : jb.s[q];
+      jb.root[q] = active ? root : jb.root[q];
+      jb.state[q] = active ? now : jb.state[q];
+      moving |= (active & (now == 0)) ? 1 : 0;
+    }
+    running = moving != 0;
+  }
+}
+
 }  // namespace
 
 Engine::Engine(std::vector<Material> materials, std::vector<std::vector<Interaction>> interactions, EngineSettings settings)
@@ -710,6 +753,16 @@ void Engine::pair_forces_team() {
   const double *ux = ux_.data(), *uy = uy_.data(), *uz = uz_.data(), *ox = ox_.data(), *oy = oy_.data(), *oz = oz_.data();
   const double *vx = p_.vx.data(), *vy = p_.vy.data(), *vz = p_.vz.data(), *wx = p_.wx.data(), *wy = p_.wy.data(), *wz = p_.wz.data();
   const PairModel* plain = plain_pair_model();
+  const int* material = p_.material.data();
+  const std::size_t material_count = materials_.size();
+  // What the forces need of a kept pair's normal slot.
+  auto store_normal = [](PairBatch& b, int slot, const PairModel& m, double r_star, const NormalForce& normal) {
+    b.sn[slot] = mindlin_normal_stiffness(m.e_star, normal.contact_radius);
+    b.st[slot] = mindlin_tangential_stiffness(m.g_star, normal.contact_radius);
+    b.elastic[slot] = normal.elastic;
+    b.limit[slot] = coulomb_limit(m.friction, normal.load);
+    b.rolling_limit[slot] = rolling_torque_limit(m.rolling, r_star, normal.load);
+  };
   for (long next = first; next < last;) {
     // Pass 1: the touching (or JKR-attached) pairs of the next stretch of the list, up to a batch.
     int count = 0;
@@ -789,13 +842,16 @@ void Engine::pair_forces_team() {
       }
       kept = count;
     }
+    JkrBatch& jb = jkr_batch;
+    jb.count = 0;
     for (int q = 0; q < count && !plain; ++q) {
       const std::size_t k = b.pair[q];
       Contact& c = pairs_[k];
       const std::size_t i = c.i, j = c.j;
       const double ri = radius[i], rj = radius[j];
       const double sum = ri + rj, dist2 = b.dist[q];
-      const PairModel& m = model(p_.material[i], p_.material[j]);
+      const std::size_t model_index = static_cast<std::size_t>(material[i]) * material_count + static_cast<std::size_t>(material[j]);
+      const PairModel& m = models_[model_index];
       if (frozen[i] != frozen[j] && wake_speed > 0.0) {
         // A moving or pressing particle touches a resting one: wake it (only ever set to 1, so
         // threads agree).
@@ -809,22 +865,24 @@ void Engine::pair_forces_team() {
       const double dist = std::sqrt(dist2);
       const double overlap = sum - dist;
       const double r_star = ri * rj / sum;
-      NormalForce normal;
-      if (m.cohesion == Cohesion::jkr) {
-        if (!jkr_holds(overlap, static_cast<double>(c.tear_off), c.attached)) {
-          c.sx = c.sy = c.sz = 0.0;
-          c.radius = 0.0;
-          continue;
-        }
-        normal = jkr_normal(overlap, r_star, m.jkr, jkr_pull_off_force(r_star, m.gamma), c.radius, m.jkr_repulsive_load);
-      } else {
-        normal = hertz_normal(m.e_star, r_star, overlap);
-        if (m.cohesion == Cohesion::sjkr) add_sjkr_attraction(normal, m.sjkr, sjkr_contact_area(overlap, dist, ri, rj));
-        if (m.cohesion == Cohesion::dmt) add_dmt_attraction(normal, dmt_pull_off_force(r_star, m.gamma));
+      const bool jkr = m.cohesion == Cohesion::jkr;
+      if (jkr && !jkr_holds(overlap, static_cast<double>(c.tear_off), c.attached)) {
+        c.sx = c.sy = c.sz = 0.0;
+        c.radius = 0.0;
+        continue;
       }
       // Overlap relative to the smaller radius, divided out only for a new worst.
       const double r_small = std::min(ri, rj);
-      if (remove_crushed && overlap > crush_ratio * r_small) {
+      const bool crushed = remove_crushed && overlap > crush_ratio * r_small;
+      if (jkr) {  // solved after the loop (a crushed contact too: its radius is the next step's start)
+        const int n = jb.count++;
+        jb.slot[n] = crushed ? -1 : kept;
+        jb.model[n] = static_cast<int>(model_index);
+        jb.pair[n] = static_cast<std::uint32_t>(k);
+        jb.overlap[n] = overlap; jb.r_star[n] = r_star; jb.guess[n] = c.radius;
+        jb.e_star[n] = m.jkr.e_star; jb.c[n] = m.jkr.c;
+      }
+      if (crushed) {
         std::atomic_ref<unsigned char>(crushed_[ri < rj ? i : j]).store(1, std::memory_order_relaxed);
         continue;
       }
@@ -836,17 +894,29 @@ void Engine::pair_forces_team() {
       b.i[kept] = c.i; b.j[kept] = c.j;
       b.dx[kept] = b.dx[q]; b.dy[kept] = b.dy[q]; b.dz[kept] = b.dz[q]; b.dist[kept] = dist;
       b.ri[kept] = ri; b.rj[kept] = rj;
-      b.sn[kept] = mindlin_normal_stiffness(m.e_star, normal.contact_radius);
-      b.st[kept] = mindlin_tangential_stiffness(m.g_star, normal.contact_radius);
       b.zeta[kept] = m.zeta;
       b.tangential_damping[kept] = m.tangential_damping_factor;
-      b.elastic[kept] = normal.elastic;
-      b.limit[kept] = coulomb_limit(m.friction, normal.load);
       b.rolls[kept] = m.rolling > 0.0 ? 1.0 : 0.0;
       b.own_rolling[kept] = m.own_rolling ? 1.0 : 0.0;
-      b.rolling_limit[kept] = rolling_torque_limit(m.rolling, r_star, normal.load);
       b.sx[kept] = c.sx; b.sy[kept] = c.sy; b.sz[kept] = c.sz;
+      if (!jkr) {
+        NormalForce normal = hertz_normal(m.e_star, r_star, overlap);
+        if (m.cohesion == Cohesion::sjkr) add_sjkr_attraction(normal, m.sjkr, sjkr_contact_area(overlap, dist, ri, rj));
+        if (m.cohesion == Cohesion::dmt) add_dmt_attraction(normal, dmt_pull_off_force(r_star, m.gamma));
+        store_normal(b, kept, m, r_star, normal);
+      }
       ++kept;
+    }
+    if (jb.count > 0) {
+      run_jkr_newton(jb);
+      for (int n = 0; n < jb.count; ++n) {
+        const PairModel& m = models_[static_cast<std::size_t>(jb.model[n])];
+        const JkrContact solved = jb.state[n] > 0 ? jkr_contact_of_root(jb.root[n], jb.inverse_r[n], jb.e_star[n], jb.c[n])
+                                                  : jkr_contact_robust(jb.overlap[n], jb.r_star[n], m.jkr);
+        pairs_[jb.pair[n]].radius = solved.radius;
+        if (jb.slot[n] < 0) continue;
+        store_normal(b, jb.slot[n], m, jb.r_star[n], jkr_normal_of(solved, jkr_pull_off_force(jb.r_star[n], m.gamma), m.jkr_repulsive_load));
+      }
     }
     // Pass 3, vectorised: the forces of the batch, without branches (the integrator's choice is a
     // template argument: a branch in the loop, even an invariant one, keeps it scalar).
@@ -1035,8 +1105,9 @@ void Engine::wall_forces_team() {
       const PairModel& m = model(p_.material[i], wall.material);
       const bool cohesive = m.cohesion == Cohesion::jkr;
       const double ri = p_.radius[i];
-      const double reach = cohesive ? m.tear_off_factor * std::cbrt(ri) : 0.0;
       WallState& s = states[i];
+      if (cohesive && !(s.reach > 0.0)) s.reach = m.tear_off_factor * std::cbrt(ri);
+      const double reach = cohesive ? s.reach : 0.0;
       const auto hit = wall.touch_from(wall_origin, p_.position(i), ri + reach);
       if (!hit) {
         s = WallState{};

@@ -119,30 +119,49 @@ inline double jkr_force_fast(double a, double r_star, const JkrConstants& k) {
 struct JkrContact {
   double radius = 0.0, force = 0.0;
 };
+// Newton's method for the contact radius runs on s = sqrt(a), in which delta = s^4 / R* - c s is a
+// polynomial, so that a step takes no square root, nor does the force E* s^2 (4 s^4 / (3 R*) - 2 c s).
+// One step toward delta = overlap from s (1 / R* given): moves s, and returns 1 with the root in
+// `root` once the step is below 5e-9 s (Newton converges quadratically here, so the error is then
+// of order 1e-16 s), 0 to go on, or -1 where the step is unusable (at or below the branch's end
+// a_min, where 4 s^3 / R* = c, or past zero: the robust solver decides). Selects, no branches: the
+// pair pass runs it over a batch of contacts in vector lanes, the scalar callers one by one.
+inline int jkr_newton_step(double& s, double overlap, double inverse_r, double c, double& root) {
+  const double s2 = s * s;
+  const double f = s2 * s2 * inverse_r - c * s - overlap;
+  const double df = 4.0 * s2 * s * inverse_r - c;
+  const double next = s - f / df;
+  const bool usable = (df > 0.0) & (next > 0.0);
+  const bool converged = usable & (std::abs(next - s) <= 5e-9 * s);
+  root = converged ? next : root;
+  s = usable ? next : s;
+  return converged ? 1 : usable ? 0 : -1;
+}
+// The most Newton steps from the last step's radius before the robust solver takes over.
+inline constexpr int kJkrNewtonSteps = 8;
+// The contact at Newton's converged root s = sqrt(a).
+inline JkrContact jkr_contact_of_root(double root, double inverse_r, double e_star, double c) {
+  const double a = root * root;
+  return {a, e_star * a * (4.0 / 3.0 * a * a * inverse_r - 2.0 * c * root)};
+}
+// The contact by the robust solver (jkr_contact_radius), where Newton from the last radius fails.
+inline JkrContact jkr_contact_robust(double overlap, double r_star, const JkrConstants& k) {
+  const double a = jkr_contact_radius(overlap, r_star, k.e_star, k.gamma);
+  return {a, jkr_force_fast(a, r_star, k)};
+}
 // As jkr_contact_radius_from, with the force; inline since it runs for every cohesive contact at
-// every step. Newton's method runs on s = sqrt(a), in which delta = s^4 / R* - c s is a polynomial,
-// so that a step takes no square root, nor does the force E* s^2 (4 s^4 / (3 R*) - 2 c s).
+// every step.
 inline JkrContact jkr_contact_fast(double overlap, double r_star, const JkrConstants& k, double guess) {
   if (guess > 0.0) {
     const double inverse_r = 1.0 / r_star;
-    double s = std::sqrt(guess);
-    for (int i = 0; i < 8; ++i) {
-      const double s2 = s * s;
-      const double f = s2 * s2 * inverse_r - k.c * s - overlap;
-      const double df = 4.0 * s2 * s * inverse_r - k.c;
-      if (!(df > 0.0)) break;  // at or below the branch's end a_min (4 s^3 / R* = c): the robust solver decides
-      const double next = s - f / df;
-      if (!(next > 0.0)) break;
-      // Newton converges quadratically here: after a step of 5e-9 s the error is of order 1e-16 s.
-      if (std::abs(next - s) <= 5e-9 * s) {
-        const double a = next * next;
-        return {a, k.e_star * a * (4.0 / 3.0 * a * a * inverse_r - 2.0 * k.c * next)};
-      }
-      s = next;
+    double s = std::sqrt(guess), root = 0.0;
+    for (int i = 0; i < kJkrNewtonSteps; ++i) {
+      const int state = jkr_newton_step(s, overlap, inverse_r, k.c, root);
+      if (state > 0) return jkr_contact_of_root(root, inverse_r, k.e_star, k.c);
+      if (state < 0) break;
     }
   }
-  const double a = jkr_contact_radius(overlap, r_star, k.e_star, k.gamma);
-  return {a, jkr_force_fast(a, r_star, k)};
+  return jkr_contact_robust(overlap, r_star, k);
 }
 // Simplified JKR: the area of the circle where two overlapping spheres of radii ri, rj cut, their
 // centres `distance` apart: pi/4 (d-ri-rj)(d+ri-rj)(d-ri+rj)(d+ri+rj) / d^2, written with the overlap

@@ -57,14 +57,18 @@ inline bool jkr_holds(double overlap, double tear_off, bool& attached) {
   return attached;
 }
 
-// JKR in place of Hertz, on the stable branch, from the contact radius of the last step (`radius`,
-// updated); the load is |F + 2 F_po|, the force measured from the pull-off point, or with
-// `repulsive_load` max(F, 0) (JkrLoad in contact.hpp).
+// JKR in place of Hertz, on the stable branch: what the normal slot gives for a solved contact;
+// the load is |F + 2 F_po|, the force measured from the pull-off point, or with `repulsive_load`
+// max(F, 0) (JkrLoad in contact.hpp).
+inline NormalForce jkr_normal_of(const JkrContact& jkr, double pull_off, bool repulsive_load) {
+  return {jkr.force, jkr.radius, repulsive_load ? std::max(jkr.force, 0.0) : std::abs(jkr.force + 2.0 * pull_off)};
+}
+// The same, solved from the contact radius of the last step (`radius`, updated).
 inline NormalForce jkr_normal(double overlap, double r_star, const JkrConstants& constants, double pull_off, double& radius,
                               bool repulsive_load = false) {
   const JkrContact jkr = jkr_contact_fast(overlap, r_star, constants, radius);
   radius = jkr.radius;
-  return {jkr.force, jkr.radius, repulsive_load ? std::max(jkr.force, 0.0) : std::abs(jkr.force + 2.0 * pull_off)};
+  return jkr_normal_of(jkr, pull_off, repulsive_load);
 }
 
 // Mindlin's normal and tangential stiffnesses at contact radius a.

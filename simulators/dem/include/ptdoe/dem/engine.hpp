@@ -183,6 +183,7 @@ class Engine {
     double sx = 0.0, sy = 0.0, sz = 0.0;
     bool active = false;
     double radius = 0.0;  // JKR contact radius of the last step
+    double reach = 0.0;   // JKR: the tear-off distance, found at the first touch (a cube root each step otherwise)
   };
 
   void build_neighbours();
