@@ -40,6 +40,8 @@ class ThreadParts {
   int first_, step_, parts_;
 };
 
+}  // namespace
+
 // The pair loop goes through the listed pairs in batches. A scalar pass keeps the touching pairs
 // (without a branch per pair: whether a listed pair touches is a coin toss the branch predictor
 // loses); a second scalar pass does what must branch (the JKR Newton solve, tear-off, waking,
@@ -62,6 +64,8 @@ struct PairBatch {
   alignas(64) double qx[kPairBatch], qy[kPairBatch], qz[kPairBatch];  // EDEM's rolling: the torque added on j
   alignas(64) double sx[kPairBatch], sy[kPairBatch], sz[kPairBatch];
 };
+namespace {
+
 // One per thread (OpenMP's threads persist), so engines on different threads never share one.
 thread_local PairBatch pair_batch;
 
@@ -718,41 +722,132 @@ void Engine::prepare_contact_forces() {
 }
 
 void Engine::pair_forces_team() {
-  const double dt = settings_.time_step;
-  const bool sync = settings_.integrator == Integrator::Synchronized;
   const int threads = std::max(1, settings_.threads);
-  const bool waking = settings_.wake_speed > 0.0;
-  // Settings in locals: the force stores might alias them, which would reload them for every pair.
+  for (const std::size_t thread : ThreadParts(threads)) {
+    // Each thread adds into the particle arrays directly for the particles it owns (its pairs' i
+    // all are), in list order. What it gives a later thread's particle goes to its spill list;
+    // what it gives its own particles that an earlier thread's pairs touch, to its deferred list:
+    // after the loop each particle gets them in list order too (add_deferred_shares), so every sum
+    // is the one-thread sum, bit for bit, wherever the cut lies.
+    const double part_start = omp_get_wtime();
+    spills_[thread].items.clear();
+    deferrals_[thread].items.clear();
+    double worst = 0.0;
+    std::size_t worst_pair = 0;
+    const long first = static_cast<long>(pair_cut_[thread]), last = static_cast<long>(pair_cut_[thread + 1]);
+    PairBatch& b = pair_batch;
+    const PairModel* plain = plain_pair_model();
+    for (long next = first; next < last;) {
+      const int count = gather_touching(b, next, last, plain != nullptr);
+      const int kept = plain ? plain_normals(b, count, *plain, worst, worst_pair) : branching_normals(b, count, worst, worst_pair);
+      batch_forces(b, kept);
+      add_batch(b, kept, thread);
+    }
+    worst_of_[thread] = worst;
+    worst_pair_of_[thread] = worst_pair;
+    part_seconds_[thread] += omp_get_wtime() - part_start;
+  }
+#pragma omp barrier
+  add_deferred_shares(threads);
+}
+
+// Pass 1: the touching (or JKR-attached) pairs of the list from `next` (moved on) up to `last`, a
+// batch at most.
+int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain) {
+  // Settings in locals: the stores might alias them, which would reload them for every pair.
   const bool periodic = settings_.periodic_y;
   const double period = settings_.period_high_y - settings_.period_low_y, half_period = 0.5 * period;
+  const unsigned char* frozen = p_.frozen.data();
+  const double *px = p_.x.data(), *py = p_.y.data(), *pz = p_.z.data(), *radius = p_.radius.data();
+  int count = 0;
+  for (; next < last && count < kPairBatch; ++next) {
+    const std::size_t k = static_cast<std::size_t>(next);
+    Contact& c = pairs_[k];
+    const std::size_t i = c.i, j = c.j;
+    const double dx = px[j] - px[i], dz = pz[j] - pz[i];
+    double dy = py[j] - py[i];
+    if (periodic) dy = dy > half_period ? dy - period : dy < -half_period ? dy + period : dy;  // as wrap_dy
+    const double sum = radius[i] + radius[j];
+    const double dist2 = dx * dx + dy * dy + dz * dz;
+    // Pairs of two frozen particles are skipped, their history kept.
+    const bool moves = (frozen[i] & frozen[j]) == 0;
+    const bool near = !(dist2 >= sum * sum) | c.attached;
+    b.pair[count] = static_cast<std::uint32_t>(k);
+    b.dx[count] = dx; b.dy[count] = dy; b.dz[count] = dz; b.dist[count] = dist2;
+    if (plain) {  // what the plain second pass reads (the other reads the pair again)
+      b.i[count] = c.i; b.j[count] = c.j;
+      b.ri[count] = radius[i]; b.rj[count] = radius[j];
+      b.sx[count] = c.sx; b.sy[count] = c.sy; b.sz[count] = c.sz;
+    }
+    count += moves & near;
+    // Apart: forget the spring (written only when there is one, to spare the memory traffic of
+    // the many listed pairs that never touch). Tested on the bits, so that the compiler makes one
+    // rarely taken branch of it instead of one that follows whether the pair touches (the sign
+    // bit is shifted out: -0 counts as no spring, as it would for c.sx != 0.0).
+    const bool spring = ((std::bit_cast<std::uint64_t>(c.sx) | std::bit_cast<std::uint64_t>(c.sy) | std::bit_cast<std::uint64_t>(c.sz)) << 1) != 0;
+    if (__builtin_expect(moves & !near & spring, 0)) c.sx = c.sy = c.sz = 0.0;
+  }
+  return count;
+}
+
+// Pass 2 where one pair model without JKR serves every pair (plain_pair_model): Hertz (and SJKR),
+// nothing to branch on, vectorised; the same kernels as branching_normals, so the same bits. The
+// worst overlap ratio of the batch is found after the loop (the ratios parked in b.fx, which pass
+// 3 writes later). Every touching pair is kept.
+int Engine::plain_normals(PairBatch& b, int count, const PairModel& m, double& worst, std::size_t& worst_pair) const {
+  const double e_star = m.e_star, g_star = m.g_star, k_sjkr = m.sjkr, friction = m.friction, rolling = m.rolling;
+  const double zeta = m.zeta, tangential_damping = m.tangential_damping_factor, rolls = m.rolling > 0.0 ? 1.0 : 0.0;
+  const double own_rolling = m.own_rolling ? 1.0 : 0.0;
+  double batch_worst = 0.0;
+  auto plain_pass = [&]<bool kSjkr>() {
+#pragma omp simd reduction(max : batch_worst)
+    for (int q = 0; q < count; ++q) {
+      const double ri = b.ri[q], rj = b.rj[q];
+      const double sum = ri + rj;
+      const double dist = std::sqrt(b.dist[q]);
+      const double overlap = sum - dist;
+      const double r_star = ri * rj / sum;
+      NormalForce normal = hertz_normal(e_star, r_star, overlap);
+      if constexpr (kSjkr) add_sjkr_attraction(normal, k_sjkr, sjkr_contact_area(overlap, dist, ri, rj));
+      const double ratio = overlap / std::min(ri, rj);
+      b.fx[q] = ratio;
+      batch_worst = std::max(batch_worst, ratio);
+      b.dist[q] = dist;
+      b.sn[q] = mindlin_normal_stiffness(e_star, normal.contact_radius);
+      b.st[q] = mindlin_tangential_stiffness(g_star, normal.contact_radius);
+      b.zeta[q] = zeta;
+      b.tangential_damping[q] = tangential_damping;
+      b.elastic[q] = normal.elastic;
+      b.limit[q] = coulomb_limit(friction, normal.load);
+      b.rolls[q] = rolls;
+      b.own_rolling[q] = own_rolling;
+      b.rolling_limit[q] = rolling_torque_limit(rolling, r_star, normal.load);
+    }
+  };
+  if (k_sjkr > 0.0) plain_pass.template operator()<true>();
+  else plain_pass.template operator()<false>();
+  if (batch_worst > worst) {
+    worst = batch_worst;
+    for (int q = 0; q < count; ++q) {
+      if (b.fx[q] == batch_worst) {
+        worst_pair = b.pair[q];
+        break;
+      }
+    }
+  }
+  return count;
+}
+
+// Pass 2 for the rest: cohesion, tear-off, waking, crushing, the worst overlap; what the forces
+// need of each kept pair (returns how many, moved to the batch's front). JKR's contacts are solved
+// together after the loop (JkrBatch).
+int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_t& worst_pair) {
   const bool remove_crushed = settings_.remove_crushed;
   const double crush_ratio = settings_.crush_overlap_ratio, wake_speed = settings_.wake_speed;
   const double wake_overlap_ratio = settings_.wake_overlap_ratio;
-  for (const std::size_t thread : ThreadParts(threads)) {
-  // Each thread adds into the particle arrays directly for the particles it owns (its pairs' i
-  // all are), in list order. What it gives a later thread's particle goes to its spill list;
-  // what it gives its own particles that an earlier thread's pairs touch, to its deferred list:
-  // after the loop each particle gets them in list order too (see below), so every sum is the
-  // one-thread sum, bit for bit, wherever the cut lies.
-  const double part_start = omp_get_wtime();
-  double *fx = p_.fx.data(), *fy = p_.fy.data(), *fz = p_.fz.data();
-  double *tx = p_.tx.data(), *ty = p_.ty.data(), *tz = p_.tz.data();
-  std::vector<Spill>& spill = spills_[thread].items;
-  std::vector<Spill>& deferral = deferrals_[thread].items;
-  spill.clear();
-  deferral.clear();
-  const unsigned char* deferred = deferred_.data();
-  const std::uint32_t owned_end = static_cast<std::uint32_t>(owner_cut_[thread + 1]);
-  double worst = 0.0;
-  std::size_t worst_pair = 0;
-  const long first = static_cast<long>(pair_cut_[thread]), last = static_cast<long>(pair_cut_[thread + 1]);
-  PairBatch& b = pair_batch;
   const unsigned char* frozen = p_.frozen.data();
-  const double *px = p_.x.data(), *py = p_.y.data(), *pz = p_.z.data(), *radius = p_.radius.data();
-  const double *inverse_mass = p_.inverse_mass.data(), *inverse_inertia = p_.inverse_inertia.data();
-  const double *ux = ux_.data(), *uy = uy_.data(), *uz = uz_.data(), *ox = ox_.data(), *oy = oy_.data(), *oz = oz_.data();
-  const double *vx = p_.vx.data(), *vy = p_.vy.data(), *vz = p_.vz.data(), *wx = p_.wx.data(), *wy = p_.wy.data(), *wz = p_.wz.data();
-  const PairModel* plain = plain_pair_model();
+  const double* radius = p_.radius.data();
+  const double *ux = ux_.data(), *uy = uy_.data(), *uz = uz_.data();
   const int* material = p_.material.data();
   const std::size_t material_count = materials_.size();
   // What the forces need of a kept pair's normal slot.
@@ -763,164 +858,96 @@ void Engine::pair_forces_team() {
     b.limit[slot] = coulomb_limit(m.friction, normal.load);
     b.rolling_limit[slot] = rolling_torque_limit(m.rolling, r_star, normal.load);
   };
-  for (long next = first; next < last;) {
-    // Pass 1: the touching (or JKR-attached) pairs of the next stretch of the list, up to a batch.
-    int count = 0;
-    for (; next < last && count < kPairBatch; ++next) {
-      const std::size_t k = static_cast<std::size_t>(next);
-      Contact& c = pairs_[k];
-      const std::size_t i = c.i, j = c.j;
-      const double dx = px[j] - px[i], dz = pz[j] - pz[i];
-      double dy = py[j] - py[i];
-      if (periodic) dy = dy > half_period ? dy - period : dy < -half_period ? dy + period : dy;  // as wrap_dy
-      const double sum = radius[i] + radius[j];
-      const double dist2 = dx * dx + dy * dy + dz * dz;
-      // Pairs of two frozen particles are skipped, their history kept.
-      const bool moves = (frozen[i] & frozen[j]) == 0;
-      const bool near = !(dist2 >= sum * sum) | c.attached;
-      b.pair[count] = static_cast<std::uint32_t>(k);
-      b.dx[count] = dx; b.dy[count] = dy; b.dz[count] = dz; b.dist[count] = dist2;
-      if (plain) {  // what the plain second pass reads (the other reads the pair again)
-        b.i[count] = c.i; b.j[count] = c.j;
-        b.ri[count] = radius[i]; b.rj[count] = radius[j];
-        b.sx[count] = c.sx; b.sy[count] = c.sy; b.sz[count] = c.sz;
-      }
-      count += moves & near;
-      // Apart: forget the spring (written only when there is one, to spare the memory traffic of
-      // the many listed pairs that never touch). Tested on the bits, so that the compiler makes one
-      // rarely taken branch of it instead of one that follows whether the pair touches (the sign
-      // bit is shifted out: -0 counts as no spring, as it would for c.sx != 0.0).
-      const bool spring = ((std::bit_cast<std::uint64_t>(c.sx) | std::bit_cast<std::uint64_t>(c.sy) | std::bit_cast<std::uint64_t>(c.sz)) << 1) != 0;
-      if (__builtin_expect(moves & !near & spring, 0)) c.sx = c.sy = c.sz = 0.0;
-    }
-    // Pass 2: cohesion, tear-off, waking, crushing, the worst overlap; what the forces need.
-    int kept = 0;
-    if (plain) {
-      // Hertz (and SJKR) of one pair model, nothing to branch on: vectorised, the same kernels as
-      // the branching pass below, so the same bits. The worst overlap ratio of the batch is
-      // found after the loop (the ratios parked in b.fx, which pass 3 writes later).
-      const PairModel& m = *plain;
-      const double e_star = m.e_star, g_star = m.g_star, k_sjkr = m.sjkr, friction = m.friction, rolling = m.rolling;
-      const double zeta = m.zeta, tangential_damping = m.tangential_damping_factor, rolls = m.rolling > 0.0 ? 1.0 : 0.0;
-      const double own_rolling = m.own_rolling ? 1.0 : 0.0;
-      double batch_worst = 0.0;
-      auto plain_pass = [&]<bool kSjkr>() {
-#pragma omp simd reduction(max : batch_worst)
-        for (int q = 0; q < count; ++q) {
-          const double ri = b.ri[q], rj = b.rj[q];
-          const double sum = ri + rj;
-          const double dist = std::sqrt(b.dist[q]);
-          const double overlap = sum - dist;
-          const double r_star = ri * rj / sum;
-          NormalForce normal = hertz_normal(e_star, r_star, overlap);
-          if constexpr (kSjkr) add_sjkr_attraction(normal, k_sjkr, sjkr_contact_area(overlap, dist, ri, rj));
-          const double ratio = overlap / std::min(ri, rj);
-          b.fx[q] = ratio;
-          batch_worst = std::max(batch_worst, ratio);
-          b.dist[q] = dist;
-          b.sn[q] = mindlin_normal_stiffness(e_star, normal.contact_radius);
-          b.st[q] = mindlin_tangential_stiffness(g_star, normal.contact_radius);
-          b.zeta[q] = zeta;
-          b.tangential_damping[q] = tangential_damping;
-          b.elastic[q] = normal.elastic;
-          b.limit[q] = coulomb_limit(friction, normal.load);
-          b.rolls[q] = rolls;
-          b.own_rolling[q] = own_rolling;
-          b.rolling_limit[q] = rolling_torque_limit(rolling, r_star, normal.load);
-        }
-      };
-      if (k_sjkr > 0.0) plain_pass.template operator()<true>();
-      else plain_pass.template operator()<false>();
-      if (batch_worst > worst) {
-        worst = batch_worst;
-        for (int q = 0; q < count; ++q) {
-          if (b.fx[q] == batch_worst) {
-            worst_pair = b.pair[q];
-            break;
-          }
-        }
-      }
-      kept = count;
-    }
-    JkrBatch& jb = jkr_batch;
-    jb.count = 0;
-    for (int q = 0; q < count && !plain; ++q) {
-      const std::size_t k = b.pair[q];
-      Contact& c = pairs_[k];
-      const std::size_t i = c.i, j = c.j;
-      const double ri = radius[i], rj = radius[j];
-      const double sum = ri + rj, dist2 = b.dist[q];
-      const std::size_t model_index = static_cast<std::size_t>(material[i]) * material_count + static_cast<std::size_t>(material[j]);
-      const PairModel& m = models_[model_index];
-      if (frozen[i] != frozen[j] && wake_speed > 0.0) {
-        // A moving or pressing particle touches a resting one: wake it (only ever set to 1, so
-        // threads agree).
-        const std::size_t a = frozen[i] ? j : i;
-        const double v2 = ux[a] * ux[a] + uy[a] * uy[a] + uz[a] * uz[a];
-        const double pressed = sum - std::sqrt(dist2);
-        if (v2 > wake_speed * wake_speed || pressed > wake_overlap_ratio * std::min(ri, rj)) {
-          std::atomic_ref<unsigned char>(wake_[a == i ? j : i]).store(1, std::memory_order_relaxed);
-        }
-      }
-      const double dist = std::sqrt(dist2);
-      const double overlap = sum - dist;
-      const double r_star = ri * rj / sum;
-      const bool jkr = m.cohesion == Cohesion::jkr;
-      if (jkr && !jkr_holds(overlap, static_cast<double>(c.tear_off), c.attached)) {
-        c.sx = c.sy = c.sz = 0.0;
-        c.radius = 0.0;
-        continue;
-      }
-      // Overlap relative to the smaller radius, divided out only for a new worst.
-      const double r_small = std::min(ri, rj);
-      const bool crushed = remove_crushed && overlap > crush_ratio * r_small;
-      if (jkr) {  // solved after the loop (a crushed contact too: its radius is the next step's start)
-        const int n = jb.count++;
-        jb.slot[n] = crushed ? -1 : kept;
-        jb.model[n] = static_cast<int>(model_index);
-        jb.pair[n] = static_cast<std::uint32_t>(k);
-        jb.overlap[n] = overlap; jb.r_star[n] = r_star; jb.guess[n] = c.radius;
-        jb.e_star[n] = m.jkr.e_star; jb.c[n] = m.jkr.c;
-      }
-      if (crushed) {
-        std::atomic_ref<unsigned char>(crushed_[ri < rj ? i : j]).store(1, std::memory_order_relaxed);
-        continue;
-      }
-      if (overlap > worst * r_small) {
-        worst = overlap / r_small;
-        worst_pair = k;
-      }
-      b.pair[kept] = static_cast<std::uint32_t>(k);
-      b.i[kept] = c.i; b.j[kept] = c.j;
-      b.dx[kept] = b.dx[q]; b.dy[kept] = b.dy[q]; b.dz[kept] = b.dz[q]; b.dist[kept] = dist;
-      b.ri[kept] = ri; b.rj[kept] = rj;
-      b.zeta[kept] = m.zeta;
-      b.tangential_damping[kept] = m.tangential_damping_factor;
-      b.rolls[kept] = m.rolling > 0.0 ? 1.0 : 0.0;
-      b.own_rolling[kept] = m.own_rolling ? 1.0 : 0.0;
-      b.sx[kept] = c.sx; b.sy[kept] = c.sy; b.sz[kept] = c.sz;
-      if (!jkr) {
-        NormalForce normal = hertz_normal(m.e_star, r_star, overlap);
-        if (m.cohesion == Cohesion::sjkr) add_sjkr_attraction(normal, m.sjkr, sjkr_contact_area(overlap, dist, ri, rj));
-        if (m.cohesion == Cohesion::dmt) add_dmt_attraction(normal, dmt_pull_off_force(r_star, m.gamma));
-        store_normal(b, kept, m, r_star, normal);
-      }
-      ++kept;
-    }
-    if (jb.count > 0) {
-      run_jkr_newton(jb);
-      for (int n = 0; n < jb.count; ++n) {
-        const PairModel& m = models_[static_cast<std::size_t>(jb.model[n])];
-        const JkrContact solved = jb.state[n] > 0 ? jkr_contact_of_root(jb.root[n], jb.inverse_r[n], jb.e_star[n], jb.c[n])
-                                                  : jkr_contact_robust(jb.overlap[n], jb.r_star[n], m.jkr);
-        pairs_[jb.pair[n]].radius = solved.radius;
-        if (jb.slot[n] < 0) continue;
-        store_normal(b, jb.slot[n], m, jb.r_star[n], jkr_normal_of(solved, jkr_pull_off_force(jb.r_star[n], m.gamma), m.jkr_repulsive_load));
+  int kept = 0;
+  JkrBatch& jb = jkr_batch;
+  jb.count = 0;
+  for (int q = 0; q < count; ++q) {
+    const std::size_t k = b.pair[q];
+    Contact& c = pairs_[k];
+    const std::size_t i = c.i, j = c.j;
+    const double ri = radius[i], rj = radius[j];
+    const double sum = ri + rj, dist2 = b.dist[q];
+    const std::size_t model_index = static_cast<std::size_t>(material[i]) * material_count + static_cast<std::size_t>(material[j]);
+    const PairModel& m = models_[model_index];
+    if (frozen[i] != frozen[j] && wake_speed > 0.0) {
+      // A moving or pressing particle touches a resting one: wake it (only ever set to 1, so
+      // threads agree).
+      const std::size_t a = frozen[i] ? j : i;
+      const double v2 = ux[a] * ux[a] + uy[a] * uy[a] + uz[a] * uz[a];
+      const double pressed = sum - std::sqrt(dist2);
+      if (v2 > wake_speed * wake_speed || pressed > wake_overlap_ratio * std::min(ri, rj)) {
+        std::atomic_ref<unsigned char>(wake_[a == i ? j : i]).store(1, std::memory_order_relaxed);
       }
     }
-    // Pass 3, vectorised: the forces of the batch, without branches (the integrator's choice is a
-    // template argument: a branch in the loop, even an invariant one, keeps it scalar).
-    auto force_pass = [&]<bool kSync>() {
+    const double dist = std::sqrt(dist2);
+    const double overlap = sum - dist;
+    const double r_star = ri * rj / sum;
+    const bool jkr = m.cohesion == Cohesion::jkr;
+    if (jkr && !jkr_holds(overlap, static_cast<double>(c.tear_off), c.attached)) {
+      c.sx = c.sy = c.sz = 0.0;
+      c.radius = 0.0;
+      continue;
+    }
+    // Overlap relative to the smaller radius, divided out only for a new worst.
+    const double r_small = std::min(ri, rj);
+    const bool crushed = remove_crushed && overlap > crush_ratio * r_small;
+    if (jkr) {  // solved after the loop (a crushed contact too: its radius is the next step's start)
+      const int n = jb.count++;
+      jb.slot[n] = crushed ? -1 : kept;
+      jb.model[n] = static_cast<int>(model_index);
+      jb.pair[n] = static_cast<std::uint32_t>(k);
+      jb.overlap[n] = overlap; jb.r_star[n] = r_star; jb.guess[n] = c.radius;
+      jb.e_star[n] = m.jkr.e_star; jb.c[n] = m.jkr.c;
+    }
+    if (crushed) {
+      std::atomic_ref<unsigned char>(crushed_[ri < rj ? i : j]).store(1, std::memory_order_relaxed);
+      continue;
+    }
+    if (overlap > worst * r_small) {
+      worst = overlap / r_small;
+      worst_pair = k;
+    }
+    b.pair[kept] = static_cast<std::uint32_t>(k);
+    b.i[kept] = c.i; b.j[kept] = c.j;
+    b.dx[kept] = b.dx[q]; b.dy[kept] = b.dy[q]; b.dz[kept] = b.dz[q]; b.dist[kept] = dist;
+    b.ri[kept] = ri; b.rj[kept] = rj;
+    b.zeta[kept] = m.zeta;
+    b.tangential_damping[kept] = m.tangential_damping_factor;
+    b.rolls[kept] = m.rolling > 0.0 ? 1.0 : 0.0;
+    b.own_rolling[kept] = m.own_rolling ? 1.0 : 0.0;
+    b.sx[kept] = c.sx; b.sy[kept] = c.sy; b.sz[kept] = c.sz;
+    if (!jkr) {
+      NormalForce normal = hertz_normal(m.e_star, r_star, overlap);
+      if (m.cohesion == Cohesion::sjkr) add_sjkr_attraction(normal, m.sjkr, sjkr_contact_area(overlap, dist, ri, rj));
+      if (m.cohesion == Cohesion::dmt) add_dmt_attraction(normal, dmt_pull_off_force(r_star, m.gamma));
+      store_normal(b, kept, m, r_star, normal);
+    }
+    ++kept;
+  }
+  if (jb.count > 0) {
+    run_jkr_newton(jb);
+    for (int n = 0; n < jb.count; ++n) {
+      const PairModel& m = models_[static_cast<std::size_t>(jb.model[n])];
+      const JkrContact solved = jb.state[n] > 0 ? jkr_contact_of_root(jb.root[n], jb.inverse_r[n], jb.e_star[n], jb.c[n])
+                                                : jkr_contact_robust(jb.overlap[n], jb.r_star[n], m.jkr);
+      pairs_[jb.pair[n]].radius = solved.radius;
+      if (jb.slot[n] < 0) continue;
+      store_normal(b, jb.slot[n], m, jb.r_star[n], jkr_normal_of(solved, jkr_pull_off_force(jb.r_star[n], m.gamma), m.jkr_repulsive_load));
+    }
+  }
+  return kept;
+}
+
+// Pass 3: the forces of the kept pairs of the batch.
+void Engine::batch_forces(PairBatch& b, int kept) const {
+  const double dt = settings_.time_step;
+  const bool sync = settings_.integrator == Integrator::Synchronized;
+  const double *inverse_mass = p_.inverse_mass.data(), *inverse_inertia = p_.inverse_inertia.data();
+  const double *ux = ux_.data(), *uy = uy_.data(), *uz = uz_.data(), *ox = ox_.data(), *oy = oy_.data(), *oz = oz_.data();
+  const double *vx = p_.vx.data(), *vy = p_.vy.data(), *vz = p_.vz.data(), *wx = p_.wx.data(), *wy = p_.wy.data(), *wz = p_.wz.data();
+  // Pass 3, vectorised: the forces of the batch, without branches (the integrator's choice is a
+  // template argument: a branch in the loop, even an invariant one, keeps it scalar).
+  auto force_pass = [&]<bool kSync>() {
 #pragma omp simd
     for (int q = 0; q < kept; ++q) {
       const std::uint32_t i = b.i[q], j = b.j[q];
@@ -974,60 +1001,68 @@ void Engine::pair_forces_team() {
       b.rolls[q] = (b.rolls[q] > 0.0) & (w > 0.0) ? 1.0 : 0.0;  // w = 0 left its torque NaN
       b.rx[q] = torque * rwx; b.ry[q] = torque * rwy; b.rz[q] = torque * rwz;
     }
-    };
-    if (sync) force_pass.template operator()<true>();
-    else force_pass.template operator()<false>();
-    // EDEM's rolling friction where a pair's model names it: each particle's own torque mu_r L R
-    // (its own radius) against its own rotation, capped to stop that rotation within a step, in
-    // place of the shared torque against the relative rotation (pass 3's, kept for the others).
-    const double *rjx = b.rx, *rjy = b.ry, *rjz = b.rz;
-    if (own_rolling_any_) {
-      rjx = b.qx; rjy = b.qy; rjz = b.qz;
-      for (int q = 0; q < kept; ++q) {
-        b.qx[q] = b.rx[q]; b.qy[q] = b.ry[q]; b.qz[q] = b.rz[q];
-        if (b.own_rolling[q] == 0.0) continue;
-        const std::uint32_t i = b.i[q], j = b.j[q];
-        const double ri = b.ri[q], rj = b.rj[q];
-        const double per_lever = b.rolling_limit[q] * (ri + rj) / (ri * rj);  // mu_r L (the limit held mu_r R* L)
-        const double wi = std::sqrt(ox[i] * ox[i] + oy[i] * oy[i] + oz[i] * oz[i]);
-        const double wj = std::sqrt(ox[j] * ox[j] + oy[j] * oy[j] + oz[j] * oz[j]);
-        const double ti = wi > 0.0 ? rolling_torque_per_rate(per_lever * ri, wi, dt, inverse_inertia[i]) : 0.0;
-        const double tj = wj > 0.0 ? rolling_torque_per_rate(per_lever * rj, wj, dt, inverse_inertia[j]) : 0.0;
-        b.rx[q] = ti * ox[i]; b.ry[q] = ti * oy[i]; b.rz[q] = ti * oz[i];     // taken from i
-        b.qx[q] = -tj * ox[j]; b.qy[q] = -tj * oy[j]; b.qz[q] = -tj * oz[j];  // added to j
-        b.rolls[q] = per_lever > 0.0 ? 1.0 : 0.0;
-      }
-    }
-    // Pass 4: into the particles' sums, pair after pair.
+  };
+  if (sync) force_pass.template operator()<true>();
+  else force_pass.template operator()<false>();
+  // EDEM's rolling friction where a pair's model names it: each particle's own torque mu_r L R
+  // (its own radius) against its own rotation, capped to stop that rotation within a step, in
+  // place of the shared torque against the relative rotation (pass 3's, kept for the others).
+  if (own_rolling_any_) {  // j's torque in b.q*, i's in b.r*
     for (int q = 0; q < kept; ++q) {
-      Contact& c = pairs_[b.pair[q]];
-      c.sx = b.sx[q]; c.sy = b.sy[q]; c.sz = b.sz[q];
-      const std::size_t i = b.i[q], j = b.j[q];
-      const bool rolls = b.rolls[q] != 0.0;
-      if (!deferred[i]) {
-        fx[i] += b.fx[q]; fy[i] += b.fy[q]; fz[i] += b.fz[q];
-        tx[i] += b.tix[q]; ty[i] += b.tiy[q]; tz[i] += b.tiz[q];
-        if (rolls) { tx[i] -= b.rx[q]; ty[i] -= b.ry[q]; tz[i] -= b.rz[q]; }
-      } else {
-        deferral.push_back({static_cast<std::uint32_t>(i), true, rolls, {b.fx[q], b.fy[q], b.fz[q]}, {b.tix[q], b.tiy[q], b.tiz[q]},
-                            {b.rx[q], b.ry[q], b.rz[q]}});
-      }
-      if (j < owned_end && !deferred[j]) {
-        fx[j] -= b.fx[q]; fy[j] -= b.fy[q]; fz[j] -= b.fz[q];
-        tx[j] += b.tjx[q]; ty[j] += b.tjy[q]; tz[j] += b.tjz[q];
-        if (rolls) { tx[j] += rjx[q]; ty[j] += rjy[q]; tz[j] += rjz[q]; }
-      } else {
-        (j < owned_end ? deferral : spill)
-            .push_back({static_cast<std::uint32_t>(j), false, rolls, {b.fx[q], b.fy[q], b.fz[q]}, {b.tjx[q], b.tjy[q], b.tjz[q]},
-                        {rjx[q], rjy[q], rjz[q]}});
-      }
+      b.qx[q] = b.rx[q]; b.qy[q] = b.ry[q]; b.qz[q] = b.rz[q];
+      if (b.own_rolling[q] == 0.0) continue;
+      const std::uint32_t i = b.i[q], j = b.j[q];
+      const double ri = b.ri[q], rj = b.rj[q];
+      const double per_lever = b.rolling_limit[q] * (ri + rj) / (ri * rj);  // mu_r L (the limit held mu_r R* L)
+      const double wi = std::sqrt(ox[i] * ox[i] + oy[i] * oy[i] + oz[i] * oz[i]);
+      const double wj = std::sqrt(ox[j] * ox[j] + oy[j] * oy[j] + oz[j] * oz[j]);
+      const double ti = wi > 0.0 ? rolling_torque_per_rate(per_lever * ri, wi, dt, inverse_inertia[i]) : 0.0;
+      const double tj = wj > 0.0 ? rolling_torque_per_rate(per_lever * rj, wj, dt, inverse_inertia[j]) : 0.0;
+      b.rx[q] = ti * ox[i]; b.ry[q] = ti * oy[i]; b.rz[q] = ti * oz[i];     // taken from i
+      b.qx[q] = -tj * ox[j]; b.qy[q] = -tj * oy[j]; b.qz[q] = -tj * oz[j];  // added to j
+      b.rolls[q] = per_lever > 0.0 ? 1.0 : 0.0;
     }
   }
-  worst_of_[thread] = worst;
-  worst_pair_of_[thread] = worst_pair;
-  part_seconds_[thread] += omp_get_wtime() - part_start;
+}
+
+// Pass 4: the batch's forces into the particles' sums, pair after pair (or into the spill and
+// deferred lists, see pair_forces_team).
+void Engine::add_batch(const PairBatch& b, int kept, std::size_t thread) {
+  double *fx = p_.fx.data(), *fy = p_.fy.data(), *fz = p_.fz.data();
+  double *tx = p_.tx.data(), *ty = p_.ty.data(), *tz = p_.tz.data();
+  std::vector<Spill>& spill = spills_[thread].items;
+  std::vector<Spill>& deferral = deferrals_[thread].items;
+  const unsigned char* deferred = deferred_.data();
+  const std::uint32_t owned_end = static_cast<std::uint32_t>(owner_cut_[thread + 1]);
+  const double *rjx = own_rolling_any_ ? b.qx : b.rx, *rjy = own_rolling_any_ ? b.qy : b.ry, *rjz = own_rolling_any_ ? b.qz : b.rz;
+  for (int q = 0; q < kept; ++q) {
+    Contact& c = pairs_[b.pair[q]];
+    c.sx = b.sx[q]; c.sy = b.sy[q]; c.sz = b.sz[q];
+    const std::size_t i = b.i[q], j = b.j[q];
+    const bool rolls = b.rolls[q] != 0.0;
+    if (!deferred[i]) {
+      fx[i] += b.fx[q]; fy[i] += b.fy[q]; fz[i] += b.fz[q];
+      tx[i] += b.tix[q]; ty[i] += b.tiy[q]; tz[i] += b.tiz[q];
+      if (rolls) { tx[i] -= b.rx[q]; ty[i] -= b.ry[q]; tz[i] -= b.rz[q]; }
+    } else {
+      deferral.push_back({static_cast<std::uint32_t>(i), true, rolls, {b.fx[q], b.fy[q], b.fz[q]}, {b.tix[q], b.tiy[q], b.tiz[q]},
+                          {b.rx[q], b.ry[q], b.rz[q]}});
+    }
+    if (j < owned_end && !deferred[j]) {
+      fx[j] -= b.fx[q]; fy[j] -= b.fy[q]; fz[j] -= b.fz[q];
+      tx[j] += b.tjx[q]; ty[j] += b.tjy[q]; tz[j] += b.tjz[q];
+      if (rolls) { tx[j] += rjx[q]; ty[j] += rjy[q]; tz[j] += rjz[q]; }
+    } else {
+      (j < owned_end ? deferral : spill)
+          .push_back({static_cast<std::uint32_t>(j), false, rolls, {b.fx[q], b.fy[q], b.fz[q]}, {b.tjx[q], b.tjy[q], b.tjz[q]},
+                      {rjx[q], rjy[q], rjz[q]}});
+    }
   }
-#pragma omp barrier
+}
+
+// After the team's barrier: each thread's deferred particles get their shares in list order.
+void Engine::add_deferred_shares(int threads) {
+  const bool waking = settings_.wake_speed > 0.0;
   // Each thread's deferred particles: first what the earlier threads gave them (their pairs come
   // first in the list), thread after thread, then its own deferred shares, in list order.
   for (const std::size_t part : ThreadParts(threads)) {

@@ -20,6 +20,8 @@
 
 namespace ptdoe::dem {
 
+struct PairBatch;  // the pair loop's scratch between its passes (engine.cpp)
+
 // A trial stopped by its diagnostics (NaN, runaway energy, overlaps beyond the bound).
 class SimulationError : public std::runtime_error {
  public:
@@ -214,6 +216,16 @@ class Engine {
   // parts of the cut), and the serial checks after the team (which throw SimulationError).
   void prepare_contact_forces();
   void pair_forces_team();
+  // The pair loop's passes over a batch of the list (pair_forces_team): the touching pairs, their
+  // normal slots (vectorised where one model without JKR serves all, else branching), their forces,
+  // and the forces into the particles' sums; after the team's barrier, the shares that crossed
+  // between threads.
+  int gather_touching(PairBatch& b, long& next, long last, bool plain);
+  int plain_normals(PairBatch& b, int count, const PairModel& m, double& worst, std::size_t& worst_pair) const;
+  int branching_normals(PairBatch& b, int count, double& worst, std::size_t& worst_pair);
+  void batch_forces(PairBatch& b, int kept) const;
+  void add_batch(const PairBatch& b, int kept, std::size_t thread);
+  void add_deferred_shares(int threads);
   void wall_forces_team();
   void finish_contact_forces();
   std::vector<double> worst_of_;  // per part: the worst overlap / smaller radius and its pair
