@@ -376,6 +376,132 @@ void Engine::sort_spatially(double cell, double reach) {
   std::sort(pairs_.begin(), pairs_.end(), [](const Contact& a, const Contact& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
 }
 
+namespace {
+
+// The multi-level grid of a neighbour build. Levels by radius: level k holds radii in
+// [r_min 2^k, r_min 2^(k+1)), each with its own grid of cells one largest-diameter-plus-reach
+// wide, so small particles search small cells; y split into whole cells of the period when it is
+// periodic.
+struct Grid {
+  double h = 1.0;
+  double hy = 1.0;  // the y cell size (the period split into whole cells when y is periodic)
+  long nx = 1, ny = 1, nz = 1;
+  std::vector<std::uint32_t> start, items;  // each cell's particles: items[start[c] .. start[c + 1])
+};
+struct LevelGrids {
+  std::vector<int> level;  // each particle's
+  int levels = 1;
+  std::vector<double> level_r_max;
+  Vec3 lo, hi;
+  bool periodic = false;
+  std::vector<Grid> grid;  // one per level
+
+  LevelGrids(const Particles& p, double r_min, double extra, bool periodic_y, double low_y, double high_y);
+  // Calls visit(q) for every particle q in the cells that particle `i` reaches on its own level
+  // and the larger ones (on its own level only q > i: each pair once), `extra` beyond touching.
+  template <class Visit>
+  void visit_near(const Particles& p, std::size_t i, double extra, Visit&& visit) const;
+  long cell_x(const Grid& g, double x) const { return std::clamp(static_cast<long>(std::floor((x - lo.x) / g.h)), 0L, g.nx - 1); }
+  long cell_z(const Grid& g, double z) const { return std::clamp(static_cast<long>(std::floor((z - lo.z) / g.h)), 0L, g.nz - 1); }
+  long cell_y(const Grid& g, double y) const {
+    const long c = static_cast<long>(std::floor((y - lo.y) / g.hy));
+    if (!periodic) return std::clamp(c, 0L, g.ny - 1);
+    return ((c % g.ny) + g.ny) % g.ny;
+  }
+};
+
+LevelGrids::LevelGrids(const Particles& p, double r_min, double extra, bool periodic_y, double low_y, double high_y)
+    : periodic(periodic_y) {
+  const std::size_t n = p.size();
+  level.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    level[i] = std::max(0, static_cast<int>(std::floor(std::log2(p.radius[i] / r_min))));
+    levels = std::max(levels, level[i] + 1);
+  }
+  level_r_max.assign(static_cast<std::size_t>(levels), 0.0);
+  for (std::size_t i = 0; i < n; ++i) level_r_max[static_cast<std::size_t>(level[i])] = std::max(level_r_max[static_cast<std::size_t>(level[i])], p.radius[i]);
+  lo = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  hi = {-lo.x, -lo.y, -lo.z};
+  for (std::size_t i = 0; i < n; ++i) {
+    lo = {std::min(lo.x, p.x[i]), std::min(lo.y, p.y[i]), std::min(lo.z, p.z[i])};
+    hi = {std::max(hi.x, p.x[i]), std::max(hi.y, p.y[i]), std::max(hi.z, p.z[i])};
+  }
+  if (periodic) {
+    lo.y = low_y;
+    hi.y = high_y;
+  }
+  grid.resize(static_cast<std::size_t>(levels));
+  for (int l = 0; l < levels; ++l) {
+    Grid& g = grid[static_cast<std::size_t>(l)];
+    if (level_r_max[static_cast<std::size_t>(l)] == 0.0) continue;
+    g.h = 2.0 * level_r_max[static_cast<std::size_t>(l)] + extra;
+    // Cap the cell count: a sparse cloud spread over a large box uses bigger cells.
+    for (;;) {
+      g.nx = static_cast<long>((hi.x - lo.x) / g.h) + 1;
+      g.ny = periodic ? std::max(1L, static_cast<long>((hi.y - lo.y) / g.h)) : static_cast<long>((hi.y - lo.y) / g.h) + 1;
+      g.hy = periodic ? (hi.y - lo.y) / static_cast<double>(g.ny) : g.h;
+      g.nz = static_cast<long>((hi.z - lo.z) / g.h) + 1;
+      if (g.nx * g.ny * g.nz <= std::max<long>(64, 8 * static_cast<long>(n))) break;
+      g.h *= 1.5;
+    }
+    const std::size_t cells = static_cast<std::size_t>(g.nx * g.ny * g.nz);
+    g.start.assign(cells + 1, 0);
+    std::vector<std::uint32_t> cell(n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (level[i] != l) continue;
+      const long c = cell_x(g, p.x[i]) + g.nx * (cell_y(g, p.y[i]) + g.ny * cell_z(g, p.z[i]));
+      cell[i] = static_cast<std::uint32_t>(c);
+      ++g.start[static_cast<std::size_t>(c) + 1];
+    }
+    for (std::size_t c = 0; c < cells; ++c) g.start[c + 1] += g.start[c];
+    g.items.resize(g.start[cells]);
+    std::vector<std::uint32_t> fill(g.start.begin(), g.start.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (level[i] == l) g.items[fill[cell[i]]++] = static_cast<std::uint32_t>(i);
+    }
+  }
+}
+
+
+template <class Visit>
+void LevelGrids::visit_near(const Particles& p, std::size_t i, double extra, Visit&& visit) const {
+  for (int l = level[i]; l < levels; ++l) {
+    const Grid& g = grid[static_cast<std::size_t>(l)];
+    if (g.start.empty()) continue;
+    const double reach = p.radius[i] + level_r_max[static_cast<std::size_t>(l)] + extra;
+    const long x0 = cell_x(g, p.x[i] - reach), x1 = cell_x(g, p.x[i] + reach);
+    long y0 = 0, y1 = 0;
+    if (periodic) {
+      // Cells by unwrapped index; each wrapped cell is visited once even when the reach spans the period.
+      y0 = static_cast<long>(std::floor((p.y[i] - reach - lo.y) / g.hy));
+      y1 = static_cast<long>(std::floor((p.y[i] + reach - lo.y) / g.hy));
+      if (y1 - y0 + 1 >= g.ny) {
+        y0 = 0;
+        y1 = g.ny - 1;
+      }
+    } else {
+      y0 = cell_y(g, p.y[i] - reach);
+      y1 = cell_y(g, p.y[i] + reach);
+    }
+    const long z0 = cell_z(g, p.z[i] - reach), z1 = cell_z(g, p.z[i] + reach);
+    for (long cz = z0; cz <= z1; ++cz) {
+      for (long cyu = y0; cyu <= y1; ++cyu) {
+        const long cy = periodic ? ((cyu % g.ny) + g.ny) % g.ny : cyu;
+        for (long cx = x0; cx <= x1; ++cx) {
+          const std::size_t c = static_cast<std::size_t>(cx + g.nx * (cy + g.ny * cz));
+          for (std::uint32_t k = g.start[c]; k < g.start[c + 1]; ++k) {
+            const std::uint32_t q = g.items[k];
+            if (l == level[i] && q <= i) continue;
+            visit(q);
+          }
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
 void Engine::build_neighbours() {
   const auto start = Clock::now();
   const std::size_t n = p_.size();
@@ -396,71 +522,7 @@ void Engine::build_neighbours() {
     sort_spatially(2.0 * r_min + extra, 2.0 * radii[n / 2] + extra);
   }
 
-  // Levels by radius: level k holds radii in [r_min 2^k, r_min 2^(k+1)), each with its own grid of
-  // cells one largest-diameter-plus-reach wide, so small particles search small cells.
-  std::vector<int> level(n);
-  int levels = 1;
-  for (std::size_t i = 0; i < n; ++i) {
-    level[i] = std::max(0, static_cast<int>(std::floor(std::log2(p_.radius[i] / r_min))));
-    levels = std::max(levels, level[i] + 1);
-  }
-  std::vector<double> level_r_max(static_cast<std::size_t>(levels), 0.0);
-  for (std::size_t i = 0; i < n; ++i) level_r_max[static_cast<std::size_t>(level[i])] = std::max(level_r_max[static_cast<std::size_t>(level[i])], p_.radius[i]);
-  Vec3 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
-  Vec3 hi{-lo.x, -lo.y, -lo.z};
-  for (std::size_t i = 0; i < n; ++i) {
-    lo = {std::min(lo.x, p_.x[i]), std::min(lo.y, p_.y[i]), std::min(lo.z, p_.z[i])};
-    hi = {std::max(hi.x, p_.x[i]), std::max(hi.y, p_.y[i]), std::max(hi.z, p_.z[i])};
-  }
-  const bool periodic = settings_.periodic_y;
-  if (periodic) {
-    lo.y = settings_.period_low_y;
-    hi.y = settings_.period_high_y;
-  }
-  struct Grid {
-    double h = 1.0;
-    double hy = 1.0;  // the y cell size (the period split into whole cells when y is periodic)
-    long nx = 1, ny = 1, nz = 1;
-    std::vector<std::uint32_t> start, items;
-  };
-  std::vector<Grid> grids(static_cast<std::size_t>(levels));
-  auto cell_of = [&](const Grid& g, double v, double origin, long count) {
-    return std::clamp(static_cast<long>(std::floor((v - origin) / g.h)), 0L, count - 1);
-  };
-  auto cell_y = [&](const Grid& g, double y) {
-    const long c = static_cast<long>(std::floor((y - lo.y) / g.hy));
-    if (!periodic) return std::clamp(c, 0L, g.ny - 1);
-    return ((c % g.ny) + g.ny) % g.ny;
-  };
-  for (int l = 0; l < levels; ++l) {
-    Grid& g = grids[static_cast<std::size_t>(l)];
-    if (level_r_max[static_cast<std::size_t>(l)] == 0.0) continue;
-    g.h = 2.0 * level_r_max[static_cast<std::size_t>(l)] + extra;
-    // Cap the cell count: a sparse cloud spread over a large box uses bigger cells.
-    for (;;) {
-      g.nx = static_cast<long>((hi.x - lo.x) / g.h) + 1;
-      g.ny = periodic ? std::max(1L, static_cast<long>((hi.y - lo.y) / g.h)) : static_cast<long>((hi.y - lo.y) / g.h) + 1;
-      g.hy = periodic ? (hi.y - lo.y) / static_cast<double>(g.ny) : g.h;
-      g.nz = static_cast<long>((hi.z - lo.z) / g.h) + 1;
-      if (g.nx * g.ny * g.nz <= std::max<long>(64, 8 * static_cast<long>(n))) break;
-      g.h *= 1.5;
-    }
-    const std::size_t cells = static_cast<std::size_t>(g.nx * g.ny * g.nz);
-    g.start.assign(cells + 1, 0);
-    std::vector<std::uint32_t> cell(n, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (level[i] != l) continue;
-      const long c = cell_of(g, p_.x[i], lo.x, g.nx) + g.nx * (cell_y(g, p_.y[i]) + g.ny * cell_of(g, p_.z[i], lo.z, g.nz));
-      cell[i] = static_cast<std::uint32_t>(c);
-      ++g.start[static_cast<std::size_t>(c) + 1];
-    }
-    for (std::size_t c = 0; c < cells; ++c) g.start[c + 1] += g.start[c];
-    g.items.resize(g.start[cells]);
-    std::vector<std::uint32_t> fill(g.start.begin(), g.start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (level[i] == l) g.items[fill[cell[i]]++] = static_cast<std::uint32_t>(i);
-    }
-  }
+  const LevelGrids grids(p_, r_min, extra, settings_.periodic_y, settings_.period_low_y, settings_.period_high_y);
   // Each thread searches a static share of the particles and sorts what it finds by the thread
   // whose range of i (an even share) the pair falls in; each thread then joins the pairs of its
   // range into the list in (i, j) order, caches their tear-off distances and carries their
@@ -484,46 +546,16 @@ void Engine::build_neighbours() {
 #pragma omp for schedule(static)
   for (long pp = 0; pp < count; ++pp) {
     const std::size_t p = static_cast<std::size_t>(pp);
-    for (int l = level[p]; l < levels; ++l) {
-      const Grid& g = grids[static_cast<std::size_t>(l)];
-      if (g.start.empty()) continue;
-      const double reach = p_.radius[p] + level_r_max[static_cast<std::size_t>(l)] + extra;
-      const long x0 = cell_of(g, p_.x[p] - reach, lo.x, g.nx), x1 = cell_of(g, p_.x[p] + reach, lo.x, g.nx);
-      long y0 = 0, y1 = 0;
-      if (periodic) {
-        // Cells by unwrapped index; each wrapped cell is visited once even when the reach spans the period.
-        y0 = static_cast<long>(std::floor((p_.y[p] - reach - lo.y) / g.hy));
-        y1 = static_cast<long>(std::floor((p_.y[p] + reach - lo.y) / g.hy));
-        if (y1 - y0 + 1 >= g.ny) {
-          y0 = 0;
-          y1 = g.ny - 1;
-        }
-      } else {
-        y0 = cell_y(g, p_.y[p] - reach);
-        y1 = cell_y(g, p_.y[p] + reach);
+    grids.visit_near(p_, p, extra, [&](std::uint32_t q) {
+      const double dx = p_.x[q] - p_.x[p], dy = wrap_dy(p_.y[q] - p_.y[p]), dz = p_.z[q] - p_.z[p];
+      const double cut = p_.radius[p] + p_.radius[q] + extra;
+      if (dx * dx + dy * dy + dz * dz < cut * cut) {
+        const std::size_t i = std::min<std::size_t>(p, q);
+        std::size_t u = 0;
+        while (i >= range_start[u + 1]) ++u;
+        mine[u].push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(std::max<std::size_t>(p, q))});
       }
-      const long z0 = cell_of(g, p_.z[p] - reach, lo.z, g.nz), z1 = cell_of(g, p_.z[p] + reach, lo.z, g.nz);
-      for (long cz = z0; cz <= z1; ++cz) {
-        for (long cyu = y0; cyu <= y1; ++cyu) {
-          const long cy = periodic ? ((cyu % g.ny) + g.ny) % g.ny : cyu;
-          for (long cx = x0; cx <= x1; ++cx) {
-            const std::size_t c = static_cast<std::size_t>(cx + g.nx * (cy + g.ny * cz));
-            for (std::uint32_t k = g.start[c]; k < g.start[c + 1]; ++k) {
-              const std::uint32_t q = g.items[k];
-              if (l == level[p] && q <= p) continue;
-              const double dx = p_.x[q] - p_.x[p], dy = wrap_dy(p_.y[q] - p_.y[p]), dz = p_.z[q] - p_.z[p];
-              const double cut = p_.radius[p] + p_.radius[q] + extra;
-              if (dx * dx + dy * dy + dz * dz < cut * cut) {
-                const std::size_t i = std::min<std::size_t>(p, q);
-                std::size_t u = 0;
-                while (i >= range_start[u + 1]) ++u;
-                mine[u].push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(std::max<std::size_t>(p, q))});
-              }
-            }
-          }
-        }
-      }
-    }
+    });
   }
   // (The loop's end waits for every thread.) Counted into one bucket per i of the range, each
   // bucket (a few pairs) then sorted by j: linear where a comparison sort of the whole list took
