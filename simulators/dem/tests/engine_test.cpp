@@ -594,6 +594,32 @@ TEST(Engine, JkrPairsComeToRestAtTheZeroLoadApproach) {
   EXPECT_EQ(engine.diagnostics().contacts, 2u);
 }
 
+// A JKR contact whose approach jumps far between two steps (here: one sphere moved from the
+// zero-load approach to an overlap of a fifth of its radius) has a contact radius Newton's steps
+// from the last one do not reach within their budget: the robust solver must take over, and the
+// force is the closed-form JKR force at the new approach (1e-9: both solve to 1e-14 of the
+// radius). Without damping (restitution 1) and sliding, the pair force along the line is JKR's alone.
+TEST(Engine, JkrContactAfterAJumpInApproachTakesTheRobustSolution) {
+  const double r = 10e-6, gamma = 2e-3;
+  EngineSettings settings = weightless(0.1 * rayleigh_time(r, kAlumina));
+  const Interaction contact = jkr_interaction(1.0, 0.34, 0.0, gamma);
+  Engine engine({kAlumina}, {{contact}}, settings);
+  const double e_star = hand_effective_modulus(kAlumina, kAlumina);
+  const double rest = jkr_zero_load_approach(r / 2, e_star, gamma);
+  engine.add_particle({0, 0, 0}, r, 0);
+  engine.add_particle({2 * r - rest, 0, 0}, r, 0);
+  engine.run(3);  // attached, its radius the zero-load one
+  auto& p = engine.particles();
+  p.x[1] = p.x[0] + 2 * r - 0.2 * r;
+  for (std::size_t i = 0; i < 2; ++i) p.vx[i] = p.vy[i] = p.vz[i] = p.wx[i] = p.wy[i] = p.wz[i] = 0.0;
+  engine.step();
+  const double overlap = 2 * r - (p.x[1] - p.x[0]);
+  ASSERT_GT(overlap, 0.19 * r);
+  const double expected = jkr_force(overlap, r / 2, e_star, gamma);  // repulsive: pushes particle 1 along +x
+  EXPECT_NEAR(p.fx[1], expected, 1e-9 * expected);
+  EXPECT_NEAR(p.fx[0], -expected, 1e-9 * expected);
+}
+
 // DMT cohesion: a pair at rest (no gravity) settles where Hertz balances the constant attraction
 // 2 pi R* Gamma, 4/3 E* sqrt(R*) delta^1.5 = 2 pi R* Gamma, so delta = (3 pi Gamma sqrt(R*) /
 // (2 E*))^(2/3) (1e-6: the damped approach has died out); a sphere at rest on a wall (R* = r) at
