@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -59,10 +60,31 @@ void Engine::write_snapshot(const fs::path& file) const {
   write_matrix(h.get(), "id", H5T_NATIVE_LLONG, ids.data(), n, 1);
 }
 
+std::span<const Engine::HistorySlot<Engine::Contact>> Engine::pair_history_slots() {
+  static constexpr HistorySlot<Contact> slots[] = {
+      {"tangential.spring_x", "pair_sx", &Contact::sx},
+      {"tangential.spring_y", "pair_sy", &Contact::sy},
+      {"tangential.spring_z", "pair_sz", &Contact::sz},
+      {"jkr.contact_radius", "pair_radius", &Contact::radius},
+  };
+  return slots;
+}
+
+std::span<const Engine::HistorySlot<Engine::WallState>> Engine::wall_history_slots() {
+  static constexpr HistorySlot<WallState> slots[] = {
+      {"tangential.spring_x", "sx", &WallState::sx},
+      {"tangential.spring_y", "sy", &WallState::sy},
+      {"tangential.spring_z", "sz", &WallState::sz},
+      {"jkr.contact_radius", "radius", &WallState::radius},
+  };
+  return slots;
+}
+
 void Engine::save_restart(const fs::path& file) const {
   Handle h = create_file(file);
   const hid_t f = h.get();
   write_string(f, "format", "ptdoe-dem-restart");
+  write_int(f, "format_version", kRestartFormat);
   write_double(f, "time", time_);
   write_int(f, "step", step_);
   write_int(f, "builds", builds_);
@@ -82,40 +104,36 @@ void Engine::save_restart(const fs::path& file) const {
   write_matrix(f, "id", H5T_NATIVE_LLONG, id.data(), id.size(), 1);
   std::vector<long long> frozen(p_.frozen.begin(), p_.frozen.end());
   write_matrix(f, "frozen", H5T_NATIVE_LLONG, frozen.data(), frozen.size(), 1);
-  std::vector<long long> pi, pj, attached;
-  std::vector<double> sx, sy, sz, ra;
+  std::vector<long long> pi, pj;
   for (const auto& c : pairs_) {
-    ra.push_back(c.radius);
     pi.push_back(c.i);
     pj.push_back(c.j);
-    attached.push_back(c.attached);
-    sx.push_back(c.sx);
-    sy.push_back(c.sy);
-    sz.push_back(c.sz);
   }
   write_matrix(f, "pair_i", H5T_NATIVE_LLONG, pi.data(), pi.size(), 1);
   write_matrix(f, "pair_j", H5T_NATIVE_LLONG, pj.data(), pj.size(), 1);
-  write_matrix(f, "pair_attached", H5T_NATIVE_LLONG, attached.data(), attached.size(), 1);
-  write_vector(f, "pair_sx", sx);
-  write_vector(f, "pair_sy", sy);
-  write_vector(f, "pair_sz", sz);
-  write_vector(f, "pair_radius", ra);
+  // The contact histories by slot name (format 2), a dataset per slot's quantity.
+  Handle pair_history = create_group(f, "pair_history");
+  for (const auto& slot : pair_history_slots()) {
+    std::vector<double> values;
+    values.reserve(pairs_.size());
+    for (const auto& c : pairs_) values.push_back(c.*slot.field);
+    write_vector(pair_history.get(), slot.name, values);
+  }
+  std::vector<long long> attached;
+  for (const auto& c : pairs_) attached.push_back(c.attached);
+  write_matrix(pair_history.get(), kPairAttached.name, H5T_NATIVE_LLONG, attached.data(), attached.size(), 1);
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     Handle g = create_group(f, fmt::format("wall_{}", w));
-    std::vector<double> wsx, wsy, wsz, wra;
-    std::vector<long long> active;
-    for (const auto& s : wall_states_[w]) {
-      wra.push_back(s.radius);
-      wsx.push_back(s.sx);
-      wsy.push_back(s.sy);
-      wsz.push_back(s.sz);
-      active.push_back(s.active);
+    Handle history = create_group(g.get(), "history");
+    for (const auto& slot : wall_history_slots()) {
+      std::vector<double> values;
+      values.reserve(wall_states_[w].size());
+      for (const auto& s : wall_states_[w]) values.push_back(s.*slot.field);
+      write_vector(history.get(), slot.name, values);
     }
-    write_vector(g.get(), "sx", wsx);
-    write_vector(g.get(), "sy", wsy);
-    write_vector(g.get(), "sz", wsz);
-    write_vector(g.get(), "radius", wra);
-    write_matrix(g.get(), "active", H5T_NATIVE_LLONG, active.data(), active.size(), 1);
+    std::vector<long long> active;
+    for (const auto& s : wall_states_[w]) active.push_back(s.active);
+    write_matrix(history.get(), kWallActive.name, H5T_NATIVE_LLONG, active.data(), active.size(), 1);
     std::vector<long long> candidates;
     if (w < wall_candidates_.size()) candidates.assign(wall_candidates_[w].begin(), wall_candidates_[w].end());
     write_matrix(g.get(), "candidates", H5T_NATIVE_LLONG, candidates.data(), candidates.size(), 1);
@@ -131,6 +149,13 @@ void Engine::load_restart(const fs::path& file) {
   Handle h = open_file(file);
   const hid_t f = h.get();
   if (read_string(f, "format") != "ptdoe-dem-restart") throw Error(file.string() + " is not a DEM restart file");
+  // Format 1 (no version written) named the histories' datasets by field; format 2 by slot.
+  const long long version = H5Aexists(f, "format_version") > 0 ? read_int(f, "format_version") : 1;
+  if (version < 1 || version > kRestartFormat) {
+    throw Error(fmt::format("{} is a DEM restart file of format {}; this program reads formats 1 to {} (a newer ptdoe wrote it?)",
+                            file.string(), version, kRestartFormat));
+  }
+  const bool by_slot = version >= 2;
   if (read_int(f, "walls") != static_cast<long long>(walls_.size())) {
     throw Error(fmt::format("{} was written with {} walls; this engine has {}", file.string(), read_int(f, "walls"), walls_.size()));
   }
@@ -156,20 +181,30 @@ void Engine::load_restart(const fs::path& file) {
     const auto frozen = read_integers(f, "frozen");
     p_.frozen.assign(frozen.begin(), frozen.end());
   }
-  const auto pi = read_integers(f, "pair_i"), pj = read_integers(f, "pair_j"), attached = read_integers(f, "pair_attached");
-  const auto sx = read_doubles(f, "pair_sx"), sy = read_doubles(f, "pair_sy"), sz = read_doubles(f, "pair_sz");
-  const auto ra = read_doubles(f, "pair_radius");
-  pairs_.clear();
+  const auto pi = read_integers(f, "pair_i"), pj = read_integers(f, "pair_j");
+  pairs_.assign(pi.size(), Contact{});
   for (std::size_t k = 0; k < pi.size(); ++k) {
-    Contact c;
-    c.i = static_cast<std::uint32_t>(pi[k]);
-    c.j = static_cast<std::uint32_t>(pj[k]);
-    c.attached = attached[k] != 0;
-    c.sx = sx[k];
-    c.sy = sy[k];
-    c.sz = sz[k];
-    c.radius = ra[k];
-    pairs_.push_back(c);
+    pairs_[k].i = static_cast<std::uint32_t>(pi[k]);
+    pairs_[k].j = static_cast<std::uint32_t>(pj[k]);
+  }
+  {
+    std::optional<Handle> group;
+    if (by_slot) group.emplace(open_group(f, "pair_history"));
+    const hid_t history = by_slot ? group->get() : f;
+    auto sized = [&](auto values, const char* name) {
+      if (values.size() != pairs_.size()) {
+        throw Error(fmt::format("{}: the contact history '{}' holds {} values for {} pairs", file.string(), name, values.size(), pairs_.size()));
+      }
+      return values;
+    };
+    for (const auto& slot : pair_history_slots()) {
+      const char* name = by_slot ? slot.name : slot.first_format_name;
+      const auto values = sized(read_doubles(history, name), name);
+      for (std::size_t k = 0; k < pairs_.size(); ++k) pairs_[k].*slot.field = values[k];
+    }
+    const char* name = by_slot ? kPairAttached.name : kPairAttached.first_format_name;
+    const auto attached = sized(read_integers(history, name), name);
+    for (std::size_t k = 0; k < pairs_.size(); ++k) pairs_[k].attached = attached[k] != 0;
   }
   cache_tear_off(pairs_);
   pair_cut_.clear();
@@ -178,10 +213,20 @@ void Engine::load_restart(const fs::path& file) {
   built_wall_offset_.clear();
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     Handle g = open_group(f, fmt::format("wall_{}", w));
-    const auto wsx = read_doubles(g.get(), "sx"), wsy = read_doubles(g.get(), "sy"), wsz = read_doubles(g.get(), "sz");
-    const auto active = read_integers(g.get(), "active");
-    const auto wra = read_doubles(g.get(), "radius");
-    for (std::size_t i = 0; i < wsx.size(); ++i) wall_states_[w].push_back({wsx[i], wsy[i], wsz[i], active[i] != 0, wra[i]});
+    std::optional<Handle> group;
+    if (by_slot) group.emplace(open_group(g.get(), "history"));
+    const hid_t history = by_slot ? group->get() : g.get();
+    const auto active = read_integers(history, by_slot ? kWallActive.name : kWallActive.first_format_name);
+    wall_states_[w].assign(active.size(), WallState{});
+    for (std::size_t i = 0; i < active.size(); ++i) wall_states_[w][i].active = active[i] != 0;
+    for (const auto& slot : wall_history_slots()) {
+      const char* name = by_slot ? slot.name : slot.first_format_name;
+      const auto values = read_doubles(history, name);
+      if (values.size() != active.size()) {
+        throw Error(fmt::format("{}: wall {}'s history '{}' holds {} values for {} particles", file.string(), w, name, values.size(), active.size()));
+      }
+      for (std::size_t i = 0; i < values.size(); ++i) wall_states_[w][i].*slot.field = values[i];
+    }
     for (long long c : read_integers(g.get(), "candidates")) wall_candidates_[w].push_back(static_cast<std::uint32_t>(c));
     if (read_int(g.get(), "has_offset") != 0) {
       built_wall_offset_.push_back({read_double(g.get(), "built_offset_x"), read_double(g.get(), "built_offset_y"),

@@ -101,6 +101,57 @@ TEST(Restart, ContinuesBitForBitOnThreeThreads) { expect_restart_continues_bit_f
 // Written on one thread, continued on two: the same bits as the run on one.
 TEST(Restart, WrittenOnOneThreadContinuesOnTwo) { expect_restart_continues_bit_for_bit(3, "ptdoe_restart_one_two_test", 1, 2); }
 
+// Restart files name the contact histories by slot (format 2: pair_history/tangential.spring_x,
+// wall_N/history/jkr.contact_radius, ...). A file of format 1 (no format_version, a dataset per
+// field: pair_sx, pair_radius, wall_N/sx, ...), made here from a format-2 file by moving its
+// datasets to the old names, still continues bit for bit; a format newer than the program's is
+// refused, saying which it reads.
+TEST(Restart, ReadsTheFirstFormatAndRefusesANewerOne) {
+  const ptdoe::testing::TempDir temp("ptdoe_restart_formats_test");
+  const fs::path dir = temp.path();
+  fs::create_directories(dir);
+  Engine reference = make_scene();
+  reference.run(4000);
+  Engine first = make_scene();
+  first.run(2000);
+  first.save_restart(dir / "state.h5");
+  {
+    h5::silence_hdf5();
+    const hid_t f = H5Fopen((dir / "state.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    auto move = [&](const std::string& from, const std::string& to) { ASSERT_GE(H5Lmove(f, from.c_str(), f, to.c_str(), H5P_DEFAULT, H5P_DEFAULT), 0) << from; };
+    const std::vector<std::pair<std::string, std::string>> names = {{"tangential.spring_x", "sx"}, {"tangential.spring_y", "sy"},
+                                                                    {"tangential.spring_z", "sz"}, {"jkr.contact_radius", "radius"}};
+    for (const auto& [slot, field] : names) move("pair_history/" + slot, "pair_" + field);
+    move("pair_history/jkr.attached", "pair_attached");
+    for (const auto& [slot, field] : names) move("wall_0/history/" + slot, "wall_0/" + field);
+    move("wall_0/history/contact.active", "wall_0/active");
+    ASSERT_GE(H5Adelete(f, "format_version"), 0);
+    H5Fclose(f);
+  }
+  Engine resumed = make_scene();
+  resumed.load_restart(dir / "state.h5");
+  resumed.run(2000);
+  expect_same_bits(reference, resumed);
+  EXPECT_GT(reference.diagnostics().contacts, 0u);
+
+  first.save_restart(dir / "newer.h5");
+  {
+    const hid_t f = H5Fopen((dir / "newer.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    h5::write_int(f, "format_version", 3);
+    H5Fclose(f);
+  }
+  Engine refused = make_scene();
+  try {
+    refused.load_restart(dir / "newer.h5");
+    FAIL() << "a restart file of a newer format was read";
+  } catch (const std::exception& error) {
+    EXPECT_NE(std::string(error.what()).find("format 3; this program reads formats 1 to 2"), std::string::npos) << error.what();
+  }
+  fs::remove_all(dir);
+}
+
 // Threads own particles (a cut of the pair list, moved at each build to follow the threads'
 // speeds); each particle sums its pairs' shares in list order, first as i, then as j. The cloud
 // on three threads then moves exactly as on one: same bits. A share lost or added twice at a cut,

@@ -188,6 +188,24 @@ class Engine {
     double reach = 0.0;   // JKR: the tear-off distance, found at the first touch (a cube root each step otherwise)
   };
 
+  // The contact histories slot by slot, as restart files name them (format 2, "slot.quantity")
+  // and as format 1 named them (a dataset per field); a model with history adds its slot here.
+  template <class State>
+  struct HistorySlot {
+    const char* name;
+    const char* first_format_name;
+    double State::*field;
+  };
+  struct FlagSlot {
+    const char* name;
+    const char* first_format_name;
+  };
+  static std::span<const HistorySlot<Contact>> pair_history_slots();
+  static std::span<const HistorySlot<WallState>> wall_history_slots();
+  static constexpr FlagSlot kPairAttached{"jkr.attached", "pair_attached"};
+  static constexpr FlagSlot kWallActive{"contact.active", "active"};
+  static constexpr long long kRestartFormat = 2;
+
   void build_neighbours();
   // Renumbers the particles slab after slab across the box (slabs at least `reach` thick, the
   // reach of a typical pair), in Morton order of cells `cell` wide within each slab, carrying every
