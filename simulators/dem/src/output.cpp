@@ -44,6 +44,45 @@ std::vector<double> interleave(const std::vector<double>& a, const std::vector<d
   return out;
 }
 
+// One kind of contact history (the pairs', or one wall's) in `group`: a dataset per slot, named by
+// slot (format 2) or by field (format 1, read only), and one of the contact flag.
+template <class State, class Slots, class Flag>
+void write_history(hid_t group, const std::vector<State>& states, const Slots& slots, const Flag& flag_slot, bool State::*flag) {
+  for (const auto& slot : slots) {
+    std::vector<double> values;
+    values.reserve(states.size());
+    for (const State& s : states) values.push_back(s.*slot.field);
+    write_vector(group, slot.name, values);
+  }
+  std::vector<long long> flags;
+  flags.reserve(states.size());
+  for (const State& s : states) flags.push_back(s.*flag);
+  write_matrix(group, flag_slot.name, H5T_NATIVE_LLONG, flags.data(), flags.size(), 1);
+}
+
+// Reads it back into `states`: sized by the flag's dataset when `sized_by_flag`, else every
+// dataset must hold states.size() values (an error naming the file, the dataset and `what`).
+template <class State, class Slots, class Flag>
+void read_history(hid_t group, std::vector<State>& states, const Slots& slots, const Flag& flag_slot, bool State::*flag, bool by_slot,
+                  bool sized_by_flag, const fs::path& file, const std::string& what) {
+  auto checked_size = [&](const auto& values, const char* name) {
+    if (values.size() != states.size()) {
+      throw Error(fmt::format("{}: the contact history '{}' holds {} values for {} {}", file.string(), name, values.size(), states.size(), what));
+    }
+  };
+  const char* flag_name = by_slot ? flag_slot.name : flag_slot.first_format_name;
+  const auto flags = read_integers(group, flag_name);
+  if (sized_by_flag) states.assign(flags.size(), State{});
+  checked_size(flags, flag_name);
+  for (std::size_t k = 0; k < states.size(); ++k) states[k].*flag = flags[k] != 0;
+  for (const auto& slot : slots) {
+    const char* name = by_slot ? slot.name : slot.first_format_name;
+    const auto values = read_doubles(group, name);
+    checked_size(values, name);
+    for (std::size_t k = 0; k < states.size(); ++k) states[k].*slot.field = values[k];
+  }
+}
+
 }  // namespace
 
 void Engine::write_snapshot(const fs::path& file) const {
@@ -113,27 +152,11 @@ void Engine::save_restart(const fs::path& file) const {
   write_matrix(f, "pair_j", H5T_NATIVE_LLONG, pj.data(), pj.size(), 1);
   // The contact histories by slot name (format 2), a dataset per slot's quantity.
   Handle pair_history = create_group(f, "pair_history");
-  for (const auto& slot : pair_history_slots()) {
-    std::vector<double> values;
-    values.reserve(pairs_.size());
-    for (const auto& c : pairs_) values.push_back(c.*slot.field);
-    write_vector(pair_history.get(), slot.name, values);
-  }
-  std::vector<long long> attached;
-  for (const auto& c : pairs_) attached.push_back(c.attached);
-  write_matrix(pair_history.get(), kPairAttached.name, H5T_NATIVE_LLONG, attached.data(), attached.size(), 1);
+  write_history(pair_history.get(), pairs_, pair_history_slots(), kPairAttached, &Contact::attached);
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     Handle g = create_group(f, fmt::format("wall_{}", w));
     Handle history = create_group(g.get(), "history");
-    for (const auto& slot : wall_history_slots()) {
-      std::vector<double> values;
-      values.reserve(wall_states_[w].size());
-      for (const auto& s : wall_states_[w]) values.push_back(s.*slot.field);
-      write_vector(history.get(), slot.name, values);
-    }
-    std::vector<long long> active;
-    for (const auto& s : wall_states_[w]) active.push_back(s.active);
-    write_matrix(history.get(), kWallActive.name, H5T_NATIVE_LLONG, active.data(), active.size(), 1);
+    write_history(history.get(), wall_states_[w], wall_history_slots(), kWallActive, &WallState::active);
     std::vector<long long> candidates;
     if (w < wall_candidates_.size()) candidates.assign(wall_candidates_[w].begin(), wall_candidates_[w].end());
     write_matrix(g.get(), "candidates", H5T_NATIVE_LLONG, candidates.data(), candidates.size(), 1);
@@ -190,21 +213,7 @@ void Engine::load_restart(const fs::path& file) {
   {
     std::optional<Handle> group;
     if (by_slot) group.emplace(open_group(f, "pair_history"));
-    const hid_t history = by_slot ? group->get() : f;
-    auto sized = [&](auto values, const char* name) {
-      if (values.size() != pairs_.size()) {
-        throw Error(fmt::format("{}: the contact history '{}' holds {} values for {} pairs", file.string(), name, values.size(), pairs_.size()));
-      }
-      return values;
-    };
-    for (const auto& slot : pair_history_slots()) {
-      const char* name = by_slot ? slot.name : slot.first_format_name;
-      const auto values = sized(read_doubles(history, name), name);
-      for (std::size_t k = 0; k < pairs_.size(); ++k) pairs_[k].*slot.field = values[k];
-    }
-    const char* name = by_slot ? kPairAttached.name : kPairAttached.first_format_name;
-    const auto attached = sized(read_integers(history, name), name);
-    for (std::size_t k = 0; k < pairs_.size(); ++k) pairs_[k].attached = attached[k] != 0;
+    read_history(by_slot ? group->get() : f, pairs_, pair_history_slots(), kPairAttached, &Contact::attached, by_slot, false, file, "pairs");
   }
   cache_tear_off(pairs_);
   pair_cut_.clear();
@@ -215,18 +224,8 @@ void Engine::load_restart(const fs::path& file) {
     Handle g = open_group(f, fmt::format("wall_{}", w));
     std::optional<Handle> group;
     if (by_slot) group.emplace(open_group(g.get(), "history"));
-    const hid_t history = by_slot ? group->get() : g.get();
-    const auto active = read_integers(history, by_slot ? kWallActive.name : kWallActive.first_format_name);
-    wall_states_[w].assign(active.size(), WallState{});
-    for (std::size_t i = 0; i < active.size(); ++i) wall_states_[w][i].active = active[i] != 0;
-    for (const auto& slot : wall_history_slots()) {
-      const char* name = by_slot ? slot.name : slot.first_format_name;
-      const auto values = read_doubles(history, name);
-      if (values.size() != active.size()) {
-        throw Error(fmt::format("{}: wall {}'s history '{}' holds {} values for {} particles", file.string(), w, name, values.size(), active.size()));
-      }
-      for (std::size_t i = 0; i < values.size(); ++i) wall_states_[w][i].*slot.field = values[i];
-    }
+    read_history(by_slot ? group->get() : g.get(), wall_states_[w], wall_history_slots(), kWallActive, &WallState::active, by_slot, true,
+                 file, fmt::format("particles of wall {}", w));
     for (long long c : read_integers(g.get(), "candidates")) wall_candidates_[w].push_back(static_cast<std::uint32_t>(c));
     if (read_int(g.get(), "has_offset") != 0) {
       built_wall_offset_.push_back({read_double(g.get(), "built_offset_x"), read_double(g.get(), "built_offset_y"),

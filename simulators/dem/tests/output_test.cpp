@@ -105,7 +105,7 @@ TEST(Restart, WrittenOnOneThreadContinuesOnTwo) { expect_restart_continues_bit_f
 // wall_N/history/jkr.contact_radius, ...). A file of format 1 (no format_version, a dataset per
 // field: pair_sx, pair_radius, wall_N/sx, ...), made here from a format-2 file by moving its
 // datasets to the old names, still continues bit for bit; a format newer than the program's is
-// refused, saying which it reads.
+// refused, saying which it reads, and so is a history of the wrong length.
 TEST(Restart, ReadsTheFirstFormatAndRefusesANewerOne) {
   const ptdoe::testing::TempDir temp("ptdoe_restart_formats_test");
   const fs::path dir = temp.path();
@@ -148,6 +148,24 @@ TEST(Restart, ReadsTheFirstFormatAndRefusesANewerOne) {
     FAIL() << "a restart file of a newer format was read";
   } catch (const std::exception& error) {
     EXPECT_NE(std::string(error.what()).find("format 3; this program reads formats 1 to 2"), std::string::npos) << error.what();
+  }
+
+  // A history dataset of the wrong length (a corrupt or hand-edited file) is named, not read past.
+  first.save_restart(dir / "short.h5");
+  {
+    const hid_t f = H5Fopen((dir / "short.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    ASSERT_GE(H5Ldelete(f, "pair_history/tangential.spring_y", H5P_DEFAULT), 0);
+    const double one = 0.0;
+    h5::write_matrix(f, "pair_history/tangential.spring_y", H5T_NATIVE_DOUBLE, &one, 1, 1);
+    H5Fclose(f);
+  }
+  Engine short_history = make_scene();
+  try {
+    short_history.load_restart(dir / "short.h5");
+    FAIL() << "a history of the wrong length was read";
+  } catch (const std::exception& error) {
+    EXPECT_NE(std::string(error.what()).find("'tangential.spring_y' holds 1 values for"), std::string::npos) << error.what();
   }
   fs::remove_all(dir);
 }
