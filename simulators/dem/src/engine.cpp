@@ -881,7 +881,7 @@ int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_
   const double* radius = p_.radius.data();
   const double *ux = ux_.data(), *uy = uy_.data(), *uz = uz_.data();
   const int* material = p_.material.data();
-  const std::size_t material_count = materials_.size();
+  const std::size_t material_count = materials_.size();  // a local: the batch's stores might alias the member
   // What the forces need of a kept pair's normal slot.
   auto store_normal = [](PairBatch& b, int slot, const PairModel& m, double r_star, const NormalForce& normal) {
     b.sn[slot] = mindlin_normal_stiffness(m.e_star, normal.contact_radius);
@@ -899,8 +899,8 @@ int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_
     const std::size_t i = c.i, j = c.j;
     const double ri = radius[i], rj = radius[j];
     const double sum = ri + rj, dist2 = b.dist[q];
-    const std::size_t model_index = static_cast<std::size_t>(material[i]) * material_count + static_cast<std::size_t>(material[j]);
-    const PairModel& m = models_[model_index];
+    const std::size_t pair_model = model_index(material[i], material[j], material_count);
+    const PairModel& m = models_[pair_model];
     if (frozen[i] != frozen[j] && wake_speed > 0.0) {
       // A moving or pressing particle touches a resting one: wake it (only ever set to 1, so
       // threads agree).
@@ -926,7 +926,7 @@ int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_
     if (jkr) {  // solved after the loop (a crushed contact too: its radius is the next step's start)
       const int n = jb.count++;
       jb.slot[n] = crushed ? -1 : kept;
-      jb.model[n] = static_cast<int>(model_index);
+      jb.model[n] = static_cast<int>(pair_model);
       jb.pair[n] = static_cast<std::uint32_t>(k);
       jb.overlap[n] = overlap; jb.r_star[n] = r_star; jb.guess[n] = c.radius;
       jb.e_star[n] = m.jkr.e_star; jb.c[n] = m.jkr.c;

@@ -263,7 +263,9 @@ class Engine {
   // The pair model of every pair when the pair loop may take its vectorised second pass (see
   // shared_material_), or null.
   const PairModel* plain_pair_model() const;
-  const PairModel& model(int a, int b) const { return models_[static_cast<std::size_t>(a) * materials_.size() + static_cast<std::size_t>(b)]; }
+  // Where the pair model of materials a and b stands in models_, of `materials` materials.
+  static std::size_t model_index(int a, int b, std::size_t materials) { return static_cast<std::size_t>(a) * materials + static_cast<std::size_t>(b); }
+  const PairModel& model(int a, int b) const { return models_[model_index(a, b, materials_.size())]; }
 
   std::vector<Material> materials_;
   std::vector<PairModel> models_;
