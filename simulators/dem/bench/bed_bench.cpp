@@ -6,7 +6,9 @@
 // LIGGGHTS with cohesion energy density K in J/m3; SORT_EVERY: neighbour builds between spatial
 // sorts, 0 none, default 10; SHUFFLE 1: the particles are added in random order). Options
 // anywhere after the positional arguments: friction=MU and rolling=MU_R replace the baseline's
-// 0.34 and 0.05; report=N prints the kinetic energy and the contacts per particle every N steps.
+// 0.34 and 0.05; rolling_model=NAME picks the rolling model (cdt, the default; epsd2, LIGGGHTS's
+// spring, the baseline's own; edem); report=N prints the kinetic energy and the contacts per
+// particle every N steps.
 // The box is periodic in y as in the baseline.
 
 #include <algorithm>
@@ -27,12 +29,23 @@ int main(int argc, char** argv_in) {
   // key=value options out of the way of the positional arguments.
   std::vector<char*> positional{argv_in[0]};
   double friction = 0.34, rolling = 0.05;
+  Rolling rolling_model = Rolling::cdt;
   long report = 0;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv_in[a];
     if (arg.rfind("friction=", 0) == 0) friction = std::stod(arg.substr(9));
     else if (arg.rfind("rolling=", 0) == 0) rolling = std::stod(arg.substr(8));
     else if (arg.rfind("report=", 0) == 0) report = std::stol(arg.substr(7));
+    else if (arg.rfind("rolling_model=", 0) == 0) {
+      const std::string name = arg.substr(14);
+      if (name == "cdt") rolling_model = Rolling::cdt;
+      else if (name == "epsd2") rolling_model = Rolling::epsd2;
+      else if (name == "edem") rolling_model = Rolling::edem;
+      else {
+        std::fprintf(stderr, "rolling_model is cdt, epsd2 or edem, not '%s'\n", name.c_str());
+        return 2;
+      }
+    }
     else positional.push_back(argv_in[a]);
   }
   argc = static_cast<int>(positional.size());
@@ -56,9 +69,10 @@ int main(int argc, char** argv_in) {
   settings.period_low_y = 0.0;
   settings.period_high_y = 0.001;
   const Material alumina{3820.0, 2.6e7, 0.3};
-  const Interaction pair = gamma > 0.0            ? jkr_interaction(0.5, friction, rolling, gamma)
-                           : energy_density > 0.0 ? sjkr_interaction(0.5, friction, rolling, energy_density)
-                                                  : hertz_interaction(0.5, friction, rolling);
+  Interaction pair = gamma > 0.0            ? jkr_interaction(0.5, friction, rolling, gamma)
+                     : energy_density > 0.0 ? sjkr_interaction(0.5, friction, rolling, energy_density)
+                                            : hertz_interaction(0.5, friction, rolling);
+  pair.rolling = rolling == 0.0 ? Rolling::none : rolling_model;
   Engine engine({alumina}, {{pair}}, settings);
   for (const auto& [point, normal] : std::vector<std::pair<Vec3, Vec3>>{{{0, 0, 0}, {0, 0, 1}}, {{0, 0, 0.0012}, {0, 0, -1}},
                                                                          {{0, 0, 0}, {1, 0, 0}}, {{0.001, 0, 0}, {-1, 0, 0}}}) {

@@ -16,8 +16,20 @@
 # the same physics. With `jkr` (or `jkr=GAMMA`, J/m2; default 1e-3, the scenes') as the fourth
 # argument this engine runs full JKR instead, which solves for the contact radius at every step and
 # holds contacts in tension down to the pull-off force: two programs each running its own cohesion.
-# Usage: simulators/dem/bench/compare_liggghts.sh [STEPS] [ROUNDS] [cohesive [jkr[=GAMMA]]]   (from the repository root, after building)
+# Both roll by LIGGGHTS's elastic-plastic spring (epsd2), the baseline's model; rolling_model=cdt
+# (anywhere among the arguments) runs this engine's constant torque instead, as before it had epsd2.
+# Usage: simulators/dem/bench/compare_liggghts.sh [STEPS] [ROUNDS] [cohesive [jkr[=GAMMA]]] [rolling_model=epsd2|cdt]
+# (from the repository root, after building)
 set -euo pipefail
+rolling_model=epsd2
+args=()
+for arg in "$@"; do
+  case $arg in
+    rolling_model=*) rolling_model=${arg#rolling_model=} ;;
+    *) args+=("$arg") ;;
+  esac
+done
+set -- "${args[@]+"${args[@]}"}"
 steps=${1:-2000}
 rounds=${2:-3}
 cohesive=0; cohesion=0  # this engine's cohesion argument (dem_bed_bench: Gamma in J/m2 for JKR, sjkr=K)
@@ -42,8 +54,12 @@ liggghts_rate() {  # million particle-steps per second from the last "Loop time"
 cd "$work"
 # Bound to cores on both sides (mpirun --bind-to core for LIGGGHTS, OMP_PROC_BIND for this engine):
 # unbound, the two OpenMP threads trade cores between loops and lose their caches (5-7 % slower).
-ours_rate() { OMP_PROC_BIND=true OMP_PLACES=${2:-cores} "$bench" "$baseline/$bed_file" "$steps" "$1" "$cohesion" | awk '/million particle-steps/ { print $5 }'; }
+ours_rate() {
+  OMP_PROC_BIND=true OMP_PLACES=${2:-cores} "$bench" "$baseline/$bed_file" "$steps" "$1" "$cohesion" rolling_model="$rolling_model" |
+    awk '/million particle-steps/ { print $5 }'
+}
 median() { tr ' ' '\n' | sed '/^$/d' | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+echo "rolling: LIGGGHTS epsd2, this engine $rolling_model"
 if [[ $cohesive == 1 ]]; then
   if [[ $cohesion == sjkr=* ]]; then echo "cohesive bed: both with simplified JKR (sjkr, 5e4 J/m3): the same models"
   else echo "cohesive bed: LIGGGHTS sjkr (5e4 J/m3), this engine JKR (Gamma = $cohesion J/m2): different models"; fi

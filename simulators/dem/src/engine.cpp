@@ -49,19 +49,24 @@ class ThreadParts {
 // scalar pass adds them to the particles in pair order, so every sum, and every bit of the result,
 // is that of one pair after another.
 constexpr int kPairBatch = 256;
+constexpr double kEdemRolling = 1.0, kSpringRolling = 2.0;  // PairBatch::rolling_rule
+double rolling_rule_of(Rolling model) { return model == Rolling::edem ? kEdemRolling : model == Rolling::epsd2 ? kSpringRolling : 0.0; }
 struct PairBatch {
   // In: the pair (its list index and particles), centre offset j - i, distance, radii, stiffnesses,
   // damping ratio, elastic force, Coulomb and rolling limits, the spring before the step.
   std::uint32_t pair[kPairBatch], i[kPairBatch], j[kPairBatch];
   alignas(64) double dx[kPairBatch], dy[kPairBatch], dz[kPairBatch], dist[kPairBatch], ri[kPairBatch], rj[kPairBatch];
   alignas(64) double sn[kPairBatch], st[kPairBatch], zeta[kPairBatch], tangential_damping[kPairBatch];
-  alignas(64) double elastic[kPairBatch], limit[kPairBatch], rolling_limit[kPairBatch], rolls[kPairBatch], own_rolling[kPairBatch];
+  alignas(64) double elastic[kPairBatch], limit[kPairBatch], rolling_limit[kPairBatch], rolls[kPairBatch];
+  // The pair model's rolling rule where the vectorised pass does not apply it (rolling_after_forces):
+  // 0 cdt (or none), else kEdemRolling or kSpringRolling.
+  alignas(64) double rolling_rule[kPairBatch];
   // Out: the force on i, the torques of the tangential force on i and j, the rolling torque on i
   // (applied where `rolls`), the spring after the step (in place of the one before).
   alignas(64) double fx[kPairBatch], fy[kPairBatch], fz[kPairBatch];
   alignas(64) double tix[kPairBatch], tiy[kPairBatch], tiz[kPairBatch], tjx[kPairBatch], tjy[kPairBatch], tjz[kPairBatch];
   alignas(64) double rx[kPairBatch], ry[kPairBatch], rz[kPairBatch];
-  alignas(64) double qx[kPairBatch], qy[kPairBatch], qz[kPairBatch];  // EDEM's rolling: the torque added on j
+  alignas(64) double qx[kPairBatch], qy[kPairBatch], qz[kPairBatch];  // edem's and epsd2's rolling: the torque added on j
   alignas(64) double sx[kPairBatch], sy[kPairBatch], sz[kPairBatch];
 };
 namespace {
@@ -129,9 +134,9 @@ Engine::Engine(std::vector<Material> materials, std::vector<std::vector<Interact
       m.zeta = damping_ratio_for_restitution(i.restitution);
       m.friction = i.friction;
       m.rolling = i.rolling == Rolling::none ? 0.0 : i.rolling_friction;
-      m.own_rolling = i.rolling == Rolling::edem;
+      m.rolling_model = i.rolling;
       m.jkr_repulsive_load = i.jkr_load == JkrLoad::repulsive;
-      own_rolling_any_ = own_rolling_any_ || m.own_rolling;
+      rolling_pass_any_ = rolling_pass_any_ || i.rolling == Rolling::edem || i.rolling == Rolling::epsd2;
       m.gamma = i.work_of_adhesion;
       m.sjkr = i.cohesion_energy_density;
       if (!(m.sjkr >= 0.0) || !(m.gamma >= 0.0)) throw std::invalid_argument("cohesion parameters must not be negative");
@@ -364,13 +369,15 @@ void Engine::sort_spatially(double cell, double reach) {
   permute(p_.frozen);
   permute(crushed_);
   for (auto& states : wall_states_) permute(states);
-  // Pairs keep i < j: a swapped pair's spring, the slip of i's surface relative to j's, turns round.
+  // Pairs keep i < j: a swapped pair's springs, of the slip and the rotation of i relative to j,
+  // turn round.
   for (auto& c : pairs_) {
     c.i = where[c.i];
     c.j = where[c.j];
     if (c.i > c.j) {
       std::swap(c.i, c.j);
       c.sx = -c.sx; c.sy = -c.sy; c.sz = -c.sz;
+      c.mx = -c.mx; c.my = -c.my; c.mz = -c.mz;
     }
   }
   std::sort(pairs_.begin(), pairs_.end(), [](const Contact& a, const Contact& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
@@ -773,6 +780,7 @@ void Engine::pair_forces_team() {
       const int count = gather_touching(b, next, last, plain != nullptr);
       const int kept = plain ? plain_normals(b, count, *plain, worst, worst_pair) : branching_normals(b, count, worst, worst_pair);
       batch_forces(b, kept);
+      if (rolling_pass_any_) rolling_after_forces(b, kept);
       add_batch(b, kept, thread);
     }
     worst_of_[thread] = worst;
@@ -812,12 +820,13 @@ int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain) {
       b.sx[count] = c.sx; b.sy[count] = c.sy; b.sz[count] = c.sz;
     }
     count += moves & near;
-    // Apart: forget the spring (written only when there is one, to spare the memory traffic of
-    // the many listed pairs that never touch). Tested on the bits, so that the compiler makes one
-    // rarely taken branch of it instead of one that follows whether the pair touches (the sign
-    // bit is shifted out: -0 counts as no spring, as it would for c.sx != 0.0).
-    const bool spring = ((std::bit_cast<std::uint64_t>(c.sx) | std::bit_cast<std::uint64_t>(c.sy) | std::bit_cast<std::uint64_t>(c.sz)) << 1) != 0;
-    if (__builtin_expect(moves & !near & spring, 0)) c.sx = c.sy = c.sz = 0.0;
+    // Apart: forget the springs, tangential and rolling (written only when there is one, to spare
+    // the memory traffic of the many listed pairs that never touch). Tested on the bits, so that
+    // the compiler makes one rarely taken branch of it instead of one that follows whether the pair
+    // touches (the sign bit is shifted out: -0 counts as no spring, as it would for c.sx != 0.0).
+    auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+    const bool spring = ((bits(c.sx) | bits(c.sy) | bits(c.sz) | bits(c.mx) | bits(c.my) | bits(c.mz)) << 1) != 0;
+    if (__builtin_expect(moves & !near & spring, 0)) c.sx = c.sy = c.sz = c.mx = c.my = c.mz = 0.0;
   }
   return count;
 }
@@ -829,7 +838,7 @@ int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain) {
 int Engine::plain_normals(PairBatch& b, int count, const PairModel& m, double& worst, std::size_t& worst_pair) const {
   const double e_star = m.e_star, g_star = m.g_star, k_sjkr = m.sjkr, friction = m.friction, rolling = m.rolling;
   const double zeta = m.zeta, tangential_damping = m.tangential_damping_factor, rolls = m.rolling > 0.0 ? 1.0 : 0.0;
-  const double own_rolling = m.own_rolling ? 1.0 : 0.0;
+  const double rolling_rule = rolling_rule_of(m.rolling_model);
   double batch_worst = 0.0;
   auto plain_pass = [&]<bool kSjkr>() {
 #pragma omp simd reduction(max : batch_worst)
@@ -852,7 +861,7 @@ int Engine::plain_normals(PairBatch& b, int count, const PairModel& m, double& w
       b.elastic[q] = normal.elastic;
       b.limit[q] = coulomb_limit(friction, normal.load);
       b.rolls[q] = rolls;
-      b.own_rolling[q] = own_rolling;
+      b.rolling_rule[q] = rolling_rule;
       b.rolling_limit[q] = rolling_torque_limit(rolling, r_star, normal.load);
     }
   };
@@ -917,6 +926,7 @@ int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_
     const bool jkr = m.cohesion == Cohesion::jkr;
     if (jkr && !jkr_holds(overlap, static_cast<double>(c.tear_off), c.attached)) {
       c.sx = c.sy = c.sz = 0.0;
+      c.mx = c.my = c.mz = 0.0;
       c.radius = 0.0;
       continue;
     }
@@ -946,7 +956,7 @@ int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_
     b.zeta[kept] = m.zeta;
     b.tangential_damping[kept] = m.tangential_damping_factor;
     b.rolls[kept] = m.rolling > 0.0 ? 1.0 : 0.0;
-    b.own_rolling[kept] = m.own_rolling ? 1.0 : 0.0;
+    b.rolling_rule[kept] = rolling_rule_of(m.rolling_model);
     b.sx[kept] = c.sx; b.sy[kept] = c.sy; b.sz[kept] = c.sz;
     if (!jkr) {
       NormalForce normal = hertz_normal(m.e_star, r_star, overlap);
@@ -1036,24 +1046,41 @@ void Engine::batch_forces(PairBatch& b, int kept) const {
   };
   if (sync) force_pass.template operator()<true>();
   else force_pass.template operator()<false>();
-  // EDEM's rolling friction where a pair's model names it: each particle's own torque mu_r L R
-  // (its own radius) against its own rotation, capped to stop that rotation within a step, in
-  // place of the shared torque against the relative rotation (pass 3's, kept for the others).
-  if (own_rolling_any_) {  // j's torque in b.q*, i's in b.r*
-    for (int q = 0; q < kept; ++q) {
-      b.qx[q] = b.rx[q]; b.qy[q] = b.ry[q]; b.qz[q] = b.rz[q];
-      if (b.own_rolling[q] == 0.0) continue;
-      const std::uint32_t i = b.i[q], j = b.j[q];
-      const double ri = b.ri[q], rj = b.rj[q];
-      const double per_lever = b.rolling_limit[q] * (ri + rj) / (ri * rj);  // mu_r L (the limit held mu_r R* L)
-      const double wi = std::sqrt(ox[i] * ox[i] + oy[i] * oy[i] + oz[i] * oz[i]);
-      const double wj = std::sqrt(ox[j] * ox[j] + oy[j] * oy[j] + oz[j] * oz[j]);
-      const double ti = wi > 0.0 ? rolling_torque_per_rate(per_lever * ri, wi, dt, inverse_inertia[i]) : 0.0;
-      const double tj = wj > 0.0 ? rolling_torque_per_rate(per_lever * rj, wj, dt, inverse_inertia[j]) : 0.0;
-      b.rx[q] = ti * ox[i]; b.ry[q] = ti * oy[i]; b.rz[q] = ti * oz[i];     // taken from i
-      b.qx[q] = -tj * ox[j]; b.qy[q] = -tj * oy[j]; b.qz[q] = -tj * oz[j];  // added to j
-      b.rolls[q] = per_lever > 0.0 ? 1.0 : 0.0;
+}
+
+// After pass 3, where a pair model names edem or epsd2: their rolling torques in place of the
+// shared one against the relative rotation that pass 3 computed (kept for the others). The torque
+// taken from i goes to b.r*, the one added to j to b.q*.
+void Engine::rolling_after_forces(PairBatch& b, int kept) {
+  const double dt = settings_.time_step;
+  const double *inverse_inertia = p_.inverse_inertia.data(), *ox = ox_.data(), *oy = oy_.data(), *oz = oz_.data();
+  const double *wx = p_.wx.data(), *wy = p_.wy.data(), *wz = p_.wz.data();
+  for (int q = 0; q < kept; ++q) {
+    b.qx[q] = b.rx[q]; b.qy[q] = b.ry[q]; b.qz[q] = b.rz[q];
+    const double rule = b.rolling_rule[q];
+    if (rule == 0.0) continue;
+    const std::uint32_t i = b.i[q], j = b.j[q];
+    const double ri = b.ri[q], rj = b.rj[q];
+    if (rule == kSpringRolling) {
+      // epsd2: the spring grows by the rotation over the step (half-step rates), about the normal.
+      Contact& c = pairs_[b.pair[q]];
+      const double inverse_dist = 1.0 / b.dist[q];
+      rolling_spring_torque(c.mx, c.my, c.mz, b.dx[q] * inverse_dist, b.dy[q] * inverse_dist, b.dz[q] * inverse_dist, wx[i] - wx[j],
+                            wy[i] - wy[j], wz[i] - wz[j], b.st[q], ri * rj / (ri + rj), dt, b.rolling_limit[q]);
+      b.rx[q] = b.qx[q] = c.mx; b.ry[q] = b.qy[q] = c.my; b.rz[q] = b.qz[q] = c.mz;
+      b.rolls[q] = 1.0;
+      continue;
     }
+    // EDEM's: each particle's own torque mu_r L R (its own radius) against its own rotation, capped
+    // to stop that rotation within a step.
+    const double per_lever = b.rolling_limit[q] * (ri + rj) / (ri * rj);  // mu_r L (the limit held mu_r R* L)
+    const double wi = std::sqrt(ox[i] * ox[i] + oy[i] * oy[i] + oz[i] * oz[i]);
+    const double wj = std::sqrt(ox[j] * ox[j] + oy[j] * oy[j] + oz[j] * oz[j]);
+    const double ti = wi > 0.0 ? rolling_torque_per_rate(per_lever * ri, wi, dt, inverse_inertia[i]) : 0.0;
+    const double tj = wj > 0.0 ? rolling_torque_per_rate(per_lever * rj, wj, dt, inverse_inertia[j]) : 0.0;
+    b.rx[q] = ti * ox[i]; b.ry[q] = ti * oy[i]; b.rz[q] = ti * oz[i];     // taken from i
+    b.qx[q] = -tj * ox[j]; b.qy[q] = -tj * oy[j]; b.qz[q] = -tj * oz[j];  // added to j
+    b.rolls[q] = per_lever > 0.0 ? 1.0 : 0.0;
   }
 }
 
@@ -1066,7 +1093,7 @@ void Engine::add_batch(const PairBatch& b, int kept, std::size_t thread) {
   std::vector<Spill>& deferral = deferrals_[thread].items;
   const unsigned char* deferred = deferred_.data();
   const std::uint32_t owned_end = static_cast<std::uint32_t>(owner_cut_[thread + 1]);
-  const double *rjx = own_rolling_any_ ? b.qx : b.rx, *rjy = own_rolling_any_ ? b.qy : b.ry, *rjz = own_rolling_any_ ? b.qz : b.rz;
+  const double *rjx = rolling_pass_any_ ? b.qx : b.rx, *rjy = rolling_pass_any_ ? b.qy : b.ry, *rjz = rolling_pass_any_ ? b.qz : b.rz;
   for (int q = 0; q < kept; ++q) {
     Contact& c = pairs_[b.pair[q]];
     c.sx = b.sx[q]; c.sy = b.sy[q]; c.sz = b.sz[q];
@@ -1241,7 +1268,11 @@ void Engine::wall_forces_team() {
       p_.tx[i] += -ri * (nrm.y * ftz - nrm.z * fty);
       p_.ty[i] += -ri * (nrm.z * ftx - nrm.x * ftz);
       p_.tz[i] += -ri * (nrm.x * fty - nrm.y * ftx);
-      if (m.rolling > 0.0) {
+      if (m.rolling_model == Rolling::epsd2) {  // the spring, on the sphere's rotation over the step (the wall's is none)
+        rolling_spring_torque(s.mx, s.my, s.mz, nrm.x, nrm.y, nrm.z, p_.wx[i], p_.wy[i], p_.wz[i], st, ri, dt,
+                              rolling_torque_limit(m.rolling, ri, normal.load));
+        p_.tx[i] -= s.mx; p_.ty[i] -= s.my; p_.tz[i] -= s.mz;
+      } else if (m.rolling > 0.0) {  // cdt and edem alike: against a wall both are the sphere's own torque
         const double w2 = ox_[i] * ox_[i] + oy_[i] * oy_[i] + oz_[i] * oz_[i];
         if (w2 > 0.0) {
           const double w = std::sqrt(w2);

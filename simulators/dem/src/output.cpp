@@ -60,11 +60,13 @@ void write_history(hid_t group, const std::vector<State>& states, const Slots& s
   write_matrix(group, flag_slot.name, H5T_NATIVE_LLONG, flags.data(), flags.size(), 1);
 }
 
-// Reads it back into `states`: sized by the flag's dataset when `sized_by_flag`, else every
-// dataset must hold states.size() values (an error naming the file, the dataset and `what`).
+// Reads it back into `states` from a file of format `version`: sized by the flag's dataset when
+// `sized_by_flag`, else every dataset must hold states.size() values (an error naming the file,
+// the dataset and `what`).
 template <class State, class Slots, class Flag>
-void read_history(hid_t group, std::vector<State>& states, const Slots& slots, const Flag& flag_slot, bool State::*flag, bool by_slot,
+void read_history(hid_t group, std::vector<State>& states, const Slots& slots, const Flag& flag_slot, bool State::*flag, long long version,
                   bool sized_by_flag, const fs::path& file, const std::string& what) {
+  const bool by_slot = version >= 2;
   auto checked_size = [&](const auto& values, const char* name) {
     if (values.size() != states.size()) {
       throw Error(fmt::format("{}: the contact history '{}' holds {} values for {} {}", file.string(), name, values.size(), states.size(), what));
@@ -76,6 +78,7 @@ void read_history(hid_t group, std::vector<State>& states, const Slots& slots, c
   checked_size(flags, flag_name);
   for (std::size_t k = 0; k < states.size(); ++k) states[k].*flag = flags[k] != 0;
   for (const auto& slot : slots) {
+    if (slot.since_format > version) continue;  // an older file: the model did not exist, its history is zero
     const char* name = by_slot ? slot.name : slot.first_format_name;
     const auto values = read_doubles(group, name);
     checked_size(values, name);
@@ -105,6 +108,9 @@ std::span<const Engine::HistorySlot<Engine::Contact>> Engine::pair_history_slots
       {"tangential.spring_y", "pair_sy", &Contact::sy},
       {"tangential.spring_z", "pair_sz", &Contact::sz},
       {"jkr.contact_radius", "pair_radius", &Contact::radius},
+      {"rolling.spring_torque_x", nullptr, &Contact::mx, 3},
+      {"rolling.spring_torque_y", nullptr, &Contact::my, 3},
+      {"rolling.spring_torque_z", nullptr, &Contact::mz, 3},
   };
   return slots;
 }
@@ -115,6 +121,9 @@ std::span<const Engine::HistorySlot<Engine::WallState>> Engine::wall_history_slo
       {"tangential.spring_y", "sy", &WallState::sy},
       {"tangential.spring_z", "sz", &WallState::sz},
       {"jkr.contact_radius", "radius", &WallState::radius},
+      {"rolling.spring_torque_x", nullptr, &WallState::mx, 3},
+      {"rolling.spring_torque_y", nullptr, &WallState::my, 3},
+      {"rolling.spring_torque_z", nullptr, &WallState::mz, 3},
   };
   return slots;
 }
@@ -172,7 +181,8 @@ void Engine::load_restart(const fs::path& file) {
   Handle h = open_file(file);
   const hid_t f = h.get();
   if (read_string(f, "format") != "ptdoe-dem-restart") throw Error(file.string() + " is not a DEM restart file");
-  // Format 1 (no version written) named the histories' datasets by field; format 2 by slot.
+  // Format 1 (no version written) named the histories' datasets by field; format 2 by slot;
+  // format 3 added epsd2's rolling spring.
   const long long version = H5Aexists(f, "format_version") > 0 ? read_int(f, "format_version") : 1;
   if (version < 1 || version > kRestartFormat) {
     throw Error(fmt::format("{} is a DEM restart file of format {}; this program reads formats 1 to {} (a newer ptdoe wrote it?)",
@@ -213,7 +223,7 @@ void Engine::load_restart(const fs::path& file) {
   {
     std::optional<Handle> group;
     if (by_slot) group.emplace(open_group(f, "pair_history"));
-    read_history(by_slot ? group->get() : f, pairs_, pair_history_slots(), kPairAttached, &Contact::attached, by_slot, false, file, "pairs");
+    read_history(by_slot ? group->get() : f, pairs_, pair_history_slots(), kPairAttached, &Contact::attached, version, false, file, "pairs");
   }
   cache_tear_off(pairs_);
   pair_cut_.clear();
@@ -224,7 +234,7 @@ void Engine::load_restart(const fs::path& file) {
     Handle g = open_group(f, fmt::format("wall_{}", w));
     std::optional<Handle> group;
     if (by_slot) group.emplace(open_group(g.get(), "history"));
-    read_history(by_slot ? group->get() : g.get(), wall_states_[w], wall_history_slots(), kWallActive, &WallState::active, by_slot, true,
+    read_history(by_slot ? group->get() : g.get(), wall_states_[w], wall_history_slots(), kWallActive, &WallState::active, version, true,
                  file, fmt::format("particles of wall {}", w));
     for (long long c : read_integers(g.get(), "candidates")) wall_candidates_[w].push_back(static_cast<std::uint32_t>(c));
     if (read_int(g.get(), "has_offset") != 0) {

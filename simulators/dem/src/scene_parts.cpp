@@ -125,7 +125,7 @@ sim::Field interaction_fields(const std::string& name, double restitution, doubl
           .def(std::string("effective"))
           .only_with("cohesion", {"jkr"}),
       sim::choice_field("rolling", names_of(kRollingModels),
-                        documentation("rolling resistance model, capped so that it cannot reverse a rotation within a step", kRollingModels))
+                        documentation("rolling resistance model (cdt and edem capped so that they cannot reverse a rotation within a step)", kRollingModels))
           .def(std::string("cdt")),
       sim::real_field("rolling_friction", "rolling friction coefficient mu_r").at_least(0.0).at_most(1.0).def(rolling)
           .only_with("rolling", models_taking(kRollingModels, "rolling_friction")),

@@ -233,6 +233,33 @@ TEST(ContactLaws, RollingTorqueIsCappedAtWhatStopsTheRotationInOneStep) {
   EXPECT_NEAR(coulomb_limit(0.34, 1e-3), 3.4e-4, 1e-18);
 }
 
+// epsd2's rolling spring: with k_t = 2e3 N/m, R* = 1e-5 m and dt = 1e-7 s it grows by
+// k_t R*^2 dt w = 2e-14 N m s per rad/s of rolling each step. A rate of 3 rad/s about x plus a
+// twist of 5 rad/s about the normal z gives 6e-14 N m along x per step (the twist adds nothing)
+// until the limit 5e-13 N m; held there (direction kept) from the ninth step. A rate turned about
+// y then turns the held torque toward y at the limit's length.
+TEST(ContactLaws, RollingSpringGrowsWithTheRollingAndHoldsAtTheLimit) {
+  const double kt = 2e3, r = 1e-5, dt = 1e-7, limit = 5e-13;
+  double mx = 0.0, my = 0.0, mz = 0.0;
+  for (int step = 1; step <= 8; ++step) {
+    rolling_spring_torque(mx, my, mz, 0, 0, 1, 3.0, 0.0, 5.0, kt, r, dt, limit);
+    EXPECT_NEAR(mx, 6e-14 * step, 1e-27) << step;
+    EXPECT_EQ(my, 0.0);
+    EXPECT_EQ(mz, 0.0);  // the twist about the normal is not rolling
+  }
+  rolling_spring_torque(mx, my, mz, 0, 0, 1, 3.0, 0.0, 5.0, kt, r, dt, limit);
+  EXPECT_NEAR(mx, limit, 1e-27);
+  rolling_spring_torque(mx, my, mz, 0, 0, 1, 0.0, 30.0, 0.0, kt, r, dt, limit);  // grows 6e-13 along y
+  EXPECT_NEAR(std::hypot(mx, my), limit, 1e-27);
+  EXPECT_NEAR(my / mx, 6e-13 / 5e-13, 1e-12);
+  // About the normal x, a rate along z is rolling: it adds at right angles to a held 4e-13 N m,
+  // below the limit, so nothing is cut.
+  double ux = 4e-13, uy = 0.0, uz = 0.0;
+  rolling_spring_torque(ux, uy, uz, 1, 0, 0, 0.0, 0.0, -10.0, kt, r, dt, limit);  // normal x: z is rolling
+  EXPECT_NEAR(ux, 4e-13, 1e-27);
+  EXPECT_NEAR(uz, -2e-13, 1e-27);
+}
+
 TEST(Drag, StokesLimitAndTerminalVelocity) {
   const double rho_air = 1.225, mu_air = 1.81e-5;
   // Re -> 0: Stokes's law; at Re = 7e-8 the correction 0.15 Re^0.687 is 2e-6, hence 1e-5.

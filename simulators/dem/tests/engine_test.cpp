@@ -738,6 +738,118 @@ TEST(Engine, EdemRollingActsOnEachParticlesOwnRotation) {
   }
 }
 
+// LIGGGHTS's rolling spring (rolling: epsd2) on the counter-rotating JKR pair above (no slip, so
+// no tangential force; R* = r / 2, L = 2 F_po). Elastic: spun gently (S = 1 rad/s, the spring's
+// torque peaking at 15 % of its limit mu_r R* L) the relative rotation D = w_i - w_j obeys
+// D'' = -(2 k_r / I) D with k_r = k_t R*^2, k_t = 8 G* a0 (a0 JKR's zero-load radius), so each
+// sphere's spin swings to -S after half a period pi sqrt(I / (2 k_r)) (1 %; the step resolves the
+// period in 170 steps) and is near 0 at a quarter (5 % of S: the spring starts half a step late,
+// a phase of 0.02). Plastic: spun at 2000 rad/s the spring reaches its limit within a step and
+// then acts as cdt's constant torque: half the spin left at half the stop time (1 %). After the
+// stop the spring, released from its limit, rocks the pair elastically: D at most
+// limit sqrt(2 / (k_r I)), each spin half that, plus one step's kick of the limit torque (5 %).
+TEST(Engine, RollingSpringRocksElasticallyAndSlipsAtItsLimit) {
+  const double r = 10e-6, gamma = 2e-4, mu_r = 0.05;
+  const double r_star = r / 2, inertia = 0.4 * mass_of(r) * r * r;
+  const double e_star = hand_effective_modulus(kAlumina, kAlumina);
+  const double g_star = 1.0 / (2.0 * 2.0 * (2.0 - kAlumina.poisson_ratio) * (1.0 + kAlumina.poisson_ratio) / kAlumina.youngs_modulus);
+  const double a0 = std::cbrt(9.0 * kPi * gamma * r_star * r_star / (2.0 * e_star));
+  const double k_roll = 8.0 * g_star * a0 * r_star * r_star;
+  const double half_period = kPi * std::sqrt(inertia / (2.0 * k_roll));
+  const double limit = mu_r * r_star * 3.0 * kPi * r_star * gamma;
+  const double rest = jkr_zero_load_approach(r_star, e_star, gamma);
+  EngineSettings settings = weightless(0.1 * rayleigh_time(r, kAlumina));
+  Interaction contact = jkr_interaction(0.5, 0.34, mu_r, gamma);
+  contact.rolling = Rolling::epsd2;
+  auto pair_spun = [&](double spin) {
+    Engine engine({kAlumina}, {{contact}}, settings);
+    engine.add_particle({0, 0, 0}, r, 0, {}, {0, 0, spin});
+    engine.add_particle({2 * r - rest, 0, 0}, r, 0, {}, {0, 0, -spin});
+    return engine;
+  };
+  {
+    const double spin = 1.0;
+    ASSERT_LT(k_roll * 2.0 * spin * std::sqrt(inertia / (2.0 * k_roll)), 0.2 * limit);  // elastic all the way
+    Engine engine = pair_spun(spin);
+    const auto& p = engine.particles();
+    engine.run(std::lround(0.5 * half_period / settings.time_step));
+    EXPECT_NEAR(p.wz[0], 0.0, 0.05 * spin);
+    engine.run(std::lround(half_period / settings.time_step) - engine.steps());
+    EXPECT_NEAR(p.wz[0], -spin, 0.01 * spin);
+    EXPECT_NEAR(p.wz[1], spin, 0.01 * spin);
+  }
+  {
+    const double spin = 2000.0, rate = limit / inertia, stop = spin / rate;
+    Engine engine = pair_spun(spin);
+    const auto& p = engine.particles();
+    engine.run(std::lround(0.5 * stop / settings.time_step));
+    const double expected = spin - rate * engine.time();
+    EXPECT_NEAR(p.wz[0], expected, 0.01 * expected);
+    EXPECT_NEAR(p.wz[1], -expected, 0.01 * expected);
+    const double rocking = 0.5 * limit * std::sqrt(2.0 / (k_roll * inertia)) + rate * settings.time_step;
+    ASSERT_LT(rocking, 0.01 * spin);
+    double largest = 0.0;
+    for (long step = engine.steps(), end = std::lround(1.1 * stop / settings.time_step); step < end; ++step) {
+      engine.step();
+      if (engine.time() > stop) largest = std::max({largest, std::abs(p.wz[0]), std::abs(p.wz[1])});
+    }
+    EXPECT_LT(largest, 1.05 * rocking);
+    EXPECT_GT(largest, 0.5 * rocking);  // it does rock: the spring holds its torque at the stop
+  }
+}
+
+// The spring against a wall and against a twist. A sphere resting on a floor under gravity (no
+// friction, so no tangential force; Hertz overlap of its weight, a = sqrt(r delta)) spun gently
+// about y rocks with the wall's k_r = 8 G* a r^2 alone: its spin is -S after half a period
+// pi sqrt(I / k_r) (1 %). A JKR pair twisted in opposite senses about its line of centres turns
+// relative to itself only about the normal, which epsd2 leaves alone: both keep their spins (to
+// 1e-9), where cdt's torque against the whole relative rotation spins them down.
+TEST(Engine, RollingSpringActsAgainstAWallAndIgnoresTwist) {
+  const double r = 10e-6, mu_r = 0.05, g = 9.81;
+  const double inertia = 0.4 * mass_of(r) * r * r;
+  {
+    const double e_star = hand_effective_modulus(kAlumina, kSteel);
+    auto shear_compliance = [](const Material& m) { return 2.0 * (2.0 - m.poisson_ratio) * (1.0 + m.poisson_ratio) / m.youngs_modulus; };
+    const double g_star = 1.0 / (shear_compliance(kAlumina) + shear_compliance(kSteel));
+    const double overlap = std::pow(3.0 * mass_of(r) * g / (4.0 * e_star * std::sqrt(r)), 2.0 / 3.0);
+    const double k_roll = 8.0 * g_star * std::sqrt(r * overlap) * r * r;
+    const double half_period = kPi * std::sqrt(inertia / k_roll), spin = 0.05;
+    ASSERT_LT(k_roll * spin * std::sqrt(inertia / k_roll), 0.5 * mu_r * r * mass_of(r) * g);  // elastic
+    EngineSettings settings = weightless(0.1 * rayleigh_time(r, kAlumina));
+    settings.gravity = {0, 0, -g};
+    Interaction contact = hertz_interaction(0.5, 0.0, mu_r);
+    contact.rolling = Rolling::epsd2;
+    Engine engine({kAlumina, kSteel}, {{contact, contact}, {contact, contact}}, settings);
+    Wall floor = Wall::plane({0, 0, 0}, {0, 0, 1});
+    floor.material = 1;
+    engine.add_wall(floor);
+    engine.add_particle({0, 0, r - overlap}, r, 0, {}, {0, spin, 0});
+    engine.run(std::lround(half_period / settings.time_step));
+    EXPECT_NEAR(engine.particles().wy[0], -spin, 0.01 * spin);
+    EXPECT_NEAR(r - engine.particles().z[0], overlap, 1e-3 * overlap);  // still resting on its weight
+  }
+  {
+    const double gamma = 2e-4, spin = 2000.0;
+    const double rest = jkr_zero_load_approach(r / 2, hand_effective_modulus(kAlumina, kAlumina), gamma);
+    EngineSettings settings = weightless(0.1 * rayleigh_time(r, kAlumina));
+    for (const Rolling model : {Rolling::epsd2, Rolling::cdt}) {
+      Interaction contact = jkr_interaction(0.5, 0.34, mu_r, gamma);
+      contact.rolling = model;
+      Engine engine({kAlumina}, {{contact}}, settings);
+      engine.add_particle({0, 0, 0}, r, 0, {}, {spin, 0, 0});
+      engine.add_particle({2 * r - rest, 0, 0}, r, 0, {}, {-spin, 0, 0});
+      engine.run(2000);
+      const auto& p = engine.particles();
+      if (model == Rolling::epsd2) {
+        EXPECT_NEAR(p.wx[0], spin, 1e-9 * spin);
+        EXPECT_NEAR(p.wx[1], -spin, 1e-9 * spin);
+      } else {
+        EXPECT_LT(p.wx[0], 0.99 * spin);
+      }
+    }
+  }
+}
+
 TEST(Engine, ParticlesLeavingTheDomainAreRemoved) {
   EngineSettings settings;
   settings.remove_outside = true;

@@ -51,6 +51,13 @@ Engine make_scene(int sort_every = 0, int threads = 1, Interaction pp = jkr_inte
   return engine;
 }
 
+// The cloud's pair model with LIGGGHTS's rolling spring (epsd2) in place of cdt: one more history.
+Interaction with_rolling_spring() {
+  Interaction pp = jkr_interaction(0.5, 0.34, 0.05, 0.05);
+  pp.rolling = Rolling::epsd2;
+  return pp;
+}
+
 // The two runs' particles agree bit for bit, particle by particle: ids, positions, velocities, spins.
 void expect_same_bits(const Engine& first, const Engine& second) {
   const auto& a = first.particles();
@@ -70,16 +77,17 @@ void expect_same_bits(const Engine& first, const Engine& second) {
 
 // Runs the scene 4000 steps straight and 2000 + 2000 through a restart file; they must agree
 // exactly: the same operations in the same order on the same bits.
-void expect_restart_continues_bit_for_bit(int sort_every, const std::string& name, int threads = 1, int resumed_threads = 0) {
+void expect_restart_continues_bit_for_bit(int sort_every, const std::string& name, int threads = 1, int resumed_threads = 0,
+                                          Interaction pp = jkr_interaction(0.5, 0.34, 0.05, 0.05)) {
   const ptdoe::testing::TempDir temp(name);
   const fs::path dir = temp.path();
   fs::create_directories(dir);
-  Engine reference = make_scene(sort_every, threads);
+  Engine reference = make_scene(sort_every, threads, pp);
   reference.run(4000);
-  Engine first = make_scene(sort_every, threads);
+  Engine first = make_scene(sort_every, threads, pp);
   first.run(2000);
   first.save_restart(dir / "state.h5");
-  Engine resumed = make_scene(sort_every, resumed_threads > 0 ? resumed_threads : threads);
+  Engine resumed = make_scene(sort_every, resumed_threads > 0 ? resumed_threads : threads, pp);
   resumed.load_restart(dir / "state.h5");
   resumed.run(2000);
   expect_same_bits(reference, resumed);
@@ -101,11 +109,49 @@ TEST(Restart, ContinuesBitForBitOnThreeThreads) { expect_restart_continues_bit_f
 // Written on one thread, continued on two: the same bits as the run on one.
 TEST(Restart, WrittenOnOneThreadContinuesOnTwo) { expect_restart_continues_bit_for_bit(3, "ptdoe_restart_one_two_test", 1, 2); }
 
-// Restart files name the contact histories by slot (format 2: pair_history/tangential.spring_x,
-// wall_N/history/jkr.contact_radius, ...). A file of format 1 (no format_version, a dataset per
-// field: pair_sx, pair_radius, wall_N/sx, ...), made here from a format-2 file by moving its
-// datasets to the old names, still continues bit for bit; a format newer than the program's is
-// refused, saying which it reads, and so is a history of the wrong length.
+// With epsd2's rolling spring, a history of its own (rolling.spring_torque_*), sorted every third
+// build and continued on two threads: the same bits. The same file with the spring's datasets
+// taken out (as format 2, which had none, would read: zero springs) continues otherwise, so the
+// spring is both written and read.
+TEST(Restart, ContinuesBitForBitWithTheRollingSpring) {
+  expect_restart_continues_bit_for_bit(3, "ptdoe_restart_spring_test", 1, 2, with_rolling_spring());
+  const ptdoe::testing::TempDir temp("ptdoe_restart_spring_zeroed_test");
+  const fs::path dir = temp.path();
+  fs::create_directories(dir);
+  Engine reference = make_scene(3, 1, with_rolling_spring());
+  reference.run(4000);
+  Engine first = make_scene(3, 1, with_rolling_spring());
+  first.run(2000);
+  first.save_restart(dir / "state.h5");
+  {
+    h5::silence_hdf5();
+    const hid_t f = H5Fopen((dir / "state.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    for (const char* axis : {"x", "y", "z"}) {
+      ASSERT_GE(H5Ldelete(f, (std::string("pair_history/rolling.spring_torque_") + axis).c_str(), H5P_DEFAULT), 0);
+      ASSERT_GE(H5Ldelete(f, (std::string("wall_0/history/rolling.spring_torque_") + axis).c_str(), H5P_DEFAULT), 0);
+    }
+    h5::write_int(f, "format_version", 2);
+    H5Fclose(f);
+  }
+  Engine zeroed = make_scene(3, 1, with_rolling_spring());
+  zeroed.load_restart(dir / "state.h5");
+  zeroed.run(2000);
+  double worst_spin = 0.0;
+  for (std::size_t i = 0; i < reference.particles().size(); ++i) {
+    worst_spin = std::max(worst_spin, std::abs(reference.particles().wx[i] - zeroed.particles().wx[i]));
+  }
+  EXPECT_GT(worst_spin, 1.0) << "rad/s: the springs made no difference";
+  fs::remove_all(dir);
+}
+
+// Restart files name the contact histories by slot (from format 2: pair_history/tangential.spring_x,
+// wall_N/history/jkr.contact_radius, ...; format 3 added rolling.spring_torque_*). A file of
+// format 1 (no format_version, a dataset per field: pair_sx, pair_radius, wall_N/sx, ...), made
+// here from a new file by moving its datasets to the old names, and one of format 2 (the slots
+// without the rolling spring), still continue bit for bit (the scene rolls by cdt, which keeps no
+// history); a format newer than the program's is refused, saying which it reads, and so is a
+// history of the wrong length.
 TEST(Restart, ReadsTheFirstFormatAndRefusesANewerOne) {
   const ptdoe::testing::TempDir temp("ptdoe_restart_formats_test");
   const fs::path dir = temp.path();
@@ -115,10 +161,18 @@ TEST(Restart, ReadsTheFirstFormatAndRefusesANewerOne) {
   Engine first = make_scene();
   first.run(2000);
   first.save_restart(dir / "state.h5");
+  first.save_restart(dir / "second.h5");
+  auto drop_rolling_spring = [](hid_t f) {
+    for (const char* axis : {"x", "y", "z"}) {
+      ASSERT_GE(H5Ldelete(f, (std::string("pair_history/rolling.spring_torque_") + axis).c_str(), H5P_DEFAULT), 0);
+      ASSERT_GE(H5Ldelete(f, (std::string("wall_0/history/rolling.spring_torque_") + axis).c_str(), H5P_DEFAULT), 0);
+    }
+  };
   {
     h5::silence_hdf5();
     const hid_t f = H5Fopen((dir / "state.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     ASSERT_GE(f, 0);
+    drop_rolling_spring(f);
     auto move = [&](const std::string& from, const std::string& to) { ASSERT_GE(H5Lmove(f, from.c_str(), f, to.c_str(), H5P_DEFAULT, H5P_DEFAULT), 0) << from; };
     const std::vector<std::pair<std::string, std::string>> names = {{"tangential.spring_x", "sx"}, {"tangential.spring_y", "sy"},
                                                                     {"tangential.spring_z", "sz"}, {"jkr.contact_radius", "radius"}};
@@ -134,12 +188,23 @@ TEST(Restart, ReadsTheFirstFormatAndRefusesANewerOne) {
   resumed.run(2000);
   expect_same_bits(reference, resumed);
   EXPECT_GT(reference.diagnostics().contacts, 0u);
+  {
+    const hid_t f = H5Fopen((dir / "second.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(f, 0);
+    drop_rolling_spring(f);
+    h5::write_int(f, "format_version", 2);
+    H5Fclose(f);
+  }
+  Engine second = make_scene();
+  second.load_restart(dir / "second.h5");
+  second.run(2000);
+  expect_same_bits(reference, second);
 
   first.save_restart(dir / "newer.h5");
   {
     const hid_t f = H5Fopen((dir / "newer.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     ASSERT_GE(f, 0);
-    h5::write_int(f, "format_version", 3);
+    h5::write_int(f, "format_version", 4);
     H5Fclose(f);
   }
   Engine refused = make_scene();
@@ -147,7 +212,7 @@ TEST(Restart, ReadsTheFirstFormatAndRefusesANewerOne) {
     refused.load_restart(dir / "newer.h5");
     FAIL() << "a restart file of a newer format was read";
   } catch (const std::exception& error) {
-    EXPECT_NE(std::string(error.what()).find("format 3; this program reads formats 1 to 2"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("format 4; this program reads formats 1 to 3"), std::string::npos) << error.what();
   }
 
   // A history dataset of the wrong length (a corrupt or hand-edited file) is named, not read past.
@@ -222,9 +287,10 @@ TEST(Threads, ARunInsideAParallelRegionTakesEveryPartOfTheCut) {
 // unsorted one does, particle by particle (by id), to rounding: the forces are summed in another
 // order, nothing else changes. A spring carried to the wrong pair, or not turned round when its
 // pair's ends swap, moves particles by far more.
-TEST(SpatialSort, CarriesTheStateAndTheContactHistories) {
-  Engine plain = make_scene(0);
-  Engine sorted = make_scene(1);
+// The same with epsd2's rolling spring, which turns round with its pair's ends too.
+void expect_sorting_carries_the_histories(const Interaction& pp) {
+  Engine plain = make_scene(0, 1, pp);
+  Engine sorted = make_scene(1, 1, pp);
   plain.run(12000);
   sorted.run(12000);
   const auto& a = plain.particles();
@@ -247,6 +313,11 @@ TEST(SpatialSort, CarriesTheStateAndTheContactHistories) {
   // unturned, 4e-8 m and 380 rad/s.
   EXPECT_LT(worst, 1e-12) << "positions differ by " << worst << " m";
   EXPECT_LT(worst_spin, 1e-3) << "spins differ by " << worst_spin << " rad/s";
+}
+
+TEST(SpatialSort, CarriesTheStateAndTheContactHistories) {
+  expect_sorting_carries_the_histories(jkr_interaction(0.5, 0.34, 0.05, 0.05));
+  expect_sorting_carries_the_histories(with_rolling_spring());
 }
 
 // A cloud of 5-20 um spheres (as the poured bed) in a box periodic in y, `count` of them spread

@@ -10,8 +10,10 @@
 //   damping     viscous, 2 sqrt(5/6) zeta sqrt(S m*) for both directions
 //   tangential  the history spring turned into the tangent plane, stretched by the slip, held to
 //               the Coulomb limit mu * load
-//   rolling     a constant torque mu_r R* load against the relative rotation, capped so that it
-//               cannot reverse it within a step
+//   rolling     cdt: a constant torque mu_r R* load against the relative rotation, capped so
+//               that it cannot reverse it within a step | edem: each particle's own torque
+//               mu_r R_i load against its own rotation | epsd2: a torque spring, k_t R*^2 per
+//               radian of relative rolling, held to mu_r R* load (its history slot: the torque)
 // The geometry stays with the pass (a pair's centre line, a wall's touch): what the laws take of it
 // is the overlap, R* (the sphere's radius against a wall), and for the simplified JKR the area
 // where the surfaces cut (`sjkr_contact_area`, `sjkr_wall_contact_area`). The models are registered
@@ -85,6 +87,23 @@ inline double rolling_torque_limit(double rolling_friction, double r_star, doubl
 inline double rolling_torque_per_rate(double limit, double rate, double time_step, double inverse_inertia) {
   const double cap = rate / (time_step * inverse_inertia);
   return std::min(limit, cap) / rate;
+}
+
+// LIGGGHTS's elastic-plastic rolling spring (epsd2; after Iwashita and Oda): a torque M carried
+// from step to step and grown by k_r w_t dt, where k_r = k_t R*^2 (k_t Mindlin's tangential
+// stiffness; R* the pair's, a sphere's own radius against a wall) and w_t the relative rotation
+// rate (i's minus j's, the half-step rates: their product with dt is the rotation over the step)
+// without its twist about the normal n; then held to the limit mu_r R* load, keeping its direction.
+// The torque is -M on i and +M on j. As in LIGGGHTS, the spring is neither turned with the contact
+// nor damped, and it is reset when the contact ends. Selects, no branches.
+inline void rolling_spring_torque(double& mx, double& my, double& mz, double nx, double ny, double nz, double wx, double wy, double wz,
+                                  double tangential_stiffness, double r_star, double time_step, double limit) {
+  const double twist = wx * nx + wy * ny + wz * nz;
+  const double grow = tangential_stiffness * r_star * r_star * time_step;
+  mx += grow * (wx - twist * nx); my += grow * (wy - twist * ny); mz += grow * (wz - twist * nz);
+  const double m2 = mx * mx + my * my + mz * mz;
+  const double cut = m2 > limit * limit ? limit / std::sqrt(m2) : 1.0;
+  mx *= cut; my *= cut; mz *= cut;
 }
 
 // The tangential slot: the spring (sx, sy, sz) is turned into the current tangent plane keeping its

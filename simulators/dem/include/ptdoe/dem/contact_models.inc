@@ -8,7 +8,10 @@
 // To add a model: its stateless kernel in contact_laws.hpp with a closed-form test
 // (contact_test.cpp or engine_test.cpp), one line here, and its case where Engine dispatches on
 // the slot (the pair model built in Engine's constructor and the passes in engine.cpp); a new
-// parameter key also needs its field in interaction_fields (scene_parts.cpp).
+// parameter key also needs its field in interaction_fields (scene_parts.cpp). A model with history
+// (epsd2's spring) adds its fields to Engine::Contact and WallState, their slots to
+// pair_history_slots / wall_history_slots (output.cpp) with the restart format that first writes
+// them, and resets them where the contact ends (gather_touching, the JKR tear-off, the wall pass).
 //
 // PTDOE_COHESION_MODEL(id, name, doc, parameter)
 PTDOE_COHESION_MODEL(none, "none", "Hertz alone", "")
@@ -22,4 +25,7 @@ PTDOE_ROLLING_MODEL(none, "none", "no rolling resistance", "")
 PTDOE_ROLLING_MODEL(cdt, "cdt", "one constant torque mu_r R* F_n against the relative rotation (LIGGGHTS's)", "rolling_friction")
 PTDOE_ROLLING_MODEL(edem, "edem",
                     "EDEM's standard, that of seed 002's EDEM runs: each particle's own torque mu_r R_i F_n against its own rotation",
+                    "rolling_friction")
+PTDOE_ROLLING_MODEL(epsd2, "epsd2",
+                    "LIGGGHTS's elastic-plastic spring: a torque grown by k_t R*^2 per radian of relative rolling, held to mu_r R* F_n",
                     "rolling_friction")

@@ -171,13 +171,14 @@ class Engine {
     double tangential_damping_factor;  // c_t / c_n = sqrt(S_t / S_n) = sqrt(4 G* / E*)
     JkrConstants jkr;
     Cohesion cohesion = Cohesion::none;  // the cohesion slot's model (contact_laws.hpp)
-    bool own_rolling = false;            // the rolling slot's EDEM model: each particle's own torque (else cdt)
+    Rolling rolling_model = Rolling::cdt;  // the rolling slot's model (none: rolling is 0)
     bool jkr_repulsive_load = false;     // JKR's limits on max(F, 0) (EDEM's) instead of |F + 2 F_po|
   };
   struct Contact {
     std::uint32_t i, j;
     double sx = 0.0, sy = 0.0, sz = 0.0;  // tangential spring
     double radius = 0.0;                  // JKR contact radius of the last step (Newton's start)
+    double mx = 0.0, my = 0.0, mz = 0.0;  // epsd2's rolling spring: the torque taken from i, given to j
     float tear_off = 0.0f;                // JKR: the separation at which the contact breaks (set at the build)
     bool attached = false;                // JKR: touching once, held until tear-off
   };
@@ -185,16 +186,19 @@ class Engine {
     double sx = 0.0, sy = 0.0, sz = 0.0;
     bool active = false;
     double radius = 0.0;  // JKR contact radius of the last step
+    double mx = 0.0, my = 0.0, mz = 0.0;  // epsd2's rolling spring: the torque taken from the sphere
     double reach = 0.0;   // JKR: the tear-off distance, found at the first touch (a cube root each step otherwise)
   };
 
-  // The contact histories slot by slot, as restart files name them (format 2, "slot.quantity")
-  // and as format 1 named them (a dataset per field); a model with history adds its slot here.
+  // The contact histories slot by slot, as restart files name them (from format 2,
+  // "slot.quantity") and as format 1 named them (a dataset per field); a model with history adds
+  // its slot here, with the format that first wrote it (older files leave it zero).
   template <class State>
   struct HistorySlot {
     const char* name;
     const char* first_format_name;
     double State::*field;
+    long long since_format = 1;
   };
   struct FlagSlot {
     const char* name;
@@ -204,7 +208,7 @@ class Engine {
   static std::span<const HistorySlot<WallState>> wall_history_slots();
   static constexpr FlagSlot kPairAttached{"jkr.attached", "pair_attached"};
   static constexpr FlagSlot kWallActive{"contact.active", "active"};
-  static constexpr long long kRestartFormat = 2;
+  static constexpr long long kRestartFormat = 3;
 
   void build_neighbours();
   // Renumbers the particles slab after slab across the box (slabs at least `reach` thick, the
@@ -242,6 +246,7 @@ class Engine {
   int plain_normals(PairBatch& b, int count, const PairModel& m, double& worst, std::size_t& worst_pair) const;
   int branching_normals(PairBatch& b, int count, double& worst, std::size_t& worst_pair);
   void batch_forces(PairBatch& b, int kept) const;
+  void rolling_after_forces(PairBatch& b, int kept);
   void add_batch(const PairBatch& b, int kept, std::size_t thread);
   void add_deferred_shares(int threads);
   void wall_forces_team();
@@ -269,7 +274,9 @@ class Engine {
 
   std::vector<Material> materials_;
   std::vector<PairModel> models_;
-  bool own_rolling_any_ = false;  // some pair model rolls by EDEM's rule (the pair pass's extra step)
+  // Some pair model rolls by EDEM's rule or epsd2's spring: the pair loop's extra pass after the
+  // vectorised one (rolling_after_forces).
+  bool rolling_pass_any_ = false;
   // The one material all particles share, or -1 (found at each neighbour build): with it, and
   // without JKR, waking or crushing, the pair loop's second pass has nothing to branch on and runs
   // vectorised (plain_pair_model).
