@@ -1,6 +1,6 @@
 # ptdoe::dem — the DEM engine's physics kernels (contacts, cohesion, drag, time step) and particle
 # sizes. The engine loop, walls, neighbour search and scenes build on these (issue 4, in progress).
-add_library(ptdoe_dem src/bed_scene.cpp src/contact.cpp src/drum_scene.cpp src/engine.cpp src/output.cpp src/packing.cpp src/repose_scene.cpp src/scene_parts.cpp src/size_distribution.cpp src/walls.cpp)
+add_library(ptdoe_dem src/bed_scene.cpp src/contact.cpp src/drum_scene.cpp src/engine.cpp src/integration.cpp src/neighbours.cpp src/pair_forces.cpp src/wall_forces.cpp src/output.cpp src/packing.cpp src/repose_scene.cpp src/scene_parts.cpp src/size_distribution.cpp src/walls.cpp)
 add_library(ptdoe::dem ALIAS ptdoe_dem)
 target_include_directories(ptdoe_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(OpenMP REQUIRED COMPONENTS CXX)

@@ -60,13 +60,16 @@ void write_history(hid_t group, const std::vector<State>& states, const Slots& s
   write_matrix(group, flag_slot.name, H5T_NATIVE_LLONG, flags.data(), flags.size(), 1);
 }
 
+// Format 1 named the histories' datasets by field, later formats by slot.
+bool names_by_slot(long long version) { return version >= 2; }
+
 // Reads it back into `states` from a file of format `version`: sized by the flag's dataset when
 // `sized_by_flag`, else every dataset must hold states.size() values (an error naming the file,
 // the dataset and `what`).
 template <class State, class Slots, class Flag>
 void read_history(hid_t group, std::vector<State>& states, const Slots& slots, const Flag& flag_slot, bool State::*flag, long long version,
                   bool sized_by_flag, const fs::path& file, const std::string& what) {
-  const bool by_slot = version >= 2;
+  const bool by_slot = names_by_slot(version);
   auto checked_size = [&](const auto& values, const char* name) {
     if (values.size() != states.size()) {
       throw Error(fmt::format("{}: the contact history '{}' holds {} values for {} {}", file.string(), name, values.size(), states.size(), what));
@@ -188,7 +191,7 @@ void Engine::load_restart(const fs::path& file) {
     throw Error(fmt::format("{} is a DEM restart file of format {}; this program reads formats 1 to {} (a newer ptdoe wrote it?)",
                             file.string(), version, kRestartFormat));
   }
-  const bool by_slot = version >= 2;
+  const bool by_slot = names_by_slot(version);
   if (read_int(f, "walls") != static_cast<long long>(walls_.size())) {
     throw Error(fmt::format("{} was written with {} walls; this engine has {}", file.string(), read_int(f, "walls"), walls_.size()));
   }

@@ -1,0 +1,223 @@
+// The time step: the synchronised velocity-Verlet integration around the force computation.
+#include "ptdoe/dem/engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "engine_threads.hpp"
+
+namespace ptdoe::dem {
+
+using namespace detail;
+
+bool Engine::moved_half_skin(long begin, long end) const {
+  const double limit = 0.25 * settings_.skin * settings_.skin;
+  bool moved = false;
+  for (long ii = begin; ii < end; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    const double dx = p_.x[i] - built_x_[i], dy = wrap_dy(p_.y[i] - built_y_[i]), dz = p_.z[i] - built_z_[i];
+    moved |= dx * dx + dy * dy + dz * dz > limit;
+  }
+  return moved;
+}
+
+void Engine::compute_forces(bool kick, int moved_known) {
+  const std::size_t n = p_.size();
+  // Rebuild the neighbour list once any particle has moved half the skin.
+  const int threads = std::max(1, settings_.threads);
+  bool rebuild = built_x_.size() != n;
+  if (!rebuild && moved_known >= 0) {
+    rebuild = moved_known != 0;
+  } else if (!rebuild) {
+    int moved = 0;
+#pragma omp parallel num_threads(threads) reduction(| : moved) if (threads > 1)
+    {
+    for (const int part : ThreadParts(threads)) {
+      // Plain locals, not a structured binding: clang 14 cannot use those inside OpenMP loops.
+      const std::pair<long, long> owned = owned_particles(part, threads);
+      const long begin = owned.first, end = owned.second;
+      moved |= moved_half_skin(begin, end);
+    }
+    }
+    rebuild = moved != 0;
+  }
+  if (built_wall_offset_.size() != walls_.size()) rebuild = true;
+  // A wall that has moved its skin needs only its candidates anew.
+  bool rebuild_walls = false;
+  const double wall_limit = settings_.wall_skin * settings_.wall_skin;
+  for (std::size_t w = 0; !rebuild && !rebuild_walls && w < walls_.size(); ++w) {
+    const Vec3 moved = walls_[w].motion().offset(time_) - built_wall_offset_[w];
+    rebuild_walls = moved.dot(moved) > wall_limit;
+  }
+  if (rebuild_walls && !rebuild) build_wall_candidates();
+  if (rebuild) {
+    if (settings_.remove_outside || !crushed_.empty()) {
+      const std::size_t before = p_.size();
+      remove_outside();
+      if (p_.size() != before) {
+        // Keep the force-velocity arrays aligned with the particles.
+        ux_ = p_.vx; uy_ = p_.vy; uz_ = p_.vz; ox_ = p_.wx; oy_ = p_.wy; oz_ = p_.wz;
+      }
+    }
+    build_neighbours();
+  }
+  const auto start = Clock::now();
+  if (pair_cut_.size() != static_cast<std::size_t>(threads) + 1) cut_pairs();
+  const Vec3 spin = settings_.frame_spin;
+  const bool turning = spin.dot(spin) > 0.0, drag = settings_.air_drag;
+  prepare_contact_forces();
+  const StepArrays a = step_arrays();
+  const double half_dt = 0.5 * settings_.time_step;
+  Clock::time_point contacts_end, walls_end;  // as thread 0 saw them
+  // One team for the forces and the kick that follows: body forces, pairs (a barrier before the
+  // shares that cross between threads are added), walls, the kick, each thread on the particles
+  // it owns (see owned_particles), so that only the pair loop waits for the other threads.
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+  // Body forces: gravity; in a turning frame its inertial forces, with the velocities the other
+  // forces see; the air's drag.
+  for (const int part : ThreadParts(threads)) {
+    // Plain locals, not a structured binding: clang 14 cannot use those inside OpenMP loops.
+    const std::pair<long, long> owned = owned_particles(part, threads);
+    const long begin = owned.first, end = owned.second;
+  for (long ii = begin; ii < end; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    p_.fx[i] = p_.mass[i] * settings_.gravity.x;
+    p_.fy[i] = p_.mass[i] * settings_.gravity.y;
+    p_.fz[i] = p_.mass[i] * settings_.gravity.z;
+    p_.tx[i] = p_.ty[i] = p_.tz[i] = 0.0;
+    if (turning && !p_.frozen[i]) {
+      const Vec3 r = p_.position(i) - settings_.frame_origin;
+      const Vec3 coriolis = spin.cross(Vec3{ux_[i], uy_[i], uz_[i]}) * 2.0;
+      const Vec3 centrifugal = spin.cross(spin.cross(r));
+      p_.fx[i] -= p_.mass[i] * (coriolis.x + centrifugal.x);
+      p_.fy[i] -= p_.mass[i] * (coriolis.y + centrifugal.y);
+      p_.fz[i] -= p_.mass[i] * (coriolis.z + centrifugal.z);
+      const Vec3 gyro = spin.cross(Vec3{ox_[i], oy_[i], oz_[i]}) * (1.0 / p_.inverse_inertia[i]);
+      p_.tx[i] -= gyro.x;
+      p_.ty[i] -= gyro.y;
+      p_.tz[i] -= gyro.z;
+    }
+    if (drag) {
+      const double speed = std::sqrt(ux_[i] * ux_[i] + uy_[i] * uy_[i] + uz_[i] * uz_[i]);
+      if (speed > 0.0) {
+        const double c = schiller_naumann_drag(2.0 * p_.radius[i], speed, settings_.air_density, settings_.air_viscosity) / speed;
+        p_.fx[i] -= c * ux_[i];
+        p_.fy[i] -= c * uy_[i];
+        p_.fz[i] -= c * uz_[i];
+      }
+    }
+  }
+  }
+  pair_forces_team();
+  if (omp_get_thread_num() == 0) contacts_end = Clock::now();
+  wall_forces_team();
+  if (omp_get_thread_num() == 0) walls_end = Clock::now();
+  // The second half kick of the step, with the new forces.
+  if (kick) {
+    for (const int part : ThreadParts(threads)) {
+    // Plain locals, not a structured binding: clang 14 cannot use those inside OpenMP loops.
+    const std::pair<long, long> owned = owned_particles(part, threads);
+    const long begin = owned.first, end = owned.second;
+#pragma omp simd
+    for (long i = begin; i < end; ++i) {
+      const bool live = a.frozen[i] == 0;
+      const double kick_speed = half_dt * a.inverse_mass[i], spin_speed = half_dt * a.inverse_inertia[i];
+      a.vx[i] = live ? a.vx[i] + kick_speed * a.fx[i] : a.vx[i];
+      a.vy[i] = live ? a.vy[i] + kick_speed * a.fy[i] : a.vy[i];
+      a.vz[i] = live ? a.vz[i] + kick_speed * a.fz[i] : a.vz[i];
+      a.wx[i] = live ? a.wx[i] + spin_speed * a.tx[i] : a.wx[i];
+      a.wy[i] = live ? a.wy[i] + spin_speed * a.ty[i] : a.wy[i];
+      a.wz[i] = live ? a.wz[i] + spin_speed * a.tz[i] : a.wz[i];
+    }
+    }
+  }
+  }
+  timings_.contacts_s += std::chrono::duration<double>(contacts_end - start).count();
+  timings_.walls_s += std::chrono::duration<double>(walls_end - contacts_end).count();
+  if (kick) timings_.integration_s += seconds_since(walls_end);
+  finish_contact_forces();
+}
+
+Engine::StepArrays Engine::step_arrays() {
+  return {p_.x.data(),  p_.y.data(),  p_.z.data(),  p_.vx.data(), p_.vy.data(), p_.vz.data(), p_.wx.data(), p_.wy.data(),
+          p_.wz.data(), ux_.data(),   uy_.data(),   uz_.data(),   ox_.data(),   oy_.data(),   oz_.data(),   p_.fx.data(),
+          p_.fy.data(), p_.fz.data(), p_.tx.data(), p_.ty.data(), p_.tz.data(), p_.inverse_mass.data(),
+          p_.inverse_inertia.data(), p_.frozen.data()};
+}
+
+void Engine::step() {
+  const std::size_t n = p_.size();
+  if (reference_energy_ < 0.0 && settings_.diagnostics_every > 0) check();  // the runaway reference
+  if (!forces_valid_) {
+    ux_ = p_.vx; uy_ = p_.vy; uz_ = p_.vz; ox_ = p_.wx; oy_ = p_.wy; oz_ = p_.wz;
+    compute_forces(false);
+    forces_valid_ = true;
+  }
+  const auto start = Clock::now();
+  const double dt = settings_.time_step;
+  const bool sync = settings_.integrator == Integrator::Synchronized;
+  ux_.resize(n); uy_.resize(n); uz_.resize(n); ox_.resize(n); oy_.resize(n); oz_.resize(n);
+  const int threads = std::max(1, settings_.threads);
+  const bool check_moved = built_x_.size() == n;
+  int moved = 0;
+  // Both loops on raw pointers with selects for the frozen particles, so that they vectorise (over
+  // the vectors with branches they did not, and took 13 % of a bed's run without gaining from a
+  // second thread). A frozen particle keeps its state; its force-velocities are zero. (Pointers
+  // taken afresh for each loop: the force computation between them may remove particles.)
+  {
+    const StepArrays a = step_arrays();
+    const bool periodic = settings_.periodic_y;
+    const double low = settings_.period_low_y, high = settings_.period_high_y, length = high - low;
+#pragma omp parallel num_threads(threads) reduction(| : moved) if (threads > 1)
+    {
+    for (const int part : ThreadParts(threads)) {
+    // Plain locals, not a structured binding: clang 14 cannot use those inside OpenMP loops.
+    const std::pair<long, long> owned = owned_particles(part, threads);
+    const long begin = owned.first, end = owned.second;
+#pragma omp simd
+    for (long i = begin; i < end; ++i) {
+      const bool live = a.frozen[i] == 0;
+      // Half a kick of the current forces, the drift, and (synchronised) the velocities the forces
+      // of the new positions see: the other half kick with the same forces.
+      const double kick = 0.5 * dt * a.inverse_mass[i], spin = 0.5 * dt * a.inverse_inertia[i];
+      const double kx = kick * a.fx[i], ky = kick * a.fy[i], kz = kick * a.fz[i];
+      const double sx = spin * a.tx[i], sy = spin * a.ty[i], sz = spin * a.tz[i];
+      const double nvx = a.vx[i] + kx, nvy = a.vy[i] + ky, nvz = a.vz[i] + kz;
+      const double nwx = a.wx[i] + sx, nwy = a.wy[i] + sy, nwz = a.wz[i] + sz;
+      double ny = a.y[i] + dt * nvy;
+      // A step moves a particle far less than the period: one wrap at most, no division.
+      if (periodic) ny = ny < low ? ny + length : ny >= high ? ny - length : ny;
+      a.x[i] = live ? a.x[i] + dt * nvx : a.x[i];
+      a.y[i] = live ? ny : a.y[i];
+      a.z[i] = live ? a.z[i] + dt * nvz : a.z[i];
+      a.vx[i] = live ? nvx : a.vx[i]; a.vy[i] = live ? nvy : a.vy[i]; a.vz[i] = live ? nvz : a.vz[i];
+      a.wx[i] = live ? nwx : a.wx[i]; a.wy[i] = live ? nwy : a.wy[i]; a.wz[i] = live ? nwz : a.wz[i];
+      a.ux[i] = live ? nvx + (sync ? kx : 0.0) : 0.0;
+      a.uy[i] = live ? nvy + (sync ? ky : 0.0) : 0.0;
+      a.uz[i] = live ? nvz + (sync ? kz : 0.0) : 0.0;
+      a.ox[i] = live ? nwx + (sync ? sx : 0.0) : 0.0;
+      a.oy[i] = live ? nwy + (sync ? sy : 0.0) : 0.0;
+      a.oz[i] = live ? nwz + (sync ? sz : 0.0) : 0.0;
+    }
+    // Whether any particle has moved half the skin since the list was built (for compute_forces,
+    // in the same team: one region fewer a step).
+    if (check_moved) moved |= moved_half_skin(begin, end);
+    }
+    }
+  }
+  time_ += dt;
+  timings_.integration_s += seconds_since(start);
+  compute_forces(true, check_moved ? moved : -1);  // with the second half kick
+  ++step_;
+  if (settings_.diagnostics_every > 0 && step_ % settings_.diagnostics_every == 0) check();
+}
+
+void Engine::run(long steps) {
+  for (long s = 0; s < steps; ++s) step();
+}
+
+}  // namespace ptdoe::dem

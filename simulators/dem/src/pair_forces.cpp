@@ -1,0 +1,603 @@
+// The pair loop: the list cut between the threads, the batches and their passes, the deterministic
+// sums of the shares.
+#include "ptdoe/dem/engine.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "engine_threads.hpp"
+
+namespace ptdoe::dem {
+
+using namespace detail;
+
+// The pair loop goes through the listed pairs in batches. A scalar pass keeps the touching pairs
+// (without a branch per pair: whether a listed pair touches is a coin toss the branch predictor
+// loses); a second scalar pass does what must branch (the JKR Newton solve, tear-off, waking,
+// crushing, the worst overlap); a vectorised pass computes the forces of the whole batch; a last
+// scalar pass adds them to the particles in pair order, so every sum, and every bit of the result,
+// is that of one pair after another.
+constexpr int kPairBatch = 256;
+constexpr double kEdemRolling = 1.0, kSpringRolling = 2.0;  // PairBatch::rolling_rule
+double rolling_rule_of(Rolling model) { return model == Rolling::edem ? kEdemRolling : model == Rolling::epsd2 ? kSpringRolling : 0.0; }
+struct PairBatch {
+  // In: the pair (its list index and particles), centre offset j - i, distance, radii, stiffnesses,
+  // damping ratio, elastic force, Coulomb and rolling limits, the spring before the step.
+  std::uint32_t pair[kPairBatch], i[kPairBatch], j[kPairBatch];
+  alignas(64) double dx[kPairBatch], dy[kPairBatch], dz[kPairBatch], dist[kPairBatch], ri[kPairBatch], rj[kPairBatch];
+  alignas(64) double sn[kPairBatch], st[kPairBatch], zeta[kPairBatch], tangential_damping[kPairBatch];
+  alignas(64) double elastic[kPairBatch], limit[kPairBatch], rolling_limit[kPairBatch], rolls[kPairBatch];
+  // The pair model's rolling rule where the vectorised pass does not apply it (rolling_after_forces):
+  // 0 cdt (or none), else kEdemRolling or kSpringRolling.
+  alignas(64) double rolling_rule[kPairBatch];
+  // Out: the force on i, the torques of the tangential force on i and j, the rolling torque on i
+  // (applied where `rolls`), the spring after the step (in place of the one before).
+  alignas(64) double fx[kPairBatch], fy[kPairBatch], fz[kPairBatch];
+  alignas(64) double tix[kPairBatch], tiy[kPairBatch], tiz[kPairBatch], tjx[kPairBatch], tjy[kPairBatch], tjz[kPairBatch];
+  alignas(64) double rx[kPairBatch], ry[kPairBatch], rz[kPairBatch];
+  alignas(64) double qx[kPairBatch], qy[kPairBatch], qz[kPairBatch];  // edem's and epsd2's rolling: the torque added on j
+  alignas(64) double sx[kPairBatch], sy[kPairBatch], sz[kPairBatch];
+};
+namespace {
+
+// One per thread (OpenMP's threads persist), so engines on different threads never share one.
+thread_local PairBatch pair_batch;
+
+// The JKR contacts of a batch, gathered by the branching pass and solved together: Newton's steps
+// (jkr_newton_step) run over all of them in vector lanes while any still moves; the few it leaves
+// (state -1 or 0) go to the robust solver one by one. Each lane does what the scalar
+// jkr_contact_fast does for it, so the bits are the same.
+struct JkrBatch {
+  int count = 0;
+  int slot[kPairBatch];    // the pair's place in the batch's kept list (-1: crushed, solved for its radius only)
+  int model[kPairBatch];   // its pair model's index
+  int state[kPairBatch];   // jkr_newton_step's: 1 converged, 0 going on, -1 for the robust solver
+  std::uint32_t pair[kPairBatch];
+  alignas(64) double overlap[kPairBatch], r_star[kPairBatch], inverse_r[kPairBatch], e_star[kPairBatch], c[kPairBatch];
+  alignas(64) double guess[kPairBatch], s[kPairBatch], root[kPairBatch];
+};
+thread_local JkrBatch jkr_batch;
+
+// Newton's steps from each contact's last radius (`guess`; none: state -1 for the robust solver),
+// until every lane has converged or failed, or kJkrNewtonSteps.
+void run_jkr_newton(JkrBatch& jb) {
+#pragma omp simd
+  for (int q = 0; q < jb.count; ++q) {
+    const double guess = jb.guess[q];
+    jb.inverse_r[q] = 1.0 / jb.r_star[q];
+    jb.s[q] = std::sqrt(guess > 0.0 ? guess : 1.0);
+    jb.state[q] = guess > 0.0 ? 0 : -1;
+    jb.root[q] = 0.0;
+  }
+  bool running = true;
+  for (int step = 0; step < kJkrNewtonSteps && running; ++step) {
+    int moving = 0;
+#pragma omp simd reduction(| : moving)
+    for (int q = 0; q < jb.count; ++q) {
+      double s = jb.s[q], root = jb.root[q];
+      const int now = jkr_newton_step(s, jb.overlap[q], jb.inverse_r[q], jb.c[q], root);
+      const bool active = jb.state[q] == 0;
+      jb.s[q] = active ? s : jb.s[q];
+      jb.root[q] = active ? root : jb.root[q];
+      jb.state[q] = active ? now : jb.state[q];
+      moving |= (active & (now == 0)) ? 1 : 0;
+    }
+    running = moving != 0;
+  }
+}
+
+}  // namespace
+
+
+void Engine::cut_pairs() {
+  const std::size_t threads = static_cast<std::size_t>(std::max(1, settings_.threads)), count = pairs_.size(), n = p_.size();
+  pair_cut_.assign(threads + 1, count);
+  owner_cut_.assign(threads + 1, n);
+  pair_cut_[0] = owner_cut_[0] = 0;
+  deferred_.assign(n, 0);
+  if (threads == 1) {
+    part_work_.assign(1, 0.0);
+    part_seconds_.assign(1, 0.0);
+    return;
+  }
+  // Each thread's share of the work, in proportion to the speed it showed since the last cut (the
+  // cores of a shared machine need not run alike); equal at first. The cut changes no result.
+  std::vector<double> share(threads, 1.0);
+  if (part_seconds_.size() == threads && part_work_.size() == threads) {
+    for (std::size_t t = 0; t < threads; ++t) {
+      if (part_seconds_[t] > 0.0 && part_work_[t] > 0.0) share[t] = part_work_[t] / part_seconds_[t];
+    }
+  }
+  // The work a particle brings, estimated from the positions at the last build: ~3 for its own
+  // loops (body forces, walls, integration), ~1 for each listed pair it is the i of (the distance
+  // test) and ~4 more for one that touches (the forces); from the poured bed's profile.
+  const bool built = built_x_.size() == n;
+  std::vector<double> particle_work(n, 3.0);
+  double total = 3.0 * static_cast<double>(n);
+  for (const Contact& c : pairs_) {
+    double w = 1.0;
+    if (built) {
+      const double dx = built_x_[c.j] - built_x_[c.i], dy = wrap_dy(built_y_[c.j] - built_y_[c.i]), dz = built_z_[c.j] - built_z_[c.i];
+      const double sum = p_.radius[c.i] + p_.radius[c.j];
+      if (dx * dx + dy * dy + dz * dz < sum * sum) w = 5.0;
+    }
+    particle_work[c.i] += w;
+    total += w;
+  }
+  double share_total = 0.0;
+  for (const double v : share) share_total += v;
+  // Cut between particles (the list is in i order, so each thread's pairs have their i among its
+  // particles) where the work done reaches each thread's share.
+  part_work_.assign(threads, 0.0);
+  part_seconds_.assign(threads, 0.0);
+  std::size_t t = 0, k = 0;
+  double done = 0.0, target = total * share[0] / share_total;
+  for (std::size_t p = 0; p < n; ++p) {
+    while (t + 1 < threads && done >= target) {
+      ++t;
+      owner_cut_[t] = p;
+      pair_cut_[t] = k;
+      target += total * share[t] / share_total;
+    }
+    while (k < count && pairs_[k].i == p) ++k;
+    done += particle_work[p];
+    part_work_[t] += particle_work[p];
+  }
+  for (std::size_t u = t + 1; u < threads; ++u) {
+    owner_cut_[u] = n;
+    pair_cut_[u] = count;
+  }
+  // A particle that an earlier thread's pair touches gets, in list order, those pairs' shares
+  // before its own thread's: its owner defers its own until the earlier threads' have come.
+  for (std::size_t u = 0; u < threads; ++u) {
+    for (std::size_t q = pair_cut_[u]; q < pair_cut_[u + 1]; ++q) {
+      if (pairs_[q].j >= owner_cut_[u + 1]) deferred_[pairs_[q].j] = 1;
+    }
+  }
+}
+
+const Engine::PairModel* Engine::plain_pair_model() const {
+  if (shared_material_ < 0 || settings_.wake_speed > 0.0 || settings_.remove_crushed) return nullptr;
+  const PairModel& m = model(shared_material_, shared_material_);
+  return m.cohesion == Cohesion::jkr || m.cohesion == Cohesion::dmt ? nullptr : &m;
+}
+
+std::pair<long, long> Engine::owned_particles(int thread, int threads) const {
+  const std::size_t n = p_.size(), t = static_cast<std::size_t>(thread);
+  if (owner_cut_.size() == static_cast<std::size_t>(threads) + 1 && owner_cut_.back() == n) {
+    return {static_cast<long>(owner_cut_[t]), static_cast<long>(owner_cut_[t + 1])};
+  }
+  const long count = static_cast<long>(n);
+  return {count * thread / threads, count * (thread + 1) / threads};
+}
+
+void Engine::prepare_contact_forces() {
+  const std::size_t threads = static_cast<std::size_t>(std::max(1, settings_.threads)), n = p_.size();
+  spills_.resize(threads);  // the cut is made before the body forces (compute_forces)
+  deferrals_.resize(threads);
+  worst_of_.assign(threads, 0.0);
+  worst_pair_of_.assign(threads, 0);
+  if (settings_.wake_speed > 0.0) wake_.assign(n, 0);  // a scene without frozen particles skips the wake pass
+  if (settings_.remove_crushed && crushed_.size() != n) crushed_.assign(n, 0);
+  wall_failure_.clear();
+}
+
+void Engine::pair_forces_team() {
+  const int threads = std::max(1, settings_.threads);
+  for (const std::size_t thread : ThreadParts(threads)) {
+    // Each thread adds into the particle arrays directly for the particles it owns (its pairs' i
+    // all are), in list order. What it gives a later thread's particle goes to its spill list;
+    // what it gives its own particles that an earlier thread's pairs touch, to its deferred list:
+    // after the loop each particle gets them in list order too (add_deferred_shares), so every sum
+    // is the one-thread sum, bit for bit, wherever the cut lies.
+    const double part_start = omp_get_wtime();
+    spills_[thread].items.clear();
+    deferrals_[thread].items.clear();
+    double worst = 0.0;
+    std::size_t worst_pair = 0;
+    const long first = static_cast<long>(pair_cut_[thread]), last = static_cast<long>(pair_cut_[thread + 1]);
+    PairBatch& b = pair_batch;
+    const PairModel* plain = plain_pair_model();
+    for (long next = first; next < last;) {
+      const int count = gather_touching(b, next, last, plain != nullptr);
+      const int kept = plain ? plain_normals(b, count, *plain, worst, worst_pair) : branching_normals(b, count, worst, worst_pair);
+      batch_forces(b, kept);
+      if (rolling_pass_any_) rolling_after_forces(b, kept);
+      add_batch(b, kept, thread);
+    }
+    worst_of_[thread] = worst;
+    worst_pair_of_[thread] = worst_pair;
+    part_seconds_[thread] += omp_get_wtime() - part_start;
+  }
+#pragma omp barrier
+  add_deferred_shares(threads);
+}
+
+// Pass 1: the touching (or JKR-attached) pairs of the list from `next` (moved on) up to `last`, a
+// batch at most.
+int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain) {
+  // Settings in locals: the stores might alias them, which would reload them for every pair.
+  const bool periodic = settings_.periodic_y;
+  const double period = settings_.period_high_y - settings_.period_low_y, half_period = 0.5 * period;
+  const unsigned char* frozen = p_.frozen.data();
+  const double *px = p_.x.data(), *py = p_.y.data(), *pz = p_.z.data(), *radius = p_.radius.data();
+  int count = 0;
+  for (; next < last && count < kPairBatch; ++next) {
+    const std::size_t k = static_cast<std::size_t>(next);
+    Contact& c = pairs_[k];
+    const std::size_t i = c.i, j = c.j;
+    const double dx = px[j] - px[i], dz = pz[j] - pz[i];
+    double dy = py[j] - py[i];
+    if (periodic) dy = dy > half_period ? dy - period : dy < -half_period ? dy + period : dy;  // as wrap_dy
+    const double sum = radius[i] + radius[j];
+    const double dist2 = dx * dx + dy * dy + dz * dz;
+    // Pairs of two frozen particles are skipped, their history kept.
+    const bool moves = (frozen[i] & frozen[j]) == 0;
+    const bool near = !(dist2 >= sum * sum) | c.attached;
+    b.pair[count] = static_cast<std::uint32_t>(k);
+    b.dx[count] = dx; b.dy[count] = dy; b.dz[count] = dz; b.dist[count] = dist2;
+    if (plain) {  // what the plain second pass reads (the other reads the pair again)
+      b.i[count] = c.i; b.j[count] = c.j;
+      b.ri[count] = radius[i]; b.rj[count] = radius[j];
+      b.sx[count] = c.sx; b.sy[count] = c.sy; b.sz[count] = c.sz;
+    }
+    count += moves & near;
+    // Apart: forget the springs, tangential and rolling (written only when there is one, to spare
+    // the memory traffic of the many listed pairs that never touch). Tested on the bits, so that
+    // the compiler makes one rarely taken branch of it instead of one that follows whether the pair
+    // touches (the sign bit is shifted out: -0 counts as no spring, as it would for c.sx != 0.0).
+    auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+    const bool spring = ((bits(c.sx) | bits(c.sy) | bits(c.sz) | bits(c.mx) | bits(c.my) | bits(c.mz)) << 1) != 0;
+    if (__builtin_expect(moves & !near & spring, 0)) c.sx = c.sy = c.sz = c.mx = c.my = c.mz = 0.0;
+  }
+  return count;
+}
+
+// Pass 2 where one pair model without JKR serves every pair (plain_pair_model): Hertz (and SJKR),
+// nothing to branch on, vectorised; the same kernels as branching_normals, so the same bits. The
+// worst overlap ratio of the batch is found after the loop (the ratios parked in b.fx, which pass
+// 3 writes later). Every touching pair is kept.
+int Engine::plain_normals(PairBatch& b, int count, const PairModel& m, double& worst, std::size_t& worst_pair) const {
+  const double e_star = m.e_star, g_star = m.g_star, k_sjkr = m.sjkr, friction = m.friction, rolling = m.rolling;
+  const double zeta = m.zeta, tangential_damping = m.tangential_damping_factor, rolls = m.rolling > 0.0 ? 1.0 : 0.0;
+  const double rolling_rule = rolling_rule_of(m.rolling_model);
+  double batch_worst = 0.0;
+  auto plain_pass = [&]<bool kSjkr>() {
+#pragma omp simd reduction(max : batch_worst)
+    for (int q = 0; q < count; ++q) {
+      const double ri = b.ri[q], rj = b.rj[q];
+      const double sum = ri + rj;
+      const double dist = std::sqrt(b.dist[q]);
+      const double overlap = sum - dist;
+      const double r_star = ri * rj / sum;
+      NormalForce normal = hertz_normal(e_star, r_star, overlap);
+      if constexpr (kSjkr) add_sjkr_attraction(normal, k_sjkr, sjkr_contact_area(overlap, dist, ri, rj));
+      const double ratio = overlap / std::min(ri, rj);
+      b.fx[q] = ratio;
+      batch_worst = std::max(batch_worst, ratio);
+      b.dist[q] = dist;
+      b.sn[q] = mindlin_normal_stiffness(e_star, normal.contact_radius);
+      b.st[q] = mindlin_tangential_stiffness(g_star, normal.contact_radius);
+      b.zeta[q] = zeta;
+      b.tangential_damping[q] = tangential_damping;
+      b.elastic[q] = normal.elastic;
+      b.limit[q] = coulomb_limit(friction, normal.load);
+      b.rolls[q] = rolls;
+      b.rolling_rule[q] = rolling_rule;
+      b.rolling_limit[q] = rolling_torque_limit(rolling, r_star, normal.load);
+    }
+  };
+  if (k_sjkr > 0.0) plain_pass.template operator()<true>();
+  else plain_pass.template operator()<false>();
+  if (batch_worst > worst) {
+    worst = batch_worst;
+    for (int q = 0; q < count; ++q) {
+      if (b.fx[q] == batch_worst) {
+        worst_pair = b.pair[q];
+        break;
+      }
+    }
+  }
+  return count;
+}
+
+// Pass 2 for the rest: cohesion, tear-off, waking, crushing, the worst overlap; what the forces
+// need of each kept pair (returns how many, moved to the batch's front). JKR's contacts are solved
+// together after the loop (JkrBatch).
+int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_t& worst_pair) {
+  const bool remove_crushed = settings_.remove_crushed;
+  const double crush_ratio = settings_.crush_overlap_ratio, wake_speed = settings_.wake_speed;
+  const double wake_overlap_ratio = settings_.wake_overlap_ratio;
+  const unsigned char* frozen = p_.frozen.data();
+  const double* radius = p_.radius.data();
+  const double *ux = ux_.data(), *uy = uy_.data(), *uz = uz_.data();
+  const int* material = p_.material.data();
+  const std::size_t material_count = materials_.size();  // a local: the batch's stores might alias the member
+  // What the forces need of a kept pair's normal slot.
+  auto store_normal = [](PairBatch& b, int slot, const PairModel& m, double r_star, const NormalForce& normal) {
+    b.sn[slot] = mindlin_normal_stiffness(m.e_star, normal.contact_radius);
+    b.st[slot] = mindlin_tangential_stiffness(m.g_star, normal.contact_radius);
+    b.elastic[slot] = normal.elastic;
+    b.limit[slot] = coulomb_limit(m.friction, normal.load);
+    b.rolling_limit[slot] = rolling_torque_limit(m.rolling, r_star, normal.load);
+  };
+  int kept = 0;
+  JkrBatch& jb = jkr_batch;
+  jb.count = 0;
+  for (int q = 0; q < count; ++q) {
+    const std::size_t k = b.pair[q];
+    Contact& c = pairs_[k];
+    const std::size_t i = c.i, j = c.j;
+    const double ri = radius[i], rj = radius[j];
+    const double sum = ri + rj, dist2 = b.dist[q];
+    const std::size_t pair_model = model_index(material[i], material[j], material_count);
+    const PairModel& m = models_[pair_model];
+    if (frozen[i] != frozen[j] && wake_speed > 0.0) {
+      // A moving or pressing particle touches a resting one: wake it (only ever set to 1, so
+      // threads agree).
+      const std::size_t a = frozen[i] ? j : i;
+      const double v2 = ux[a] * ux[a] + uy[a] * uy[a] + uz[a] * uz[a];
+      const double pressed = sum - std::sqrt(dist2);
+      if (v2 > wake_speed * wake_speed || pressed > wake_overlap_ratio * std::min(ri, rj)) {
+        std::atomic_ref<unsigned char>(wake_[a == i ? j : i]).store(1, std::memory_order_relaxed);
+      }
+    }
+    const double dist = std::sqrt(dist2);
+    const double overlap = sum - dist;
+    const double r_star = ri * rj / sum;
+    const bool jkr = m.cohesion == Cohesion::jkr;
+    if (jkr && !jkr_holds(overlap, static_cast<double>(c.tear_off), c.attached)) {
+      c.sx = c.sy = c.sz = 0.0;
+      c.mx = c.my = c.mz = 0.0;
+      c.radius = 0.0;
+      continue;
+    }
+    // Overlap relative to the smaller radius, divided out only for a new worst.
+    const double r_small = std::min(ri, rj);
+    const bool crushed = remove_crushed && overlap > crush_ratio * r_small;
+    if (jkr) {  // solved after the loop (a crushed contact too: its radius is the next step's start)
+      const int n = jb.count++;
+      jb.slot[n] = crushed ? -1 : kept;
+      jb.model[n] = static_cast<int>(pair_model);
+      jb.pair[n] = static_cast<std::uint32_t>(k);
+      jb.overlap[n] = overlap; jb.r_star[n] = r_star; jb.guess[n] = c.radius;
+      jb.e_star[n] = m.jkr.e_star; jb.c[n] = m.jkr.c;
+    }
+    if (crushed) {
+      std::atomic_ref<unsigned char>(crushed_[ri < rj ? i : j]).store(1, std::memory_order_relaxed);
+      continue;
+    }
+    if (overlap > worst * r_small) {
+      worst = overlap / r_small;
+      worst_pair = k;
+    }
+    b.pair[kept] = static_cast<std::uint32_t>(k);
+    b.i[kept] = c.i; b.j[kept] = c.j;
+    b.dx[kept] = b.dx[q]; b.dy[kept] = b.dy[q]; b.dz[kept] = b.dz[q]; b.dist[kept] = dist;
+    b.ri[kept] = ri; b.rj[kept] = rj;
+    b.zeta[kept] = m.zeta;
+    b.tangential_damping[kept] = m.tangential_damping_factor;
+    b.rolls[kept] = m.rolling > 0.0 ? 1.0 : 0.0;
+    b.rolling_rule[kept] = rolling_rule_of(m.rolling_model);
+    b.sx[kept] = c.sx; b.sy[kept] = c.sy; b.sz[kept] = c.sz;
+    if (!jkr) {
+      NormalForce normal = hertz_normal(m.e_star, r_star, overlap);
+      if (m.cohesion == Cohesion::sjkr) add_sjkr_attraction(normal, m.sjkr, sjkr_contact_area(overlap, dist, ri, rj));
+      if (m.cohesion == Cohesion::dmt) add_dmt_attraction(normal, dmt_pull_off_force(r_star, m.gamma));
+      store_normal(b, kept, m, r_star, normal);
+    }
+    ++kept;
+  }
+  if (jb.count > 0) {
+    run_jkr_newton(jb);
+    for (int n = 0; n < jb.count; ++n) {
+      const PairModel& m = models_[static_cast<std::size_t>(jb.model[n])];
+      const JkrContact solved = jb.state[n] > 0 ? jkr_contact_of_root(jb.root[n], jb.inverse_r[n], jb.e_star[n], jb.c[n])
+                                                : jkr_contact_robust(jb.overlap[n], jb.r_star[n], m.jkr);
+      pairs_[jb.pair[n]].radius = solved.radius;
+      if (jb.slot[n] < 0) continue;
+      store_normal(b, jb.slot[n], m, jb.r_star[n], jkr_normal_of(solved, jkr_pull_off_force(jb.r_star[n], m.gamma), m.jkr_repulsive_load));
+    }
+  }
+  return kept;
+}
+
+// Pass 3: the forces of the kept pairs of the batch.
+void Engine::batch_forces(PairBatch& b, int kept) const {
+  const double dt = settings_.time_step;
+  const bool sync = settings_.integrator == Integrator::Synchronized;
+  const double *inverse_mass = p_.inverse_mass.data(), *inverse_inertia = p_.inverse_inertia.data();
+  const double *ux = ux_.data(), *uy = uy_.data(), *uz = uz_.data(), *ox = ox_.data(), *oy = oy_.data(), *oz = oz_.data();
+  const double *vx = p_.vx.data(), *vy = p_.vy.data(), *vz = p_.vz.data(), *wx = p_.wx.data(), *wy = p_.wy.data(), *wz = p_.wz.data();
+  // Pass 3, vectorised: the forces of the batch, without branches (the integrator's choice is a
+  // template argument: a branch in the loop, even an invariant one, keeps it scalar).
+  auto force_pass = [&]<bool kSync>() {
+#pragma omp simd
+    for (int q = 0; q < kept; ++q) {
+      const std::uint32_t i = b.i[q], j = b.j[q];
+      const double ri = b.ri[q], rj = b.rj[q];
+      const double inverse_dist = 1.0 / b.dist[q];
+      const double nx = b.dx[q] * inverse_dist, ny = b.dy[q] * inverse_dist, nz = b.dz[q] * inverse_dist;
+      const double m_star = 1.0 / (inverse_mass[i] + inverse_mass[j]);
+      // Velocity of i's surface relative to j's at the contact point.
+      const double vrx = ux[i] - ux[j] + (oy[i] * ri + oy[j] * rj) * nz - (oz[i] * ri + oz[j] * rj) * ny;
+      const double vry = uy[i] - uy[j] + (oz[i] * ri + oz[j] * rj) * nx - (ox[i] * ri + ox[j] * rj) * nz;
+      const double vrz = uz[i] - uz[j] + (ox[i] * ri + ox[j] * rj) * ny - (oy[i] * ri + oy[j] * rj) * nx;
+      const double vn = vrx * nx + vry * ny + vrz * nz;  // > 0 while approaching
+      const double cn = damping_coefficient(b.zeta[q], b.sn[q], m_star);
+      const double ct = cn * b.tangential_damping[q];
+      const double normal = b.elastic[q] + cn * vn;  // along -n on i
+      // The slip over the step from the half-step velocities (p_.v* hold them while forces are
+      // computed). They belong to the midpoint of the step, so the synchronised scheme measures
+      // the slip about the mid-step normal, which lags the new one by half a step's turn (to
+      // first order; its length differs from 1 by O(dt^2)). Plain velocity Verlet takes the new
+      // normal, and a small sphere rolling between large ones then gains a spurious slip of order
+      // omega r |dn| per step that wedges it in (Vyas et al. 2025; a test).
+      double mx = nx, my = ny, mz = nz;
+      if constexpr (kSync) {
+        const double gx = vx[j] - vx[i], gy = vy[j] - vy[i], gz = vz[j] - vz[i];
+        const double gn = gx * nx + gy * ny + gz * nz, turn = 0.5 * dt * inverse_dist;
+        mx -= turn * (gx - gn * nx); my -= turn * (gy - gn * ny); mz -= turn * (gz - gn * nz);
+      }
+      const double hx = vx[i] - vx[j] + (wy[i] * ri + wy[j] * rj) * mz - (wz[i] * ri + wz[j] * rj) * my;
+      const double hy = vy[i] - vy[j] + (wz[i] * ri + wz[j] * rj) * mx - (wx[i] * ri + wx[j] * rj) * mz;
+      const double hz = vz[i] - vz[j] + (wx[i] * ri + wx[j] * rj) * my - (wy[i] * ri + wy[j] * rj) * mx;
+      const double hm = hx * mx + hy * my + hz * mz;
+      double slip_x = (hx - hm * mx) * dt, slip_y = (hy - hm * my) * dt, slip_z = (hz - hm * mz) * dt;
+      if constexpr (kSync) {  // into the new tangent plane
+        const double slip_n = slip_x * nx + slip_y * ny + slip_z * nz;
+        slip_x -= slip_n * nx; slip_y -= slip_n * ny; slip_z -= slip_n * nz;
+      }
+      double sx = b.sx[q], sy = b.sy[q], sz = b.sz[q];
+      const auto [ftx, fty, ftz] = tangential_force(sx, sy, sz, nx, ny, nz, slip_x, slip_y, slip_z, vrx - vn * nx, vry - vn * ny,
+                                                    vrz - vn * nz, b.st[q], ct, b.limit[q]);
+      b.sx[q] = sx; b.sy[q] = sy; b.sz[q] = sz;
+      b.fx[q] = -normal * nx + ftx; b.fy[q] = -normal * ny + fty; b.fz[q] = -normal * nz + ftz;
+      // Torques of the tangential force about each centre: r_i n x F_t and r_j n x F_t.
+      const double cx = ny * ftz - nz * fty, cy = nz * ftx - nx * ftz, cz = nx * fty - ny * ftx;
+      b.tix[q] = ri * cx; b.tiy[q] = ri * cy; b.tiz[q] = ri * cz;
+      b.tjx[q] = rj * cx; b.tjy[q] = rj * cy; b.tjz[q] = rj * cz;
+      // Constant rolling torque against the relative rotation, capped so that it cannot reverse it
+      // within one step (which would make it chatter).
+      const double rwx = ox[i] - ox[j], rwy = oy[i] - oy[j], rwz = oz[i] - oz[j];
+      const double w = std::sqrt(rwx * rwx + rwy * rwy + rwz * rwz);
+      const double torque = rolling_torque_per_rate(b.rolling_limit[q], w, dt, inverse_inertia[i] + inverse_inertia[j]);
+      b.rolls[q] = (b.rolls[q] > 0.0) & (w > 0.0) ? 1.0 : 0.0;  // w = 0 left its torque NaN
+      b.rx[q] = torque * rwx; b.ry[q] = torque * rwy; b.rz[q] = torque * rwz;
+    }
+  };
+  if (sync) force_pass.template operator()<true>();
+  else force_pass.template operator()<false>();
+}
+
+// After pass 3, where a pair model names edem or epsd2: their rolling torques in place of the
+// shared one against the relative rotation that pass 3 computed (kept for the others). The torque
+// taken from i goes to b.r*, the one added to j to b.q*.
+void Engine::rolling_after_forces(PairBatch& b, int kept) {
+  const double dt = settings_.time_step;
+  const double *inverse_inertia = p_.inverse_inertia.data(), *ox = ox_.data(), *oy = oy_.data(), *oz = oz_.data();
+  const double *wx = p_.wx.data(), *wy = p_.wy.data(), *wz = p_.wz.data();
+  for (int q = 0; q < kept; ++q) {
+    b.qx[q] = b.rx[q]; b.qy[q] = b.ry[q]; b.qz[q] = b.rz[q];
+    const double rule = b.rolling_rule[q];
+    if (rule == 0.0) continue;
+    const std::uint32_t i = b.i[q], j = b.j[q];
+    const double ri = b.ri[q], rj = b.rj[q];
+    if (rule == kSpringRolling) {
+      // epsd2: the spring grows by the rotation over the step (half-step rates), about the normal.
+      Contact& c = pairs_[b.pair[q]];
+      const double inverse_dist = 1.0 / b.dist[q];
+      rolling_spring_torque(c.mx, c.my, c.mz, b.dx[q] * inverse_dist, b.dy[q] * inverse_dist, b.dz[q] * inverse_dist, wx[i] - wx[j],
+                            wy[i] - wy[j], wz[i] - wz[j], b.st[q], ri * rj / (ri + rj), dt, b.rolling_limit[q]);
+      b.rx[q] = b.qx[q] = c.mx; b.ry[q] = b.qy[q] = c.my; b.rz[q] = b.qz[q] = c.mz;
+      b.rolls[q] = 1.0;
+      continue;
+    }
+    // EDEM's: each particle's own torque mu_r L R (its own radius) against its own rotation, capped
+    // to stop that rotation within a step.
+    const double per_lever = b.rolling_limit[q] * (ri + rj) / (ri * rj);  // mu_r L (the limit held mu_r R* L)
+    const double wi = std::sqrt(ox[i] * ox[i] + oy[i] * oy[i] + oz[i] * oz[i]);
+    const double wj = std::sqrt(ox[j] * ox[j] + oy[j] * oy[j] + oz[j] * oz[j]);
+    const double ti = wi > 0.0 ? rolling_torque_per_rate(per_lever * ri, wi, dt, inverse_inertia[i]) : 0.0;
+    const double tj = wj > 0.0 ? rolling_torque_per_rate(per_lever * rj, wj, dt, inverse_inertia[j]) : 0.0;
+    b.rx[q] = ti * ox[i]; b.ry[q] = ti * oy[i]; b.rz[q] = ti * oz[i];     // taken from i
+    b.qx[q] = -tj * ox[j]; b.qy[q] = -tj * oy[j]; b.qz[q] = -tj * oz[j];  // added to j
+    b.rolls[q] = per_lever > 0.0 ? 1.0 : 0.0;
+  }
+}
+
+// Pass 4: the batch's forces into the particles' sums, pair after pair (or into the spill and
+// deferred lists, see pair_forces_team).
+void Engine::add_batch(const PairBatch& b, int kept, std::size_t thread) {
+  double *fx = p_.fx.data(), *fy = p_.fy.data(), *fz = p_.fz.data();
+  double *tx = p_.tx.data(), *ty = p_.ty.data(), *tz = p_.tz.data();
+  std::vector<Spill>& spill = spills_[thread].items;
+  std::vector<Spill>& deferral = deferrals_[thread].items;
+  const unsigned char* deferred = deferred_.data();
+  const std::uint32_t owned_end = static_cast<std::uint32_t>(owner_cut_[thread + 1]);
+  const double *rjx = rolling_pass_any_ ? b.qx : b.rx, *rjy = rolling_pass_any_ ? b.qy : b.ry, *rjz = rolling_pass_any_ ? b.qz : b.rz;
+  for (int q = 0; q < kept; ++q) {
+    Contact& c = pairs_[b.pair[q]];
+    c.sx = b.sx[q]; c.sy = b.sy[q]; c.sz = b.sz[q];
+    const std::size_t i = b.i[q], j = b.j[q];
+    const bool rolls = b.rolls[q] != 0.0;
+    if (!deferred[i]) {
+      fx[i] += b.fx[q]; fy[i] += b.fy[q]; fz[i] += b.fz[q];
+      tx[i] += b.tix[q]; ty[i] += b.tiy[q]; tz[i] += b.tiz[q];
+      if (rolls) { tx[i] -= b.rx[q]; ty[i] -= b.ry[q]; tz[i] -= b.rz[q]; }
+    } else {
+      deferral.push_back({static_cast<std::uint32_t>(i), true, rolls, {b.fx[q], b.fy[q], b.fz[q]}, {b.tix[q], b.tiy[q], b.tiz[q]},
+                          {b.rx[q], b.ry[q], b.rz[q]}});
+    }
+    if (j < owned_end && !deferred[j]) {
+      fx[j] -= b.fx[q]; fy[j] -= b.fy[q]; fz[j] -= b.fz[q];
+      tx[j] += b.tjx[q]; ty[j] += b.tjy[q]; tz[j] += b.tjz[q];
+      if (rolls) { tx[j] += rjx[q]; ty[j] += rjy[q]; tz[j] += rjz[q]; }
+    } else {
+      (j < owned_end ? deferral : spill)
+          .push_back({static_cast<std::uint32_t>(j), false, rolls, {b.fx[q], b.fy[q], b.fz[q]}, {b.tjx[q], b.tjy[q], b.tjz[q]},
+                      {rjx[q], rjy[q], rjz[q]}});
+    }
+  }
+}
+
+// After the team's barrier: each thread's deferred particles get their shares in list order.
+void Engine::add_deferred_shares(int threads) {
+  const bool waking = settings_.wake_speed > 0.0;
+  // Each thread's deferred particles: first what the earlier threads gave them (their pairs come
+  // first in the list), thread after thread, then its own deferred shares, in list order.
+  for (const std::size_t part : ThreadParts(threads)) {
+    const std::uint32_t begin = static_cast<std::uint32_t>(owner_cut_[part]), end = static_cast<std::uint32_t>(owner_cut_[part + 1]);
+    auto apply = [&](const Spill& e) {
+      const std::uint32_t p = e.particle;
+      if (e.as_i) {
+        p_.fx[p] += e.force[0]; p_.fy[p] += e.force[1]; p_.fz[p] += e.force[2];
+        p_.tx[p] += e.torque[0]; p_.ty[p] += e.torque[1]; p_.tz[p] += e.torque[2];
+        if (e.rolls) { p_.tx[p] -= e.rolling[0]; p_.ty[p] -= e.rolling[1]; p_.tz[p] -= e.rolling[2]; }
+      } else {
+        p_.fx[p] -= e.force[0]; p_.fy[p] -= e.force[1]; p_.fz[p] -= e.force[2];
+        p_.tx[p] += e.torque[0]; p_.ty[p] += e.torque[1]; p_.tz[p] += e.torque[2];
+        if (e.rolls) { p_.tx[p] += e.rolling[0]; p_.ty[p] += e.rolling[1]; p_.tz[p] += e.rolling[2]; }
+      }
+    };
+    for (std::size_t earlier = 0; earlier < part; ++earlier) {
+      for (const Spill& e : spills_[earlier].items) {
+        if (e.particle >= begin && e.particle < end) apply(e);
+      }
+    }
+    for (const Spill& e : deferrals_[part].items) apply(e);
+    // The frozen particles that a pair of any thread woke (set before the barrier).
+    if (waking) {
+      for (std::uint32_t i = begin; i < end; ++i) {
+        if (wake_[i]) p_.frozen[i] = 0;
+      }
+    }
+  }
+}
+
+void Engine::finish_contact_forces() {
+  double worst = 0.0;
+  std::size_t worst_pair = 0;
+  for (std::size_t t = 0; t < worst_of_.size(); ++t) {
+    if (worst_of_[t] > worst) {
+      worst = worst_of_[t];
+      worst_pair = worst_pair_of_[t];
+    }
+  }
+  if (worst > settings_.max_overlap_ratio) {
+    const Contact& c = pairs_[worst_pair];
+    throw SimulationError(fmt::format("particles {} and {} overlap by {:.1f}% of the smaller radius at step {} (t = {:.6g} s): "
+                                      "the time step is too large or the particles too soft",
+                                      p_.id[c.i], p_.id[c.j], 100.0 * worst, step_, time_));
+  }
+  if (!wall_failure_.empty()) throw SimulationError(wall_failure_);
+  if (settings_.remove_crushed && std::find(crushed_.begin(), crushed_.end(), 1) != crushed_.end()) built_x_.clear();  // remove them next step
+}
+
+}  // namespace ptdoe::dem
