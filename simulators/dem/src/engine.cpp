@@ -33,7 +33,8 @@ Engine::Engine(std::vector<Material> materials, std::vector<std::vector<Interact
       m.rolling = i.rolling == Rolling::none ? 0.0 : i.rolling_friction;
       m.rolling_model = i.rolling;
       m.jkr_repulsive_load = i.jkr_load == JkrLoad::repulsive;
-      rolling_pass_any_ = rolling_pass_any_ || i.rolling == Rolling::edem || i.rolling == Rolling::epsd2;
+      edem_rolling_any_ = edem_rolling_any_ || i.rolling == Rolling::edem;
+      spring_rolling_any_ = spring_rolling_any_ || i.rolling == Rolling::epsd2;
       m.gamma = i.work_of_adhesion;
       m.sjkr = i.cohesion_energy_density;
       if (!(m.sjkr >= 0.0) || !(m.gamma >= 0.0)) throw std::invalid_argument("cohesion parameters must not be negative");

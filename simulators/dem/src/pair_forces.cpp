@@ -33,9 +33,10 @@ struct PairBatch {
   alignas(64) double dx[kPairBatch], dy[kPairBatch], dz[kPairBatch], dist[kPairBatch], ri[kPairBatch], rj[kPairBatch];
   alignas(64) double sn[kPairBatch], st[kPairBatch], zeta[kPairBatch], tangential_damping[kPairBatch];
   alignas(64) double elastic[kPairBatch], limit[kPairBatch], rolling_limit[kPairBatch], rolls[kPairBatch];
-  // The pair model's rolling rule where the vectorised pass does not apply it (rolling_after_forces):
-  // 0 cdt (or none), else kEdemRolling or kSpringRolling.
+  // The pair model's rolling rule: 0 cdt (or none), else kEdemRolling (edem_rolling_torques) or
+  // kSpringRolling (pass 3, with the spring in and out in m*, where some model has it).
   alignas(64) double rolling_rule[kPairBatch];
+  alignas(64) double mx[kPairBatch], my[kPairBatch], mz[kPairBatch];
   // Out: the force on i, the torques of the tangential force on i and j, the rolling torque on i
   // (applied where `rolls`), the spring after the step (in place of the one before).
   alignas(64) double fx[kPairBatch], fy[kPairBatch], fz[kPairBatch];
@@ -208,7 +209,7 @@ void Engine::pair_forces_team() {
       const int count = gather_touching(b, next, last, plain != nullptr);
       const int kept = plain ? plain_normals(b, count, *plain, worst, worst_pair) : branching_normals(b, count, worst, worst_pair);
       batch_forces(b, kept);
-      if (rolling_pass_any_) rolling_after_forces(b, kept);
+      if (edem_rolling_any_) edem_rolling_torques(b, kept);
       add_batch(b, kept, thread);
     }
     worst_of_[thread] = worst;
@@ -223,7 +224,7 @@ void Engine::pair_forces_team() {
 // batch at most.
 int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain) {
   // Settings in locals: the stores might alias them, which would reload them for every pair.
-  const bool periodic = settings_.periodic_y;
+  const bool periodic = settings_.periodic_y, spring = spring_rolling_any_;
   const double period = settings_.period_high_y - settings_.period_low_y, half_period = 0.5 * period;
   const unsigned char* frozen = p_.frozen.data();
   const double *px = p_.x.data(), *py = p_.y.data(), *pz = p_.z.data(), *radius = p_.radius.data();
@@ -246,6 +247,7 @@ int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain) {
       b.i[count] = c.i; b.j[count] = c.j;
       b.ri[count] = radius[i]; b.rj[count] = radius[j];
       b.sx[count] = c.sx; b.sy[count] = c.sy; b.sz[count] = c.sz;
+      if (spring) { b.mx[count] = c.mx; b.my[count] = c.my; b.mz[count] = c.mz; }
     }
     count += moves & near;
     // Apart: forget the springs, tangential and rolling (written only when there is one, to spare
@@ -311,7 +313,7 @@ int Engine::plain_normals(PairBatch& b, int count, const PairModel& m, double& w
 // need of each kept pair (returns how many, moved to the batch's front). JKR's contacts are solved
 // together after the loop (JkrBatch).
 int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_t& worst_pair) {
-  const bool remove_crushed = settings_.remove_crushed;
+  const bool remove_crushed = settings_.remove_crushed, spring = spring_rolling_any_;
   const double crush_ratio = settings_.crush_overlap_ratio, wake_speed = settings_.wake_speed;
   const double wake_overlap_ratio = settings_.wake_overlap_ratio;
   const unsigned char* frozen = p_.frozen.data();
@@ -386,6 +388,7 @@ int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_
     b.rolls[kept] = m.rolling > 0.0 ? 1.0 : 0.0;
     b.rolling_rule[kept] = rolling_rule_of(m.rolling_model);
     b.sx[kept] = c.sx; b.sy[kept] = c.sy; b.sz[kept] = c.sz;
+    if (spring) { b.mx[kept] = c.mx; b.my[kept] = c.my; b.mz[kept] = c.mz; }
     if (!jkr) {
       NormalForce normal = hertz_normal(m.e_star, r_star, overlap);
       if (m.cohesion == Cohesion::sjkr) add_sjkr_attraction(normal, m.sjkr, sjkr_contact_area(overlap, dist, ri, rj));
@@ -417,7 +420,7 @@ void Engine::batch_forces(PairBatch& b, int kept) const {
   const double *vx = p_.vx.data(), *vy = p_.vy.data(), *vz = p_.vz.data(), *wx = p_.wx.data(), *wy = p_.wy.data(), *wz = p_.wz.data();
   // Pass 3, vectorised: the forces of the batch, without branches (the integrator's choice is a
   // template argument: a branch in the loop, even an invariant one, keeps it scalar).
-  auto force_pass = [&]<bool kSync>() {
+  auto force_pass = [&]<bool kSync, bool kSpring>() {
 #pragma omp simd
     for (int q = 0; q < kept; ++q) {
       const std::uint32_t i = b.i[q], j = b.j[q];
@@ -470,37 +473,41 @@ void Engine::batch_forces(PairBatch& b, int kept) const {
       const double torque = rolling_torque_per_rate(b.rolling_limit[q], w, dt, inverse_inertia[i] + inverse_inertia[j]);
       b.rolls[q] = (b.rolls[q] > 0.0) & (w > 0.0) ? 1.0 : 0.0;  // w = 0 left its torque NaN
       b.rx[q] = torque * rwx; b.ry[q] = torque * rwy; b.rz[q] = torque * rwz;
+      if constexpr (kSpring) {
+        // epsd2's spring where the pair's model names it, in place of that torque: grown by the
+        // rotation over the step (the half-step rates), about the normal.
+        double mx = b.mx[q], my = b.my[q], mz = b.mz[q];
+        rolling_spring_torque(mx, my, mz, nx, ny, nz, wx[i] - wx[j], wy[i] - wy[j], wz[i] - wz[j], b.st[q], ri * rj / (ri + rj), dt,
+                              b.rolling_limit[q]);
+        const bool springs = b.rolling_rule[q] == kSpringRolling;
+        b.mx[q] = springs ? mx : b.mx[q]; b.my[q] = springs ? my : b.my[q]; b.mz[q] = springs ? mz : b.mz[q];
+        b.rx[q] = springs ? mx : b.rx[q]; b.ry[q] = springs ? my : b.ry[q]; b.rz[q] = springs ? mz : b.rz[q];
+        b.rolls[q] = springs ? 1.0 : b.rolls[q];
+      }
     }
   };
-  if (sync) force_pass.template operator()<true>();
-  else force_pass.template operator()<false>();
+  if (spring_rolling_any_) {
+    if (sync) force_pass.template operator()<true, true>();
+    else force_pass.template operator()<false, true>();
+  } else if (sync) {
+    force_pass.template operator()<true, false>();
+  } else {
+    force_pass.template operator()<false, false>();
+  }
 }
 
-// After pass 3, where a pair model names edem or epsd2: their rolling torques in place of the
-// shared one against the relative rotation that pass 3 computed (kept for the others). The torque
-// taken from i goes to b.r*, the one added to j to b.q*.
-void Engine::rolling_after_forces(PairBatch& b, int kept) {
+// After pass 3, where a pair model names edem: EDEM's rolling torques in place of the shared one
+// against the relative rotation that pass 3 computed (kept for the others): each particle's own
+// torque mu_r L R (its own radius) against its own rotation, capped to stop that rotation within a
+// step. The torque taken from i goes to b.r*, the one added to j to b.q*.
+void Engine::edem_rolling_torques(PairBatch& b, int kept) const {
   const double dt = settings_.time_step;
   const double *inverse_inertia = p_.inverse_inertia.data(), *ox = ox_.data(), *oy = oy_.data(), *oz = oz_.data();
-  const double *wx = p_.wx.data(), *wy = p_.wy.data(), *wz = p_.wz.data();
   for (int q = 0; q < kept; ++q) {
     b.qx[q] = b.rx[q]; b.qy[q] = b.ry[q]; b.qz[q] = b.rz[q];
-    const double rule = b.rolling_rule[q];
-    if (rule == 0.0) continue;
+    if (b.rolling_rule[q] != kEdemRolling) continue;
     const std::uint32_t i = b.i[q], j = b.j[q];
     const double ri = b.ri[q], rj = b.rj[q];
-    if (rule == kSpringRolling) {
-      // epsd2: the spring grows by the rotation over the step (half-step rates), about the normal.
-      Contact& c = pairs_[b.pair[q]];
-      const double inverse_dist = 1.0 / b.dist[q];
-      rolling_spring_torque(c.mx, c.my, c.mz, b.dx[q] * inverse_dist, b.dy[q] * inverse_dist, b.dz[q] * inverse_dist, wx[i] - wx[j],
-                            wy[i] - wy[j], wz[i] - wz[j], b.st[q], ri * rj / (ri + rj), dt, b.rolling_limit[q]);
-      b.rx[q] = b.qx[q] = c.mx; b.ry[q] = b.qy[q] = c.my; b.rz[q] = b.qz[q] = c.mz;
-      b.rolls[q] = 1.0;
-      continue;
-    }
-    // EDEM's: each particle's own torque mu_r L R (its own radius) against its own rotation, capped
-    // to stop that rotation within a step.
     const double per_lever = b.rolling_limit[q] * (ri + rj) / (ri * rj);  // mu_r L (the limit held mu_r R* L)
     const double wi = std::sqrt(ox[i] * ox[i] + oy[i] * oy[i] + oz[i] * oz[i]);
     const double wj = std::sqrt(ox[j] * ox[j] + oy[j] * oy[j] + oz[j] * oz[j]);
@@ -521,10 +528,12 @@ void Engine::add_batch(const PairBatch& b, int kept, std::size_t thread) {
   std::vector<Spill>& deferral = deferrals_[thread].items;
   const unsigned char* deferred = deferred_.data();
   const std::uint32_t owned_end = static_cast<std::uint32_t>(owner_cut_[thread + 1]);
-  const double *rjx = rolling_pass_any_ ? b.qx : b.rx, *rjy = rolling_pass_any_ ? b.qy : b.ry, *rjz = rolling_pass_any_ ? b.qz : b.rz;
+  const double *rjx = edem_rolling_any_ ? b.qx : b.rx, *rjy = edem_rolling_any_ ? b.qy : b.ry, *rjz = edem_rolling_any_ ? b.qz : b.rz;
+  const bool spring = spring_rolling_any_;
   for (int q = 0; q < kept; ++q) {
     Contact& c = pairs_[b.pair[q]];
     c.sx = b.sx[q]; c.sy = b.sy[q]; c.sz = b.sz[q];
+    if (spring) { c.mx = b.mx[q]; c.my = b.my[q]; c.mz = b.mz[q]; }
     const std::size_t i = b.i[q], j = b.j[q];
     const bool rolls = b.rolls[q] != 0.0;
     if (!deferred[i]) {

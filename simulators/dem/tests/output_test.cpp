@@ -252,10 +252,13 @@ TEST(Threads, ThreeThreadsMoveTheCloudExactlyAsOneDoes) {
 // runs vectorised; it must do what the branching pass does, bit for bit. A wake speed (with no
 // frozen particle to wake) sends the same cloud through the branching pass. Without cohesion
 // (restitution 0.1, so that the cloud comes to rest in contact on the vibrating floor) and with the
-// simplified JKR (k = 2e5 J/m3, which glues this cloud's particles).
+// simplified JKR (k = 2e5 J/m3, which glues this cloud's particles); each with cdt's rolling torque
+// and with epsd2's spring, whose history both passes carry through the batch.
 TEST(PairLoop, VectorisedSecondPassGivesTheBranchingPassBits) {
-  for (const double k : {0.0, 2e5}) {
-    const Interaction pp = k > 0.0 ? sjkr_interaction(0.5, 0.34, 0.05, k) : hertz_interaction(0.1, 0.34, 0.05);
+  const std::pair<Rolling, double> cases[] = {{Rolling::cdt, 0.0}, {Rolling::cdt, 2e5}, {Rolling::epsd2, 0.0}, {Rolling::epsd2, 2e5}};
+  for (const auto& [rolling, k] : cases) {
+    Interaction pp = k > 0.0 ? sjkr_interaction(0.5, 0.34, 0.05, k) : hertz_interaction(0.1, 0.34, 0.05);
+    pp.rolling = rolling;
     Engine vectorised = make_scene(1, 1, pp);
     Engine branching = make_scene(1, 1, pp);
     branching.set_wake_speed(1e-30);

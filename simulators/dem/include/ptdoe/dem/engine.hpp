@@ -246,7 +246,7 @@ class Engine {
   int plain_normals(PairBatch& b, int count, const PairModel& m, double& worst, std::size_t& worst_pair) const;
   int branching_normals(PairBatch& b, int count, double& worst, std::size_t& worst_pair);
   void batch_forces(PairBatch& b, int kept) const;
-  void rolling_after_forces(PairBatch& b, int kept);
+  void edem_rolling_torques(PairBatch& b, int kept) const;
   void add_batch(const PairBatch& b, int kept, std::size_t thread);
   void add_deferred_shares(int threads);
   void wall_forces_team();
@@ -274,9 +274,10 @@ class Engine {
 
   std::vector<Material> materials_;
   std::vector<PairModel> models_;
-  // Some pair model rolls by EDEM's rule or epsd2's spring: the pair loop's extra pass after the
-  // vectorised one (rolling_after_forces).
-  bool rolling_pass_any_ = false;
+  // Some pair model rolls by EDEM's rule (the pair loop's extra pass after the vectorised one,
+  // edem_rolling_torques), or by epsd2's spring (its history carried through the batch).
+  bool edem_rolling_any_ = false;
+  bool spring_rolling_any_ = false;
   // The one material all particles share, or -1 (found at each neighbour build): with it, and
   // without JKR, waking or crushing, the pair loop's second pass has nothing to branch on and runs
   // vectorised (plain_pair_model).
