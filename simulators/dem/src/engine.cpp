@@ -152,14 +152,17 @@ void Engine::remove_outside() {
     if (k < kept && survivors_[i]) new_index[i] = static_cast<std::int64_t>(k++);
   }
   std::vector<Contact> renumbered;
+  std::vector<RollingSpring> renumbered_springs;
   for (const auto& c : pairs_) {
     if (new_index[c.i] < 0 || new_index[c.j] < 0) continue;
     Contact moved = c;
     moved.i = static_cast<std::uint32_t>(new_index[c.i]);
     moved.j = static_cast<std::uint32_t>(new_index[c.j]);
     renumbered.push_back(moved);
+    if (!rolling_springs_.empty()) renumbered_springs.push_back(rolling_springs_[static_cast<std::size_t>(&c - pairs_.data())]);
   }
   pairs_.swap(renumbered);
+  rolling_springs_.swap(renumbered_springs);
   pair_cut_.clear();
   crushed_.clear();
 }

@@ -120,16 +120,38 @@ void Engine::sort_spatially(double cell, double reach) {
   for (auto& states : wall_states_) permute(states);
   // Pairs keep i < j: a swapped pair's springs, of the slip and the rotation of i relative to j,
   // turn round.
-  for (auto& c : pairs_) {
+  const bool springs = !rolling_springs_.empty();
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    Contact& c = pairs_[k];
     c.i = where[c.i];
     c.j = where[c.j];
     if (c.i > c.j) {
       std::swap(c.i, c.j);
       c.sx = -c.sx; c.sy = -c.sy; c.sz = -c.sz;
-      c.mx = -c.mx; c.my = -c.my; c.mz = -c.mz;
+      if (springs) {
+        RollingSpring& m = rolling_springs_[k];
+        m.mx = -m.mx; m.my = -m.my; m.mz = -m.mz;
+      }
     }
   }
-  std::sort(pairs_.begin(), pairs_.end(), [](const Contact& a, const Contact& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+  auto by_ends = [](const Contact& a, const Contact& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; };
+  if (!springs) {
+    std::sort(pairs_.begin(), pairs_.end(), by_ends);
+    return;
+  }
+  // With the springs beside the list, both in the list's new order (the ends are unique, so any
+  // sort gives the same order).
+  std::vector<std::uint32_t> order(pairs_.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<std::uint32_t>(k);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return by_ends(pairs_[a], pairs_[b]); });
+  std::vector<Contact> sorted(pairs_.size());
+  std::vector<RollingSpring> sorted_springs(pairs_.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    sorted[k] = pairs_[order[k]];
+    sorted_springs[k] = rolling_springs_[order[k]];
+  }
+  pairs_.swap(sorted);
+  rolling_springs_.swap(sorted_springs);
 }
 
 namespace {
@@ -293,6 +315,8 @@ void Engine::build_neighbours() {
   for (std::size_t u = 0; u <= parts; ++u) range_start[u] = n * u / parts;
   std::vector<std::vector<std::size_t>> first_of(parts);  // per range: where each i's pairs start
   std::vector<Contact> found;
+  std::vector<RollingSpring> found_springs;  // with epsd2: the springs carried over beside them
+  const bool springs = spring_rolling_any_;
   const std::vector<Contact>& old = pairs_;
   const long count = static_cast<long>(n);
 #pragma omp parallel num_threads(threads) if (threads > 1)
@@ -331,6 +355,7 @@ void Engine::build_neighbours() {
   {
     for (std::size_t v = 0; v < parts; ++v) range_pairs[v + 1] += range_pairs[v];
     found.resize(range_pairs[parts]);
+    if (springs) found_springs.assign(range_pairs[parts], RollingSpring{});
   }
   for (const std::size_t u : ThreadParts(threads)) {
     const std::size_t begin = range_start[u];
@@ -354,11 +379,15 @@ void Engine::build_neighbours() {
     std::size_t k = static_cast<std::size_t>(std::lower_bound(old.begin(), old.end(), begin, [](const Contact& c, std::size_t i) { return c.i < i; }) - old.begin());
     for (Contact& c : range) {
       while (k < old.size() && (old[k].i < c.i || (old[k].i == c.i && old[k].j < c.j))) ++k;
-      if (k < old.size() && old[k].i == c.i && old[k].j == c.j) c = old[k];
+      if (k < old.size() && old[k].i == c.i && old[k].j == c.j) {
+        c = old[k];
+        if (springs) found_springs[static_cast<std::size_t>(&c - found.data())] = rolling_springs_[k];
+      }
     }
   }
   }
   pairs_.swap(found);
+  rolling_springs_.swap(found_springs);
   pair_cut_.clear();
   built_x_ = p_.x;
   built_y_ = p_.y;

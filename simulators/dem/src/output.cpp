@@ -46,14 +46,18 @@ std::vector<double> interleave(const std::vector<double>& a, const std::vector<d
 
 // One kind of contact history (the pairs', or one wall's) in `group`: a dataset per slot, named by
 // slot (format 2) or by field (format 1, read only), and one of the contact flag.
-template <class State, class Slots, class Flag>
-void write_history(hid_t group, const std::vector<State>& states, const Slots& slots, const Flag& flag_slot, bool State::*flag) {
+template <class State, class Slots>
+void write_slots(hid_t group, const std::vector<State>& states, const Slots& slots) {
   for (const auto& slot : slots) {
     std::vector<double> values;
     values.reserve(states.size());
     for (const State& s : states) values.push_back(s.*slot.field);
     write_vector(group, slot.name, values);
   }
+}
+template <class State, class Slots, class Flag>
+void write_history(hid_t group, const std::vector<State>& states, const Slots& slots, const Flag& flag_slot, bool State::*flag) {
+  write_slots(group, states, slots);
   std::vector<long long> flags;
   flags.reserve(states.size());
   for (const State& s : states) flags.push_back(s.*flag);
@@ -66,27 +70,28 @@ bool names_by_slot(long long version) { return version >= 2; }
 // Reads it back into `states` from a file of format `version`: sized by the flag's dataset when
 // `sized_by_flag`, else every dataset must hold states.size() values (an error naming the file,
 // the dataset and `what`).
+void check_history_size(std::size_t values, std::size_t states, const char* name, const fs::path& file, const std::string& what) {
+  if (values != states) throw Error(fmt::format("{}: the contact history '{}' holds {} values for {} {}", file.string(), name, values, states, what));
+}
+template <class State, class Slots>
+void read_slots(hid_t group, std::vector<State>& states, const Slots& slots, long long version, const fs::path& file, const std::string& what) {
+  for (const auto& slot : slots) {
+    if (slot.since_format > version) continue;  // an older file: the model did not exist, its history is zero
+    const char* name = names_by_slot(version) ? slot.name : slot.first_format_name;
+    const auto values = read_doubles(group, name);
+    check_history_size(values.size(), states.size(), name, file, what);
+    for (std::size_t k = 0; k < states.size(); ++k) states[k].*slot.field = values[k];
+  }
+}
 template <class State, class Slots, class Flag>
 void read_history(hid_t group, std::vector<State>& states, const Slots& slots, const Flag& flag_slot, bool State::*flag, long long version,
                   bool sized_by_flag, const fs::path& file, const std::string& what) {
-  const bool by_slot = names_by_slot(version);
-  auto checked_size = [&](const auto& values, const char* name) {
-    if (values.size() != states.size()) {
-      throw Error(fmt::format("{}: the contact history '{}' holds {} values for {} {}", file.string(), name, values.size(), states.size(), what));
-    }
-  };
-  const char* flag_name = by_slot ? flag_slot.name : flag_slot.first_format_name;
+  const char* flag_name = names_by_slot(version) ? flag_slot.name : flag_slot.first_format_name;
   const auto flags = read_integers(group, flag_name);
   if (sized_by_flag) states.assign(flags.size(), State{});
-  checked_size(flags, flag_name);
+  check_history_size(flags.size(), states.size(), flag_name, file, what);
   for (std::size_t k = 0; k < states.size(); ++k) states[k].*flag = flags[k] != 0;
-  for (const auto& slot : slots) {
-    if (slot.since_format > version) continue;  // an older file: the model did not exist, its history is zero
-    const char* name = by_slot ? slot.name : slot.first_format_name;
-    const auto values = read_doubles(group, name);
-    checked_size(values, name);
-    for (std::size_t k = 0; k < states.size(); ++k) states[k].*slot.field = values[k];
-  }
+  read_slots(group, states, slots, version, file, what);
 }
 
 }  // namespace
@@ -111,9 +116,15 @@ std::span<const Engine::HistorySlot<Engine::Contact>> Engine::pair_history_slots
       {"tangential.spring_y", "pair_sy", &Contact::sy},
       {"tangential.spring_z", "pair_sz", &Contact::sz},
       {"jkr.contact_radius", "pair_radius", &Contact::radius},
-      {"rolling.spring_torque_x", nullptr, &Contact::mx, 3},
-      {"rolling.spring_torque_y", nullptr, &Contact::my, 3},
-      {"rolling.spring_torque_z", nullptr, &Contact::mz, 3},
+  };
+  return slots;
+}
+
+std::span<const Engine::HistorySlot<Engine::RollingSpring>> Engine::pair_spring_slots() {
+  static constexpr HistorySlot<RollingSpring> slots[] = {
+      {"rolling.spring_torque_x", nullptr, &RollingSpring::mx, 3},
+      {"rolling.spring_torque_y", nullptr, &RollingSpring::my, 3},
+      {"rolling.spring_torque_z", nullptr, &RollingSpring::mz, 3},
   };
   return slots;
 }
@@ -165,6 +176,8 @@ void Engine::save_restart(const fs::path& file) const {
   // The contact histories by slot name (format 2), a dataset per slot's quantity.
   Handle pair_history = create_group(f, "pair_history");
   write_history(pair_history.get(), pairs_, pair_history_slots(), kPairAttached, &Contact::attached);
+  // The springs are written whatever the models (zero without epsd2), so that a file's layout is its format's.
+  write_slots(pair_history.get(), rolling_springs_.empty() ? std::vector<RollingSpring>(pairs_.size()) : rolling_springs_, pair_spring_slots());
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     Handle g = create_group(f, fmt::format("wall_{}", w));
     Handle history = create_group(g.get(), "history");
@@ -227,6 +240,10 @@ void Engine::load_restart(const fs::path& file) {
     std::optional<Handle> group;
     if (by_slot) group.emplace(open_group(f, "pair_history"));
     read_history(by_slot ? group->get() : f, pairs_, pair_history_slots(), kPairAttached, &Contact::attached, version, false, file, "pairs");
+    std::vector<RollingSpring> springs(pairs_.size());
+    read_slots(by_slot ? group->get() : f, springs, pair_spring_slots(), version, file, "pairs");
+    if (spring_rolling_any_) rolling_springs_.swap(springs);
+    else rolling_springs_.clear();
   }
   cache_tear_off(pairs_);
   pair_cut_.clear();

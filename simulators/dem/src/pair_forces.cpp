@@ -225,6 +225,7 @@ void Engine::pair_forces_team() {
 int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain) {
   // Settings in locals: the stores might alias them, which would reload them for every pair.
   const bool periodic = settings_.periodic_y, spring = spring_rolling_any_;
+  RollingSpring* springs = rolling_springs_.data();
   const double period = settings_.period_high_y - settings_.period_low_y, half_period = 0.5 * period;
   const unsigned char* frozen = p_.frozen.data();
   const double *px = p_.x.data(), *py = p_.y.data(), *pz = p_.z.data(), *radius = p_.radius.data();
@@ -247,7 +248,7 @@ int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain) {
       b.i[count] = c.i; b.j[count] = c.j;
       b.ri[count] = radius[i]; b.rj[count] = radius[j];
       b.sx[count] = c.sx; b.sy[count] = c.sy; b.sz[count] = c.sz;
-      if (spring) { b.mx[count] = c.mx; b.my[count] = c.my; b.mz[count] = c.mz; }
+      if (spring) { b.mx[count] = springs[k].mx; b.my[count] = springs[k].my; b.mz[count] = springs[k].mz; }
     }
     count += moves & near;
     // Apart: forget the springs, tangential and rolling (written only when there is one, to spare
@@ -255,8 +256,13 @@ int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain) {
     // the compiler makes one rarely taken branch of it instead of one that follows whether the pair
     // touches (the sign bit is shifted out: -0 counts as no spring, as it would for c.sx != 0.0).
     auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
-    const bool spring = ((bits(c.sx) | bits(c.sy) | bits(c.sz) | bits(c.mx) | bits(c.my) | bits(c.mz)) << 1) != 0;
-    if (__builtin_expect(moves & !near & spring, 0)) c.sx = c.sy = c.sz = c.mx = c.my = c.mz = 0.0;
+    const bool tangential = ((bits(c.sx) | bits(c.sy) | bits(c.sz)) << 1) != 0;
+    if (__builtin_expect(moves & !near & tangential, 0)) c.sx = c.sy = c.sz = 0.0;
+    if (spring) {
+      RollingSpring& m = springs[k];
+      const bool rolling = ((bits(m.mx) | bits(m.my) | bits(m.mz)) << 1) != 0;
+      if (__builtin_expect(moves & !near & rolling, 0)) m = RollingSpring{};
+    }
   }
   return count;
 }
@@ -356,7 +362,7 @@ int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_
     const bool jkr = m.cohesion == Cohesion::jkr;
     if (jkr && !jkr_holds(overlap, static_cast<double>(c.tear_off), c.attached)) {
       c.sx = c.sy = c.sz = 0.0;
-      c.mx = c.my = c.mz = 0.0;
+      if (spring) rolling_springs_[k] = RollingSpring{};
       c.radius = 0.0;
       continue;
     }
@@ -388,7 +394,7 @@ int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_
     b.rolls[kept] = m.rolling > 0.0 ? 1.0 : 0.0;
     b.rolling_rule[kept] = rolling_rule_of(m.rolling_model);
     b.sx[kept] = c.sx; b.sy[kept] = c.sy; b.sz[kept] = c.sz;
-    if (spring) { b.mx[kept] = c.mx; b.my[kept] = c.my; b.mz[kept] = c.mz; }
+    if (spring) { b.mx[kept] = rolling_springs_[k].mx; b.my[kept] = rolling_springs_[k].my; b.mz[kept] = rolling_springs_[k].mz; }
     if (!jkr) {
       NormalForce normal = hertz_normal(m.e_star, r_star, overlap);
       if (m.cohesion == Cohesion::sjkr) add_sjkr_attraction(normal, m.sjkr, sjkr_contact_area(overlap, dist, ri, rj));
@@ -533,7 +539,7 @@ void Engine::add_batch(const PairBatch& b, int kept, std::size_t thread) {
   for (int q = 0; q < kept; ++q) {
     Contact& c = pairs_[b.pair[q]];
     c.sx = b.sx[q]; c.sy = b.sy[q]; c.sz = b.sz[q];
-    if (spring) { c.mx = b.mx[q]; c.my = b.my[q]; c.mz = b.mz[q]; }
+    if (spring) rolling_springs_[b.pair[q]] = {b.mx[q], b.my[q], b.mz[q]};
     const std::size_t i = b.i[q], j = b.j[q];
     const bool rolls = b.rolls[q] != 0.0;
     if (!deferred[i]) {

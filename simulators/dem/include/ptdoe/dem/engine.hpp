@@ -178,9 +178,14 @@ class Engine {
     std::uint32_t i, j;
     double sx = 0.0, sy = 0.0, sz = 0.0;  // tangential spring
     double radius = 0.0;                  // JKR contact radius of the last step (Newton's start)
-    double mx = 0.0, my = 0.0, mz = 0.0;  // epsd2's rolling spring: the torque taken from i, given to j
     float tear_off = 0.0f;                // JKR: the separation at which the contact breaks (set at the build)
     bool attached = false;                // JKR: touching once, held until tear-off
+  };
+  // epsd2's rolling spring of a pair: the torque taken from i and given to j. Kept beside the list
+  // (rolling_springs_) rather than in Contact, whose 48 bytes every step streams through for every
+  // listed pair: half as many again cost the engines without epsd2 6-9 %.
+  struct RollingSpring {
+    double mx = 0.0, my = 0.0, mz = 0.0;
   };
   struct WallState {
     double sx = 0.0, sy = 0.0, sz = 0.0;
@@ -205,6 +210,7 @@ class Engine {
     const char* first_format_name;
   };
   static std::span<const HistorySlot<Contact>> pair_history_slots();
+  static std::span<const HistorySlot<RollingSpring>> pair_spring_slots();
   static std::span<const HistorySlot<WallState>> wall_history_slots();
   static constexpr FlagSlot kPairAttached{"jkr.attached", "pair_attached"};
   static constexpr FlagSlot kWallActive{"contact.active", "active"};
@@ -287,6 +293,8 @@ class Engine {
   std::vector<Wall> walls_;
   std::vector<std::vector<WallState>> wall_states_;
   std::vector<Contact> pairs_;
+  // One per listed pair where some pair model is epsd2 (spring_rolling_any_), else empty.
+  std::vector<RollingSpring> rolling_springs_;
   std::vector<std::vector<std::uint32_t>> wall_candidates_;  // particles within reach of each wall
   std::vector<Vec3> built_wall_offset_;                       // wall positions at the last build
   std::vector<double> built_x_, built_y_, built_z_;  // positions at the last neighbour build
