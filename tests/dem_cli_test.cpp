@@ -166,6 +166,11 @@ TEST(DemScenes, BadScenesAreReportedWithTheirLine) {
   const Result unset = doe("sim " + scene.string());
   EXPECT_EQ(unset.status, 1);
   EXPECT_NE(unset.output.find("contact.cohesion is jkr but contact.work_of_adhesion is 0"), std::string::npos) << unset.output;
+  // The models come from the registry: a near miss is offered epsd2.
+  std::ofstream(scene) << "simulator: dem.bed\nscene:\n  contact: {rolling: epsd}\n";
+  const Result rolling = doe("sim " + scene.string());
+  EXPECT_NE(rolling.output.find(":3:22: scene.contact.rolling: 'epsd' is not one of none, cdt, edem, epsd2 (did you mean 'epsd2'?)"),
+            std::string::npos) << rolling.output;
   std::ofstream(scene) << "simulator: dem.bed\nscene:\n  partikles: {count: 10}\n";
   const Result typo = doe("sim " + scene.string());
   EXPECT_NE(typo.output.find(":3:3: scene.partikles: unknown key 'partikles' (did you mean 'particles'?)"), std::string::npos) << typo.output;
