@@ -244,6 +244,10 @@ void Engine::load_restart(const fs::path& file) {
     read_slots(by_slot ? group->get() : f, springs, pair_spring_slots(), version, file, "pairs");
     if (spring_rolling_any_) rolling_springs_.swap(springs);
     else rolling_springs_.clear();
+    for (std::size_t k = 0; k < rolling_springs_.size(); ++k) {
+      const RollingSpring& m = rolling_springs_[k];
+      pairs_[k].spring_loaded = m.mx != 0.0 || m.my != 0.0 || m.mz != 0.0;
+    }
   }
   cache_tear_off(pairs_);
   pair_cut_.clear();

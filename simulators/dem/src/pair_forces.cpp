@@ -258,10 +258,11 @@ int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain) {
     auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
     const bool tangential = ((bits(c.sx) | bits(c.sy) | bits(c.sz)) << 1) != 0;
     if (__builtin_expect(moves & !near & tangential, 0)) c.sx = c.sy = c.sz = 0.0;
-    if (spring) {
-      RollingSpring& m = springs[k];
-      const bool rolling = ((bits(m.mx) | bits(m.my) | bits(m.mz)) << 1) != 0;
-      if (__builtin_expect(moves & !near & rolling, 0)) m = RollingSpring{};
+    // (The rolling spring's own flag sits in the contact, so that the springs beside the list are
+    // read only for the pairs that touched.)
+    if (__builtin_expect(spring & moves & !near & c.spring_loaded, 0)) {
+      springs[k] = RollingSpring{};
+      c.spring_loaded = false;
     }
   }
   return count;
@@ -363,6 +364,7 @@ int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_
     if (jkr && !jkr_holds(overlap, static_cast<double>(c.tear_off), c.attached)) {
       c.sx = c.sy = c.sz = 0.0;
       if (spring) rolling_springs_[k] = RollingSpring{};
+      c.spring_loaded = false;
       c.radius = 0.0;
       continue;
     }
@@ -539,7 +541,10 @@ void Engine::add_batch(const PairBatch& b, int kept, std::size_t thread) {
   for (int q = 0; q < kept; ++q) {
     Contact& c = pairs_[b.pair[q]];
     c.sx = b.sx[q]; c.sy = b.sy[q]; c.sz = b.sz[q];
-    if (spring) rolling_springs_[b.pair[q]] = {b.mx[q], b.my[q], b.mz[q]};
+    if (spring) {
+      rolling_springs_[b.pair[q]] = {b.mx[q], b.my[q], b.mz[q]};
+      c.spring_loaded = true;
+    }
     const std::size_t i = b.i[q], j = b.j[q];
     const bool rolls = b.rolls[q] != 0.0;
     if (!deferred[i]) {

@@ -180,7 +180,11 @@ class Engine {
     double radius = 0.0;                  // JKR contact radius of the last step (Newton's start)
     float tear_off = 0.0f;                // JKR: the separation at which the contact breaks (set at the build)
     bool attached = false;                // JKR: touching once, held until tear-off
+    bool spring_loaded = false;           // epsd2: its rolling spring (rolling_springs_) may be non-zero
   };
+  // Every step streams the whole list through the pair loop: a contact grown past 48 bytes costs
+  // every scene (see RollingSpring).
+  static_assert(sizeof(Contact) <= 48);
   // epsd2's rolling spring of a pair: the torque taken from i and given to j. Kept beside the list
   // (rolling_springs_) rather than in Contact, whose 48 bytes every step streams through for every
   // listed pair: half as many again cost the engines without epsd2 6-9 %.
