@@ -36,14 +36,16 @@ struct PairBatch {
   // The pair model's rolling rule: 0 cdt (or none), else kEdemRolling (edem_rolling_torques) or
   // kSpringRolling (pass 3, with the spring in and out in m*, where some model has it).
   alignas(64) double rolling_rule[kPairBatch];
-  alignas(64) double mx[kPairBatch], my[kPairBatch], mz[kPairBatch];
   // Out: the force on i, the torques of the tangential force on i and j, the rolling torque on i
   // (applied where `rolls`), the spring after the step (in place of the one before).
   alignas(64) double fx[kPairBatch], fy[kPairBatch], fz[kPairBatch];
   alignas(64) double tix[kPairBatch], tiy[kPairBatch], tiz[kPairBatch], tjx[kPairBatch], tjy[kPairBatch], tjz[kPairBatch];
   alignas(64) double rx[kPairBatch], ry[kPairBatch], rz[kPairBatch];
-  alignas(64) double qx[kPairBatch], qy[kPairBatch], qz[kPairBatch];  // edem's and epsd2's rolling: the torque added on j
+  alignas(64) double qx[kPairBatch], qy[kPairBatch], qz[kPairBatch];  // edem's rolling: the torque added on j
   alignas(64) double sx[kPairBatch], sy[kPairBatch], sz[kPairBatch];
+  // epsd2's spring, in and out (where a model has it). Last: arrays put before the others moved
+  // their offsets and cost the engine without epsd2 2-3 % (interleaved runs on the bed).
+  alignas(64) double mx[kPairBatch], my[kPairBatch], mz[kPairBatch];
 };
 namespace {
 
