@@ -25,7 +25,6 @@ using namespace detail;
 // is that of one pair after another.
 constexpr int kPairBatch = 256;
 constexpr double kEdemRolling = 1.0, kSpringRolling = 2.0;  // PairBatch::rolling_rule
-double rolling_rule_of(Rolling model) { return model == Rolling::edem ? kEdemRolling : model == Rolling::epsd2 ? kSpringRolling : 0.0; }
 struct PairBatch {
   // In: the pair (its list index and particles), centre offset j - i, distance, radii, stiffnesses,
   // damping ratio, elastic force, Coulomb and rolling limits, the spring before the step.
@@ -48,6 +47,8 @@ struct PairBatch {
   alignas(64) double mx[kPairBatch], my[kPairBatch], mz[kPairBatch];
 };
 namespace {
+
+double rolling_rule_of(Rolling model) { return model == Rolling::edem ? kEdemRolling : model == Rolling::epsd2 ? kSpringRolling : 0.0; }
 
 // One per thread (OpenMP's threads persist), so engines on different threads never share one.
 thread_local PairBatch pair_batch;
