@@ -67,9 +67,7 @@ void write_history(hid_t group, const std::vector<State>& states, const Slots& s
 // Format 1 named the histories' datasets by field, later formats by slot.
 bool names_by_slot(long long version) { return version >= 2; }
 
-// Reads it back into `states` from a file of format `version`: sized by the flag's dataset when
-// `sized_by_flag`, else every dataset must hold states.size() values (an error naming the file,
-// the dataset and `what`).
+// A history dataset must hold one value per contact (an error naming the file, the dataset and `what`).
 void check_history_size(std::size_t values, std::size_t states, const char* name, const fs::path& file, const std::string& what) {
   if (values != states) throw Error(fmt::format("{}: the contact history '{}' holds {} values for {} {}", file.string(), name, values, states, what));
 }
@@ -83,6 +81,8 @@ void read_slots(hid_t group, std::vector<State>& states, const Slots& slots, lon
     for (std::size_t k = 0; k < states.size(); ++k) states[k].*slot.field = values[k];
   }
 }
+// Reads a history back into `states` from a file of format `version`: sized by the flag's dataset
+// when `sized_by_flag`, else every dataset must hold states.size() values.
 template <class State, class Slots, class Flag>
 void read_history(hid_t group, std::vector<State>& states, const Slots& slots, const Flag& flag_slot, bool State::*flag, long long version,
                   bool sized_by_flag, const fs::path& file, const std::string& what) {

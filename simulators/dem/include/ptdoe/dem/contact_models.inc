@@ -9,9 +9,10 @@
 // (contact_test.cpp or engine_test.cpp), one line here, and its case where Engine dispatches on
 // the slot (the pair model built in Engine's constructor and the passes in engine.cpp); a new
 // parameter key also needs its field in interaction_fields (scene_parts.cpp). A model with history
-// (epsd2's spring) adds its fields to Engine::Contact and WallState, their slots to
-// pair_history_slots / wall_history_slots (output.cpp) with the restart format that first writes
-// them, and resets them where the contact ends (gather_touching, the JKR tear-off, the wall pass).
+// (epsd2's spring) adds its fields to Engine::WallState and, for pairs, beside the list (as
+// Engine::RollingSpring: Engine::Contact stays at 48 bytes), their slots to the slot tables
+// (output.cpp) with the restart format that first writes them, and resets them where the contact
+// ends (gather_touching, the JKR tear-off, the wall pass).
 //
 // PTDOE_COHESION_MODEL(id, name, doc, parameter)
 PTDOE_COHESION_MODEL(none, "none", "Hertz alone", "")
