@@ -58,6 +58,14 @@ Interaction with_rolling_spring() {
   return pp;
 }
 
+// Takes epsd2's spring datasets (format 3's) out of an open restart file with one wall.
+void drop_rolling_springs(hid_t f) {
+  for (const char* axis : {"x", "y", "z"}) {
+    ASSERT_GE(H5Ldelete(f, (std::string("pair_history/rolling.spring_torque_") + axis).c_str(), H5P_DEFAULT), 0);
+    ASSERT_GE(H5Ldelete(f, (std::string("wall_0/history/rolling.spring_torque_") + axis).c_str(), H5P_DEFAULT), 0);
+  }
+}
+
 // The two runs' particles agree bit for bit, particle by particle: ids, positions, velocities, spins.
 void expect_same_bits(const Engine& first, const Engine& second) {
   const auto& a = first.particles();
@@ -127,10 +135,7 @@ TEST(Restart, ContinuesBitForBitWithTheRollingSpring) {
     h5::silence_hdf5();
     const hid_t f = H5Fopen((dir / "state.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     ASSERT_GE(f, 0);
-    for (const char* axis : {"x", "y", "z"}) {
-      ASSERT_GE(H5Ldelete(f, (std::string("pair_history/rolling.spring_torque_") + axis).c_str(), H5P_DEFAULT), 0);
-      ASSERT_GE(H5Ldelete(f, (std::string("wall_0/history/rolling.spring_torque_") + axis).c_str(), H5P_DEFAULT), 0);
-    }
+    drop_rolling_springs(f);
     h5::write_int(f, "format_version", 2);
     H5Fclose(f);
   }
@@ -162,17 +167,11 @@ TEST(Restart, ReadsTheFirstFormatAndRefusesANewerOne) {
   first.run(2000);
   first.save_restart(dir / "state.h5");
   first.save_restart(dir / "second.h5");
-  auto drop_rolling_spring = [](hid_t f) {
-    for (const char* axis : {"x", "y", "z"}) {
-      ASSERT_GE(H5Ldelete(f, (std::string("pair_history/rolling.spring_torque_") + axis).c_str(), H5P_DEFAULT), 0);
-      ASSERT_GE(H5Ldelete(f, (std::string("wall_0/history/rolling.spring_torque_") + axis).c_str(), H5P_DEFAULT), 0);
-    }
-  };
   {
     h5::silence_hdf5();
     const hid_t f = H5Fopen((dir / "state.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     ASSERT_GE(f, 0);
-    drop_rolling_spring(f);
+    drop_rolling_springs(f);
     auto move = [&](const std::string& from, const std::string& to) { ASSERT_GE(H5Lmove(f, from.c_str(), f, to.c_str(), H5P_DEFAULT, H5P_DEFAULT), 0) << from; };
     const std::vector<std::pair<std::string, std::string>> names = {{"tangential.spring_x", "sx"}, {"tangential.spring_y", "sy"},
                                                                     {"tangential.spring_z", "sz"}, {"jkr.contact_radius", "radius"}};
@@ -191,7 +190,7 @@ TEST(Restart, ReadsTheFirstFormatAndRefusesANewerOne) {
   {
     const hid_t f = H5Fopen((dir / "second.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     ASSERT_GE(f, 0);
-    drop_rolling_spring(f);
+    drop_rolling_springs(f);
     h5::write_int(f, "format_version", 2);
     H5Fclose(f);
   }
