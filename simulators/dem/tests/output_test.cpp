@@ -150,6 +150,47 @@ TEST(Restart, ContinuesBitForBitWithTheRollingSpring) {
   fs::remove_all(dir);
 }
 
+// epsd2's spring is forgotten when its contact ends, as LIGGGHTS's is: two spheres spun in
+// opposite senses about z (rolling on each other, no slip) meet head on at 0.01 m/s and part
+// again. Mid-contact the restart file holds a torque about z for the pair; once they are apart
+// (still listed as neighbours, within the skin), zero.
+TEST(RollingSpring, IsForgottenWhenItsContactEnds) {
+  const ptdoe::testing::TempDir temp("ptdoe_rolling_spring_reset_test");
+  const fs::path dir = temp.path();
+  fs::create_directories(dir);
+  const double r = 10e-6;
+  EngineSettings settings;
+  settings.gravity = {};
+  settings.diagnostics_every = 0;
+  settings.time_step = 0.05 * rayleigh_time(r, Material{});
+  Interaction pp = hertz_interaction(0.5, 0.34, 0.05);
+  pp.rolling = Rolling::epsd2;
+  Engine engine({Material{}}, {{pp}}, settings);
+  engine.add_particle({0, 0, 0}, r, 0, {0.005, 0, 0}, {0, 0, 500.0});
+  engine.add_particle({2 * r + 0.2e-6, 0, 0}, r, 0, {-0.005, 0, 0}, {0, 0, -500.0});
+  auto spring_z = [&]() {
+    engine.save_restart(dir / "state.h5");
+    const hid_t f = H5Fopen((dir / "state.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    const std::vector<double> values = h5::read_doubles(f, "pair_history/rolling.spring_torque_z");
+    H5Fclose(f);
+    return values.size() == 1 ? values[0] : std::nan("");
+  };
+  long touching = 0, apart_after = 0;
+  while (engine.steps() < 20000 && apart_after < 200) {
+    engine.step();
+    if (engine.diagnostics().contacts > 0) {
+      if (++touching == 40) EXPECT_GT(spring_z(), 0.0) << "mid-contact";
+    } else if (touching > 0) {
+      ++apart_after;
+    }
+  }
+  ASSERT_GT(touching, 40);
+  ASSERT_EQ(apart_after, 200);
+  ASSERT_EQ(engine.neighbour_pairs(), 1u);  // still listed: the gather pass saw it apart
+  EXPECT_EQ(spring_z(), 0.0);
+  fs::remove_all(dir);
+}
+
 // Restart files name the contact histories by slot (from format 2: pair_history/tangential.spring_x,
 // wall_N/history/jkr.contact_radius, ...; format 3 added rolling.spring_torque_*). A file of
 // format 1 (no format_version, a dataset per field: pair_sx, pair_radius, wall_N/sx, ...), made
