@@ -522,8 +522,8 @@ void Engine::edem_rolling_torques(PairBatch& b, int kept) const {
     const double per_lever = b.rolling_limit[q] * (ri + rj) / (ri * rj);  // mu_r L (the limit held mu_r R* L)
     const double wi = std::sqrt(ox[i] * ox[i] + oy[i] * oy[i] + oz[i] * oz[i]);
     const double wj = std::sqrt(ox[j] * ox[j] + oy[j] * oy[j] + oz[j] * oz[j]);
-    const double ti = wi > 0.0 ? rolling_torque_per_rate(per_lever * ri, wi, dt, inverse_inertia[i]) : 0.0;
-    const double tj = wj > 0.0 ? rolling_torque_per_rate(per_lever * rj, wj, dt, inverse_inertia[j]) : 0.0;
+    const double ti = edem_rolling_torque_per_rate(per_lever, ri, wi, dt, inverse_inertia[i]);
+    const double tj = edem_rolling_torque_per_rate(per_lever, rj, wj, dt, inverse_inertia[j]);
     b.rx[q] = ti * ox[i]; b.ry[q] = ti * oy[i]; b.rz[q] = ti * oz[i];     // taken from i
     b.qx[q] = -tj * ox[j]; b.qy[q] = -tj * oy[j]; b.qz[q] = -tj * oz[j];  // added to j
     b.rolls[q] = per_lever > 0.0 ? 1.0 : 0.0;

@@ -179,7 +179,9 @@ TEST(RollingSpring, IsForgottenWhenItsContactEnds) {
   while (engine.steps() < 20000 && apart_after < 200) {
     engine.step();
     if (engine.diagnostics().contacts > 0) {
-      if (++touching == 40) EXPECT_GT(spring_z(), 0.0) << "mid-contact";
+      if (++touching == 40) {
+        EXPECT_GT(spring_z(), 0.0) << "mid-contact";
+      }
     } else if (touching > 0) {
       ++apart_after;
     }

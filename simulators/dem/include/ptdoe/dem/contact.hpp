@@ -85,10 +85,7 @@ double tangential_stiffness(double g_star, double r_star, double overlap);
 double damping_ratio_for_restitution(double restitution);
 // The restitution that damping ratio `zeta` gives a Hertz contact (independent of velocity).
 double restitution_for_damping_ratio(double zeta);
-// Inline: it sits in the innermost contact loop.
-inline double damping_coefficient(double zeta, double stiffness, double reduced_mass) {
-  return 1.8257418583505538 * zeta * std::sqrt(stiffness * reduced_mass);  // 2 sqrt(5/6)
-}
+// damping_coefficient, the slot's force per velocity: models/damping_viscous.hpp.
 
 // Duration of an elastic Hertz impact at approach speed v: 2.868266 (m*^2 / (R* E*^2 v))^(1/5).
 double hertz_contact_duration(double reduced_mass, double r_star, double e_star, double speed);
@@ -163,18 +160,7 @@ inline JkrContact jkr_contact_fast(double overlap, double r_star, const JkrConst
   }
   return jkr_contact_robust(overlap, r_star, k);
 }
-// Simplified JKR: the area of the circle where two overlapping spheres of radii ri, rj cut, their
-// centres `distance` apart: pi/4 (d-ri-rj)(d+ri-rj)(d-ri+rj)(d+ri+rj) / d^2, written with the overlap
-// ri + rj - d (which the contact loop has) so that it is exact at small overlaps. Inline: hot loop.
-inline double sjkr_contact_area(double overlap, double distance, double ri, double rj) {
-  constexpr double kQuarterPi = 0.78539816339744831;
-  return kQuarterPi * overlap * (distance + ri - rj) * (distance - ri + rj) * (distance + ri + rj) / (distance * distance);
-}
-// The same for a sphere of radius r cut by a plane `overlap` deep: pi (2 r delta - delta^2).
-inline double sjkr_wall_contact_area(double overlap, double radius) {
-  constexpr double kPiValue = 3.14159265358979324;
-  return kPiValue * overlap * (2.0 * radius - overlap);
-}
+// The simplified JKR's areas (sjkr_contact_area, sjkr_wall_contact_area): models/cohesion_sjkr.hpp.
 
 // Normal JKR force at an approach (positive repulsive), on the stable branch.
 double jkr_force(double overlap, double r_star, double e_star, double work_of_adhesion);

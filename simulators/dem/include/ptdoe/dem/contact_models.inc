@@ -5,11 +5,12 @@
 // documentation, which keys belong to which model and the check that a chosen model has its
 // parameter all come from here.
 //
-// To add a model: its stateless kernel in contact_laws.hpp with a closed-form test
-// (contact_test.cpp or engine_test.cpp), one line here, and its case where Engine dispatches on
-// the slot (the pair model built in Engine's constructor and the passes in engine.cpp); a new
-// parameter key also needs its field in interaction_fields (scene_parts.cpp). A model with history
-// (epsd2's spring) adds its fields to Engine::WallState and, for pairs, beside the list (as
+// To add a model: its file under models/ (slot_name.hpp: its stateless kernel, included by
+// contact_laws.hpp in slot order) with a closed-form test (contact_test.cpp or engine_test.cpp), one
+// line here, and its case where Engine dispatches on the slot (the pair model built in Engine's
+// constructor, engine.cpp, and the passes, pair_forces.cpp and wall_forces.cpp); a new parameter
+// key also needs its field in interaction_fields (scene_parts.cpp). A model with history (epsd2's
+// spring) adds its fields to Engine::WallState and, for pairs, beside the list (as
 // Engine::RollingSpring: Engine::Contact stays at 48 bytes), their slots to the slot tables
 // (output.cpp) with the restart format that first writes them, and resets them where the contact
 // ends (gather_touching, the JKR tear-off, the wall pass).
