@@ -1,11 +1,13 @@
 # ptdoe::doe — plans, orthogonal arrays, column assignment, dispatcher, result store, commands.
 add_library(ptdoe_doe
   src/analysis_input.cpp
+  src/calibrate.cpp
   src/column_assignment.cpp
   src/commands.cpp
   src/dispatcher.cpp
   src/orthogonal_array.cpp
   src/plan.cpp
+  src/response_surface.cpp
   src/result_store.cpp
   src/version.cpp)
 add_library(ptdoe::doe ALIAS ptdoe_doe)
@@ -26,5 +28,6 @@ ptdoe_add_test(doe_tests
     tests/orthogonal_array_test.cpp
     tests/column_assignment_test.cpp
     tests/plan_test.cpp
+    tests/response_surface_test.cpp
     tests/result_store_test.cpp
   LIBS ptdoe::doe ptdoe::janssen)

@@ -12,6 +12,7 @@
 #include <set>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "temp_dir.hpp"
@@ -571,6 +572,108 @@ TEST_F(Analysis, CalibrationSeedsRunSideBySideGiveTheSameAnswer) {
     EXPECT_GT(one["runs"][k]["spread"].get<double>(), 0.0) << "the seeds must differ for the test to mean anything";
   }
   EXPECT_EQ(one["value"].get<double>(), three["value"].get<double>());
+}
+
+// Unckel's stress ratio and Janssen's bottom fraction, written out here from seed 000's closed
+// forms (eq. 2.3 and the exponential law), independently of the engine's code.
+double unckel_beta(double mu, double mu_i) {
+  const double a = 1.0 + mu_i, root = std::sqrt(mu_i * mu_i - a * a * mu * mu);
+  return (a - root) / (a + root);
+}
+double janssen_bottom_fraction(double mu, double mu_i, double height_over_diameter) {
+  return std::exp(-4.0 * mu * unckel_beta(mu, mu_i) * height_over_diameter);
+}
+
+// Two parameters against two targets: the targets are the closed form's at mu = 0.18, mu_i = 0.55
+// (H/D = 0.5), and the response-surface calibration must find that point. After four rounds the
+// last box is an eighth of the first, in which a quadratic leaves errors of order 1e-8 in mu and
+// 1e-6 in mu_i (measured: 9e-9 and 7e-7); the tolerances are ten times that.
+TEST_F(Analysis, CalibrateTwoParametersMeetsTwoTargets) {
+  const std::string scene = write("janssen2.yaml", "simulator: compaction.janssen\nscene:\n  height: 10 mm\n  diameter: 20 mm\n");
+  const std::string json_path = (dir_ / "two.json").string();
+  const Result r = doe(fmt::format("calibrate {} --parameter wall_friction --low 0.1 --high 0.25 --parameter internal_friction --low 0.4 "
+                                   "--high 0.8 --response bottom_fraction --target {:.17g} --response stress_ratio --target {:.17g} "
+                                   "--rounds 4 --json {}",
+                                   scene, janssen_bottom_fraction(0.18, 0.55, 0.5), unckel_beta(0.18, 0.55), json_path));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json result = nlohmann::json::parse(read(json_path));
+  EXPECT_NEAR(result["value"][0].get<double>(), 0.18, 1e-7);
+  EXPECT_NEAR(result["value"][1].get<double>(), 0.55, 1e-5);
+  EXPECT_TRUE(result["reached"].get<bool>());
+  EXPECT_EQ(result["rounds"].size(), 4u);
+  EXPECT_LE(result["runs"].size(), 4u * 9u + 1u);
+  EXPECT_EQ(r.output.find("NOT met"), std::string::npos) << r.output;
+
+  // A target the box cannot reach (beta = 0.30 needs mu_i beyond 0.8): the nearest point, on the
+  // bound, said plainly.
+  const Result far = doe(fmt::format("calibrate {} --parameter wall_friction --low 0.1 --high 0.25 --parameter internal_friction --low 0.4 "
+                                     "--high 0.8 --response bottom_fraction --target 0.85 --response stress_ratio --target 0.30 --json {}",
+                                     scene, json_path));
+  ASSERT_EQ(far.status, 0) << far.output;
+  EXPECT_NE(far.output.find("NOT met together"), std::string::npos) << far.output;
+  const nlohmann::json nearest = nlohmann::json::parse(read(json_path));
+  EXPECT_FALSE(nearest["reached"].get<bool>());
+  EXPECT_EQ(nearest["value"][1].get<double>(), 0.8);
+
+  // Mistakes on the command line: bounds that do not pair with the parameters, fewer responses
+  // than parameters.
+  Result bad = doe("calibrate " + scene + " --parameter wall_friction --parameter internal_friction --low 0.1 --high 0.2 "
+                   "--response bottom_fraction --target 0.8 --response stress_ratio --target 0.5");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("--low and --high once for each --parameter"), std::string::npos) << bad.output;
+  bad = doe("calibrate " + scene + " --parameter wall_friction --low 0.1 --high 0.2 --parameter internal_friction --low 0.4 --high 0.8 "
+            "--response bottom_fraction --target 0.8");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("at least as many responses"), std::string::npos) << bad.output;
+}
+
+// Responses from two scenes (the repose and the drum test of one powder, say): each parameter is
+// set in both; a response both give is named FILE:NAME. Here two dies, H/D 0.5 and 1.5: the short
+// one's bottom fraction and the tall one's, which the closed form gives at mu = 0.12, mu_i = 0.5.
+TEST_F(Analysis, CalibrateAcrossTwoScenesNamesTheScene) {
+  const std::string short_die = write("short.yaml", "simulator: compaction.janssen\nscene:\n  height: 10 mm\n  diameter: 20 mm\n");
+  const std::string tall_die = write("tall.yaml", "simulator: compaction.janssen\nscene:\n  height: 30 mm\n  diameter: 20 mm\n");
+  const std::string json_path = (dir_ / "scenes.json").string();
+  const std::string common = fmt::format("calibrate {} {} --parameter wall_friction --low 0.05 --high 0.2 --parameter internal_friction "
+                                         "--low 0.3 --high 0.7 ",
+                                         short_die, tall_die);
+  const Result r = doe(fmt::format("{} --response short.yaml:stress_ratio --target {:.17g} --response tall:bottom_fraction --target {:.17g} "
+                                   "--rounds 4 --json {}",
+                                   common, unckel_beta(0.12, 0.5), janssen_bottom_fraction(0.12, 0.5, 1.5), json_path));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json result = nlohmann::json::parse(read(json_path));
+  EXPECT_NEAR(result["value"][0].get<double>(), 0.12, 1e-6);
+  EXPECT_NEAR(result["value"][1].get<double>(), 0.5, 1e-5);
+  EXPECT_EQ(result["responses"][1]["scene"].get<std::string>(), tall_die);
+
+  Result bad = doe(common + "--response stress_ratio --target 0.5 --response tall:bottom_fraction --target 0.6");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("2 scenes give it; name one as FILE:stress_ratio"), std::string::npos) << bad.output;
+  bad = doe(common + "--response wide:stress_ratio --target 0.5 --response tall:bottom_fraction --target 0.6");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("no scene 'wide'"), std::string::npos) << bad.output;
+}
+
+// The surface calibration's runs side by side give the same points as one after another (the
+// Monte Carlo engine with few walks, two seeds a point); its uncertainty is finite.
+TEST_F(Analysis, CalibrateSurfaceRunsSideBySideGiveTheSameAnswer) {
+  const std::string scene = write("mc2.yaml",
+                                  "simulator: compaction.mc\nseed: 3\nscene:\n  height: 5 mm\n  walks: 1000\n  particle_pool: 20000\n");
+  auto calibrate = [&](int jobs) {
+    const std::string json_path = (dir_ / fmt::format("surface{}.json", jobs)).string();
+    const Result r = doe(fmt::format("calibrate {} --parameter wall_friction --low 0.05 --high 0.4 --parameter voidage --low 0.4 --high 0.6 "
+                                     "--response bottom_fraction --target 0.7 --response lateral_spread_diameters --target 3 --seeds 2 "
+                                     "--rounds 1 --jobs {} --json {}",
+                                     scene, jobs, json_path));
+    EXPECT_EQ(r.status, 0) << r.output;
+    return nlohmann::json::parse(read(json_path));
+  };
+  const nlohmann::json one = calibrate(1), three = calibrate(3);
+  EXPECT_EQ(one["runs"], three["runs"]);
+  EXPECT_EQ(one["value"], three["value"]);
+  EXPECT_EQ(one["runs"].size(), 10u);  // nine design points and the check
+  EXPECT_GT(one["runs"][0]["spreads"][0].get<double>(), 0.0) << "the seeds must differ for the test to mean anything";
+  EXPECT_TRUE(one["uncertainty"][0].is_number() && one["uncertainty"][1].is_number()) << one["uncertainty"];
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 
 #include <fmt/format.h>
 
+#include "command_support.hpp"
 #include "ptdoe/doe/analysis_input.hpp"
 #include "ptdoe/doe/plan.hpp"
 #include "ptdoe/dem_spreading/surface_metrics.hpp"
@@ -73,11 +74,6 @@ std::string printable(const std::string& text) {
   return out;
 }
 
-// The file appears whole or not at all; text that is not UTF-8 (which validation keeps out of
-// plans and tables) would be shown with replacement characters rather than lose the file.
-void write_json(const std::string& path, const nlohmann::json& json) {
-  stats::write_file_atomically(path, json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
-}
 
 // "1-3, 7, 9-12" for a sorted list of trial numbers.
 std::string ranges(const std::vector<int>& numbers) {
@@ -90,6 +86,15 @@ std::string ranges(const std::vector<int>& numbers) {
     i = j + 1;
   }
   return out;
+}
+
+
+}  // namespace
+
+// The file appears whole or not at all; text that is not UTF-8 (which validation keeps out of
+// plans and tables) would be shown with replacement characters rather than lose the file.
+void write_json(const std::string& path, const nlohmann::json& json) {
+  stats::write_file_atomically(path, json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
 }
 
 // Prints rows as a table with columns padded to their widest cell.
@@ -111,9 +116,6 @@ void print_table(std::ostream& out, const std::vector<std::vector<std::string>>&
     out << line << '\n';
   }
 }
-
-
-}  // namespace
 
 int command_plan(const std::string& plan_path, bool csv, std::ostream& out, const std::string& fidelity) {
   const Plan plan = load_plan(plan_path, fidelity);
@@ -548,6 +550,9 @@ LoadedScene parse_scene_checked(const std::string& text, const std::string& scen
   return {kind, engine, scene, parameters, seed};
 }
 
+
+}  // namespace
+
 LoadedScene load_scene(const std::string& scene_path, const std::string& fidelity) {
   std::ifstream in(scene_path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read " + scene_path);
@@ -555,8 +560,6 @@ LoadedScene load_scene(const std::string& scene_path, const std::string& fidelit
   text << in.rdbuf();
   return parse_scene(text.str(), scene_path, fidelity);
 }
-
-}  // namespace
 
 int command_sim(const std::string& scene_path, const std::string& json_path, const std::atomic<bool>& stop, std::ostream& out,
                 const std::string& fidelity) {
@@ -583,161 +586,6 @@ int command_sim(const std::string& scene_path, const std::string& json_path, con
   return 0;
 }
 
-namespace {
-
-// A value typed on the command line ("0.05 J/m2", "25.8 deg", "0.2") read as the field reads a
-// YAML value: SI, with the unit checked against the field's dimension.
-double value_of(const sim::Field& field, const std::string& text, const std::string& option) {
-  const sim::NumberOrError number = sim::read_number(field, YAML::Node(text));
-  if (!number.value) throw UsageError(fmt::format("{} '{}': {}", option, text, number.error));
-  return *number.value;
-}
-
-}  // namespace
-
-int command_calibrate(const CalibrateOptions& options, const std::atomic<bool>& stop, std::ostream& out) {
-  LoadedScene loaded = load_scene(options.scene_path, options.fidelity);
-  const sim::EngineInfo& engine = *loaded.engine;
-  const sim::Field* parameter = sim::find_parameter(engine.scene, options.parameter);
-  if (parameter == nullptr || !sim::is_numeric(*parameter)) {
-    throw UsageError(fmt::format("--parameter '{}' is not a numeric parameter of {}{}", options.parameter, loaded.kind,
-                                         sim::did_you_mean(options.parameter, sim::numeric_parameter_keys(engine.scene))));
-  }
-  const auto response = std::find_if(engine.responses.begin(), engine.responses.end(),
-                                     [&](const sim::ResponseSpec& r) { return r.name == options.response; });
-  if (response == engine.responses.end()) {
-    std::vector<std::string> names;
-    for (const auto& r : engine.responses) names.push_back(r.name);
-    throw UsageError(fmt::format("--response '{}' is not a response of {}{}; its responses: {}", options.response,
-                                         loaded.kind, sim::did_you_mean(options.response, names), fmt::join(names, ", ")));
-  }
-  const sim::Field response_field =
-      response->dimension == sim::Dimension::Dimensionless
-          ? sim::real_field(response->name, response->doc)
-          : sim::quantity_field(response->name, response->dimension, sim::si_symbol(response->dimension), response->doc);
-  const double target = value_of(response_field, options.target, "--target");
-  double low = value_of(*parameter, options.low, "--low");
-  double high = value_of(*parameter, options.high, "--high");
-  if (!(high > low)) throw UsageError("--high must lie above --low");
-  for (double v : {low, high}) {
-    const std::string problem = sim::range_violation(*parameter, v);
-    if (!problem.empty()) throw UsageError(fmt::format("--low/--high: {} = {}: {}", options.parameter, sim::show_value(*parameter, v), problem));
-  }
-  const double tolerance = options.tolerance.empty() ? 1e-3 * (high - low) : value_of(*parameter, options.tolerance, "--tolerance");
-  const int seeds = std::max(1, options.seeds);
-  const int jobs = options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-
-  struct Evaluation {
-    double value, mean, spread;
-  };
-  std::vector<Evaluation> evaluations;
-  // The response averaged over `seeds` runs (seeds scene_seed, scene_seed + 1, ...), minus the target.
-  auto evaluate = [&](double x) {
-    sim::ParameterSet p = loaded.parameters;
-    p.set_number(options.parameter, x);
-    if (engine.check) engine.check(p);
-    // The seeds run side by side (each its own engine); their responses are summed in seed order,
-    // so the mean does not depend on how many ran at once.
-    std::vector<double> responses(static_cast<std::size_t>(seeds), 0.0);
-    std::vector<std::exception_ptr> failures(static_cast<std::size_t>(seeds));
-    std::atomic<int> next_seed{0};
-    auto run_seeds = [&] {
-      for (int k = next_seed++; k < seeds; k = next_seed++) {
-        try {
-          sim::TrialContext context{static_cast<int>(evaluations.size()) + 1, loaded.seed + static_cast<std::uint64_t>(k), &stop};
-          const sim::TrialOutcome outcome = engine.make()->run(p, context);
-          const auto it = outcome.responses.find(options.response);
-          if (it == outcome.responses.end() || !std::isfinite(it->second)) {
-            throw std::runtime_error(fmt::format("{} = {} gave no finite {} (seed {})", options.parameter, sim::show_value(*parameter, x),
-                                                 options.response, context.seed));
-          }
-          responses[static_cast<std::size_t>(k)] = it->second;
-        } catch (...) {
-          failures[static_cast<std::size_t>(k)] = std::current_exception();
-        }
-      }
-    };
-    {
-      std::vector<std::jthread> helpers;
-      for (int t = 1; t < std::min(jobs, seeds); ++t) helpers.emplace_back(run_seeds);
-      run_seeds();
-    }
-    for (const auto& failure : failures) {
-      if (failure) std::rethrow_exception(failure);
-    }
-    double sum = 0.0, sum_sq = 0.0;
-    for (const double r : responses) {
-      sum += r;
-      sum_sq += r * r;
-    }
-    const double mean = sum / seeds;
-    const double spread = seeds > 1 ? std::sqrt(std::max(0.0, (sum_sq - seeds * mean * mean) / (seeds - 1))) : 0.0;
-    evaluations.push_back({x, mean, spread});
-    out << fmt::format("  run {:>2}: {} = {:<14} {} = {:.6g}{}\n", evaluations.size(), options.parameter,
-                       sim::show_value(*parameter, x), options.response, mean,
-                       seeds > 1 ? fmt::format(" (sd {:.3g} over {} seeds)", spread, seeds) : std::string());
-    out.flush();  // each point as soon as it is known (a DEM point takes minutes)
-    return mean - target;
-  };
-  const std::string unit = response->dimension == sim::Dimension::Dimensionless ? "" : " " + sim::si_symbol(response->dimension);
-  out << fmt::format("calibrating {} of {} so that {} = {:.6g}{}\n", options.parameter, loaded.kind, options.response, target, unit);
-  double f_low = evaluate(low);
-  double f_high = evaluate(high);
-  if (f_low * f_high > 0.0) {
-    throw std::runtime_error(fmt::format(
-        "the target is not bracketed: {} is {:.6g} at {} and {:.6g} at {}; widen --low/--high",
-        options.response, f_low + target, sim::show_value(*parameter, low), f_high + target, sim::show_value(*parameter, high)));
-  }
-  // Regula falsi with the Illinois modification (the retained end's value is halved when the same
-  // end survives twice), which keeps bisection's guarantee and converges fast on smooth responses.
-  int side = 0;
-  while (high - low > tolerance && static_cast<int>(evaluations.size()) < options.max_runs && f_low != 0.0 && f_high != 0.0) {
-    if (stop.load()) throw sim::Cancelled();
-    double x = (low * f_high - high * f_low) / (f_high - f_low);
-    if (!(x > low && x < high)) x = 0.5 * (low + high);
-    const double f = evaluate(x);
-    if (f * f_high > 0.0) {
-      high = x;
-      f_high = f;
-      if (side == -1) f_low *= 0.5;
-      side = -1;
-    } else {
-      low = x;
-      f_low = f;
-      if (side == 1) f_high *= 0.5;
-      side = 1;
-    }
-    if (f == 0.0) low = high = x;
-  }
-  const double estimate = f_low == f_high ? 0.5 * (low + high) : (low * f_high - high * f_low) / (f_high - f_low);
-  const double result = std::clamp(estimate, low, high);
-  // How far the response's own scatter leaves the answer uncertain: the standard error of the
-  // mean at the nearest points on either side, over the local slope between them.
-  double uncertainty = std::numeric_limits<double>::quiet_NaN();
-  const Evaluation* below = nullptr;
-  const Evaluation* above = nullptr;
-  for (const auto& e : evaluations) {
-    if (e.value <= result && (below == nullptr || e.value > below->value)) below = &e;
-    if (e.value >= result && (above == nullptr || e.value < above->value)) above = &e;
-  }
-  if (seeds > 1 && below != nullptr && above != nullptr && above->value > below->value) {
-    const double slope = (above->mean - below->mean) / (above->value - below->value);
-    const double noise = 0.5 * (below->spread + above->spread) / std::sqrt(static_cast<double>(seeds));
-    if (slope != 0.0) uncertainty = noise / std::abs(slope);
-  }
-  out << fmt::format("{} = {}{}  (bracket {} .. {}, {} runs of {} seed(s))\n", options.parameter, sim::show_value(*parameter, result),
-                     std::isfinite(uncertainty) ? " +- " + sim::show_value(*parameter, uncertainty) + " from the response's scatter" : std::string(),
-                     sim::show_value(*parameter, low), sim::show_value(*parameter, high), evaluations.size(), seeds);
-  if (!options.json_path.empty()) {
-    nlohmann::json runs = nlohmann::json::array();
-    for (const auto& e : evaluations) runs.push_back({{"value", e.value}, {"response", e.mean}, {"spread", e.spread}});
-    nlohmann::json json = {{"simulator", loaded.kind}, {"parameter", options.parameter}, {"response", options.response},
-                           {"target", target}, {"value", result}, {"bracket", {low, high}}, {"runs", runs}};
-    if (std::isfinite(uncertainty)) json["uncertainty"] = uncertainty;
-    write_json(options.json_path, json);
-  }
-  return 0;
-}
 
 }  // namespace ptdoe::doe
 

@@ -171,18 +171,24 @@ int main(int argc, char** argv) {
   simulate->add_option("--fidelity", fidelity, fidelity_help);
 
   ptdoe::doe::CalibrateOptions calibration;
-  auto* calibrate = app.add_subcommand("calibrate", "find the scene parameter value at which a response reaches a target");
-  calibrate->add_option("SCENE", calibration.scene_path, "scene file (YAML: simulator, scene, seed)")->required();
-  calibrate->add_option("--parameter", calibration.parameter, "numeric scene key, e.g. contact.work_of_adhesion")->required();
-  calibrate->add_option("--response", calibration.response, "engine response to match")->required();
-  calibrate->add_option("--target", calibration.target, "target value, with a unit where it has one (\"25.8 deg\")")->required();
-  calibrate->add_option("--low", calibration.low, "lower end of the bracket (parameter value, unit allowed)")->required();
-  calibrate->add_option("--high", calibration.high, "upper end of the bracket")->required();
-  calibrate->add_option("--tolerance", calibration.tolerance, "stop when the bracket is this narrow (default 1e-3 of it)");
+  auto* calibrate = app.add_subcommand("calibrate", "set scene parameters so that responses reach targets (one, or several by a response surface)");
+  calibrate->add_option("SCENE", calibration.scene_paths, "scene file(s) (YAML: simulator, scene, seed); every parameter is set in each")->required();
+  // Each of these takes one value and may repeat; the i-th --low and --high go with the i-th
+  // --parameter, the i-th --target with the i-th --response.
+  auto repeatable = [](CLI::Option* option) { return option->allow_extra_args(false); };
+  repeatable(calibrate->add_option("--parameter", calibration.parameters, "numeric scene key, e.g. contact.work_of_adhesion (repeat for several)"))->required();
+  repeatable(calibrate->add_option("--response", calibration.responses, "engine response to match, FILE:NAME where several scenes give NAME (repeat)"))->required();
+  repeatable(calibrate->add_option("--target", calibration.targets, "target value, with a unit where it has one (\"25.8 deg\"), one per --response"))->required();
+  repeatable(calibrate->add_option("--low", calibration.lows, "lower end of the bracket or box (parameter value, unit allowed), one per --parameter"))->required();
+  repeatable(calibrate->add_option("--high", calibration.highs, "upper end of the bracket or box, one per --parameter"))->required();
+  repeatable(calibrate->add_option("--tolerance", calibration.tolerances, "stop when the bracket (box) is this narrow (default 1e-3 of it), one per --parameter"));
   calibrate->add_option("--seeds", calibration.seeds, "runs averaged at every point (seeds from the scene's)")->check(whole_number(1, 1000));
-  calibrate->add_option("--jobs", calibration.jobs, "seeds of a point run at once (default: one per core; results do not depend on it)")
+  calibrate->add_option("--jobs", calibration.jobs, "runs at once (default: one per core; results do not depend on it)")
       ->check(whole_number(1, 1000));
-  calibrate->add_option("--max-runs", calibration.max_runs, "most points evaluated")->check(whole_number(2, 10000));
+  calibrate->add_option("--max-runs", calibration.max_runs, "most points evaluated (default 20 for one parameter; the rounds bound several)")
+      ->check(whole_number(2, 10000));
+  calibrate->add_option("--rounds", calibration.rounds, "several parameters: response-surface designs, each in a box half as wide (default 3)")
+      ->check(whole_number(1, 20));
   calibrate->add_option("--json", calibration.json_path, "also write the result and every run as JSON");
   calibrate->add_option("--fidelity", calibration.fidelity, fidelity_help);
 

@@ -6,6 +6,7 @@
 #include <ostream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "ptdoe/dem_spreading/surface_metrics.hpp"
 #include "ptdoe/doe/dispatcher.hpp"
@@ -75,20 +76,26 @@ struct MetricsOptions {
 dem_spreading::LayerSelection layer_from_table(const stats::CsvTable& table, const dem_spreading::MetricSettings& settings);
 int command_metrics(const std::string& layer_csv, const MetricsOptions& options, const std::string& json_path, std::ostream& out);
 int command_confirm(const std::string& dir, const std::atomic<bool>& stop, std::ostream& out);
-// Finds the value of one scene parameter at which a response reaches a target (the work of
-// adhesion that reproduces a measured angle of repose, say): regula falsi (Illinois) on a bracket
-// whose ends give responses on either side of the target, each point averaged over `seeds` runs.
+// Sets scene parameters so that engine responses reach targets (the work of adhesion that
+// reproduces a measured angle of repose; two surface energies against a repose and an avalanche
+// angle). One parameter against one response: regula falsi (Illinois) on a bracket whose ends give
+// responses on either side of the target. Several parameters against as many responses or more:
+// a quadratic surface per response fitted to a face-centred central composite design in the box
+// --low .. --high, refined `rounds` times in a box half as wide about the point the surfaces
+// predict, and a run there to check it. Every point is the mean of `seeds` runs. A parameter is set
+// in every scene; a response comes from the scene that gives it ("FILE:NAME" where several do).
 // Values are typed with units ("0.05 J/m2", "25.8 deg"); plain numbers are SI.
 struct CalibrateOptions {
-  std::string scene_path;
-  std::string parameter;  // a numeric scene key, dotted ("contact.work_of_adhesion")
-  std::string response;
-  std::string target;
-  std::string low, high;
-  std::string tolerance;  // bracket width at which to stop; default 1e-3 of the initial bracket
+  std::vector<std::string> scene_paths;
+  std::vector<std::string> parameters;  // numeric scene keys, dotted ("contact.work_of_adhesion")
+  std::vector<std::string> lows, highs;  // one each per parameter, in its order
+  std::vector<std::string> responses;    // "NAME" or "FILE:NAME"
+  std::vector<std::string> targets;      // one per response
+  std::vector<std::string> tolerances;   // per parameter: the bracket (box) width at which to stop; default 1e-3 of --low .. --high
   int seeds = 1;
-  int jobs = 0;  // seeds of a point run at once (0: one per processor core); the answer does not depend on it
-  int max_runs = 20;
+  int jobs = 0;  // runs at once (0: one per processor core); the answer does not depend on it
+  int max_runs = 0;  // most points evaluated (0: 20 for one parameter, no limit but the rounds for several)
+  int rounds = 3;    // designs of the response surface, each in a box half as wide as the last
   std::string json_path;
   std::string fidelity;  // empty: the scene's own
 };

@@ -1,0 +1,519 @@
+// `doe calibrate`: scene parameters set so that engine responses reach targets. One parameter
+// against one response narrows a bracket (regula falsi); several against as many (or more) fit a
+// quadratic response surface to a face-centred central composite design in the box and refine it
+// where the surfaces predict the answer.
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <limits>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "command_support.hpp"
+#include "ptdoe/doe/commands.hpp"
+#include "ptdoe/doe/response_surface.hpp"
+#include "registry/registry.hpp"
+
+namespace ptdoe::doe {
+namespace {
+
+// A value typed on the command line ("0.05 J/m2", "25.8 deg", "0.2") read as the field reads a
+// YAML value: SI, with the unit checked against the field's dimension.
+double value_of(const sim::Field& field, const std::string& text, const std::string& option) {
+  const sim::NumberOrError number = sim::read_number(field, YAML::Node(text));
+  if (!number.value) throw UsageError(fmt::format("{} '{}': {}", option, text, number.error));
+  return *number.value;
+}
+
+// A parameter of the calibration: its key, set in every scene, and its bounds.
+struct Parameter {
+  std::string key;
+  const sim::Field* field = nullptr;  // the first scene's (every scene's has the same dimension)
+  double low = 0.0, high = 0.0, tolerance = 0.0;
+};
+
+// A response of the calibration: which scene gives it, and its target.
+struct Response {
+  std::string name;
+  std::size_t scene = 0;
+  const sim::ResponseSpec* spec = nullptr;
+  double target = 0.0;
+  std::string unit;  // " m", "" when dimensionless
+};
+
+// What the command line asks for, checked: scenes loaded, parameters found in every scene,
+// responses resolved to their scene ("NAME", or "FILE:NAME" where several scenes give NAME).
+struct Problem {
+  std::vector<LoadedScene> scenes;
+  std::vector<std::string> scene_names;  // as given on the command line
+  std::vector<Parameter> parameters;
+  std::vector<Response> responses;
+};
+
+bool names_scene(const std::string& given, const std::string& path) {
+  const std::filesystem::path p(path);
+  return given == path || given == p.filename().string() || given == p.stem().string();
+}
+
+Response resolve_response(const Problem& problem, const std::string& text) {
+  const auto colon = text.rfind(':');
+  const std::string scene_part = colon == std::string::npos ? "" : text.substr(0, colon);
+  const std::string name = colon == std::string::npos ? text : text.substr(colon + 1);
+  std::vector<std::size_t> having;
+  std::vector<std::string> all_names;
+  for (std::size_t s = 0; s < problem.scenes.size(); ++s) {
+    if (!scene_part.empty() && !names_scene(scene_part, problem.scene_names[s])) continue;
+    for (const auto& r : problem.scenes[s].engine->responses) {
+      all_names.push_back(r.name);
+      if (r.name == name) having.push_back(s);
+    }
+  }
+  if (!scene_part.empty() && all_names.empty()) {
+    throw UsageError(fmt::format("--response '{}': no scene '{}' on the command line (scenes: {})", text, scene_part,
+                                 fmt::join(problem.scene_names, ", ")));
+  }
+  if (having.empty()) {
+    throw UsageError(fmt::format("--response '{}' is not a response of {}{}; responses: {}", text,
+                                 scene_part.empty() ? "any scene given" : scene_part, sim::did_you_mean(name, all_names),
+                                 fmt::join(all_names, ", ")));
+  }
+  if (having.size() > 1) {
+    throw UsageError(fmt::format("--response '{}': {} scenes give it; name one as FILE:{} ({})", text, having.size(), name,
+                                 fmt::join(problem.scene_names, ", ")));
+  }
+  Response r;
+  r.name = name;
+  r.scene = having.front();
+  const auto& responses = problem.scenes[r.scene].engine->responses;
+  r.spec = &*std::find_if(responses.begin(), responses.end(), [&](const sim::ResponseSpec& spec) { return spec.name == name; });
+  r.unit = r.spec->dimension == sim::Dimension::Dimensionless ? std::string() : fmt::format(" {}", sim::si_symbol(r.spec->dimension));
+  return r;
+}
+
+Problem read_problem(const CalibrateOptions& options) {
+  if (options.scene_paths.empty()) throw UsageError("calibrate needs a scene file");
+  const std::size_t k = options.parameters.size();
+  if (k == 0 || options.lows.size() != k || options.highs.size() != k) {
+    throw UsageError(fmt::format("give --low and --high once for each --parameter, in its order ({} parameter(s), {} --low, {} --high)",
+                                 k, options.lows.size(), options.highs.size()));
+  }
+  if (options.responses.empty() || options.targets.size() != options.responses.size()) {
+    throw UsageError(fmt::format("give --target once for each --response, in its order ({} response(s), {} --target)",
+                                 options.responses.size(), options.targets.size()));
+  }
+  if (!options.tolerances.empty() && options.tolerances.size() != k) {
+    throw UsageError("give --tolerance once for each --parameter, or not at all");
+  }
+  if (options.responses.size() < k) {
+    throw UsageError(fmt::format("{} parameters need at least as many responses to determine them ({} given)", k, options.responses.size()));
+  }
+  if (k == 1 && options.responses.size() > 1) throw UsageError("one --parameter is calibrated against one --response");
+  Problem problem;
+  for (const auto& path : options.scene_paths) {
+    problem.scenes.push_back(load_scene(path, options.fidelity));
+    problem.scene_names.push_back(path);
+  }
+  for (std::size_t i = 0; i < k; ++i) {
+    Parameter p;
+    p.key = options.parameters[i];
+    for (std::size_t s = 0; s < problem.scenes.size(); ++s) {
+      const sim::EngineInfo& engine = *problem.scenes[s].engine;
+      const sim::Field* field = sim::find_parameter(engine.scene, p.key);
+      if (field == nullptr || !sim::is_numeric(*field)) {
+        throw UsageError(fmt::format("--parameter '{}' is not a numeric parameter of {}{}{}", p.key, problem.scenes[s].kind,
+                                     problem.scenes.size() > 1 ? " (" + problem.scene_names[s] + ")" : std::string(),
+                                     sim::did_you_mean(p.key, sim::numeric_parameter_keys(engine.scene))));
+      }
+      if (p.field == nullptr) p.field = field;
+    }
+    p.low = value_of(*p.field, options.lows[i], "--low");
+    p.high = value_of(*p.field, options.highs[i], "--high");
+    if (!(p.high > p.low)) throw UsageError(fmt::format("--high must lie above --low ({})", p.key));
+    for (const double v : {p.low, p.high}) {
+      const std::string problem_text = sim::range_violation(*p.field, v);
+      if (!problem_text.empty()) throw UsageError(fmt::format("--low/--high: {} = {}: {}", p.key, sim::show_value(*p.field, v), problem_text));
+    }
+    p.tolerance = options.tolerances.empty() ? 1e-3 * (p.high - p.low) : value_of(*p.field, options.tolerances[i], "--tolerance");
+    if (!(p.tolerance > 0.0)) throw UsageError("--tolerance must be positive");
+    problem.parameters.push_back(p);
+  }
+  for (std::size_t r = 0; r < options.responses.size(); ++r) {
+    Response response = resolve_response(problem, options.responses[r]);
+    const sim::Field field = response.spec->dimension == sim::Dimension::Dimensionless
+                                 ? sim::real_field(response.name, response.spec->doc)
+                                 : sim::quantity_field(response.name, response.spec->dimension, sim::si_symbol(response.spec->dimension),
+                                                       response.spec->doc);
+    response.target = value_of(field, options.targets[r], "--target");
+    problem.responses.push_back(response);
+  }
+  return problem;
+}
+
+// One evaluated point: each response's mean over the seeds and their standard deviation.
+struct Point {
+  std::vector<double> x;
+  std::vector<double> mean, spread;
+};
+
+// Runs points: every scene that gives a requested response, at `seeds` seeds each (the scene's
+// seed, + 1, ...: the same at every point, common random numbers), `jobs` runs at a time. The
+// responses are summed in seed order, so the means do not depend on `jobs`; each point is printed
+// as soon as it and those before it are known.
+class Evaluator {
+ public:
+  Evaluator(const Problem& problem, const CalibrateOptions& options, const std::atomic<bool>& stop, std::ostream& out)
+      : problem_(problem), stop_(stop), out_(out), seeds_(std::max(1, options.seeds)),
+        jobs_(options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))) {
+    for (const auto& r : problem.responses) {
+      if (std::find(scenes_.begin(), scenes_.end(), r.scene) == scenes_.end()) scenes_.push_back(r.scene);
+    }
+    std::sort(scenes_.begin(), scenes_.end());
+  }
+
+  int seeds() const { return seeds_; }
+  const std::vector<Point>& points() const { return points_; }
+
+  // Evaluates xs (in order) and returns their indices in points().
+  std::vector<std::size_t> run(const std::vector<std::vector<double>>& xs) {
+    const std::size_t first = points_.size();
+    const std::size_t per_point = scenes_.size() * static_cast<std::size_t>(seeds_);
+    const std::size_t tasks = xs.size() * per_point;
+    // values[point][response][seed]
+    std::vector<std::vector<std::vector<double>>> values(
+        xs.size(), std::vector<std::vector<double>>(problem_.responses.size(), std::vector<double>(static_cast<std::size_t>(seeds_))));
+    std::vector<std::exception_ptr> failures(tasks);
+    std::vector<int> remaining(xs.size(), static_cast<int>(per_point));
+    std::vector<Point> done(xs.size());
+    std::size_t printed = 0;
+    std::mutex mutex;
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+      for (std::size_t t = next++; t < tasks; t = next++) {
+        const std::size_t point = t / per_point, scene = scenes_[(t % per_point) / static_cast<std::size_t>(seeds_)];
+        const int seed = static_cast<int>(t % static_cast<std::size_t>(seeds_));
+        try {
+          if (stop_.load()) throw sim::Cancelled();
+          run_one(xs[point], scene, seed, static_cast<int>(first + point) + 1, values[point]);
+        } catch (...) {
+          failures[t] = std::current_exception();
+        }
+        std::lock_guard lock(mutex);
+        if (--remaining[point] == 0) {
+          done[point] = summarise(xs[point], values[point]);
+          while (printed < xs.size() && remaining[printed] == 0) print(first + printed, done[printed]), ++printed;
+        }
+      }
+    };
+    {
+      std::vector<std::jthread> helpers;
+      for (std::size_t h = 1; h < std::min(tasks, static_cast<std::size_t>(jobs_)); ++h) helpers.emplace_back(work);
+      work();
+    }
+    for (const auto& failure : failures) {
+      if (failure) std::rethrow_exception(failure);
+    }
+    std::vector<std::size_t> indices;
+    for (auto& p : done) {
+      indices.push_back(points_.size());
+      points_.push_back(std::move(p));
+    }
+    return indices;
+  }
+
+ private:
+  void run_one(const std::vector<double>& x, std::size_t scene, int seed, int run_number, std::vector<std::vector<double>>& values) const {
+    const LoadedScene& loaded = problem_.scenes[scene];
+    sim::ParameterSet p = loaded.parameters;
+    for (std::size_t i = 0; i < x.size(); ++i) p.set_number(problem_.parameters[i].key, x[i]);
+    if (loaded.engine->check) loaded.engine->check(p);
+    sim::TrialContext context{run_number, loaded.seed + static_cast<std::uint64_t>(seed), &stop_};
+    const sim::TrialOutcome outcome = loaded.engine->make()->run(p, context);
+    for (std::size_t r = 0; r < problem_.responses.size(); ++r) {
+      if (problem_.responses[r].scene != scene) continue;
+      const auto it = outcome.responses.find(problem_.responses[r].name);
+      if (it == outcome.responses.end() || !std::isfinite(it->second)) {
+        throw std::runtime_error(fmt::format("{} gave no finite {} (seed {}) at {}", problem_.scene_names[scene], problem_.responses[r].name,
+                                             context.seed, describe(x)));
+      }
+      values[r][static_cast<std::size_t>(seed)] = it->second;
+    }
+  }
+
+  Point summarise(const std::vector<double>& x, const std::vector<std::vector<double>>& values) const {
+    Point p{x, {}, {}};
+    for (const auto& per_seed : values) {
+      double sum = 0.0, sum_sq = 0.0;
+      for (const double v : per_seed) {
+        sum += v;
+        sum_sq += v * v;
+      }
+      const double mean = sum / seeds_;
+      p.mean.push_back(mean);
+      p.spread.push_back(seeds_ > 1 ? std::sqrt(std::max(0.0, (sum_sq - seeds_ * mean * mean) / (seeds_ - 1))) : 0.0);
+    }
+    return p;
+  }
+
+  void print(std::size_t index, const Point& p) const {
+    std::string line = fmt::format("  run {:>2}: {}", index + 1, describe(p.x));
+    for (std::size_t r = 0; r < problem_.responses.size(); ++r) {
+      line += fmt::format("  {} = {:.6g}", problem_.responses[r].name, p.mean[r]);
+      if (seeds_ > 1) line += fmt::format(" (sd {:.3g})", p.spread[r]);
+    }
+    if (seeds_ > 1) line += fmt::format("  [{} seeds]", seeds_);
+    out_ << line << '\n';
+    out_.flush();  // each point as soon as it is known (a DEM point takes minutes)
+  }
+
+ public:
+  std::string describe(const std::vector<double>& x) const {
+    std::string text;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      text += fmt::format("{}{} = {}", i ? ", " : "", problem_.parameters[i].key, sim::show_value(*problem_.parameters[i].field, x[i]));
+    }
+    return text;
+  }
+
+ private:
+  const Problem& problem_;
+  const std::atomic<bool>& stop_;
+  std::ostream& out_;
+  int seeds_, jobs_;
+  std::vector<std::size_t> scenes_;
+  std::vector<Point> points_;
+};
+
+std::string simulators_of(const Problem& problem) {
+  std::vector<std::string> kinds;
+  for (const auto& s : problem.scenes) {
+    if (std::find(kinds.begin(), kinds.end(), s.kind) == kinds.end()) kinds.push_back(s.kind);
+  }
+  return fmt::format("{}", fmt::join(kinds, ", "));
+}
+
+// One parameter, one response: regula falsi with the Illinois modification (the retained end's
+// value is halved when the same end survives twice), which keeps bisection's guarantee and
+// converges fast on smooth responses.
+int calibrate_bracket(const Problem& problem, const CalibrateOptions& options, Evaluator& evaluator, std::ostream& out) {
+  const Parameter& parameter = problem.parameters.front();
+  const Response& response = problem.responses.front();
+  const double target = response.target;
+  const int max_runs = options.max_runs > 0 ? options.max_runs : 20;
+  auto evaluate = [&](double x) { return evaluator.points()[evaluator.run({{x}}).front()].mean.front() - target; };
+  out << fmt::format("calibrating {} of {} so that {} = {:.6g}{}\n", parameter.key, simulators_of(problem), response.name, target, response.unit);
+  double low = parameter.low, high = parameter.high;
+  double f_low = evaluate(low);
+  double f_high = evaluate(high);
+  if (f_low * f_high > 0.0) {
+    throw std::runtime_error(fmt::format("the target is not bracketed: {} is {:.6g} at {} and {:.6g} at {}; widen --low/--high", response.name,
+                                         f_low + target, sim::show_value(*parameter.field, low), f_high + target,
+                                         sim::show_value(*parameter.field, high)));
+  }
+  int side = 0;
+  while (high - low > parameter.tolerance && static_cast<int>(evaluator.points().size()) < max_runs && f_low != 0.0 && f_high != 0.0) {
+    double x = (low * f_high - high * f_low) / (f_high - f_low);
+    if (!(x > low && x < high)) x = 0.5 * (low + high);
+    const double f = evaluate(x);
+    if (f * f_high > 0.0) {
+      high = x;
+      f_high = f;
+      if (side == -1) f_low *= 0.5;
+      side = -1;
+    } else {
+      low = x;
+      f_low = f;
+      if (side == 1) f_high *= 0.5;
+      side = 1;
+    }
+    if (f == 0.0) low = high = x;
+  }
+  const double estimate = f_low == f_high ? 0.5 * (low + high) : (low * f_high - high * f_low) / (f_high - f_low);
+  const double result = std::clamp(estimate, low, high);
+  // How far the response's own scatter leaves the answer uncertain: the standard error of the
+  // mean at the nearest points on either side, over the local slope between them.
+  double uncertainty = std::numeric_limits<double>::quiet_NaN();
+  const Point* below = nullptr;
+  const Point* above = nullptr;
+  for (const auto& e : evaluator.points()) {
+    if (e.x[0] <= result && (below == nullptr || e.x[0] > below->x[0])) below = &e;
+    if (e.x[0] >= result && (above == nullptr || e.x[0] < above->x[0])) above = &e;
+  }
+  const int seeds = evaluator.seeds();
+  if (seeds > 1 && below != nullptr && above != nullptr && above->x[0] > below->x[0]) {
+    const double slope = (above->mean[0] - below->mean[0]) / (above->x[0] - below->x[0]);
+    const double noise = 0.5 * (below->spread[0] + above->spread[0]) / std::sqrt(static_cast<double>(seeds));
+    if (slope != 0.0) uncertainty = noise / std::abs(slope);
+  }
+  const sim::Field& field = *parameter.field;
+  out << fmt::format("{} = {}{}  (bracket {} .. {}, {} runs of {} seed(s))\n", parameter.key, sim::show_value(field, result),
+                     std::isfinite(uncertainty) ? " +- " + sim::show_value(field, uncertainty) + " from the response's scatter" : std::string(),
+                     sim::show_value(field, low), sim::show_value(field, high), evaluator.points().size(), seeds);
+  if (!options.json_path.empty()) {
+    nlohmann::json runs = nlohmann::json::array();
+    for (const auto& e : evaluator.points()) runs.push_back({{"value", e.x[0]}, {"response", e.mean[0]}, {"spread", e.spread[0]}});
+    nlohmann::json json = {{"simulator", simulators_of(problem)}, {"parameter", parameter.key}, {"response", response.name},
+                           {"target", target}, {"value", result}, {"bracket", {low, high}}, {"runs", runs}};
+    if (std::isfinite(uncertainty)) json["uncertainty"] = uncertainty;
+    write_json(options.json_path, json);
+  }
+  return 0;
+}
+
+// Several parameters: a face-centred central composite design in the box, a full quadratic per
+// response on the points inside the box, the point where the surfaces come nearest the targets;
+// then a box half as wide about that point (kept inside the bounds), `rounds` times; finally a run
+// at the answer checks it.
+int calibrate_surface(const Problem& problem, const CalibrateOptions& options, Evaluator& evaluator, std::ostream& out) {
+  const std::size_t k = problem.parameters.size(), m = problem.responses.size();
+  const int rounds = std::max(1, options.rounds);
+  constexpr double kShrink = 0.5;
+  std::vector<double> low, high, targets;
+  for (const auto& p : problem.parameters) low.push_back(p.low), high.push_back(p.high);
+  for (const auto& r : problem.responses) targets.push_back(r.target);
+  std::vector<std::string> goal;
+  for (const auto& r : problem.responses) goal.push_back(fmt::format("{} = {:.6g}{}", r.name, r.target, r.unit));
+  std::vector<std::string> keys;
+  for (const auto& p : problem.parameters) keys.push_back(p.key);
+  out << fmt::format("calibrating {} of {} so that {}\n", fmt::join(keys, ", "), simulators_of(problem), fmt::join(goal, ", "));
+
+  std::vector<double> box_low = low, box_high = high;
+  TargetSolution solution;
+  std::vector<double> scales(m, 1.0);
+  nlohmann::json rounds_json = nlohmann::json::array();
+  for (int round = 1; round <= rounds; ++round) {
+    std::vector<std::vector<double>> fresh;
+    for (const auto& coded : face_centred_design(static_cast<int>(k))) {
+      const std::vector<double> x = design_point(coded, box_low, box_high);
+      const bool known = std::any_of(evaluator.points().begin(), evaluator.points().end(), [&](const Point& p) { return p.x == x; });
+      if (!known) fresh.push_back(x);
+    }
+    if (options.max_runs > 0 && evaluator.points().size() + fresh.size() + 1 > static_cast<std::size_t>(options.max_runs)) {
+      if (round == 1) throw UsageError(fmt::format("--max-runs {} is less than one design and its check ({} runs)", options.max_runs, fresh.size() + 1));
+      out << fmt::format("  (--max-runs {} reached: no round {})\n", options.max_runs, round);
+      break;
+    }
+    out << fmt::format("round {}: {} .. {}\n", round, evaluator.describe(box_low), evaluator.describe(box_high));
+    evaluator.run(fresh);
+    std::vector<std::vector<double>> inside_x;
+    std::vector<std::vector<double>> inside_y(m);
+    for (const auto& p : evaluator.points()) {
+      bool inside = true;
+      for (std::size_t i = 0; i < k; ++i) {
+        const double slack = 1e-12 * (high[i] - low[i]);
+        inside = inside && p.x[i] >= box_low[i] - slack && p.x[i] <= box_high[i] + slack;
+      }
+      if (!inside) continue;
+      inside_x.push_back(p.x);
+      for (std::size_t r = 0; r < m; ++r) inside_y[r].push_back(p.mean[r]);
+    }
+    std::vector<QuadraticSurface> surfaces;
+    nlohmann::json r2 = nlohmann::json::array();
+    for (std::size_t r = 0; r < m; ++r) {
+      surfaces.emplace_back(inside_x, inside_y[r]);
+      r2.push_back(surfaces.back().r2());
+      // The scale of a response's misfit: the spread of its values over the first box.
+      if (round == 1) {
+        const auto [lo, hi] = std::minmax_element(inside_y[r].begin(), inside_y[r].end());
+        scales[r] = std::max({*hi - *lo, 1e-12 * std::abs(targets[r]), std::numeric_limits<double>::min()});
+      }
+    }
+    solution = solve_targets(surfaces, targets, scales, box_low, box_high);
+    std::string predicted;
+    for (std::size_t r = 0; r < m; ++r) predicted += fmt::format("{}{} {:.6g} (surface R2 {:.4f})", r ? ", " : "", problem.responses[r].name, solution.predicted[r], surfaces[r].r2());
+    out << fmt::format("  the surfaces predict {} at {}{}\n", predicted, evaluator.describe(solution.x), solution.on_bound ? " (at the box's edge)" : "");
+    rounds_json.push_back({{"low", box_low}, {"high", box_high}, {"points", inside_x.size()}, {"surface_r2", r2},
+                           {"predicted_at", solution.x}, {"predicted", solution.predicted}, {"misfit", solution.misfit}});
+    bool narrow = true;
+    for (std::size_t i = 0; i < k; ++i) narrow = narrow && box_high[i] - box_low[i] <= problem.parameters[i].tolerance;
+    if (narrow) break;
+    for (std::size_t i = 0; i < k; ++i) {
+      const double half = 0.5 * kShrink * (box_high[i] - box_low[i]);
+      const double centre = std::clamp(solution.x[i], low[i] + half, high[i] - half);
+      box_low[i] = centre - half;
+      box_high[i] = centre + half;
+    }
+  }
+  // The check: a run at the answer.
+  const auto known = std::find_if(evaluator.points().begin(), evaluator.points().end(), [&](const Point& p) { return p.x == solution.x; });
+  out << "check at the answer:";
+  if (known != evaluator.points().end()) out << fmt::format(" run {} above", known - evaluator.points().begin() + 1);
+  out << '\n';
+  const Point check = known != evaluator.points().end() ? *known : evaluator.points()[evaluator.run({solution.x}).front()];
+  const int seeds = evaluator.seeds();
+  // Reached: every response within three standard errors of its target (with one seed, within
+  // 1 % of the spread its values had over the first box).
+  bool reached = true;
+  std::vector<double> noise(m, 0.0);
+  for (std::size_t r = 0; r < m; ++r) {
+    double pooled = 0.0;
+    for (const auto& p : evaluator.points()) pooled += p.spread[r] * p.spread[r];
+    noise[r] = seeds > 1 ? std::sqrt(pooled / static_cast<double>(evaluator.points().size())) / std::sqrt(static_cast<double>(seeds)) : 0.0;
+    const double allowed = seeds > 1 ? 3.0 * noise[r] : 0.01 * scales[r];
+    reached = reached && std::abs(check.mean[r] - targets[r]) <= allowed;
+  }
+  // The answer's uncertainty from the responses' scatter: cov x = (J' S^-1 J)^-1, S the squared
+  // standard errors, J the surfaces' slopes at the answer.
+  std::vector<double> uncertainty(k, std::numeric_limits<double>::quiet_NaN());
+  if (seeds > 1) {
+    Eigen::MatrixXd weighted = solution.jacobian;
+    for (std::size_t r = 0; r < m; ++r) weighted.row(static_cast<Eigen::Index>(r)) /= std::max(noise[r], std::numeric_limits<double>::min());
+    const Eigen::MatrixXd information = weighted.transpose() * weighted;
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(information);
+    if (lu.isInvertible()) {
+      const Eigen::MatrixXd covariance = lu.inverse();
+      for (std::size_t i = 0; i < k; ++i) uncertainty[i] = std::sqrt(std::max(0.0, covariance(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i))));
+    }
+  }
+  std::vector<std::string> answer;
+  for (std::size_t i = 0; i < k; ++i) {
+    const sim::Field& field = *problem.parameters[i].field;
+    answer.push_back(sim::show_value(field, solution.x[i]) +
+                     (std::isfinite(uncertainty[i]) ? " +- " + sim::show_value(field, uncertainty[i]) : std::string()));
+  }
+  std::vector<std::string> rows;
+  for (std::size_t r = 0; r < m; ++r) {
+    rows.push_back(fmt::format("{} {:.6g} against {:.6g}{}", problem.responses[r].name, check.mean[r], targets[r], problem.responses[r].unit));
+  }
+  for (std::size_t i = 0; i < k; ++i) out << fmt::format("{} = {}\n", problem.parameters[i].key, answer[i]);
+  out << fmt::format("  {}; {} runs of {} seed(s){}\n", fmt::join(rows, ", "), evaluator.points().size(), seeds,
+                     seeds > 1 ? " (+- from the responses' scatter)" : "");
+  if (!reached) {
+    out << fmt::format("the targets are NOT met together within --low/--high: this is the nearest point{}; the runs above map the responses "
+                       "over the box\n",
+                       solution.on_bound ? " (at the box's edge: the answer may lie beyond it)" : "");
+  }
+  if (!options.json_path.empty()) {
+    nlohmann::json parameters = nlohmann::json::array(), responses = nlohmann::json::array(), runs = nlohmann::json::array();
+    for (const auto& p : problem.parameters) parameters.push_back({{"key", p.key}, {"low", p.low}, {"high", p.high}});
+    for (std::size_t r = 0; r < m; ++r) {
+      responses.push_back({{"name", problem.responses[r].name}, {"scene", problem.scene_names[problem.responses[r].scene]},
+                           {"target", targets[r]}, {"check", check.mean[r]}, {"standard_error", noise[r]}});
+    }
+    for (const auto& p : evaluator.points()) runs.push_back({{"values", p.x}, {"responses", p.mean}, {"spreads", p.spread}});
+    nlohmann::json json = {{"simulator", simulators_of(problem)}, {"parameters", parameters}, {"responses", responses},
+                           {"value", solution.x}, {"reached", reached}, {"seeds", seeds}, {"rounds", rounds_json}, {"runs", runs}};
+    nlohmann::json sd = nlohmann::json::array();
+    for (const double u : uncertainty) sd.push_back(std::isfinite(u) ? nlohmann::json(u) : nlohmann::json());
+    json["uncertainty"] = sd;
+    write_json(options.json_path, json);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int command_calibrate(const CalibrateOptions& options, const std::atomic<bool>& stop, std::ostream& out) {
+  const Problem problem = read_problem(options);
+  Evaluator evaluator(problem, options, stop, out);
+  return problem.parameters.size() == 1 ? calibrate_bracket(problem, options, evaluator, out)
+                                         : calibrate_surface(problem, options, evaluator, out);
+}
+
+}  // namespace ptdoe::doe
