@@ -465,6 +465,54 @@ TEST_F(Analysis, ReportPrintsTheNumbersOfTheAnalysis) {
   }
 }
 
+// The lattice engine's L9 (plans/lattice_l9.yaml) runs, analyses and reports like the others, and
+// through the plan its numbers keep their physics: K0 is the single grain cell's closed form,
+// (rho / (sqrt 2 + rho))^(1/3), whatever the load, the stiffness and the friction (to the digits
+// exported: 1e-9), and more friction delays the first sliding contact (the level means rise).
+TEST_F(Analysis, LatticePlanKeepsItsClosedFormsThroughThePlan) {
+  const fs::path out = dir_ / "lattice";
+  const Result run = doe("run " + std::string(PTDOE_SOURCE_DIR) + "/plans/lattice_l9.yaml -o " + out.string() + " -q");
+  ASSERT_EQ(run.status, 0) << run.output;
+  const Result exported = doe("export " + out.string());
+  ASSERT_EQ(exported.status, 0) << exported.output;
+  std::istringstream lines(exported.output);
+  std::string line;
+  std::getline(lines, line);
+  std::vector<std::string> header;
+  {
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) header.push_back(cell);
+  }
+  auto column = [&](const std::string& prefix) {
+    const auto it = std::find_if(header.begin(), header.end(), [&](const std::string& h) { return h.rfind(prefix, 0) == 0; });
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t rho_column = column("diagonal_area_ratio"), mu_column = column("friction"), k0_column = column("k0"),
+                    onset_column = column("first_critical_strain");
+  ASSERT_LT(onset_column, header.size()) << line;
+  std::map<double, std::vector<double>> onset_by_friction;
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    std::vector<double> v;
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) v.push_back(std::strtod(cell.c_str(), nullptr));
+    const double rho = v[rho_column];
+    EXPECT_NEAR(v[k0_column], std::cbrt(rho / (std::sqrt(2.0) + rho)), 1e-9) << line;
+    onset_by_friction[v[mu_column]].push_back(v[onset_column]);
+    ++rows;
+  }
+  EXPECT_EQ(rows, 9);
+  double previous = 0.0;
+  for (const auto& [mu, onsets] : onset_by_friction) {
+    double mean = 0.0;
+    for (const double o : onsets) mean += o / static_cast<double>(onsets.size());
+    EXPECT_GT(mean, previous) << "friction " << mu;
+    previous = mean;
+  }
+  const Result report = doe("report " + out.string() + " -o " + (dir_ / "lattice_report").string());
+  EXPECT_EQ(report.status, 0) << report.output;
+}
+
 TEST_F(Analysis, ConfirmRunsTheEngineAtTheOptimum) {
   const fs::path out = dir_ / "run";
   ASSERT_EQ(doe("run " + std::string(PTDOE_SOURCE_DIR) + "/plans/compaction_janssen_l9.yaml -o " + out.string() + " -q").status, 0);

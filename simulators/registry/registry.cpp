@@ -6,6 +6,7 @@
 namespace ptdoe::janssen { sim::EngineInfo engine_info(); }
 namespace ptdoe::compaction_mc { sim::EngineInfo engine_info(); }
 namespace ptdoe::dem_spreading { sim::EngineInfo engine_info(); }
+namespace ptdoe::lattice { sim::EngineInfo engine_info(); }
 namespace ptdoe::dem {
 sim::EngineInfo bed_engine_info();
 sim::EngineInfo repose_engine_info();

@@ -1,0 +1,207 @@
+// The engine `lattice.shear`: seed 001's lattice model of a regular array of spheres, loaded
+// vertically and then sheared (simple shear) or held between rigid walls (confined compression,
+// the K0 test of its section 4.2.4), with the responses a study of it needs.
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "ptdoe/lattice/lattice_model.hpp"
+#include "ptdoe/sim/simulator.hpp"
+
+namespace ptdoe::lattice {
+namespace {
+
+using sim::Dimension;
+
+LatticeSettings settings_of(const sim::ParameterSet& p) {
+  LatticeSettings s;
+  s.material.youngs_modulus = p.number("material.youngs_modulus");
+  s.material.poisson_ratio = p.number("material.poisson_ratio");
+  s.material.shear_modulus = s.material.youngs_modulus / (2.0 * (1.0 + s.material.poisson_ratio));
+  s.material.friction = p.number("friction");
+  s.diagonal_area_ratio = p.number("diagonal_area_ratio");
+  s.area_factor = p.number("area_factor");
+  s.reference_load = p.number("load_per_node");
+  s.max_redistribution_passes = static_cast<int>(p.integer("max_redistribution_passes"));
+  return s;
+}
+
+void check_parameters(const sim::ParameterSet& p) {
+  const double start = p.number("shear.initial_strain"), step = p.number("shear.strain_step"), end = p.number("shear.max_strain");
+  if (!(end >= start)) {
+    throw sim::InvalidParameters(fmt::format("shear.max_strain = {:.6g} lies below shear.initial_strain = {:.6g}", end, start));
+  }
+  if ((end - start) / step > 1e5) {
+    throw sim::InvalidParameters(fmt::format("shear from {:.6g} to {:.6g} in steps of {:.6g} is over 100 000 stages; take a larger shear.strain_step",
+                                             start, end, step));
+  }
+}
+
+// The contacts as an artifact: x, y of the node, normal and shear force, ratio, plane (1 vertical,
+// 0 horizontal, -1 a boundary).
+sim::Artifact contact_table(const LatticeModel& m, const std::string& name) {
+  sim::Artifact a{name, {m.contacts().size(), 6}, {}, "SI (m, N)"};
+  for (const auto& c : m.contacts()) {
+    const Vec2 at = m.truss().position(c.node);
+    a.values.insert(a.values.end(), {at.x, at.y, c.normal_force, c.shear_force, c.ratio(),
+                                     c.boundary != Boundary::none ? -1.0 : c.vertical_plane() ? 1.0 : 0.0});
+  }
+  return a;
+}
+
+double sliding_fraction(const LatticeModel& m, double friction) {
+  int sliding = 0, all = 0;
+  for (const auto& c : m.contacts()) {
+    if (c.boundary != Boundary::none) continue;
+    ++all;
+    sliding += c.ratio() >= 0.99 * friction;
+  }
+  return all > 0 ? static_cast<double>(sliding) / all : 0.0;
+}
+
+class LatticeSimulator final : public sim::Simulator {
+ public:
+  sim::TrialOutcome run(const sim::ParameterSet& p, const sim::TrialContext& context) override {
+    check_parameters(p);
+    const LatticeSettings settings = settings_of(p);
+    const auto started = std::chrono::steady_clock::now();
+    sim::TrialOutcome out;
+    LatticeModel m = build(p, settings);
+    out.diagnostics["nodes"] = static_cast<double>(m.truss().nodes());
+    out.diagnostics["bars"] = static_cast<double>(m.truss().bars().size());
+    out.diagnostics["free_dofs"] = static_cast<double>(m.truss().free_dofs());
+    Totals totals;
+    totals.add(m.load(p.number("load_per_node")));
+    out.responses["k0"] = m.wall_stress_ratio();
+    // Plane strain: K0 = nu / (1 - nu).
+    out.responses["poisson_ratio"] = out.responses["k0"] / (1.0 + out.responses["k0"]);
+    if (p.text("test") == "simple_shear") shear(p, settings, m, context, totals, out);
+    out.diagnostics["stages"] = totals.stages;
+    out.diagnostics["redistribution_passes"] = totals.passes;
+    out.diagnostics["redistribution_passes_max_stage"] = totals.max_passes;
+    out.diagnostics["redistribution_converged"] = totals.converged ? 1.0 : 0.0;
+    out.diagnostics["pivot_ratio_max"] = totals.pivot_ratio;
+    out.diagnostics["equilibrium_residual_max"] = totals.residual;
+    out.diagnostics["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (!totals.converged) out.notes["redistribution"] = "some stage reached max_redistribution_passes with a ratio still above the friction";
+    out.artifacts.push_back(contact_table(m, "contacts_final"));
+    return out;
+  }
+
+ private:
+  struct Totals {
+    double stages = 0, passes = 0, max_passes = 0, pivot_ratio = 0, residual = 0;
+    bool converged = true;
+    void add(const StageReport& r) {
+      ++stages;
+      passes += r.passes;
+      max_passes = std::max(max_passes, static_cast<double>(r.passes));
+      pivot_ratio = std::max(pivot_ratio, r.pivot_ratio);
+      residual = std::max(residual, r.equilibrium_residual);
+      converged = converged && r.converged;
+    }
+  };
+
+  static LatticeModel build(const sim::ParameterSet& p, const LatticeSettings& settings) {
+    try {
+      return LatticeModel::regular_array(static_cast<int>(p.integer("grains.columns")), static_cast<int>(p.integer("grains.rows")),
+                                         p.number("grains.radius"), settings);
+    } catch (const Mechanism& e) {
+      throw std::runtime_error(fmt::format("the lattice cannot carry load: {}", e.what()));
+    }
+  }
+
+  static void shear(const sim::ParameterSet& p, const LatticeSettings& settings, LatticeModel& m, const sim::TrialContext& context,
+                    Totals& totals, sim::TrialOutcome& out) {
+    const double mu = settings.material.friction, report_at = p.number("report_strain");
+    const double start = p.number("shear.initial_strain"), step = p.number("shear.strain_step"), end = p.number("shear.max_strain");
+    double gamma = 0.0, first_critical = std::numeric_limits<double>::quiet_NaN(), slip_plane = first_critical;
+    bool reported = false;
+    // The stage strains: the initial strain at once, then equal steps (counted, so that round-off
+    // does not add a stage).
+    const long steps = static_cast<long>(std::floor((end - start) / step + 1e-9));
+    for (long k = 0; k <= steps; ++k) {
+      context.throw_if_cancelled();
+      const double next = k == 0 ? start : start + k * step;
+      const StageReport r = m.shear(next - gamma);
+      gamma = next;
+      totals.add(r);
+      if (std::isnan(first_critical) && r.max_vertical_ratio >= mu * (1.0 - 1e-9)) first_critical = gamma;
+      if (!reported && gamma >= report_at * (1.0 - 1e-12)) {
+        out.responses["peak_stress_ratio"] = r.max_vertical_ratio;
+        out.artifacts.push_back(contact_table(m, "contacts_at_report_strain"));
+        reported = true;
+      }
+      const auto planes = m.slipped_vertical_planes();
+      if (!planes.empty() && std::isnan(slip_plane)) {
+        slip_plane = gamma;
+        out.diagnostics["slip_plane_strain"] = gamma;
+        out.diagnostics["slip_plane_column"] = planes.front();
+        break;
+      }
+    }
+    if (!std::isnan(first_critical)) out.responses["first_critical_strain"] = first_critical;
+    else out.notes["first_critical_strain"] = fmt::format("no contact reached the friction coefficient up to shear.max_strain = {:.6g}", end);
+    if (!reported) out.notes["peak_stress_ratio"] = fmt::format("report_strain = {:.6g} lies beyond the shear reached ({:.6g})", report_at, gamma);
+    if (std::isnan(slip_plane)) out.notes["slip_plane"] = fmt::format("no vertical plane wholly at the friction coefficient up to {:.6g}", gamma);
+    out.responses["sliding_fraction"] = sliding_fraction(m, mu);
+    out.diagnostics["final_strain"] = gamma;
+  }
+};
+
+}  // namespace
+
+sim::EngineInfo engine_info() {
+  sim::EngineInfo info;
+  info.kind = "lattice.shear";
+  info.summary =
+      "Seed 001's lattice (truss) model of a regular array of elastic spheres: Hertz-area main bars, diagonal bars for the Poisson "
+      "effect, shear beyond friction redistributed; simple shear or confined compression";
+  info.scene = sim::object_field("scene", {
+      sim::choice_field("test", {"simple_shear", "confined_compression"},
+                        "simple_shear: the vertical load, then the walls moved by gamma times their height; confined_compression: the "
+                        "vertical load between fixed walls (K0)")
+          .def(std::string("simple_shear")),
+      sim::object_field("grains", {
+          sim::integer_field("columns", "grains per row").at_least(1).at_most(100000).def(8.0),
+          sim::integer_field("rows", "rows of grains").at_least(1).at_most(100000).def(8.0),
+          sim::quantity_field("radius", Dimension::Length, "mm", "grain radius (seed 001: 1 inch quartz spheres)").above(0.0).def(0.0254),
+      }, "the regular square array"),
+      sim::object_field("material", {
+          sim::quantity_field("youngs_modulus", Dimension::Pressure, "MPa", "grains' Young's modulus E (quartz: 6895 MPa, seed 001)")
+              .above(0.0).def(6895e6),
+          sim::real_field("poisson_ratio", "grains' Poisson's ratio nu; G = E / (2 (1 + nu))").at_least(0.0).below(0.5).def(0.25),
+      }, "the grains' material"),
+      sim::real_field("friction", "friction coefficient mu: the largest shear stress ratio tau / sigma of a contact").above(0.0).at_most(10.0).def(0.5),
+      sim::real_field("diagonal_area_ratio", "diagonal bars' area over the larger main bar's at their ends (seed 001: 0.1)")
+          .above(0.0).at_most(10.0).def(0.1),
+      sim::real_field("area_factor",
+                      "scales every Hertz bar area; 1 is eq. 3.2 (0.1615 mm2 at 4.5 N), 0.819 the area seed 001 prints (0.1323 mm2)")
+          .above(0.0).at_most(100.0).def(1.0),
+      sim::quantity_field("load_per_node", Dimension::Force, "N", "vertical load on each top grain (seed 001: 4.5 N)").above(0.0).def(4.5),
+      sim::object_field("shear", {
+          sim::real_field("initial_strain", "shear strain of the first shear stage (seed 001: 0.05 %)").at_least(0.0).at_most(1.0).def(0.0005),
+          sim::real_field("strain_step", "strain of each later stage (seed 001: 0.005 %)").above(0.0).at_most(1.0).def(0.00005),
+          sim::real_field("max_strain", "last shear strain (the run stops earlier at a slip plane)").at_least(0.0).at_most(1.0).def(0.004),
+      }, "simple-shear stages"),
+      sim::real_field("report_strain", "shear strain at which peak_stress_ratio is taken (seed 001's Fig 4.5a: 0.1 %)")
+          .above(0.0).at_most(1.0).def(0.001),
+      sim::integer_field("max_redistribution_passes", "most redistributions (one node each) in one stage").at_least(1).at_most(1e9).def(100000.0),
+  }, "settings of lattice.shear");
+  info.responses = {
+      {"peak_stress_ratio", Dimension::Dimensionless, "largest shear stress ratio on vertical planes at report_strain"},
+      {"first_critical_strain", Dimension::Dimensionless, "shear strain at which the first contact reaches the friction coefficient"},
+      {"sliding_fraction", Dimension::Dimensionless, "fraction of grain contacts at the friction coefficient (within 1 %) at the end"},
+      {"k0", Dimension::Dimensionless, "lateral stress ratio after the vertical load: mean wall over mean bottom contact stress"},
+      {"poisson_ratio", Dimension::Dimensionless, "apparent Poisson's ratio K0 / (1 + K0) (plane strain)"},
+  };
+  info.check = check_parameters;
+  info.make = [] { return std::make_unique<LatticeSimulator>(); };
+  return info;
+}
+
+}  // namespace ptdoe::lattice

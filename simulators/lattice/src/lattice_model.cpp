@@ -1,0 +1,299 @@
+#include "ptdoe/lattice/lattice_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include <fmt/format.h>
+
+namespace ptdoe::lattice {
+
+namespace {
+constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+}
+
+double hertz_contact_radius(double normal_force, double radius, double shear_modulus, double poisson_ratio) {
+  return std::cbrt(3.0 * (1.0 - poisson_ratio) * normal_force * radius / (8.0 * shear_modulus));
+}
+
+double hertz_bar_area(double normal_force, double radius, double shear_modulus, double poisson_ratio) {
+  const double a = hertz_contact_radius(normal_force, radius, shear_modulus, poisson_ratio);
+  return std::numbers::pi * a * a;
+}
+
+double cell_wall_force_ratio(double area_ratio) {
+  const double kd_over_km = area_ratio / std::numbers::sqrt2;
+  return kd_over_km / (1.0 + kd_over_km);
+}
+
+std::size_t LatticeModel::add_main_bar(std::size_t grain, std::size_t node) {
+  const double area = settings_.area_factor * hertz_bar_area(settings_.reference_load, grains_[grain].radius, settings_.material.shear_modulus,
+                                                             settings_.material.poisson_ratio);
+  const std::size_t bar = truss_.add_bar(grains_[grain].centre_node, node, settings_.material.youngs_modulus, area);
+  return bar;
+}
+
+LatticeModel LatticeModel::regular_array(int columns, int rows, double radius, const LatticeSettings& settings) {
+  if (columns < 1 || rows < 1 || !(radius > 0.0)) throw std::invalid_argument("a regular array needs at least one grain of positive radius");
+  LatticeModel m;
+  m.settings_ = settings;
+  m.columns_ = columns;
+  m.rows_ = rows;
+  m.height_ = 2.0 * radius * rows;
+  auto grain_index = [&](int row, int column) { return static_cast<std::size_t>(row * columns + column); };
+  for (int row = 0; row < rows; ++row) {
+    for (int column = 0; column < columns; ++column) {
+      Grain g;
+      g.centre = {(2 * column + 1) * radius, (2 * row + 1) * radius};
+      g.radius = radius;
+      g.row = row;
+      g.column = column;
+      g.centre_node = m.truss_.add_node(g.centre);
+      m.grains_.push_back(g);
+    }
+  }
+  // Contacts, each grain's in counter-clockwise order from its right (0, 90, 180, 270 degrees): a
+  // grain's right and top contacts are new; its left and bottom ones are its neighbours' right
+  // and top, or the walls and the bottom.
+  auto add_contact = [&](std::size_t a, std::size_t b, Boundary boundary, Vec2 normal) {
+    Contact c;
+    c.grain_a = a;
+    c.grain_b = b;
+    c.boundary = boundary;
+    c.normal = normal;
+    c.node = m.truss_.add_node(m.grains_[a].centre + radius * normal);
+    m.contacts_.push_back(c);
+    return m.contacts_.size() - 1;
+  };
+  std::vector<std::array<std::size_t, 4>> around(m.grains_.size(), {kNone, kNone, kNone, kNone});
+  for (int row = 0; row < rows; ++row) {
+    for (int column = 0; column < columns; ++column) {
+      const std::size_t g = grain_index(row, column);
+      around[g][0] = column + 1 < columns ? add_contact(g, grain_index(row, column + 1), Boundary::none, {1.0, 0.0})
+                                          : add_contact(g, g, Boundary::right_wall, {1.0, 0.0});
+      around[g][1] = row + 1 < rows ? add_contact(g, grain_index(row + 1, column), Boundary::none, {0.0, 1.0})
+                                    : add_contact(g, g, Boundary::top, {0.0, 1.0});
+      if (column == 0) around[g][2] = add_contact(g, g, Boundary::left_wall, {-1.0, 0.0});
+      if (row == 0) around[g][3] = add_contact(g, g, Boundary::bottom, {0.0, -1.0});
+    }
+  }
+  for (int row = 0; row < rows; ++row) {
+    for (int column = 0; column < columns; ++column) {
+      const std::size_t g = grain_index(row, column);
+      if (column > 0) around[g][2] = around[grain_index(row, column - 1)][0];
+      if (row > 0) around[g][3] = around[grain_index(row - 1, column)][1];
+      m.grains_[g].contacts.assign(around[g].begin(), around[g].end());
+    }
+  }
+  // Main bars (centre to contact node), then diagonals between neighbouring contacts of a grain.
+  for (std::size_t g = 0; g < m.grains_.size(); ++g) {
+    for (const std::size_t c : m.grains_[g].contacts) {
+      const std::size_t bar = m.add_main_bar(g, m.contacts_[c].node);
+      (m.contacts_[c].grain_a == g ? m.contacts_[c].bars_a : m.contacts_[c].bars_b).push_back(bar);
+      m.diagonal_of_.push_back({kNone, kNone, kNone});
+    }
+  }
+  for (std::size_t g = 0; g < m.grains_.size(); ++g) {
+    const auto& around_g = m.grains_[g].contacts;
+    for (std::size_t k = 0; k < around_g.size(); ++k) {
+      const std::size_t c1 = around_g[k], c2 = around_g[(k + 1) % around_g.size()];
+      const std::size_t bar = m.truss_.add_bar(m.contacts_[c1].node, m.contacts_[c2].node, settings.material.youngs_modulus,
+                                               settings.diagonal_area_ratio * m.truss_.bars()[m.contacts_[c1].bars_a.front()].area);
+      for (const std::size_t c : {c1, c2}) (m.contacts_[c].grain_a == g ? m.contacts_[c].bars_a : m.contacts_[c].bars_b).push_back(bar);
+      m.diagonal_of_.push_back({c1, c2, g});
+    }
+  }
+  // Boundary conditions: the bottom contact nodes fixed, the wall nodes held in x (rollers).
+  for (const auto& c : m.contacts_) {
+    if (c.boundary == Boundary::bottom) {
+      m.truss_.prescribe(c.node, 0);
+      m.truss_.prescribe(c.node, 1);
+    } else if (c.boundary == Boundary::left_wall || c.boundary == Boundary::right_wall) {
+      m.truss_.prescribe(c.node, 0);
+    }
+  }
+  m.external_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(2 * m.truss_.nodes()));
+  m.truss_.factorise();
+  return m;
+}
+
+namespace {
+
+// A grain's main bar at a contact: the first of its bars there.
+std::size_t main_bar(const Contact& c, std::size_t grain) { return c.grain_a == grain ? c.bars_a.front() : c.bars_b.front(); }
+
+// The unit vector from `node` along bar b toward its other end.
+Vec2 toward_other_end(const Truss& truss, std::size_t b, std::size_t node) {
+  const Vec2 e = truss.direction(b);
+  return truss.bars()[b].first == node ? e : -1.0 * e;
+}
+
+// The force a grain's bars deliver at a contact node (a bar in tension pulls the node toward its
+// other end).
+Vec2 delivered_force(const Truss& truss, const std::vector<std::size_t>& bars, std::size_t node) {
+  Vec2 f;
+  for (const std::size_t b : bars) f = f + truss.bars()[b].force * toward_other_end(truss, b, node);
+  return f;
+}
+
+}  // namespace
+
+void LatticeModel::evaluate_contacts() {
+  for (auto& c : contacts_) {
+    const Vec2 f = delivered_force(truss_, c.bars_a, c.node);
+    // Along the centre line: a grain that presses on the contact pushes it away from its centre.
+    c.normal_force = dot(f, c.normal);
+    c.shear_force = dot(f, {-c.normal.y, c.normal.x});
+  }
+}
+
+// Internal forces in `bars` (their far ends held, as the seed resolves them, Fig 3.4) whose
+// resultant at `node` is `change`: T_b = k_b e_b . v with (sum k_b e_b e_b^T) v = change.
+static void resolve_at_node(const Truss& truss, const std::vector<std::size_t>& bars, std::size_t node, Vec2 change, std::vector<double>& internal) {
+  Eigen::Matrix2d k = Eigen::Matrix2d::Zero();
+  for (const std::size_t b : bars) {
+    const Vec2 e = toward_other_end(truss, b, node);
+    const double kb = truss.axial_stiffness(b);
+    k(0, 0) += kb * e.x * e.x;
+    k(0, 1) += kb * e.x * e.y;
+    k(1, 1) += kb * e.y * e.y;
+  }
+  k(1, 0) = k(0, 1);
+  const Eigen::Vector2d v = k.ldlt().solve(Eigen::Vector2d(change.x, change.y));
+  for (const std::size_t b : bars) {
+    const Vec2 e = toward_other_end(truss, b, node);
+    internal[b] += truss.axial_stiffness(b) * (e.x * v(0) + e.y * v(1));
+  }
+}
+
+// The grain-grain contact with the largest ratio above mu: its excess shear (sr - mu) N (eq. 3.9)
+// taken off as internal forces in both grains' bars there, and the lattice solved for them at the
+// same factorisation. False when no ratio exceeds mu.
+bool LatticeModel::redistribute_worst(Eigen::VectorXd& du, StageReport& report) {
+  const double mu = settings_.material.friction;
+  std::size_t worst = kNone;
+  double worst_ratio = mu * (1.0 + settings_.ratio_tolerance);
+  for (std::size_t i = 0; i < contacts_.size(); ++i) {
+    if (contacts_[i].boundary != Boundary::none) continue;
+    if (contacts_[i].ratio() > worst_ratio) {
+      worst_ratio = contacts_[i].ratio();
+      worst = i;
+    }
+  }
+  if (worst == kNone) return false;
+  const Contact& c = contacts_[worst];
+  const double excess = (c.ratio() - mu) * c.normal_force;
+  const Vec2 tangent{-c.normal.y, c.normal.x};
+  const Vec2 change = (c.shear_force > 0.0 ? -excess : excess) * tangent;  // grain a's delivered force, less the excess
+  std::vector<double> internal(truss_.bars().size(), 0.0);
+  resolve_at_node(truss_, c.bars_a, c.node, change, internal);
+  resolve_at_node(truss_, c.bars_b, c.node, -1.0 * change, internal);
+  const Eigen::VectorXd d = truss_.solve(truss_.internal_force_loads(internal), Eigen::VectorXd::Zero(du.size()));
+  truss_.add_elastic_forces(d);
+  for (std::size_t b = 0; b < internal.size(); ++b) {
+    if (internal[b] == 0.0) continue;
+    truss_.bar(b).force += internal[b];
+    truss_.bar(b).internal_force += internal[b];
+  }
+  du += d;
+  ++report.passes;
+  evaluate_contacts();
+  return true;
+}
+
+void LatticeModel::update_areas() {
+  const Material& mat = settings_.material;
+  const double floor = settings_.area_floor_fraction * settings_.reference_load;
+  for (auto& c : contacts_) {
+    c.area = settings_.area_factor * hertz_bar_area(std::max(c.normal_force, floor), grains_[c.grain_a].radius, mat.shear_modulus, mat.poisson_ratio);
+    truss_.bar(c.bars_a.front()).area = c.area;
+    if (c.boundary == Boundary::none) truss_.bar(c.bars_b.front()).area = c.area;
+  }
+  // A diagonal takes its fraction of the larger main bar at its ends (the vertical, load-carrying
+  // one in the seed's array: its ratio is to the vertical bars' area, section 4.2.4).
+  for (std::size_t b = 0; b < truss_.bars().size(); ++b) {
+    const auto [c1, c2, grain] = diagonal_of_[b];
+    if (c1 == kNone) continue;
+    truss_.bar(b).area = settings_.diagonal_area_ratio *
+                         std::max(truss_.bars()[main_bar(contacts_[c1], grain)].area, truss_.bars()[main_bar(contacts_[c2], grain)].area);
+  }
+}
+
+StageReport LatticeModel::stage(const Eigen::VectorXd& prescribed_increment, double shear_strain) {
+  StageReport report;
+  report.shear_strain = shear_strain;
+  // The load increment: what the current bar forces leave unbalanced of the external loads (zero
+  // but for the geometry's update and round-off after the first stage).
+  const Eigen::VectorXd unbalanced = external_ + truss_.bar_forces_on_nodes();
+  Eigen::VectorXd du = truss_.solve(unbalanced, prescribed_increment);
+  truss_.add_elastic_forces(du);
+  evaluate_contacts();
+  while (report.passes < settings_.max_redistribution_passes && redistribute_worst(du, report)) {
+  }
+  report.converged = report.passes < settings_.max_redistribution_passes;
+  evaluate_contacts();
+  for (const auto& c : contacts_) {
+    if (c.vertical_plane()) report.max_vertical_ratio = std::max(report.max_vertical_ratio, c.ratio());
+  }
+  // Equilibrium on the updated geometry: the imbalance at the free degrees of freedom.
+  const Eigen::VectorXd residual = external_ + truss_.bar_forces_on_nodes();
+  double worst = 0.0, scale = std::max(external_.cwiseAbs().maxCoeff(), std::numeric_limits<double>::min());
+  for (std::size_t n = 0; n < truss_.nodes(); ++n) {
+    for (int d = 0; d < 2; ++d) {
+      if (!truss_.prescribed(n, d)) worst = std::max(worst, std::abs(residual(static_cast<Eigen::Index>(2 * n + static_cast<std::size_t>(d)))));
+    }
+  }
+  report.equilibrium_residual = worst / scale;
+  if (settings_.update_areas) update_areas();
+  truss_.factorise();
+  report.pivot_ratio = truss_.pivot_ratio();
+  shear_strain_ = shear_strain;
+  return report;
+}
+
+StageReport LatticeModel::load(double load_per_node) {
+  for (const auto& c : contacts_) {
+    if (c.boundary == Boundary::top) external_(static_cast<Eigen::Index>(2 * c.node + 1)) = -load_per_node;
+  }
+  return stage(Eigen::VectorXd::Zero(external_.size()), shear_strain_);
+}
+
+StageReport LatticeModel::shear(double d_gamma) {
+  Eigen::VectorXd prescribed = Eigen::VectorXd::Zero(external_.size());
+  for (const auto& c : contacts_) {
+    if (c.boundary != Boundary::left_wall && c.boundary != Boundary::right_wall) continue;
+    // The triangular distribution: each wall node (at its grain's equator) moved by d_gamma times its
+    // height above the bottom, as built, so that the increments add up to gamma times it.
+    const double height = grains_[c.grain_a].centre.y;
+    prescribed(static_cast<Eigen::Index>(2 * c.node)) = d_gamma * height;
+  }
+  return stage(prescribed, shear_strain_ + d_gamma);
+}
+
+std::vector<int> LatticeModel::slipped_vertical_planes(double fraction) const {
+  std::vector<int> planes;
+  const double mu = settings_.material.friction;
+  for (int column = 0; column + 1 < columns_; ++column) {
+    bool all = true;
+    for (const auto& c : contacts_) {
+      if (!c.vertical_plane() || grains_[c.grain_a].column != column) continue;
+      all = all && c.ratio() >= fraction * mu;
+    }
+    if (all) planes.push_back(column);
+  }
+  return planes;
+}
+
+double LatticeModel::wall_stress_ratio() const {
+  double wall = 0.0, bottom = 0.0;
+  int walls = 0, bottoms = 0;
+  for (const auto& c : contacts_) {
+    const double stress = c.area > 0.0 ? c.normal_force / c.area : 0.0;
+    if (c.boundary == Boundary::left_wall || c.boundary == Boundary::right_wall) wall += stress, ++walls;
+    if (c.boundary == Boundary::bottom) bottom += stress, ++bottoms;
+  }
+  return walls > 0 && bottoms > 0 && bottom != 0.0 ? (wall / walls) / (bottom / bottoms) : 0.0;
+}
+
+}  // namespace ptdoe::lattice
