@@ -86,6 +86,11 @@ class LatticeSimulator final : public sim::Simulator {
     out.diagnostics["redistribution_converged"] = totals.converged ? 1.0 : 0.0;
     out.diagnostics["pivot_ratio_max"] = totals.pivot_ratio;
     out.diagnostics["equilibrium_residual_max"] = totals.residual;
+    out.diagnostics["tensile_contacts_max"] = totals.tensile;
+    if (totals.tensile > 0) {
+      out.notes["tensile_contacts"] = fmt::format("up to {} contact(s) carried tension at a stage; the model does not let a contact open, so "
+                                                  "results past that point hold contacts that would have parted", totals.tensile);
+    }
     out.diagnostics["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (!totals.converged) out.notes["redistribution"] = "some stage reached max_redistribution_passes with a ratio still above the friction";
     out.artifacts.push_back(contact_table(m, "contacts_final"));
@@ -94,7 +99,7 @@ class LatticeSimulator final : public sim::Simulator {
 
  private:
   struct Totals {
-    double stages = 0, passes = 0, max_passes = 0, pivot_ratio = 0, residual = 0;
+    double stages = 0, passes = 0, max_passes = 0, pivot_ratio = 0, residual = 0, tensile = 0;
     bool converged = true;
     void add(const StageReport& r) {
       ++stages;
@@ -103,6 +108,7 @@ class LatticeSimulator final : public sim::Simulator {
       pivot_ratio = std::max(pivot_ratio, r.pivot_ratio);
       residual = std::max(residual, r.equilibrium_residual);
       converged = converged && r.converged;
+      tensile = std::max(tensile, static_cast<double>(r.tensile_contacts));
     }
   };
 

@@ -11,6 +11,9 @@ namespace ptdoe::lattice {
 
 namespace {
 constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+
+// A grain's main bar at a contact: the first of its bars there.
+std::size_t main_bar(const Contact& c, std::size_t grain) { return c.grain_a == grain ? c.bars_a.front() : c.bars_b.front(); }
 }
 
 double hertz_contact_radius(double normal_force, double radius, double shear_modulus, double poisson_ratio) {
@@ -36,70 +39,116 @@ std::size_t LatticeModel::add_main_bar(std::size_t grain, std::size_t node) {
 
 LatticeModel LatticeModel::regular_array(int columns, int rows, double radius, const LatticeSettings& settings) {
   if (columns < 1 || rows < 1 || !(radius > 0.0)) throw std::invalid_argument("a regular array needs at least one grain of positive radius");
-  LatticeModel m;
-  m.settings_ = settings;
+  std::vector<Disc> discs;
+  for (int row = 0; row < rows; ++row) {
+    for (int column = 0; column < columns; ++column) discs.push_back({{(2 * column + 1) * radius, (2 * row + 1) * radius}, radius});
+  }
+  LatticeModel m = from_discs(discs, 2.0 * radius * columns, settings);
   m.columns_ = columns;
   m.rows_ = rows;
-  m.height_ = 2.0 * radius * rows;
-  auto grain_index = [&](int row, int column) { return static_cast<std::size_t>(row * columns + column); };
-  for (int row = 0; row < rows; ++row) {
-    for (int column = 0; column < columns; ++column) {
-      Grain g;
-      g.centre = {(2 * column + 1) * radius, (2 * row + 1) * radius};
-      g.radius = radius;
-      g.row = row;
-      g.column = column;
-      g.centre_node = m.truss_.add_node(g.centre);
-      m.grains_.push_back(g);
-    }
-  }
-  // Contacts, each grain's in counter-clockwise order from its right (0, 90, 180, 270 degrees): a
-  // grain's right and top contacts are new; its left and bottom ones are its neighbours' right
-  // and top, or the walls and the bottom.
-  auto add_contact = [&](std::size_t a, std::size_t b, Boundary boundary, Vec2 normal) {
-    Contact c;
-    c.grain_a = a;
-    c.grain_b = b;
-    c.boundary = boundary;
-    c.normal = normal;
-    c.node = m.truss_.add_node(m.grains_[a].centre + radius * normal);
-    m.contacts_.push_back(c);
-    return m.contacts_.size() - 1;
-  };
-  std::vector<std::array<std::size_t, 4>> around(m.grains_.size(), {kNone, kNone, kNone, kNone});
-  for (int row = 0; row < rows; ++row) {
-    for (int column = 0; column < columns; ++column) {
-      const std::size_t g = grain_index(row, column);
-      around[g][0] = column + 1 < columns ? add_contact(g, grain_index(row, column + 1), Boundary::none, {1.0, 0.0})
-                                          : add_contact(g, g, Boundary::right_wall, {1.0, 0.0});
-      around[g][1] = row + 1 < rows ? add_contact(g, grain_index(row + 1, column), Boundary::none, {0.0, 1.0})
-                                    : add_contact(g, g, Boundary::top, {0.0, 1.0});
-      if (column == 0) around[g][2] = add_contact(g, g, Boundary::left_wall, {-1.0, 0.0});
-      if (row == 0) around[g][3] = add_contact(g, g, Boundary::bottom, {0.0, -1.0});
-    }
-  }
-  for (int row = 0; row < rows; ++row) {
-    for (int column = 0; column < columns; ++column) {
-      const std::size_t g = grain_index(row, column);
-      if (column > 0) around[g][2] = around[grain_index(row, column - 1)][0];
-      if (row > 0) around[g][3] = around[grain_index(row - 1, column)][1];
-      m.grains_[g].contacts.assign(around[g].begin(), around[g].end());
-    }
-  }
-  // Main bars (centre to contact node), then diagonals between neighbouring contacts of a grain.
   for (std::size_t g = 0; g < m.grains_.size(); ++g) {
-    for (const std::size_t c : m.grains_[g].contacts) {
+    m.grains_[g].row = static_cast<int>(g) / columns;
+    m.grains_[g].column = static_cast<int>(g) % columns;
+  }
+  return m;
+}
+
+namespace {
+
+// What touches what in a packing: pairs of discs within 1e-9 of a radius of touching, discs on the
+// walls and the bottom, and a load node on every disc that no other disc covers from above.
+struct Touch {
+  std::size_t a, b;
+  Boundary boundary;
+  Vec2 normal;
+};
+
+std::vector<Touch> touches_of(const std::vector<Disc>& discs, double width) {
+  std::vector<Touch> touches;
+  std::vector<std::size_t> by_x(discs.size());
+  for (std::size_t i = 0; i < discs.size(); ++i) by_x[i] = i;
+  std::sort(by_x.begin(), by_x.end(), [&](std::size_t p, std::size_t q) { return discs[p].centre.x < discs[q].centre.x; });
+  double largest = 0.0;
+  for (const auto& d : discs) largest = std::max(largest, d.radius);
+  std::vector<char> covered(discs.size(), 0);
+  for (std::size_t k = 0; k < by_x.size(); ++k) {
+    const std::size_t i = by_x[k];
+    const Disc& di = discs[i];
+    for (std::size_t l = k + 1; l < by_x.size() && discs[by_x[l]].centre.x - di.centre.x <= (di.radius + largest) * (1.0 + 1e-9); ++l) {
+      const std::size_t j = by_x[l];
+      const Disc& dj = discs[j];
+      // One disc covers another when it lies higher over it (beyond round-off: side by side is not cover).
+      if (std::abs(dj.centre.x - di.centre.x) < (di.radius + dj.radius) * (1.0 - 1e-6) && dj.centre.y != di.centre.y) {
+        (dj.centre.y > di.centre.y ? covered[i] : covered[j]) = 1;
+      }
+      const Vec2 gap = dj.centre - di.centre;
+      if (std::abs(length(gap) - di.radius - dj.radius) <= 1e-9 * std::min(di.radius, dj.radius)) {
+        const std::size_t a = std::min(i, j), b = std::max(i, j);
+        touches.push_back({a, b, Boundary::none, (a == i ? 1.0 : -1.0) * ((1.0 / length(gap)) * gap)});
+      }
+    }
+  }
+  for (std::size_t i = 0; i < discs.size(); ++i) {
+    const Disc& d = discs[i];
+    const double tolerance = 1e-9 * d.radius;
+    if (d.centre.x - d.radius <= tolerance) touches.push_back({i, i, Boundary::left_wall, {-1.0, 0.0}});
+    if (width - d.centre.x - d.radius <= tolerance) touches.push_back({i, i, Boundary::right_wall, {1.0, 0.0}});
+    if (d.centre.y - d.radius <= tolerance) touches.push_back({i, i, Boundary::bottom, {0.0, -1.0}});
+    if (!covered[i]) touches.push_back({i, i, Boundary::top, {0.0, 1.0}});
+  }
+  std::sort(touches.begin(), touches.end(), [](const Touch& p, const Touch& q) {
+    return p.a != q.a ? p.a < q.a : p.b != q.b ? p.b < q.b : static_cast<int>(p.boundary) < static_cast<int>(q.boundary);
+  });
+  return touches;
+}
+
+}  // namespace
+
+LatticeModel LatticeModel::from_discs(const std::vector<Disc>& discs, double width, const LatticeSettings& settings) {
+  LatticeModel m;
+  m.settings_ = settings;
+  for (const auto& d : discs) m.height_ = std::max(m.height_, d.centre.y + d.radius);
+  for (const auto& d : discs) {
+    Grain g;
+    g.centre = d.centre;
+    g.radius = d.radius;
+    g.row = g.column = -1;
+    g.centre_node = m.truss_.add_node(d.centre);
+    m.grains_.push_back(g);
+  }
+  for (const Touch& t : touches_of(discs, width)) {
+    Contact c;
+    c.grain_a = t.a;
+    c.grain_b = t.b;
+    c.boundary = t.boundary;
+    c.normal = t.normal;
+    c.node = m.truss_.add_node(m.grains_[t.a].centre + m.grains_[t.a].radius * t.normal);
+    m.contacts_.push_back(c);
+    m.grains_[t.a].contacts.push_back(m.contacts_.size() - 1);
+    if (t.b != t.a) m.grains_[t.b].contacts.push_back(m.contacts_.size() - 1);
+  }
+  // Each grain's contacts counter-clockwise; main bars (centre to contact node) first, then the
+  // diagonals between neighbouring contacts.
+  for (std::size_t g = 0; g < m.grains_.size(); ++g) {
+    auto& around = m.grains_[g].contacts;
+    auto angle = [&](std::size_t c) {
+      const Vec2 d = m.truss_.position(m.contacts_[c].node) - m.grains_[g].centre;
+      return std::atan2(d.y, d.x);
+    };
+    std::sort(around.begin(), around.end(), [&](std::size_t p, std::size_t q) { return angle(p) < angle(q); });
+    for (const std::size_t c : around) {
       const std::size_t bar = m.add_main_bar(g, m.contacts_[c].node);
       (m.contacts_[c].grain_a == g ? m.contacts_[c].bars_a : m.contacts_[c].bars_b).push_back(bar);
       m.diagonal_of_.push_back({kNone, kNone, kNone});
     }
   }
   for (std::size_t g = 0; g < m.grains_.size(); ++g) {
-    const auto& around_g = m.grains_[g].contacts;
-    for (std::size_t k = 0; k < around_g.size(); ++k) {
-      const std::size_t c1 = around_g[k], c2 = around_g[(k + 1) % around_g.size()];
+    const auto& around = m.grains_[g].contacts;
+    const std::size_t diagonals = around.size() > 2 ? around.size() : around.size() - (around.size() > 0 ? 1 : 0);
+    for (std::size_t k = 0; k < diagonals; ++k) {
+      const std::size_t c1 = around[k], c2 = around[(k + 1) % around.size()];
       const std::size_t bar = m.truss_.add_bar(m.contacts_[c1].node, m.contacts_[c2].node, settings.material.youngs_modulus,
-                                               settings.diagonal_area_ratio * m.truss_.bars()[m.contacts_[c1].bars_a.front()].area);
+                                               settings.diagonal_area_ratio * m.truss_.bars()[main_bar(m.contacts_[c1], g)].area);
       for (const std::size_t c : {c1, c2}) (m.contacts_[c].grain_a == g ? m.contacts_[c].bars_a : m.contacts_[c].bars_b).push_back(bar);
       m.diagonal_of_.push_back({c1, c2, g});
     }
@@ -120,8 +169,6 @@ LatticeModel LatticeModel::regular_array(int columns, int rows, double radius, c
 
 namespace {
 
-// A grain's main bar at a contact: the first of its bars there.
-std::size_t main_bar(const Contact& c, std::size_t grain) { return c.grain_a == grain ? c.bars_a.front() : c.bars_b.front(); }
 
 // The unit vector from `node` along bar b toward its other end.
 Vec2 toward_other_end(const Truss& truss, std::size_t b, std::size_t node) {
@@ -235,6 +282,7 @@ StageReport LatticeModel::stage(const Eigen::VectorXd& prescribed_increment, dou
   evaluate_contacts();
   for (const auto& c : contacts_) {
     if (c.vertical_plane()) report.max_vertical_ratio = std::max(report.max_vertical_ratio, c.ratio());
+    if (c.boundary != Boundary::top && c.normal_force < 0.0) ++report.tensile_contacts;
   }
   // Equilibrium on the updated geometry: the imbalance at the free degrees of freedom.
   const Eigen::VectorXd residual = external_ + truss_.bar_forces_on_nodes();
@@ -294,6 +342,63 @@ double LatticeModel::wall_stress_ratio() const {
     if (c.boundary == Boundary::bottom) bottom += stress, ++bottoms;
   }
   return walls > 0 && bottoms > 0 && bottom != 0.0 ? (wall / walls) / (bottom / bottoms) : 0.0;
+}
+
+
+std::size_t LatticeModel::grain_of_node(std::size_t node) const {
+  for (std::size_t g = 0; g < grains_.size(); ++g) {
+    if (grains_[g].centre_node == node) return g;
+  }
+  for (const auto& c : contacts_) {
+    if (c.node == node) return c.grain_a;
+  }
+  return kNone;
+}
+
+LatticeModel LatticeModel::from_packing(std::vector<Disc> discs, double width, const LatticeSettings& settings,
+                                        std::vector<std::size_t>& removed) {
+  std::vector<std::size_t> original(discs.size());
+  for (std::size_t i = 0; i < discs.size(); ++i) original[i] = i;
+  auto drop = [&](const std::vector<char>& out) {
+    std::vector<Disc> kept;
+    std::vector<std::size_t> kept_index;
+    for (std::size_t i = 0; i < discs.size(); ++i) {
+      if (out[i]) removed.push_back(original[i]);
+      else kept.push_back(discs[i]), kept_index.push_back(original[i]);
+    }
+    discs = std::move(kept);
+    original = std::move(kept_index);
+  };
+  // Fewer than two supports (grain contacts, walls, the bottom; a load node is none), until none is left.
+  for (bool again = true; again;) {
+    std::vector<int> supports(discs.size(), 0);
+    for (const Touch& t : touches_of(discs, width)) {
+      if (t.boundary == Boundary::top) continue;
+      ++supports[t.a];
+      if (t.b != t.a) ++supports[t.b];
+    }
+    std::vector<char> out(discs.size(), 0);
+    again = false;
+    for (std::size_t i = 0; i < discs.size(); ++i) again = again || (out[i] = supports[i] < 2) != 0;
+    if (again) drop(out);
+  }
+  for (int attempt = 0; attempt < 10000; ++attempt) {
+    try {
+      return from_discs(discs, width, settings);
+    } catch (const Mechanism& mechanism) {
+      // The grain the free node belongs to goes, and the lattice is built again without it. The
+      // nodes are numbered as from_discs adds them: the centres in disc order, then one node a touch.
+      const std::size_t node = mechanism.node();
+      const std::vector<Touch> touches = touches_of(discs, width);
+      const std::size_t grain = node < discs.size() ? node : node - discs.size() < touches.size() ? touches[node - discs.size()].a : kNone;
+      std::vector<char> out(discs.size(), 0);
+      if (grain == kNone || grain >= discs.size()) throw;
+      out[grain] = 1;
+      drop(out);
+      if (discs.empty()) throw std::runtime_error("no grain of the packing can carry load");
+    }
+  }
+  throw std::runtime_error("the packing kept finding loose grains (10 000 removed)");
 }
 
 }  // namespace ptdoe::lattice

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "ptdoe/lattice/packing.hpp"
 #include "ptdoe/lattice/truss.hpp"
 
 namespace ptdoe::lattice {
@@ -90,6 +91,7 @@ struct StageReport {
   double pivot_ratio = 0.0;
   double equilibrium_residual = 0.0;  // the largest nodal force imbalance, over the largest load
   double max_vertical_ratio = 0.0;    // the largest tau / sigma on vertical planes
+  int tensile_contacts = 0;           // contacts (walls and the bottom included) whose normal force pulls
 };
 
 class LatticeModel {
@@ -97,6 +99,16 @@ class LatticeModel {
   // A regular square array of `columns` x `rows` equal grains of `radius` between a fixed bottom
   // and two frictionless vertical walls, each top grain with a load node at its top.
   static LatticeModel regular_array(int columns, int rows, double radius, const LatticeSettings& settings);
+  // Any packing of discs between walls at x = 0 and x = width on a bottom at y = 0 (touching within
+  // 1e-9 of a radius): a load node on every disc no other disc covers from above. Throws Mechanism
+  // (naming a node) where a grain is not held by its contacts.
+  static LatticeModel from_discs(const std::vector<Disc>& discs, double width, const LatticeSettings& settings);
+  // The same, first taking out the grains that cannot carry load (rattlers): those with fewer than
+  // two contacts, again as their neighbours lose theirs, then any the factorisation finds free to
+  // move (a mechanism: two contacts in line, say). `removed` lists them (indices into `discs`).
+  static LatticeModel from_packing(std::vector<Disc> discs, double width, const LatticeSettings& settings, std::vector<std::size_t>& removed);
+  // The grain a node belongs to (its centre, or the first grain at its contact).
+  std::size_t grain_of_node(std::size_t node) const;
 
   const std::vector<Grain>& grains() const { return grains_; }
   const std::vector<Contact>& contacts() const { return contacts_; }
