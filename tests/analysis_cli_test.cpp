@@ -509,8 +509,15 @@ TEST_F(Analysis, LatticePlanKeepsItsClosedFormsThroughThePlan) {
     EXPECT_GT(mean, previous) << "friction " << mu;
     previous = mean;
   }
+  // The report draws the stored stress-ratio fields (the seed's contour plots) for the best and the
+  // worst trial: two fields each (at report_strain and at the end).
   const Result report = doe("report " + out.string() + " -o " + (dir_ / "lattice_report").string());
-  EXPECT_EQ(report.status, 0) << report.output;
+  ASSERT_EQ(report.status, 0) << report.output;
+  const std::string markdown = read(dir_ / "lattice_report" / "report.md");
+  EXPECT_NE(markdown.find("## Fields"), std::string::npos);
+  int fields = 0;
+  for (std::size_t at = markdown.find("](plots/field_"); at != std::string::npos; at = markdown.find("](plots/field_", at + 1)) ++fields;
+  EXPECT_EQ(fields, 4) << markdown;
 }
 
 TEST_F(Analysis, ConfirmRunsTheEngineAtTheOptimum) {

@@ -362,11 +362,9 @@ std::vector<reports::Confirmation> report_confirmations(const Plan& plan, const 
   return out;
 }
 
-// The layers of the best and the worst trial by the first response with a goal (the paper's
-// Figure 6 shows one such layer), where the engine stores height maps.
-std::vector<reports::HeightMapFigure> report_height_maps(const Plan& plan, const ResultStore& store) {
-  std::vector<reports::HeightMapFigure> out;
-  if (!plan.base_parameters.has("measure.map_step")) return out;
+// The best and the worst trial by the first response with a goal, labelled ("trial 9 (best
+// absLTD)"); none without such a response.
+std::vector<std::pair<int, std::string>> best_and_worst_trials(const Plan& plan, const ResultStore& store) {
   const Response* criterion = nullptr;
   for (const auto& r : plan.responses) {
     if (r.goal == "smaller" || r.goal == "larger") {
@@ -374,7 +372,7 @@ std::vector<reports::HeightMapFigure> report_height_maps(const Plan& plan, const
       break;
     }
   }
-  if (criterion == nullptr) return out;
+  if (criterion == nullptr) return {};
   std::vector<std::pair<double, int>> ranked;
   for (const auto& [trial, record] : store.trials()) {
     if (record.status != "done") continue;
@@ -383,20 +381,43 @@ std::vector<reports::HeightMapFigure> report_height_maps(const Plan& plan, const
     const double value = plan.response_values(record.responses, factors).at(criterion->name);
     if (std::isfinite(value)) ranked.emplace_back(criterion->goal == "smaller" ? value : -value, trial);
   }
-  if (ranked.empty()) return out;
+  if (ranked.empty()) return {};
   std::sort(ranked.begin(), ranked.end());
-  std::vector<std::pair<int, std::string>> chosen = {{ranked.front().second, "best"}};
-  if (ranked.size() > 1) chosen.emplace_back(ranked.back().second, "worst");
-  for (const auto& [trial, which] : chosen) {
+  std::vector<std::pair<int, std::string>> chosen = {{ranked.front().second, fmt::format("trial {} (best {})", ranked.front().second, criterion->name)}};
+  if (ranked.size() > 1) chosen.emplace_back(ranked.back().second, fmt::format("trial {} (worst {})", ranked.back().second, criterion->name));
+  return chosen;
+}
+
+// The layers of the best and the worst trial (the paper's Figure 6 shows one such layer), where
+// the engine stores height maps.
+std::vector<reports::HeightMapFigure> report_height_maps(const Plan& plan, const ResultStore& store) {
+  std::vector<reports::HeightMapFigure> out;
+  if (!plan.base_parameters.has("measure.map_step")) return out;
+  for (const auto& [trial, label] : best_and_worst_trials(plan, store)) {
     const auto map = store.artifact(trial, "height_map");
     if (!map || map->shape.size() != 2) continue;
     reports::HeightMapFigure figure;
-    figure.label = fmt::format("trial {} ({} {})", trial, which, criterion->name);
+    figure.label = label;
     figure.rows = map->shape[0];
     figure.columns = map->shape[1];
     figure.step = plan.base_parameters.number("measure.map_step");
     figure.values = map->values;
     out.push_back(std::move(figure));
+  }
+  return out;
+}
+
+// Every point field (an artifact named field_<quantity> of shape [n, 3]: x, y, value) of the best
+// and the worst trial, whichever engine stored it.
+std::vector<reports::PointFieldFigure> report_point_fields(const Plan& plan, const ResultStore& store) {
+  std::vector<reports::PointFieldFigure> out;
+  for (const auto& [trial, label] : best_and_worst_trials(plan, store)) {
+    for (const auto& name : store.artifact_names(trial)) {
+      if (name.rfind("field_", 0) != 0) continue;
+      const auto field = store.artifact(trial, name);
+      if (!field || field->shape.size() != 2 || field->shape[1] != 3) continue;
+      out.push_back({label + ": " + name.substr(6), name.substr(6), field->values});
+    }
   }
   return out;
 }
@@ -415,6 +436,7 @@ int command_report(const AnalysisSourceOptions& source, const std::string& out_d
     const ResultStore store = ResultStore::open(source.dir);
     input.confirmations = report_confirmations(loaded.plan, store.confirmations());
     input.height_maps = report_height_maps(loaded.plan, store);
+    input.point_fields = report_point_fields(loaded.plan, store);
   }
   const reports::ReportFiles files = reports::write_report(input, out_dir);
   out << fmt::format("wrote {} and {} ({} plots)\n", files.markdown.string(), files.html.string(), files.figures);

@@ -346,6 +346,18 @@ std::optional<sim::Artifact> ResultStore::read_artifact(int trial, const std::st
   return out;
 }
 
+std::vector<std::string> ResultStore::read_artifact_names(int trial) const {
+  silence_hdf5();
+  Handle h5 = checked(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open " + path_.string());
+  Handle trials = open_group(h5.get(), "trials");
+  const std::string group_name = trial_group_name(trial, plan_.trial_count);
+  if (!has_link(trials.get(), group_name)) return {};
+  Handle group = open_group(trials.get(), group_name);
+  if (!has_link(group.get(), "artifacts")) return {};
+  Handle artifacts = open_group(group.get(), "artifacts");
+  return link_names(artifacts.get());
+}
+
 std::vector<ConfirmationRecord> ResultStore::read_confirmations() const {
   silence_hdf5();
   Handle h5 = checked(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open " + path_.string());
@@ -406,6 +418,10 @@ std::map<int, TrialRecord> ResultStore::trials() const {
 
 std::optional<sim::Artifact> ResultStore::artifact(int trial, const std::string& name) const {
   return naming_file([&] { return read_artifact(trial, name); });
+}
+
+std::vector<std::string> ResultStore::artifact_names(int trial) const {
+  return naming_file([&] { return read_artifact_names(trial); });
 }
 
 std::vector<ConfirmationRecord> ResultStore::confirmations() const {

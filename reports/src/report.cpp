@@ -236,6 +236,23 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
     }
   }
 
+  if (!input.point_fields.empty()) {
+    doc.heading(2, "Fields");
+    doc.paragraph("Fields the engine stored for the best and the worst trial, over the sample (mm), each point coloured by its value.");
+    for (const auto& f : input.point_fields) {
+      const std::string path = plot.begin("field_" + f.label, 900, 760);
+      std::vector<std::vector<std::string>> rows;
+      for (std::size_t k = 0; k + 2 < f.values.size(); k += 3) {
+        rows.push_back({num(f.values[k] * 1e3, 6), num(f.values[k + 1] * 1e3, 6), num(f.values[k + 2], 4)});
+      }
+      const std::string data = plot.block(rows);
+      plot.raw() << "set size ratio -1\nset offsets graph 0.04, graph 0.04, graph 0.04, graph 0.04\nset xlabel 'x [mm]'\n"
+                 << "set ylabel 'y [mm]'\nset cblabel " << gnuplot_literal(f.quantity) << "\nset palette rgb 33,13,10\nplot " << data
+                 << " using 1:2:3 with points pt 7 ps 1.6 palette notitle\nset size noratio\nset offsets 0, 0, 0, 0\nunset cblabel\n";
+      doc.figure(path, "Field: " + f.label);
+    }
+  }
+
   for (const auto& r : a.responses) {
     doc.heading(2, fmt::format("{} [{}], goal {}", r.name, r.unit, r.goal));
     for (const auto& w : r.warnings) doc.paragraph("Warning: " + w);

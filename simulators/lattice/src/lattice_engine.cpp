@@ -53,6 +53,19 @@ sim::Artifact contact_table(const LatticeModel& m, const std::string& name) {
   return a;
 }
 
+// The stress ratio on vertical planes at each such contact (x, y, tau / sigma): the field of the
+// seed's contour plots (Fig 4.5), which the report draws for the best and the worst trial.
+sim::Artifact vertical_ratio_field(const LatticeModel& m, const std::string& name) {
+  sim::Artifact a{name, {0, 3}, {}, "m, m, -"};
+  for (const auto& c : m.contacts()) {
+    if (!c.vertical_plane()) continue;
+    const Vec2 at = m.truss().position(c.node);
+    a.values.insert(a.values.end(), {at.x, at.y, c.ratio()});
+  }
+  a.shape[0] = a.values.size() / 3;
+  return a;
+}
+
 double sliding_fraction(const LatticeModel& m, double friction) {
   int sliding = 0, all = 0;
   for (const auto& c : m.contacts()) {
@@ -94,6 +107,7 @@ class LatticeSimulator final : public sim::Simulator {
     out.diagnostics["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (!totals.converged) out.notes["redistribution"] = "some stage reached max_redistribution_passes with a ratio still above the friction";
     out.artifacts.push_back(contact_table(m, "contacts_final"));
+    if (p.text("test") == "simple_shear") out.artifacts.push_back(vertical_ratio_field(m, "field_vertical_plane_stress_ratio_final"));
     return out;
   }
 
@@ -140,6 +154,7 @@ class LatticeSimulator final : public sim::Simulator {
       if (!reported && gamma >= report_at * (1.0 - 1e-12)) {
         out.responses["peak_stress_ratio"] = r.max_vertical_ratio;
         out.artifacts.push_back(contact_table(m, "contacts_at_report_strain"));
+        out.artifacts.push_back(vertical_ratio_field(m, "field_vertical_plane_stress_ratio_at_report_strain"));
         reported = true;
       }
       const auto planes = m.slipped_vertical_planes();

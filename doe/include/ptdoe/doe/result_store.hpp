@@ -92,6 +92,8 @@ class ResultStore {
   std::map<int, TrialRecord> trials() const;
   // One artifact of a trial (shape, values, unit); nullopt when the trial or the artifact is absent.
   std::optional<sim::Artifact> artifact(int trial, const std::string& name) const;
+  // The names of a trial's artifacts (empty when it has none).
+  std::vector<std::string> artifact_names(int trial) const;
 
   // Adds (or replaces) the records in one atomic step.
   void commit(const std::vector<TrialRecord>& records);
@@ -104,6 +106,7 @@ class ResultStore {
   explicit ResultStore(std::filesystem::path path) : path_(std::move(path)) {}
   std::map<int, TrialRecord> read_trials() const;
   std::optional<sim::Artifact> read_artifact(int trial, const std::string& name) const;
+  std::vector<std::string> read_artifact_names(int trial) const;
   std::vector<ConfirmationRecord> read_confirmations() const;
   template <typename F>
   auto naming_file(F&& read) const;

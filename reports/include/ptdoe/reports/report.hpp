@@ -29,6 +29,15 @@ struct HeightMapFigure {
   std::vector<double> values;  // heights [m], row-major
 };
 
+// A field over points of a trial (an artifact named field_<quantity> of shape [n, 3]: x, y in
+// metres and a value), drawn as coloured points: the lattice engine's contact stress ratios, the
+// seed's contour plots.
+struct PointFieldFigure {
+  std::string label;     // "trial 4 (best first_critical_strain): vertical_plane_stress_ratio"
+  std::string quantity;  // the colour bar's label
+  std::vector<double> values;  // x, y, value per point
+};
+
 struct ReportInput {
   std::string title;
   std::string simulator;
@@ -37,6 +46,7 @@ struct ReportInput {
   const stats::Analysis* analysis = nullptr;
   std::vector<Confirmation> confirmations;
   std::vector<HeightMapFigure> height_maps;
+  std::vector<PointFieldFigure> point_fields;
 };
 
 struct ReportFiles {
