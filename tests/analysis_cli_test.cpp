@@ -157,6 +157,13 @@ TEST_F(Analysis, ReportRendersInChromiumWithEveryPlot) {
   EXPECT_NE(md.find("## Optimum levels"), std::string::npos);
   EXPECT_NE(md.find("87.49%"), std::string::npos);
   EXPECT_EQ(md.find("nan"), std::string::npos);
+  // The summary comes first and names the blade speed with the paper's shares (its appendix A:
+  // 87.5 % of |LTD|, 78.4 % of SCR, 65.8 % of Sq), to the whole percent it prints.
+  const std::size_t summary = md.find("## Summary");
+  ASSERT_NE(summary, std::string::npos);
+  EXPECT_LT(summary, md.find("## Design and results"));
+  const std::string first_screen = md.substr(summary, md.find("## Design and results") - summary);
+  for (const char* share : {"u\\_tr 87 %", "u\\_tr 78 %", "u\\_tr 66 %"}) EXPECT_NE(first_screen.find(share), std::string::npos) << share << "\n" << first_screen;
   // Headless Chromium loads the page and reports the DOM it built: every plot is an inline SVG.
   const std::string chromium =
       "chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking "
@@ -515,6 +522,7 @@ TEST_F(Analysis, LatticePlanKeepsItsClosedFormsThroughThePlan) {
   ASSERT_EQ(report.status, 0) << report.output;
   const std::string markdown = read(dir_ / "lattice_report" / "report.md");
   EXPECT_NE(markdown.find("## Fields"), std::string::npos);
+  EXPECT_NE(markdown.find("## Summary"), std::string::npos);
   int fields = 0;
   for (std::size_t at = markdown.find("](plots/field_"); at != std::string::npos; at = markdown.find("](plots/field_", at + 1)) ++fields;
   EXPECT_EQ(fields, 4) << markdown;

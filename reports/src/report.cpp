@@ -10,9 +10,11 @@
 
 #include <boost/math/distributions/normal.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "ptdoe/reports/document.hpp"
 #include "ptdoe/reports/gnuplot.hpp"
+#include "ptdoe/stats/summary.hpp"
 #include "ptdoe/stats/text.hpp"
 
 namespace ptdoe::reports {
@@ -141,6 +143,33 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
                             in.trial.size(), input.source));
   for (const auto& w : a.warnings) {
     if (w.starts_with("the design is not estimable")) doc.paragraph("Warning: " + w);
+  }
+
+  // The answer first: what matters, the optimum, how well the model fits, and where it is weak.
+  {
+    const auto summaries = stats::summarise(a);
+    if (!summaries.empty()) {
+      doc.heading(2, "Summary");
+      std::vector<std::vector<std::string>> rows;
+      std::vector<std::string> warnings;
+      for (const auto& r : summaries) {
+        std::vector<std::string> matters;
+        for (const auto& f : r.dominant) {
+          matters.push_back(std::isfinite(f.p) ? fmt::format("{} {:.0f} % (p = {:.2g}, {})", f.name, f.contribution_pct, f.p, f.verdict)
+                                               : fmt::format("{} {:.0f} % ({})", f.name, f.contribution_pct, f.verdict));
+        }
+        rows.push_back({r.name + " [" + r.unit + "]", r.goal, fmt::format("{}", fmt::join(matters, "; ")), r.optimum,
+                        r.has_prediction ? num(r.predicted) : "",
+                        r.has_regression ? fmt::format("{:.0f} % ({:.0f} %)", 100.0 * r.r2, 100.0 * r.r2_adj) : "",
+                        r.has_regression ? fmt::format("{:.0f} %", r.error_pct) : ""});
+        warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
+      }
+      doc.table({"response", "goal", "what matters (share of the variation, its p, verdict)", "optimum", "predicted",
+                 "R² (adjusted)", "error"},
+                rows);
+      for (const auto& w : warnings) doc.paragraph("Warning: " + w);
+      if (warnings.empty()) doc.paragraph("No warning: every model fits well and names a significant factor.");
+    }
   }
 
   // The design with every observation.
