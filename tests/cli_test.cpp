@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -116,6 +117,83 @@ TEST_F(Cli, BadPlanFailsWithFileLineAndKey) {
   EXPECT_NE(result.output.find("factors[0].levels[2]"), std::string::npos) << result.output;
   EXPECT_EQ(doe("plan " + (dir_ / "missing.yaml").string()).status, 1);
   EXPECT_NE(doe("frobnicate").status, 0);
+}
+
+// The README's tutorial, run as written: its plan block saved as my_study.yaml and every line of
+// its command block run in a fresh folder (the program's path for build/doe/doe, a redirect
+// written to its file); each must succeed, the report must exist and the exported table must have
+// the nine trials.
+TEST_F(Cli, ReadmeTutorialRunsAsWritten) {
+  std::ifstream in(source("README.md"));
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string readme = text.str();
+  const auto section = readme.find("## A study of your own in five minutes");
+  ASSERT_NE(section, std::string::npos);
+  const auto plan_start = readme.find("```yaml\n", section), plan_end = readme.find("```", plan_start + 8);
+  const auto sh_start = readme.find("```sh\n", plan_end), sh_end = readme.find("```", sh_start + 6);
+  ASSERT_NE(sh_start, std::string::npos);
+  const fs::path folder = dir_ / "tutorial";
+  fs::create_directories(folder);
+  {
+    std::ofstream plan(folder / "my_study.yaml");
+    plan << readme.substr(plan_start + 8, plan_end - plan_start - 8);
+  }
+  std::istringstream commands(readme.substr(sh_start + 6, sh_end - sh_start - 6));
+  int ran = 0;
+  for (std::string line; std::getline(commands, line);) {
+    line = line.substr(0, line.find(" #"));
+    const std::string program = "build/doe/doe ";
+    ASSERT_EQ(line.rfind(program, 0), 0u) << line;
+    std::string arguments = line.substr(program.size()), redirect;
+    if (const auto at = arguments.find(" > "); at != std::string::npos) {
+      redirect = arguments.substr(at + 3);
+      arguments = arguments.substr(0, at);
+    }
+    // Paths relative to the tutorial's folder.
+    std::string absolute;
+    std::istringstream words(arguments);
+    for (std::string word; words >> word;) {
+      if (word == "my_study.yaml" || word.rfind("runs/", 0) == 0) word = (folder / word).string();
+      absolute += (absolute.empty() ? "" : " ") + word;
+    }
+    const Result r = doe(absolute);
+    ASSERT_EQ(r.status, 0) << line << "\n" << r.output;
+    if (!redirect.empty()) {
+      redirect.erase(redirect.find_last_not_of(' ') + 1);
+      std::ofstream out(folder / redirect);
+      out << r.output;
+    }
+    ++ran;
+  }
+  EXPECT_EQ(ran, 6);
+  EXPECT_TRUE(fs::exists(folder / "runs/my_study/report/report.html"));
+  std::ifstream csv(folder / "runs/my_study/results.csv");
+  int rows = 0;
+  for (std::string row; std::getline(csv, row);) ++rows;
+  EXPECT_EQ(rows, 10);  // the header and nine trials
+}
+
+// Every relative link of the README and the engine pages leads to a file of the repository.
+TEST_F(Cli, DocumentationLinksResolve) {
+  std::vector<fs::path> pages = {source("README.md")};
+  for (const auto& entry : fs::directory_iterator(source("simulators"))) {
+    if (fs::exists(entry.path() / "README.md")) pages.push_back(entry.path() / "README.md");
+  }
+  int links = 0;
+  for (const auto& page : pages) {
+    std::ifstream in(page);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string body = text.str();
+    const std::regex link(R"(\]\(([^)#:\s]+)\))");
+    for (auto it = std::sregex_iterator(body.begin(), body.end(), link); it != std::sregex_iterator(); ++it) {
+      const std::string target = (*it)[1];
+      EXPECT_TRUE(fs::exists(page.parent_path() / target)) << page << " links to " << target;
+      ++links;
+    }
+  }
+  EXPECT_GE(links, 5);
 }
 
 // The plan shown in the README is a valid plan (the README must tell the truth).

@@ -31,6 +31,12 @@ stats::AnalysisInput skeleton(const Plan& plan) {
   }
   for (const auto& r : plan.responses) {
     in.responses.push_back({r.name, r.unit, r.goal, {}, plan.analysis.terms_for(r.name)});
+    // The engine's range for the response, in the plan's unit (none for a derived response).
+    for (const auto& spec : plan.engine->responses) {
+      if (r.derived() || spec.name != r.name) continue;
+      in.responses.back().lower = spec.lower / r.to_si;
+      in.responses.back().upper = spec.upper / r.to_si;
+    }
   }
   in.coded = plan.analysis.coded;
   in.pool = plan.analysis.pool;

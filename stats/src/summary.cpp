@@ -100,10 +100,16 @@ std::vector<ResponseSummary> summarise(const Analysis& analysis) {
       s.optimum = fmt::format("{}", fmt::join(parts, ", "));
       s.has_prediction = true;
       s.predicted = r.optimum.predicted_regression ? *r.optimum.predicted_regression : r.optimum.predicted_additive;
-      // A predicted percentage outside 0-100 % or a negative value of a response that is never
-      // negative in the data: flagged, not clamped.
+      // A prediction beyond the range the response cannot leave (the engine's: a fraction's 0..1),
+      // a percentage outside 0-100 % or a negative value of a response never negative in the data:
+      // flagged, not clamped.
+      const auto& bounds = analysis.input.responses[static_cast<std::size_t>(&r - analysis.responses.data())];
       const double lo = *std::min_element(r.values.begin(), r.values.end());
-      if (r.unit == "%" && (s.predicted < 0.0 || s.predicted > 100.0)) {
+      if (s.predicted < bounds.lower || s.predicted > bounds.upper) {
+        s.warnings.push_back(fmt::format("{}: the predicted optimum {:.4g} lies outside the range it cannot leave ({:.4g} to {:.4g}): the "
+                                         "model extrapolates",
+                                         r.name, s.predicted, bounds.lower, bounds.upper));
+      } else if (r.unit == "%" && (s.predicted < 0.0 || s.predicted > 100.0)) {
         s.warnings.push_back(fmt::format("{}: the predicted optimum {:.4g} % lies outside 0-100 %: the model extrapolates", r.name, s.predicted));
       } else if (lo >= 0.0 && s.predicted < 0.0) {
         s.warnings.push_back(fmt::format("{}: the predicted optimum {:.4g} is negative where every trial's value is not: the model extrapolates",

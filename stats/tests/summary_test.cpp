@@ -1,6 +1,7 @@
 // The report's first screen: what matters, how sure the analysis is, and where it is weak, in words.
 
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -14,7 +15,8 @@ const std::vector<std::vector<int>> kL9 = {{0, 0, 0, 0}, {0, 1, 1, 1}, {0, 2, 2,
 
 // Three three-level factors A, B, C on the first columns of L9 (the fourth column free, for the
 // categorical ANOVA's error), y from the levels of each row.
-Analysis analysed(double (*y)(int a, int b, int c), const std::string& unit = "-", const std::string& goal = "smaller") {
+Analysis analysed(double (*y)(int a, int b, int c), const std::string& unit = "-", const std::string& goal = "smaller",
+                  double upper = std::numeric_limits<double>::infinity()) {
   AnalysisInput in;
   in.factor_names = {"A", "B", "C"};
   in.factor_units = {"-", "mm", "-"};
@@ -32,6 +34,7 @@ Analysis analysed(double (*y)(int a, int b, int c), const std::string& unit = "-
     values.push_back(y(r[0], r[1], r[2]));
   }
   in.responses.push_back({"y", unit, goal, values, {"A", "B", "C"}});
+  in.responses.back().upper = upper;
   return analyse(in);
 }
 
@@ -100,6 +103,17 @@ TEST(Summary, PredictionOutsideItsRangeIsFlagged) {
   std::string all;
   for (const auto& w : s[0].warnings) all += w + "\n";
   EXPECT_NE(all.find("outside 0-100 %"), std::string::npos) << all;
+}
+
+// A fraction (the engine's range 0..1) whose additive optimum is predicted at 1.03: flagged with its
+// range (the bottom fraction of 1.146 of issue 24's Janssen run is this case).
+TEST(Summary, PredictionBeyondTheEnginesRangeIsFlagged) {
+  const auto s = summarise(analysed([](int a, int b, int c) { return 0.85 + 0.03 * (a + b + c) + 1e-4 * kNoise[row_of(a, b, c)]; }, "-", "larger", 1.0));
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_NEAR(s[0].predicted, 1.03, 0.001);
+  std::string all;
+  for (const auto& w : s[0].warnings) all += w + "\n";
+  EXPECT_NE(all.find("outside the range it cannot leave"), std::string::npos) << all;
 }
 
 }  // namespace

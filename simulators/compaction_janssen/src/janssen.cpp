@@ -160,10 +160,10 @@ sim::EngineInfo engine_info() {
           .at_least(2).at_most(4e9).def(2000.0),
   }, "settings of compaction.janssen");
   info.responses = {
-      {"bottom_fraction", Dimension::Dimensionless, "fraction of the applied pressure reaching the bottom punch"},
-      {"friction_loss_fraction", Dimension::Dimensionless, "fraction of the applied force carried by wall friction"},
+      {"bottom_fraction", Dimension::Dimensionless, "fraction of the applied pressure reaching the bottom punch", 0.0, 1.0},
+      {"friction_loss_fraction", Dimension::Dimensionless, "fraction of the applied force carried by wall friction", 0.0, 1.0},
       {"wall_pressure_mid", Dimension::Pressure, "radial (side-wall) pressure at mid-height"},
-      {"stress_ratio", Dimension::Dimensionless, "Unckel's radial-to-axial stress ratio beta at the top"},
+      {"stress_ratio", Dimension::Dimensionless, "Unckel's radial-to-axial stress ratio beta at the top", 0.0, 1.0},
   };
   info.check = check_parameters;
   info.make = [] { return std::make_unique<JanssenSimulator>(); };

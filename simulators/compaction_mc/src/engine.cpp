@@ -288,9 +288,9 @@ sim::EngineInfo engine_info() {
       integer_field("threads", "threads for the walks (results do not depend on it)").at_least(1).at_most(256).def(1.0),
   }, "settings of compaction.mc");
   info.responses = {
-      {"bottom_fraction", Dimension::Dimensionless, "fraction of the applied load reaching the bottom punch"},
-      {"friction_loss_fraction", Dimension::Dimensionless, "fraction of the applied load taken by wall friction"},
-      {"top_fraction", Dimension::Dimensionless, "fraction of the load that ends at the top punch (0 unless top_punch: absorb)"},
+      {"bottom_fraction", Dimension::Dimensionless, "fraction of the applied load reaching the bottom punch", 0.0, 1.0},
+      {"friction_loss_fraction", Dimension::Dimensionless, "fraction of the applied load taken by wall friction", 0.0, 1.0},
+      {"top_fraction", Dimension::Dimensionless, "fraction of the load that ends at the top punch (0 unless top_punch: absorb)", 0.0, 1.0},
       {"wall_pressure_upper", Dimension::Pressure, "side-wall pressure at a quarter of the height"},
       {"wall_pressure_mid", Dimension::Pressure, "side-wall pressure at half the height"},
       {"wall_pressure_lower", Dimension::Pressure, "side-wall pressure at three quarters of the height"},

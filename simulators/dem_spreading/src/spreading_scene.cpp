@@ -542,13 +542,13 @@ sim::EngineInfo engine_info() {
   }, "settings of dem.spreading");
   info.responses = {
       {"LTD", Dimension::Length, "layer thickness deviation: mean surface height minus h_th"},
-      {"SCR", Dimension::Dimensionless, "surface coverage ratio (covered grid nodes / all nodes)"},
+      {"SCR", Dimension::Dimensionless, "surface coverage ratio (covered grid nodes / all nodes)", 0.0, 1.0},
       {"Sq", Dimension::Length, "root-mean-square areal roughness"},
-      {"PD_tr", Dimension::Dimensionless, "true packing density of the layer (particle volume / area x mean height)"},
+      {"PD_tr", Dimension::Dimensionless, "true packing density of the layer (particle volume / area x mean height)", 0.0, 1.0},
       {"Sa", Dimension::Length, "arithmetic mean areal height deviation"},
       {"Ssk", Dimension::Dimensionless, "areal skewness"},
       {"Sku", Dimension::Dimensionless, "areal kurtosis"},
-      {"PD_th", Dimension::Dimensionless, "theoretical packing density (particle volume / area x h_th)"},
+      {"PD_th", Dimension::Dimensionless, "theoretical packing density (particle volume / area x h_th)", 0.0, 1.0},
       {"mean_height", Dimension::Length, "mean surface height of the layer"},
   };
   info.check = [](const sim::ParameterSet& p) {

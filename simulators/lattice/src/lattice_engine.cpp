@@ -216,9 +216,9 @@ sim::EngineInfo engine_info() {
   info.responses = {
       {"peak_stress_ratio", Dimension::Dimensionless, "largest shear stress ratio on vertical planes at report_strain"},
       {"first_critical_strain", Dimension::Dimensionless, "shear strain at which the first contact reaches the friction coefficient"},
-      {"sliding_fraction", Dimension::Dimensionless, "fraction of grain contacts at the friction coefficient (within 1 %) at the end"},
-      {"k0", Dimension::Dimensionless, "lateral stress ratio after the vertical load: mean wall over mean bottom contact stress"},
-      {"poisson_ratio", Dimension::Dimensionless, "apparent Poisson's ratio K0 / (1 + K0) (plane strain)"},
+      {"sliding_fraction", Dimension::Dimensionless, "fraction of grain contacts at the friction coefficient (within 1 %) at the end", 0.0, 1.0},
+      {"k0", Dimension::Dimensionless, "lateral stress ratio after the vertical load: mean wall over mean bottom contact stress", 0.0},
+      {"poisson_ratio", Dimension::Dimensionless, "apparent Poisson's ratio K0 / (1 + K0) (plane strain)", 0.0, 0.5},
   };
   info.check = check_parameters;
   info.make = [] { return std::make_unique<LatticeSimulator>(); };

@@ -3,6 +3,7 @@
 // ANOVA, the Taguchi response tables and categorical ANOVA, the optimum; then the weighted-mean
 // fits. Plain data in, plain data out; the plan-aware caller builds the input.
 
+#include <limits>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -43,6 +44,9 @@ struct AnalysisInput {
     std::string goal;  // smaller | larger | nominal | none
     std::vector<double> values;  // per observation; NaN = missing
     std::vector<std::string> terms;  // regression model
+    // The range the response cannot leave, in its unit (infinite where it has none).
+    double lower = -std::numeric_limits<double>::infinity();
+    double upper = std::numeric_limits<double>::infinity();
   };
   std::vector<Response> responses;
   bool coded = false;

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -21,6 +22,10 @@ struct ResponseSpec {
   std::string name;
   Dimension dimension = Dimension::Dimensionless;
   std::string doc;
+  // The range the response cannot leave (SI), where it has one (a fraction's 0..1): the analysis
+  // flags predictions beyond it.
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
 };
 
 // Raised by an engine for a parameter combination it cannot simulate (before or during a trial).
