@@ -174,9 +174,10 @@ TEST_F(Cli, ReadmeTutorialRunsAsWritten) {
   EXPECT_EQ(rows, 10);  // the header and nine trials
 }
 
-// Every relative link of the README and the engine pages leads to a file of the repository.
+// Every relative link of the README, the changelog and the other pages leads to a file of the repository.
 TEST_F(Cli, DocumentationLinksResolve) {
-  std::vector<fs::path> pages = {source("README.md")};
+  std::vector<fs::path> pages = {source("README.md"), source("CHANGELOG.md"), source("doe/README.md"), source("stats/README.md"),
+                                source("tests/README.md")};
   for (const auto& entry : fs::directory_iterator(source("simulators"))) {
     if (fs::exists(entry.path() / "README.md")) pages.push_back(entry.path() / "README.md");
   }
@@ -186,7 +187,7 @@ TEST_F(Cli, DocumentationLinksResolve) {
     std::stringstream text;
     text << in.rdbuf();
     const std::string body = text.str();
-    const std::regex link(R"(\]\(([^)#:\s]+)\))");
+    const std::regex link(R"(\]\(([^)#:\s]+)(#[^)\s]*)?\))");  // a path, perhaps with an anchor
     for (auto it = std::sregex_iterator(body.begin(), body.end(), link); it != std::sregex_iterator(); ++it) {
       const std::string target = (*it)[1];
       EXPECT_TRUE(fs::exists(page.parent_path() / target)) << page << " links to " << target;
@@ -196,9 +197,9 @@ TEST_F(Cli, DocumentationLinksResolve) {
   EXPECT_GE(links, 5);
 }
 
-// The plan shown in the README is a valid plan (the README must tell the truth).
+// The plan shown in the plan reference (doe/README.md) is a valid plan (the docs must tell the truth).
 TEST_F(Cli, ReadmePlanExampleIsValid) {
-  std::ifstream in(source("README.md"));
+  std::ifstream in(source("doe/README.md"));
   std::stringstream text;
   text << in.rdbuf();
   const std::string readme = text.str();
