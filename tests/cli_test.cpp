@@ -197,6 +197,32 @@ TEST_F(Cli, DocumentationLinksResolve) {
   EXPECT_GE(links, 5);
 }
 
+// Every path of the repository a page names in backquotes (`plans/lattice_l9.yaml`,
+// `simulators/dem/bench/compare_liggghts.sh`) exists, so that a moved or renamed file leaves no
+// stale reference behind.
+TEST_F(Cli, DocumentationPathsExist) {
+  std::vector<fs::path> pages = {source("README.md"), source("CHANGELOG.md"), source("doe/README.md"), source("stats/README.md"),
+                                source("tests/README.md")};
+  for (const auto& entry : fs::directory_iterator(source("simulators"))) {
+    if (fs::exists(entry.path() / "README.md")) pages.push_back(entry.path() / "README.md");
+  }
+  const std::regex path(R"(`((?:plans|scenes|scripts|simulators|tests|doe|stats|reports|cmake)/[A-Za-z0-9_./-]*[A-Za-z0-9_/])[ `])");
+  int paths = 0;
+  for (const auto& page : pages) {
+    std::ifstream in(page);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string body = text.str();
+    for (auto it = std::sregex_iterator(body.begin(), body.end(), path); it != std::sregex_iterator(); ++it) {
+      const std::string named = (*it)[1];
+      if (named.find('*') != std::string::npos) continue;
+      EXPECT_TRUE(fs::exists(source(named))) << page << " names " << named;
+      ++paths;
+    }
+  }
+  EXPECT_GE(paths, 10);
+}
+
 // The plan shown in the plan reference (doe/README.md) is a valid plan (the docs must tell the truth).
 TEST_F(Cli, ReadmePlanExampleIsValid) {
   std::ifstream in(source("doe/README.md"));
