@@ -89,10 +89,12 @@ class LatticeSimulator final : public sim::Simulator {
     out.diagnostics["free_dofs"] = static_cast<double>(m.truss().free_dofs());
     Totals totals;
     totals.add(m.load(p.number("load_per_node")));
+    out.diagnostics["condition_after_load"] = m.truss().condition_estimate();
     out.responses["k0"] = m.wall_stress_ratio();
     // Plane strain: K0 = nu / (1 - nu).
     out.responses["poisson_ratio"] = out.responses["k0"] / (1.0 + out.responses["k0"]);
     if (p.text("test") == "simple_shear") shear(p, settings, m, context, totals, out);
+    out.diagnostics["condition_final"] = m.truss().condition_estimate();
     out.diagnostics["stages"] = totals.stages;
     out.diagnostics["redistribution_passes"] = totals.passes;
     out.diagnostics["redistribution_passes_max_stage"] = totals.max_passes;

@@ -82,6 +82,7 @@ void Truss::factorise() {
     analysed_ = true;
   }
   solver_->factorize(stiffness);
+  stiffness_ = std::move(stiffness);
   const Eigen::VectorXd pivots = solver_->vectorD();
   const double largest = n > 0 ? pivots.cwiseAbs().maxCoeff() : 0.0;
   Eigen::Index weakest = 0;
@@ -99,6 +100,30 @@ void Truss::factorise() {
                     dof / 2);
   }
   pivot_ratio_ = largest / smallest;
+}
+
+double Truss::condition_estimate(int iterations) const {
+  const auto n = static_cast<Eigen::Index>(free_count_);
+  if (n == 0) return 1.0;
+  // A fixed start with some weight on every unknown (a constant vector could miss a mode).
+  Eigen::VectorXd start(n);
+  for (Eigen::Index i = 0; i < n; ++i) start(i) = 1.0 + 0.5 * std::sin(1.7 * static_cast<double>(i) + 0.3);
+  start.normalize();
+  Eigen::VectorXd x = start;
+  double largest = 0.0;
+  for (int k = 0; k < iterations; ++k) {
+    const Eigen::VectorXd y = stiffness_ * x;
+    largest = x.dot(y);
+    x = y.normalized();
+  }
+  x = start;
+  double smallest = 0.0;
+  for (int k = 0; k < iterations; ++k) {
+    const Eigen::VectorXd y = solver_->solve(x);
+    smallest = 1.0 / x.dot(y);
+    x = y.normalized();
+  }
+  return largest / smallest;
 }
 
 Eigen::VectorXd Truss::solve(const Eigen::VectorXd& loads, const Eigen::VectorXd& prescribed) const {

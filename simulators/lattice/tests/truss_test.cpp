@@ -132,6 +132,46 @@ TEST(Truss, StiffnessIsSymmetric) {
   EXPECT_GT(t.pivot_ratio(), 1.0);
 }
 
+// The condition estimate against the dense eigenvalues of the same free stiffness (assembled here
+// from unit loads: column j of K^-1 is the displacement under a unit load on unknown j): within 1 %
+// after the default iterations (power iterations converge with the eigenvalue gaps, ample here).
+TEST(Truss, ConditionEstimateMatchesTheEigenvalues) {
+  Truss t;
+  for (int j = 0; j < 4; ++j) {
+    for (int i = 0; i < 4; ++i) t.add_node({1.0 * i, 1.0 * j});
+  }
+  auto id = [](int i, int j) { return static_cast<std::size_t>(4 * j + i); };
+  for (int j = 0; j < 4; ++j) {
+    for (int i = 0; i < 4; ++i) {
+      if (i < 3) t.add_bar(id(i, j), id(i + 1, j), kE, kA);
+      if (j < 3) t.add_bar(id(i, j), id(i, j + 1), kE, kA);
+      if (i < 3 && j < 3) t.add_bar(id(i, j), id(i + 1, j + 1), kE, 0.05 * kA);
+    }
+  }
+  for (int i = 0; i < 4; ++i) {
+    t.prescribe(id(i, 0), 0);
+    t.prescribe(id(i, 0), 1);
+  }
+  t.factorise();
+  std::vector<Eigen::Index> free;
+  for (std::size_t n = 0; n < t.nodes(); ++n) {
+    for (int d = 0; d < 2; ++d) {
+      if (!t.prescribed(n, d)) free.push_back(static_cast<Eigen::Index>(2 * n + static_cast<std::size_t>(d)));
+    }
+  }
+  Eigen::MatrixXd flexibility(free.size(), free.size());
+  for (std::size_t c = 0; c < free.size(); ++c) {
+    Eigen::VectorXd load = zeros(t);
+    load(free[c]) = 1.0;
+    const Eigen::VectorXd du = t.solve(load, zeros(t));
+    for (std::size_t r = 0; r < free.size(); ++r) flexibility(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = du(free[r]);
+  }
+  const Eigen::VectorXd eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (flexibility + flexibility.transpose())).eigenvalues();
+  const double exact = eig.maxCoeff() / eig.minCoeff();
+  EXPECT_NEAR(t.condition_estimate(), exact, 0.01 * exact);
+  EXPECT_GT(exact, 10.0 * t.pivot_ratio());  // the pivots miss most of it on this lattice
+}
+
 // A regular grid of square cells, each braced by both diagonals, every node held in x (uniaxial
 // strain) and the top pressed down by epsilon H: the state is uniform (every node's diagonals come
 // in pairs whose vertical pulls cancel), the vertical bars strain by epsilon and the diagonals by

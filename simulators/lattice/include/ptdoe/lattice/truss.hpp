@@ -85,6 +85,11 @@ class Truss {
   double pivot_ratio() const { return pivot_ratio_; }
 
   std::size_t free_dofs() const { return free_count_; }
+  // The 2-norm condition number of the free stiffness at the last factorisation, estimated by
+  // power iterations: the largest eigenvalue from products with the matrix, the smallest from
+  // solves with its factorisation (`iterations` of each, from a fixed start, so it is reproducible).
+  // Unlike the pivot ratio it sees a soft mode that spreads over many unknowns.
+  double condition_estimate(int iterations = 60) const;
 
  private:
   void number_dofs();
@@ -95,6 +100,7 @@ class Truss {
   std::vector<long> free_index_;  // per degree of freedom: index among the free ones, or -1 - index among the prescribed
   std::size_t free_count_ = 0, prescribed_count_ = 0;
   Eigen::SparseMatrix<double> coupling_;  // free rows, prescribed columns
+  Eigen::SparseMatrix<double> stiffness_;  // the free block, as last factorised
   // Held by pointer: Eigen's solvers cannot be moved, and a model is built and returned by value.
   std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>> solver_ = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>>>();
   bool analysed_ = false;
