@@ -476,6 +476,16 @@ TEST_F(Analysis, ReportPrintsTheNumbersOfTheAnalysis) {
 // through the plan its numbers keep their physics: K0 is the single grain cell's closed form,
 // (rho / (sqrt 2 + rho))^(1/3), whatever the load, the stiffness and the friction (to the digits
 // exported: 1e-9), and more friction delays the first sliding contact (the level means rise).
+// A lattice too large to factorise here is refused before it is built, at the scene's line, not
+// left to exhaust the memory.
+TEST_F(Analysis, LatticeTooLargeIsRefusedAtItsLine) {
+  const std::string scene = write("huge.yaml", "simulator: lattice.shear\nscene:\n  grains: {columns: 5000, rows: 5000}\n");
+  const Result r = doe("sim " + scene);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("huge.yaml:3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("25000000 grains"), std::string::npos) << r.output;
+}
+
 TEST_F(Analysis, LatticePlanKeepsItsClosedFormsThroughThePlan) {
   const fs::path out = dir_ / "lattice";
   const Result run = doe("run " + std::string(PTDOE_SOURCE_DIR) + "/plans/lattice_l9.yaml -o " + out.string() + " -q");

@@ -35,6 +35,12 @@ void check_parameters(const sim::ParameterSet& p) {
   if (!(end >= start)) {
     throw sim::InvalidParameters(fmt::format("shear.max_strain = {:.6g} lies below shear.initial_strain = {:.6g}", end, start));
   }
+  const double grains = static_cast<double>(p.integer("grains.columns")) * static_cast<double>(p.integer("grains.rows"));
+  if (grains > 1e6) {
+    throw sim::InvalidParameters(fmt::format("grains.columns x grains.rows = {:.0f} grains: over the million (about three million nodes, "
+                                             "tens of GB to factorise) this engine takes",
+                                             grains));
+  }
   if ((end - start) / step > 1e5) {
     throw sim::InvalidParameters(fmt::format("shear from {:.6g} to {:.6g} in steps of {:.6g} is over 100 000 stages; take a larger shear.strain_step",
                                              start, end, step));
