@@ -74,7 +74,6 @@ std::string printable(const std::string& text) {
   return out;
 }
 
-
 // "1-3, 7, 9-12" for a sorted list of trial numbers.
 std::string ranges(const std::vector<int>& numbers) {
   std::string out;
@@ -87,7 +86,6 @@ std::string ranges(const std::vector<int>& numbers) {
   }
   return out;
 }
-
 
 }  // namespace
 
