@@ -57,6 +57,23 @@ pid_t spawn_doe(const std::vector<std::string>& arguments, const fs::path& log) 
 
 std::string source(const std::string& relative) { return std::string(PTDOE_SOURCE_DIR) + "/" + relative; }
 
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The documentation's pages: the README, the changelog, the module pages and each engine's.
+std::vector<fs::path> documentation_pages() {
+  std::vector<fs::path> pages = {source("README.md"), source("CHANGELOG.md"), source("doe/README.md"), source("stats/README.md"),
+                                source("tests/README.md")};
+  for (const auto& entry : fs::directory_iterator(source("simulators"))) {
+    if (fs::exists(entry.path() / "README.md")) pages.push_back(entry.path() / "README.md");
+  }
+  return pages;
+}
+
 class Cli : public ::testing::Test {
  protected:
   fs::path write(const std::string& name, const std::string& text) {
@@ -124,10 +141,7 @@ TEST_F(Cli, BadPlanFailsWithFileLineAndKey) {
 // written to its file); each must succeed, the report must exist and the exported table must have
 // the nine trials.
 TEST_F(Cli, ReadmeTutorialRunsAsWritten) {
-  std::ifstream in(source("README.md"));
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string readme = text.str();
+  const std::string readme = read_text(source("README.md"));
   const auto section = readme.find("## A study of your own in five minutes");
   ASSERT_NE(section, std::string::npos);
   const auto plan_start = readme.find("```yaml\n", section), plan_end = readme.find("```", plan_start + 8);
@@ -176,17 +190,9 @@ TEST_F(Cli, ReadmeTutorialRunsAsWritten) {
 
 // Every relative link of the README, the changelog and the other pages leads to a file of the repository.
 TEST_F(Cli, DocumentationLinksResolve) {
-  std::vector<fs::path> pages = {source("README.md"), source("CHANGELOG.md"), source("doe/README.md"), source("stats/README.md"),
-                                source("tests/README.md")};
-  for (const auto& entry : fs::directory_iterator(source("simulators"))) {
-    if (fs::exists(entry.path() / "README.md")) pages.push_back(entry.path() / "README.md");
-  }
   int links = 0;
-  for (const auto& page : pages) {
-    std::ifstream in(page);
-    std::stringstream text;
-    text << in.rdbuf();
-    const std::string body = text.str();
+  for (const auto& page : documentation_pages()) {
+    const std::string body = read_text(page);
     const std::regex link(R"(\]\(([^)#:\s]+)(#[^)\s]*)?\))");  // a path, perhaps with an anchor
     for (auto it = std::sregex_iterator(body.begin(), body.end(), link); it != std::sregex_iterator(); ++it) {
       const std::string target = (*it)[1];
@@ -201,18 +207,10 @@ TEST_F(Cli, DocumentationLinksResolve) {
 // `simulators/dem/bench/compare_liggghts.sh`) exists, so that a moved or renamed file leaves no
 // stale reference behind.
 TEST_F(Cli, DocumentationPathsExist) {
-  std::vector<fs::path> pages = {source("README.md"), source("CHANGELOG.md"), source("doe/README.md"), source("stats/README.md"),
-                                source("tests/README.md")};
-  for (const auto& entry : fs::directory_iterator(source("simulators"))) {
-    if (fs::exists(entry.path() / "README.md")) pages.push_back(entry.path() / "README.md");
-  }
   const std::regex path(R"(`((?:plans|scenes|scripts|simulators|tests|doe|stats|reports|cmake)/[A-Za-z0-9_./-]*[A-Za-z0-9_/])[ `])");
   int paths = 0;
-  for (const auto& page : pages) {
-    std::ifstream in(page);
-    std::stringstream text;
-    text << in.rdbuf();
-    const std::string body = text.str();
+  for (const auto& page : documentation_pages()) {
+    const std::string body = read_text(page);
     for (auto it = std::sregex_iterator(body.begin(), body.end(), path); it != std::sregex_iterator(); ++it) {
       const std::string named = (*it)[1];
       if (named.find('*') != std::string::npos) continue;
@@ -225,10 +223,7 @@ TEST_F(Cli, DocumentationPathsExist) {
 
 // The plan shown in the plan reference (doe/README.md) is a valid plan (the docs must tell the truth).
 TEST_F(Cli, ReadmePlanExampleIsValid) {
-  std::ifstream in(source("doe/README.md"));
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string readme = text.str();
+  const std::string readme = read_text(source("doe/README.md"));
   const auto section = readme.find("## Plans");
   ASSERT_NE(section, std::string::npos);
   const auto start = readme.find("```yaml\n", section);
@@ -392,12 +387,6 @@ pid_t run_until_reported(const fs::path& plan, const fs::path& out, const fs::pa
   return pid;
 }
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // Ctrl-C once: the trials in flight are cancelled, what finished is kept, exit 130 with the
 // command that resumes.

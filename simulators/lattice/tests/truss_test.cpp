@@ -14,16 +14,22 @@ constexpr double kE = 200e9, kA = 1e-4;
 
 Eigen::VectorXd zeros(const Truss& t) { return Eigen::VectorXd::Zero(static_cast<Eigen::Index>(2 * t.nodes())); }
 
-// One bar along x, fixed at one end, pulled at the other: u = F L / (E A), the force F (exact but
-// for round-off: 1e-12 relative).
-TEST(Truss, SingleBarStretchesByFLOverEA) {
+// A 2 m bar along x, its first end fixed, its second held across the bar where asked.
+Truss bar_along_x(bool held_across) {
   Truss t;
   t.add_node({0.0, 0.0});
   t.add_node({2.0, 0.0});
   t.add_bar(0, 1, kE, kA);
   t.prescribe(0, 0);
   t.prescribe(0, 1);
-  t.prescribe(1, 1);
+  if (held_across) t.prescribe(1, 1);
+  return t;
+}
+
+// One bar along x, fixed at one end, pulled at the other: u = F L / (E A), the force F (exact but
+// for round-off: 1e-12 relative).
+TEST(Truss, SingleBarStretchesByFLOverEA) {
+  Truss t = bar_along_x(true);
   t.factorise();
   Eigen::VectorXd loads = zeros(t);
   loads(2) = 1000.0;
@@ -35,12 +41,7 @@ TEST(Truss, SingleBarStretchesByFLOverEA) {
 
 // Without its end held across the bar the same truss is a mechanism: named, not a NaN.
 TEST(Truss, MechanismIsNamed) {
-  Truss t;
-  t.add_node({0.0, 0.0});
-  t.add_node({2.0, 0.0});
-  t.add_bar(0, 1, kE, kA);
-  t.prescribe(0, 0);
-  t.prescribe(0, 1);
+  Truss t = bar_along_x(false);
   try {
     t.factorise();
     FAIL() << "a bar free to swing must be refused";
