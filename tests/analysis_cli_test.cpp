@@ -476,6 +476,28 @@ TEST_F(Analysis, ReportPrintsTheNumbersOfTheAnalysis) {
 // through the plan its numbers keep their physics: K0 is the single grain cell's closed form,
 // (rho / (sqrt 2 + rho))^(1/3), whatever the load, the stiffness and the friction (to the digits
 // exported: 1e-9), and more friction delays the first sliding contact (the level means rise).
+// The engine's responses are wired to the model's numbers: at the seed's printed bar area the
+// first contact reaches mu on the 0.245 % stage, so a shear stopped at 0.24 % has no sliding
+// contact and no first_critical_strain, one stopped at 0.245 % has it and at least one of the 112
+// grain contacts sliding; the peak ratio at 0.1 % is the seed's 0.2 (within 0.02, the model test's).
+TEST_F(Analysis, LatticeEngineReportsTheSeedsOnset) {
+  auto sim = [&](const std::string& max_strain) {
+    const std::string scene = write("onset" + max_strain + ".yaml", "simulator: lattice.shear\nscene:\n  area_factor: 0.819\n  shear: {max_strain: " +
+                                                                         max_strain + "}\n");
+    const std::string json = (dir_ / ("onset" + max_strain + ".json")).string();
+    const Result r = doe("sim " + scene + " --json " + json);
+    EXPECT_EQ(r.status, 0) << r.output;
+    return nlohmann::json::parse(read(json))["responses"];
+  };
+  const nlohmann::json before = sim("0.0024"), at = sim("0.00245");
+  EXPECT_FALSE(before.contains("first_critical_strain"));
+  EXPECT_EQ(before["sliding_fraction"].get<double>(), 0.0);
+  EXPECT_NEAR(at["first_critical_strain"].get<double>(), 0.00245, 1e-12);
+  EXPECT_GE(at["sliding_fraction"].get<double>(), 1.0 / 112.0);
+  EXPECT_NEAR(at["peak_stress_ratio"].get<double>(), 0.2, 0.02);
+  EXPECT_NEAR(at["k0"].get<double>(), std::cbrt(0.1 / (std::sqrt(2.0) + 0.1)), 1e-9);
+}
+
 // A lattice too large to factorise here is refused before it is built, at the scene's line, not
 // left to exhaust the memory.
 TEST_F(Analysis, LatticeTooLargeIsRefusedAtItsLine) {
