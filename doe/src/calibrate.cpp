@@ -9,8 +9,7 @@
 #include <exception>
 #include <filesystem>
 #include <limits>
-#include <mutex>
-#include <thread>
+#include <memory>
 #include <vector>
 
 #include <fmt/format.h>
@@ -162,15 +161,15 @@ struct Point {
   std::vector<double> mean, spread;
 };
 
-// Runs points: every scene that gives a requested response, at `seeds` seeds each (the scene's
-// seed, + 1, ...: the same at every point, common random numbers), `jobs` runs at a time. The
-// responses are summed in seed order, so the means do not depend on `jobs`; each point is printed
-// as soon as it and those before it are known.
-class Evaluator {
+// Runs points on the evaluator: every scene that gives a requested response, at `seeds` seeds each
+// (the scene's seed, + 1, ...: the same at every point, common random numbers), all of a batch's
+// runs mapped at once. The responses are summed in seed order, so the means do not depend on how
+// many run at once; each point is printed as soon as it and those before it are known.
+class PointRunner {
  public:
-  Evaluator(const Problem& problem, const CalibrateOptions& options, const std::atomic<bool>& stop, std::ostream& out)
+  PointRunner(const Problem& problem, const CalibrateOptions& options, const std::atomic<bool>& stop, std::ostream& out)
       : problem_(problem), stop_(stop), out_(out), seeds_(std::max(1, options.seeds)),
-        jobs_(options.jobs > 0 ? options.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))) {
+        evaluator_(evaluation::make_thread_evaluator(options.jobs)) {
     for (const auto& r : problem.responses) {
       if (std::find(scenes_.begin(), scenes_.end(), r.scene) == scenes_.end()) scenes_.push_back(r.scene);
     }
@@ -188,36 +187,57 @@ class Evaluator {
     // values[point][response][seed]
     std::vector<std::vector<std::vector<double>>> values(
         xs.size(), std::vector<std::vector<double>>(problem_.responses.size(), std::vector<double>(static_cast<std::size_t>(seeds_))));
-    std::vector<std::exception_ptr> failures(tasks);
+    std::vector<evaluation::Request> requests;
+    for (std::size_t t = 0; t < tasks; ++t) {
+      const std::size_t point = t / per_point, scene = scenes_[(t % per_point) / static_cast<std::size_t>(seeds_)];
+      const int seed = static_cast<int>(t % static_cast<std::size_t>(seeds_));
+      const LoadedScene& loaded = problem_.scenes[scene];
+      evaluation::Request request;
+      request.id = t;
+      request.engine = loaded.engine;
+      request.parameters = loaded.parameters;
+      for (std::size_t i = 0; i < xs[point].size(); ++i) request.parameters.set_number(problem_.parameters[i].key, xs[point][i]);
+      if (loaded.engine->check) loaded.engine->check(request.parameters);
+      request.trial = static_cast<int>(first + point) + 1;
+      request.seed = loaded.seed + static_cast<std::uint64_t>(seed);
+      if (loaded.engine->cost) request.cost = loaded.engine->cost(request.parameters);
+      requests.push_back(std::move(request));
+    }
+    evaluator_->map(std::move(requests));
     std::vector<int> remaining(xs.size(), static_cast<int>(per_point));
     std::vector<Point> done(xs.size());
+    std::vector<evaluation::Result> failures;
     std::size_t printed = 0;
-    std::mutex mutex;
-    std::atomic<std::size_t> next{0};
-    auto work = [&] {
-      for (std::size_t t = next++; t < tasks; t = next++) {
-        const std::size_t point = t / per_point, scene = scenes_[(t % per_point) / static_cast<std::size_t>(seeds_)];
-        const int seed = static_cast<int>(t % static_cast<std::size_t>(seeds_));
-        try {
-          if (stop_.load()) throw sim::Cancelled();
-          run_one(xs[point], scene, seed, static_cast<int>(first + point) + 1, values[point]);
-        } catch (...) {
-          failures[t] = std::current_exception();
+    while (evaluator_->outstanding() > 0) {
+      if (stop_.load()) evaluator_->cancel();
+      for (auto& result : evaluator_->synchronize_some(std::chrono::milliseconds(100))) {
+        const std::size_t t = result.id, point = t / per_point;
+        if (result.status != "done") {
+          failures.push_back(std::move(result));
+          continue;
         }
-        std::lock_guard lock(mutex);
+        const std::size_t scene = scenes_[(t % per_point) / static_cast<std::size_t>(seeds_)];
+        const std::uint64_t seed = t % static_cast<std::size_t>(seeds_);
+        try {
+          record(result.outcome, xs[point], scene, seed, values[point]);
+        } catch (const std::exception& error) {
+          result.status = "failed";
+          result.message = error.what();
+          failures.push_back(std::move(result));
+          continue;
+        }
         if (--remaining[point] == 0) {
           done[point] = summarise(xs[point], values[point]);
           while (printed < xs.size() && remaining[printed] == 0) print(first + printed, done[printed]), ++printed;
         }
       }
-    };
-    {
-      std::vector<std::jthread> helpers;
-      for (std::size_t h = 1; h < std::min(tasks, static_cast<std::size_t>(jobs_)); ++h) helpers.emplace_back(work);
-      work();
     }
-    for (const auto& failure : failures) {
-      if (failure) std::rethrow_exception(failure);
+    if (!failures.empty()) {
+      const auto first_failure = std::min_element(failures.begin(), failures.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+      if (std::any_of(failures.begin(), failures.end(), [](const auto& f) { return f.status == "cancelled"; })) throw sim::Cancelled();
+      const std::size_t point = first_failure->id / per_point;
+      const std::size_t scene = scenes_[(first_failure->id % per_point) / static_cast<std::size_t>(seeds_)];
+      throw std::runtime_error(fmt::format("{} at {}: {}", problem_.scene_names[scene], describe(xs[point]), first_failure->message));
     }
     std::vector<std::size_t> indices;
     for (auto& p : done) {
@@ -228,21 +248,16 @@ class Evaluator {
   }
 
  private:
-  void run_one(const std::vector<double>& x, std::size_t scene, int seed, int run_number, std::vector<std::vector<double>>& values) const {
-    const LoadedScene& loaded = problem_.scenes[scene];
-    sim::ParameterSet p = loaded.parameters;
-    for (std::size_t i = 0; i < x.size(); ++i) p.set_number(problem_.parameters[i].key, x[i]);
-    if (loaded.engine->check) loaded.engine->check(p);
-    sim::TrialContext context{run_number, loaded.seed + static_cast<std::uint64_t>(seed), &stop_};
-    const sim::TrialOutcome outcome = loaded.engine->make()->run(p, context);
+  void record(const sim::TrialOutcome& outcome, const std::vector<double>& x, std::size_t scene, std::uint64_t seed,
+              std::vector<std::vector<double>>& values) const {
     for (std::size_t r = 0; r < problem_.responses.size(); ++r) {
       if (problem_.responses[r].scene != scene) continue;
       const auto it = outcome.responses.find(problem_.responses[r].name);
       if (it == outcome.responses.end() || !std::isfinite(it->second)) {
         throw std::runtime_error(fmt::format("{} gave no finite {} (seed {}) at {}", problem_.scene_names[scene], problem_.responses[r].name,
-                                             context.seed, describe(x)));
+                                             problem_.scenes[scene].seed + seed, describe(x)));
       }
-      values[r][static_cast<std::size_t>(seed)] = it->second;
+      values[r][seed] = it->second;
     }
   }
 
@@ -285,7 +300,8 @@ class Evaluator {
   const Problem& problem_;
   const std::atomic<bool>& stop_;
   std::ostream& out_;
-  int seeds_, jobs_;
+  int seeds_;
+  std::unique_ptr<evaluation::Evaluator> evaluator_;
   std::vector<std::size_t> scenes_;
   std::vector<Point> points_;
 };
@@ -301,7 +317,7 @@ std::string simulators_of(const Problem& problem) {
 // One parameter, one response: regula falsi with the Illinois modification (the retained end's
 // value is halved when the same end survives twice), which keeps bisection's guarantee and
 // converges fast on smooth responses.
-int calibrate_bracket(const Problem& problem, const CalibrateOptions& options, Evaluator& evaluator, std::ostream& out) {
+int calibrate_bracket(const Problem& problem, const CalibrateOptions& options, PointRunner& evaluator, std::ostream& out) {
   const Parameter& parameter = problem.parameters.front();
   const Response& response = problem.responses.front();
   const double target = response.target;
@@ -370,7 +386,7 @@ int calibrate_bracket(const Problem& problem, const CalibrateOptions& options, E
 // response on the points inside the box, the point where the surfaces come nearest the targets;
 // then a box half as wide about that point (kept inside the bounds), `rounds` times; finally a run
 // at the answer checks it.
-int calibrate_surface(const Problem& problem, const CalibrateOptions& options, Evaluator& evaluator, std::ostream& out) {
+int calibrate_surface(const Problem& problem, const CalibrateOptions& options, PointRunner& evaluator, std::ostream& out) {
   const std::size_t k = problem.parameters.size(), m = problem.responses.size();
   const int rounds = std::max(1, options.rounds);
   constexpr double kShrink = 0.5;
@@ -511,7 +527,7 @@ int calibrate_surface(const Problem& problem, const CalibrateOptions& options, E
 
 int command_calibrate(const CalibrateOptions& options, const std::atomic<bool>& stop, std::ostream& out) {
   const Problem problem = read_problem(options);
-  Evaluator evaluator(problem, options, stop, out);
+  PointRunner evaluator(problem, options, stop, out);
   return problem.parameters.size() == 1 ? calibrate_bracket(problem, options, evaluator, out)
                                          : calibrate_surface(problem, options, evaluator, out);
 }

@@ -472,8 +472,10 @@ int command_confirm(const std::string& dir, const std::atomic<bool>& stop, std::
     out << "nothing to confirm: no response has a goal and the plan lists no confirmation points\n";
     return 0;
   }
-  std::vector<ConfirmationRecord> records;
-  for (std::size_t k = 0; k < points.size() && !stop.load(); ++k) {
+  // Every point at once on the evaluator (threads), each with the seed of the trial number it takes.
+  std::vector<Trial> trials;
+  std::vector<evaluation::Request> requests;
+  for (std::size_t k = 0; k < points.size(); ++k) {
     Trial trial;
     trial.number = plan.trial_count() + static_cast<int>(k) + 1;
     trial.row = 0;
@@ -485,11 +487,22 @@ int command_confirm(const std::string& dir, const std::atomic<bool>& stop, std::
       const auto it = std::find(levels.begin(), levels.end(), trial.values[f]);
       trial.levels.push_back(it == levels.end() ? -1 : static_cast<int>(it - levels.begin()));
     }
+    evaluation::Request request = trial_request(plan, trial);
+    request.id = k;
+    requests.push_back(std::move(request));
+    trials.push_back(std::move(trial));
+  }
+  auto evaluator = evaluation::make_thread_evaluator(std::min<int>(evaluation::resolve_jobs(0), static_cast<int>(points.size())));
+  evaluator->map(std::move(requests));
+  std::vector<ConfirmationRecord> records;
+  for (auto& result : evaluator->synchronize(&stop)) {
+    if (result.status == "cancelled") continue;
+    const std::size_t k = result.id;
     ConfirmationRecord record;
     record.label = points[k].first;
-    record.run = run_trial(plan, trial, stop);
+    record.run = trial_record(plan, trials[k], std::move(result));
     for (const auto& r : analysis.responses) {
-      if (r.regression) record.predicted[r.name] = r.regression->predict(trial.values);
+      if (r.regression) record.predicted[r.name] = r.regression->predict(trials[k].values);
     }
     records.push_back(std::move(record));
   }
@@ -588,8 +601,16 @@ int command_sim(const std::string& scene_path, const std::string& json_path, con
   const sim::EngineInfo* engine = loaded.engine;
   const sim::ParameterSet& parameters = loaded.parameters;
   const std::uint64_t seed = loaded.seed;
-  sim::TrialContext context{1, seed, &stop};
-  const sim::TrialOutcome outcome = engine->make()->run(parameters, context);
+  auto evaluator = evaluation::make_thread_evaluator(1);
+  evaluation::Request request;
+  request.engine = engine;
+  request.parameters = parameters;
+  request.seed = seed;
+  evaluator->map(std::move(request));
+  evaluation::Result result = std::move(evaluator->synchronize(&stop).at(0));
+  if (result.status == "cancelled") throw sim::Cancelled();
+  if (result.status != "done") throw std::runtime_error(result.message);
+  const sim::TrialOutcome& outcome = result.outcome;
   std::vector<std::vector<std::string>> rows = {{"response", "value", "unit"}};
   for (const auto& r : engine->responses) {
     const auto it = outcome.responses.find(r.name);

@@ -6,10 +6,9 @@
 
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <ctime>
-#include <mutex>
-#include <thread>
+#include <map>
+#include <memory>
 
 #include <fmt/format.h>
 
@@ -47,7 +46,19 @@ class DirectoryLock {
 
 }  // namespace
 
-TrialRecord run_trial(const Plan& plan, const Trial& trial, const std::atomic<bool>& cancel) {
+evaluation::Request trial_request(const Plan& plan, const Trial& trial) {
+  evaluation::Request request;
+  request.id = static_cast<std::size_t>(trial.number);
+  request.engine = plan.engine;
+  request.parameters = plan.parameters_for(trial);
+  request.trial = trial.number;
+  request.seed = trial.seed;
+  request.shared_seed = sim::replicate_seed(plan.seed, trial.replicate);
+  request.cost = plan.engine->cost ? plan.engine->cost(request.parameters) : 1.0;
+  return request;
+}
+
+TrialRecord trial_record(const Plan& plan, const Trial& trial, evaluation::Result result) {
   TrialRecord record;
   record.trial = trial.number;
   record.row = trial.row;
@@ -57,55 +68,48 @@ TrialRecord run_trial(const Plan& plan, const Trial& trial, const std::atomic<bo
     record.factors[plan.factors[i].name] = trial.values[i];
     record.levels[plan.factors[i].name] = trial.levels[i] + 1;
   }
-  const auto start = Clock::now();
-  try {
-    auto simulator = plan.engine->make();
-    sim::TrialContext context{trial.number, trial.seed, &cancel, sim::replicate_seed(plan.seed, trial.replicate)};
-    sim::TrialOutcome outcome = simulator->run(plan.parameters_for(trial), context);
-    std::string problem;
-    for (const auto& response : plan.responses) {
-      if (response.derived()) continue;
-      const auto it = outcome.responses.find(response.name);
-      if (it == outcome.responses.end()) {
-        problem = fmt::format("the engine returned no value for response '{}'", response.name);
-        break;
-      }
-      if (!std::isfinite(it->second)) {
-        problem = fmt::format("response '{}' is {}", response.name, std::isnan(it->second) ? "NaN" : "infinite");
-        break;
-      }
-    }
-    if (problem.empty()) {
-      // A derived response that is not a number (1/(h - 5) at h = 5, sqrt of a negative) fails
-      // the trial as an engine's NaN does, rather than leave a blank cell in a "done" row.
-      const auto values = plan.response_values(outcome.responses, trial.values);
-      for (const auto& response : plan.responses) {
-        const double v = values.at(response.name);
-        if (response.derived() && !std::isfinite(v)) {
-          problem = fmt::format("derived response '{}' = {} is {}", response.name, response.expression, std::isnan(v) ? "NaN" : "infinite");
-          break;
-        }
-      }
-    }
-    record.responses = std::move(outcome.responses);
-    record.diagnostics = std::move(outcome.diagnostics);
-    record.notes = std::move(outcome.notes);
-    record.artifacts = std::move(outcome.artifacts);
-    record.status = problem.empty() ? "done" : "failed";
-    record.message = problem;
-  } catch (const sim::Cancelled&) {
-    record.status = "cancelled";
-    record.message = "interrupted";
-  } catch (const std::exception& error) {
-    record.status = "failed";
-    record.message = error.what();
-  } catch (...) {
-    record.status = "failed";
-    record.message = "the engine threw an unknown exception";
-  }
-  record.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
+  record.status = result.status;
+  record.message = result.message;
+  record.wall_time_s = result.wall_time_s;
   record.finished_at = utc_timestamp();
+  if (result.status != "done") return record;
+  sim::TrialOutcome& outcome = result.outcome;
+  std::string problem;
+  for (const auto& response : plan.responses) {
+    if (response.derived()) continue;
+    const auto it = outcome.responses.find(response.name);
+    if (it == outcome.responses.end()) {
+      problem = fmt::format("the engine returned no value for response '{}'", response.name);
+      break;
+    }
+    if (!std::isfinite(it->second)) {
+      problem = fmt::format("response '{}' is {}", response.name, std::isnan(it->second) ? "NaN" : "infinite");
+      break;
+    }
+  }
+  if (problem.empty()) {
+    // A derived response that is not a number (1/(h - 5) at h = 5, sqrt of a negative) fails
+    // the trial as an engine's NaN does, rather than leave a blank cell in a "done" row.
+    const auto values = plan.response_values(outcome.responses, trial.values);
+    for (const auto& response : plan.responses) {
+      const double v = values.at(response.name);
+      if (response.derived() && !std::isfinite(v)) {
+        problem = fmt::format("derived response '{}' = {} is {}", response.name, response.expression, std::isnan(v) ? "NaN" : "infinite");
+        break;
+      }
+    }
+  }
+  record.responses = std::move(outcome.responses);
+  record.diagnostics = std::move(outcome.diagnostics);
+  record.notes = std::move(outcome.notes);
+  record.artifacts = std::move(outcome.artifacts);
+  record.status = problem.empty() ? "done" : "failed";
+  record.message = problem;
   return record;
+}
+
+TrialRecord run_trial(const Plan& plan, const Trial& trial, const std::atomic<bool>& cancel) {
+  return trial_record(plan, trial, evaluation::evaluate(trial_request(plan, trial), cancel, nullptr));
 }
 
 RunSummary run_plan(const Plan& plan, const fs::path& dir, const RunOptions& options, const std::atomic<bool>& stop) {
@@ -158,14 +162,16 @@ RunSummary run_plan(const Plan& plan, const fs::path& dir, const RunOptions& opt
     }
   }
 
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int jobs = std::max(1, std::min<int>(options.jobs > 0 ? options.jobs : cores, static_cast<int>(pending.size())));
-  std::atomic<bool> cancel{false};
-  std::atomic<std::size_t> next{0};
-  std::mutex mutex;
-  std::condition_variable ready;
-  std::vector<TrialRecord> finished;
-  int workers_running = jobs;
+  std::unique_ptr<evaluation::Evaluator> evaluator = options.evaluator_factory
+                                                         ? options.evaluator_factory()
+                                                         : evaluation::make_thread_evaluator(std::min<int>(
+                                                               evaluation::resolve_jobs(options.jobs), std::max<int>(1, static_cast<int>(pending.size()))));
+  std::map<int, const Trial*> by_number;
+  std::vector<evaluation::Request> requests;
+  for (const auto& trial : pending) {
+    by_number[trial.number] = &trial;
+    requests.push_back(trial_request(plan, trial));
+  }
 
   const auto start = Clock::now();
   auto report = [&](bool final_line) {
@@ -187,54 +193,38 @@ RunSummary run_plan(const Plan& plan, const fs::path& dir, const RunOptions& opt
     }
   };
 
-  std::vector<std::thread> pool;
-  if (!pending.empty()) {
-    for (int w = 0; w < jobs; ++w) {
-      pool.emplace_back([&] {
-        while (!cancel.load()) {
-          const std::size_t index = next.fetch_add(1);
-          if (index >= pending.size()) break;
-          TrialRecord record = run_trial(plan, pending[index], cancel);
-          std::lock_guard guard(mutex);
-          finished.push_back(std::move(record));
-          ready.notify_one();
-        }
-        std::lock_guard guard(mutex);
-        --workers_running;
-        ready.notify_one();
-      });
-    }
-  }
+  evaluator->map(std::move(requests));
   report(pending.empty());
   auto last_report = Clock::now();
-  const auto interval = std::chrono::duration<double>(options.commit_interval_s);
-  for (bool more = !pending.empty(); more;) {
+  const auto interval = std::chrono::milliseconds(static_cast<long>(1000.0 * options.commit_interval_s));
+  // Finished trials are committed in batches: each batch waits at most the commit interval.
+  while (evaluator->outstanding() > 0) {
     std::vector<TrialRecord> batch;
-    {
-      std::unique_lock guard(mutex);
-      ready.wait_for(guard, std::chrono::duration_cast<std::chrono::milliseconds>(interval),
-                     [&] { return workers_running == 0 || (stop.load() && !cancel.load()); });
-      more = workers_running > 0;
-      batch.swap(finished);
+    const auto batch_start = Clock::now();
+    while (evaluator->outstanding() > 0 && Clock::now() - batch_start < interval) {
+      if (stop.load() && !summary.interrupted) {
+        evaluator->cancel();
+        summary.interrupted = true;
+      }
+      for (auto& result : evaluator->synchronize_some(std::chrono::milliseconds(50))) {
+        if (result.status == "cancelled") continue;
+        const Trial& trial = *by_number.at(static_cast<int>(result.id));
+        batch.push_back(trial_record(plan, trial, std::move(result)));
+      }
     }
-    if (stop.load() && !cancel.load()) {
-      cancel = true;
-      summary.interrupted = true;
-    }
-    std::erase_if(batch, [](const TrialRecord& r) { return r.status == "cancelled"; });
     store.commit(batch);
     for (const auto& record : batch) {
       ++summary.ran;
       if (record.status == "done") ++summary.done;
       else ++summary.failed;
     }
+    const bool more = evaluator->outstanding() > 0;
     if (!batch.empty() && (options.progress_in_place || !more ||
                            Clock::now() - last_report > std::chrono::seconds(1))) {
       report(!more);
       last_report = Clock::now();
     }
   }
-  for (auto& worker : pool) worker.join();
   if (stop.load()) summary.interrupted = true;
   summary.pending = summary.total - summary.done - summary.failed;
   summary.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();

@@ -98,8 +98,10 @@ Run run_one(const std::string& preset, const std::string& geometry, const std::s
   const sim::ParameterSet p = sim::resolve_parameters(info.scene, scene);
   info.check(p);
   Run run;
+  static sim::SharedCache heaps;  // runs on one heap share it, as a plan's trials do
   sim::TrialContext context;
   context.seed = static_cast<std::uint64_t>(seed);
+  context.cache = &heaps;
   const auto start = std::chrono::steady_clock::now();
   try {
     const sim::TrialOutcome out = info.make()->run(p, context);

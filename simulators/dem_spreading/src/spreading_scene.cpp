@@ -231,57 +231,6 @@ Heap build_heap(const sim::ParameterSet& p, std::uint64_t seed, const sim::Trial
   return heap;
 }
 
-// Heaps shared by the trials of a plan (the same powder, heap seed and geometry): built once,
-// copied for each trial. A few are kept; a trial that finds its heap being built waits for it.
-class HeapCache {
- public:
-  std::shared_ptr<const Heap> get(const std::string& key, const std::function<Heap()>& build, bool& reused) {
-    std::shared_future<std::shared_ptr<const Heap>> future;
-    std::promise<std::shared_ptr<const Heap>> promise;
-    bool mine = false;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      auto it = entries_.find(key);
-      if (it != entries_.end()) {
-        future = it->second;
-      } else {
-        future = promise.get_future().share();
-        if (order_.size() >= kKept) {
-          entries_.erase(order_.front());
-          order_.erase(order_.begin());
-        }
-        entries_[key] = future;
-        order_.push_back(key);
-        mine = true;
-      }
-    }
-    reused = !mine;
-    if (!mine) return future.get();
-    try {
-      promise.set_value(std::make_shared<const Heap>(build()));
-    } catch (...) {
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        entries_.erase(key);
-        order_.erase(std::remove(order_.begin(), order_.end(), key), order_.end());
-      }
-      promise.set_exception(std::current_exception());
-    }
-    return future.get();
-  }
-
- private:
-  static constexpr std::size_t kKept = 4;
-  std::mutex mutex_;
-  std::map<std::string, std::shared_future<std::shared_ptr<const Heap>>> entries_;
-  std::vector<std::string> order_;
-};
-
-HeapCache& heap_cache() {
-  static HeapCache cache;
-  return cache;
-}
-
 std::string heap_key(const sim::ParameterSet& p, std::uint64_t seed) {
   std::ostringstream key;
   key.precision(17);
@@ -303,8 +252,10 @@ class SpreadingScene final : public sim::Simulator {
     const std::uint64_t heap_seed = dem_spreading::heap_seed(p.integer("heap.seed"), context);
     bool reused = false;
     std::shared_ptr<const Heap> heap;
-    if (p.flag("heap.share")) {
-      heap = heap_cache().get(heap_key(p, heap_seed), [&] { return build_heap(p, heap_seed, context); }, reused);
+    // Trials of one run that share the powder, the heap seed and the geometry spread copies of one
+    // heap, kept in the run's cache (a few heaps at a time).
+    if (p.flag("heap.share") && context.cache != nullptr) {
+      heap = context.cache->get<Heap>(heap_key(p, heap_seed), [&] { return build_heap(p, heap_seed, context); }, reused);
     } else {
       heap = std::make_shared<const Heap>(build_heap(p, heap_seed, context));
     }

@@ -85,11 +85,18 @@ sim::ParameterSet tiny_scene(const sim::EngineInfo& info, const std::string& ext
   return p;
 }
 
+// The trials of this file share heaps as the trials of one run do (the tests' own cache).
+sim::SharedCache& test_cache() {
+  static sim::SharedCache cache;
+  return cache;
+}
+
 sim::TrialOutcome run_scene(const sim::ParameterSet& p, std::uint64_t seed, std::uint64_t shared_seed = 0) {
   const sim::EngineInfo info = engine_info();
   sim::TrialContext context;
   context.seed = seed;
   context.shared_seed = shared_seed;
+  context.cache = &test_cache();
   return info.make()->run(p, context);
 }
 

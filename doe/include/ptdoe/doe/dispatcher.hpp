@@ -4,9 +4,12 @@
 
 #include <atomic>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <ostream>
 
 #include "ptdoe/doe/plan.hpp"
+#include "ptdoe/evaluation/evaluator.hpp"
 #include "ptdoe/doe/result_store.hpp"
 
 namespace ptdoe::doe {
@@ -18,6 +21,8 @@ struct RunOptions {
   double commit_interval_s = 0.5;  // how long finished trials may wait for the next commit
   std::ostream* progress = nullptr;  // where the progress line goes (nullptr: nowhere)
   bool progress_in_place = false;    // rewrite one line (a terminal) instead of printing lines
+  // Where the trials run: empty, `jobs` threads of this process.
+  std::function<std::unique_ptr<evaluation::Evaluator>()> evaluator_factory;
 };
 
 struct RunSummary {
@@ -30,8 +35,13 @@ struct RunSummary {
   double wall_time_s = 0.0;
 };
 
-// Runs one trial of the plan: never throws; a throwing engine, a missing or non-finite response
-// gives a record with status "failed" and the message.
+// A trial as the evaluator runs it: the plan's parameters for it, its seeds, the engine's cost estimate.
+evaluation::Request trial_request(const Plan& plan, const Trial& trial);
+// The record of a trial from its evaluation: a missing or non-finite response (an engine's or a
+// derived one) fails it with the reason.
+TrialRecord trial_record(const Plan& plan, const Trial& trial, evaluation::Result result);
+// Runs one trial of the plan in this thread: never throws; a throwing engine, a missing or
+// non-finite response gives a record with status "failed" and the message.
 TrialRecord run_trial(const Plan& plan, const Trial& trial, const std::atomic<bool>& cancel);
 
 // Runs every trial not yet in DIR/results.h5 (all of them for a new store). `stop` is polled;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "ptdoe/sim/schema.hpp"
+#include "ptdoe/sim/shared_cache.hpp"
 #include "ptdoe/sim/units.hpp"
 
 namespace ptdoe::sim {
@@ -48,6 +49,9 @@ struct TrialContext {
   // (the spreading scene's heap: common random numbers) follows the plan's seed and differs between
   // replicates. 0 outside a plan: engines then take `seed`.
   std::uint64_t shared_seed = 0;
+  // What the trials of this run share, owned by whoever runs them (the evaluator); nullptr: nothing
+  // is shared and every trial builds what it needs itself (the same bits either way).
+  SharedCache* cache = nullptr;
   std::uint64_t common_seed() const { return shared_seed != 0 ? shared_seed : seed; }
   bool cancelled() const { return cancel != nullptr && cancel->load(std::memory_order_relaxed); }
   void throw_if_cancelled() const {
@@ -98,6 +102,9 @@ struct EngineInfo {
   // Creates an engine instance for one trial; empty for a kind that is declared (its schema can
   // be planned against) but whose engine is not built yet.
   std::function<std::unique_ptr<Simulator>()> make;
+  // A trial's cost relative to others of the engine (particles x steps, walks x steps): the
+  // evaluator starts the most costly first. May be empty (every trial alike).
+  std::function<double(const ParameterSet&)> cost;
   std::string unavailable_reason;  // why `make` is empty
 };
 

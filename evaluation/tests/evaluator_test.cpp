@@ -1,0 +1,167 @@
+// The evaluator against the real closed-form engine: its results are the engine's own, whatever
+// the number of workers or the order of finishing; failures and interruptions come back as
+// results; the most costly waiting request starts first; the cache builds a value once.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "ptdoe/evaluation/evaluator.hpp"
+#include "ptdoe/janssen/janssen.hpp"
+
+namespace ptdoe::evaluation {
+namespace {
+
+const sim::EngineInfo& janssen() {
+  static const sim::EngineInfo info = janssen::engine_info();
+  return info;
+}
+
+sim::ParameterSet janssen_at(double wall_friction, double height, long slices = 2000) {
+  YAML::Node scene = YAML::Load(fmt::format("{{wall_friction: {}, height: {}, method: quadrature, slices: {}}}", wall_friction, height, slices));
+  return sim::resolve_parameters(janssen().scene, scene);
+}
+
+std::vector<Request> grid_requests() {
+  std::vector<Request> out;
+  std::size_t id = 0;
+  for (const double mu : {0.05, 0.1, 0.15}) {
+    for (const double h : {0.005, 0.01, 0.02}) {
+      Request r;
+      r.id = id++;
+      r.engine = &janssen();
+      r.parameters = janssen_at(mu, h);
+      r.trial = static_cast<int>(r.id) + 1;
+      r.seed = 100 + r.id;
+      out.push_back(std::move(r));
+    }
+  }
+  return out;
+}
+
+// Every result is what the engine gives when called directly, to the bit, in id order, with 1 or 3
+// workers.
+TEST(ThreadEvaluator, ResultsAreTheEnginesOwnWhateverTheWorkers) {
+  for (const int jobs : {1, 3}) {
+    auto evaluator = make_thread_evaluator(jobs);
+    EXPECT_EQ(evaluator->workers(), jobs);
+    evaluator->map(grid_requests());
+    const std::vector<Result> results = evaluator->synchronize();
+    ASSERT_EQ(results.size(), 9u);
+    EXPECT_EQ(evaluator->outstanding(), 0u);
+    const auto requests = grid_requests();
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      EXPECT_EQ(results[i].id, i);
+      EXPECT_EQ(results[i].status, "done") << results[i].message;
+      std::atomic<bool> never{false};
+      sim::TrialContext context;
+      context.cancel = &never;
+      const auto direct = janssen().make()->run(requests[i].parameters, context);
+      EXPECT_EQ(results[i].outcome.responses, direct.responses);
+    }
+  }
+}
+
+// An engine's refusal is a failed result with its words, not an exception out of the evaluator;
+// the other requests are unaffected.
+TEST(ThreadEvaluator, AnEngineErrorIsAFailedResult) {
+  auto evaluator = make_thread_evaluator(2);
+  std::vector<Request> requests(2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    requests[i].id = i;
+    requests[i].engine = &janssen();
+  }
+  requests[0].parameters = janssen_at(0.5, 0.01);  // above mu_i / (1 + mu_i) = 0.2: Unckel has no real root
+  requests[1].parameters = janssen_at(0.1, 0.01);
+  evaluator->map(std::move(requests));
+  const auto results = evaluator->synchronize();
+  ASSERT_EQ(results.size(), 2u);
+  EXPECT_EQ(results[0].status, "failed");
+  EXPECT_NE(results[0].message.find("no real solution"), std::string::npos) << results[0].message;
+  EXPECT_EQ(results[1].status, "done");
+}
+
+// With one worker and a batch mapped at once, the requests run most costly first (ties in the
+// order mapped): the finishing order says so.
+TEST(ThreadEvaluator, MostCostlyWaitingRequestRunsFirst) {
+  auto evaluator = make_thread_evaluator(1);
+  std::vector<Request> requests;
+  const std::vector<double> costs = {1.0, 5.0, 2.0, 5.0, 0.5};
+  for (std::size_t i = 0; i < costs.size(); ++i) {
+    Request r;
+    r.id = i;
+    r.engine = &janssen();
+    r.parameters = janssen_at(0.1, 0.01);
+    r.cost = costs[i];
+    requests.push_back(std::move(r));
+  }
+  evaluator->map(std::move(requests));
+  std::vector<std::size_t> order;
+  while (evaluator->outstanding() > 0) {
+    for (const auto& r : evaluator->synchronize_some(std::chrono::milliseconds(100))) order.push_back(r.id);
+  }
+  EXPECT_EQ(order, (std::vector<std::size_t>{1, 3, 2, 0, 4}));
+}
+
+// A stop while an engine runs (a quadrature of 4e9 slices: minutes) ends it within its polling
+// interval; the request that had not started comes back cancelled too, and nothing hangs.
+TEST(ThreadEvaluator, StopCancelsRunningAndWaitingRequests) {
+  auto evaluator = make_thread_evaluator(1);
+  std::vector<Request> requests(2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    requests[i].id = i;
+    requests[i].engine = &janssen();
+    requests[i].parameters = janssen_at(0.1, 0.01, 4000000000L);
+  }
+  evaluator->map(std::move(requests));
+  std::atomic<bool> stop{false};
+  std::thread stopper([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    stop = true;
+  });
+  const auto start = std::chrono::steady_clock::now();
+  const auto results = evaluator->synchronize(&stop);
+  stopper.join();
+  ASSERT_EQ(results.size(), 2u);
+  EXPECT_EQ(results[0].status, "cancelled");
+  EXPECT_EQ(results[1].status, "cancelled");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 30.0);
+  evaluator->map(grid_requests());  // after a cancel nothing more runs
+  for (const auto& r : evaluator->synchronize()) EXPECT_EQ(r.status, "cancelled");
+}
+
+// Concurrent requests for one key build the value once and share it; a build that throws leaves
+// no entry, so the next request builds again.
+TEST(SharedCache, BuildsOnceAndForgetsAFailedBuild) {
+  sim::SharedCache cache;
+  std::atomic<int> builds{0};
+  std::vector<std::shared_ptr<const int>> got(4);
+  std::vector<int> reused(4);
+  {
+    std::vector<std::jthread> threads;
+    for (int t = 0; t < 4; ++t) {
+      threads.emplace_back([&, t] {
+        bool r = false;
+        got[t] = cache.get<int>("heap", [&] {
+          ++builds;
+          std::this_thread::sleep_for(std::chrono::milliseconds(50));
+          return 42;
+        }, r);
+        reused[t] = r;
+      });
+    }
+  }
+  EXPECT_EQ(builds.load(), 1);
+  for (int t = 0; t < 4; ++t) EXPECT_EQ(got[t].get(), got[0].get());
+  EXPECT_EQ(reused[0] + reused[1] + reused[2] + reused[3], 3);
+  bool r = false;
+  EXPECT_THROW(cache.get<int>("bad", [&]() -> int { throw std::runtime_error("no heap"); }, r), std::runtime_error);
+  EXPECT_EQ(*cache.get<int>("bad", [] { return 7; }, r), 7);
+  EXPECT_FALSE(r);
+}
+
+}  // namespace
+}  // namespace ptdoe::evaluation
