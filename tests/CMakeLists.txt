@@ -24,3 +24,8 @@ if(TARGET hostile_input_tests)
   target_include_directories(hostile_input_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
 add_subdirectory(fuzz)
+# Backends: shards run as concurrent processes and merged, a killed shard resumed, against threads.
+ptdoe_add_test(backend_tests SOURCES backends_test.cpp LIBS ptdoe::doe)
+if(TARGET backend_tests)
+  add_dependencies(backend_tests doe)
+endif()

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string_view>
 #include <thread>
@@ -175,25 +177,161 @@ int command_plan(const std::string& plan_path, bool csv, std::ostream& out, cons
 }
 
 int command_run(const std::string& plan_path, const std::string& dir, const RunOptions& options,
-                const std::atomic<bool>& stop, std::ostream& out, const std::string& fidelity) {
+                const std::atomic<bool>& stop, std::ostream& out, const std::string& fidelity, const ShardChoice& part) {
   const Plan plan = load_plan(plan_path, fidelity);
-  const RunSummary summary = run_plan(plan, dir, options, stop);
+  RunOptions run_options = options;
+  std::string store_dir = dir;
+  std::string part_flag;  // as the resume hint repeats it
+  if (!part.shard.empty() && !part.trials.empty()) throw UsageError("--shard and --trials do not go together: give one");
+  try {
+    if (!part.shard.empty()) {
+      const auto [k, n] = parse_shard(part.shard);
+      run_options.trials = shard_trials(plan, k, n);
+      store_dir = shard_directory(dir, fmt::format("{}-of-{}", k, n)).string();
+      part_flag = fmt::format(" --shard {}/{}", k, n);
+    } else if (!part.trials.empty()) {
+      run_options.trials = parse_trial_list(part.trials, plan.trial_count());
+      std::string name = part.trials;
+      std::erase(name, ' ');
+      std::replace(name.begin(), name.end(), ',', '_');
+      store_dir = shard_directory(dir, "trials-" + name).string();
+      part_flag = " --trials " + shell_word(part.trials);
+    }
+  } catch (const std::invalid_argument& error) {
+    throw UsageError(error.what());
+  }
+  if (!part_flag.empty() && run_options.trials.empty()) {
+    out << fmt::format("{}: no trial of the plan's {} falls to this shard; nothing to run\n", part.shard, plan.trial_count());
+    return 0;
+  }
+  const RunSummary summary = run_plan(plan, store_dir, run_options, stop);
   out << fmt::format("{}: {} of {} trial(s) done, {} failed, {} pending; {} run now in {:.2f} s\n",
-                     (std::filesystem::path(dir) / ResultStore::kFileName).string(), summary.done, summary.total,
+                     (std::filesystem::path(store_dir) / ResultStore::kFileName).string(), summary.done, summary.total,
                      summary.failed, summary.pending, summary.ran, summary.wall_time_s);
   if (summary.interrupted) {
-    out << fmt::format("interrupted: finish with  doe run {} -o {} --resume{}\n", shell_word(plan_path), shell_word(dir),
+    out << fmt::format("interrupted: finish with  doe run {} -o {}{} --resume{}\n", shell_word(plan_path), shell_word(dir), part_flag,
                        fidelity.empty() ? "" : " --fidelity " + shell_word(fidelity));
     return kExitInterrupted;
   }
   if (summary.failed > 0) {
-    out << fmt::format("{} trial(s) failed; see  doe status {}\n", summary.failed, shell_word(dir));
+    out << fmt::format("{} trial(s) failed; see  doe status {}\n", summary.failed, shell_word(store_dir));
     return kExitTrialsFailed;
   }
+  if (!part_flag.empty()) out << fmt::format("when every part has run:  doe merge {}\n", shell_word(dir));
   return 0;
 }
 
+int command_merge(const std::string& dir, std::ostream& out) {
+  namespace fs = std::filesystem;
+  const fs::path root(dir);
+  const fs::path shards_dir = root / "shards";
+  std::vector<fs::path> parts;
+  std::error_code ec;
+  if (fs::is_directory(shards_dir, ec)) {
+    for (const auto& entry : fs::directory_iterator(shards_dir)) {
+      if (entry.is_directory() && fs::exists(entry.path() / ResultStore::kFileName)) parts.push_back(entry.path());
+    }
+  }
+  std::sort(parts.begin(), parts.end());
+  if (parts.empty()) {
+    throw std::runtime_error(fmt::format("no shard stores under {} (run  doe run PLAN -o {} --shard K/N  first)", shards_dir.string(),
+                                         shell_word(dir)));
+  }
+  DirectoryLock lock(root);
+  // Every shard is read and checked before anything is written.
+  std::vector<ResultStore> stores;
+  for (const auto& part : parts) stores.push_back(ResultStore::open(part));
+  const fs::path main_file = root / ResultStore::kFileName;
+  const bool had_main = fs::exists(main_file);
+  const std::string hash = had_main ? ResultStore::open(root).plan().hash : stores.front().plan().hash;
+  for (const auto& store : stores) {
+    if (store.plan().hash != hash) {
+      throw StoreError(fmt::format("{} was made from another plan (hash {}, {} {}): nothing was merged; remove it or merge it elsewhere",
+                                   store.path().string(), store.plan().hash, had_main ? main_file.string() : stores.front().path().string(),
+                                   hash));
+    }
+  }
+  ResultStore main = had_main ? ResultStore::open(root) : ResultStore::create(root, stored_plan(stores.front()));
+  if (main.plan().hash != hash) throw StoreError(fmt::format("{}: the plan rebuilt from the shards has hash {}, not {}", main_file.string(), main.plan().hash, hash));
+  std::map<int, TrialRecord> have = main.trials();
+  std::vector<TrialRecord> taken;
+  std::map<int, std::size_t> taken_at;  // trial -> index in taken
+  for (const auto& store : stores) {
+    for (auto& [number, record] : store.trials()) {
+      const auto in_main = have.find(number);
+      if (in_main != have.end() && (in_main->second.status == "done" || record.status != "done")) continue;
+      const auto already = taken_at.find(number);
+      if (already != taken_at.end() && (taken[already->second].status == "done" || record.status != "done")) continue;
+      TrialRecord full = record;
+      for (const auto& name : store.artifact_names(number)) {
+        if (auto artifact = store.artifact(number, name)) full.artifacts.push_back(std::move(*artifact));
+      }
+      if (already != taken_at.end()) {
+        taken[already->second] = std::move(full);
+      } else {
+        taken_at[number] = taken.size();
+        taken.push_back(std::move(full));
+      }
+    }
+  }
+  main.commit(taken);
+  const auto merged = main.trials();
+  std::vector<int> failed, missing;
+  int done = 0;
+  for (int t = 1; t <= main.plan().trial_count; ++t) {
+    const auto it = merged.find(t);
+    if (it == merged.end()) missing.push_back(t);
+    else if (it->second.status == "done") ++done;
+    else failed.push_back(t);
+  }
+  out << fmt::format("{}: {} new trial record(s) from {} shard(s); {} of {} trial(s) done, {} failed, {} missing\n", main_file.string(),
+                     taken.size(), stores.size(), done, main.plan().trial_count, failed.size(), missing.size());
+  for (int t : failed) out << fmt::format("failed {}: {}\n", t, printable(merged.at(t).message));
+  if (!missing.empty()) out << fmt::format("missing: {}\n", ranges(missing));
+  if (failed.empty() && missing.empty()) return 0;
+  // Which shards hold what is left, for each way the plan was cut.
+  const Plan plan = stored_plan(main);
+  std::set<int> cuts;
+  for (const auto& part : parts) {
+    int k = 0, n = 0;
+    if (std::sscanf(part.filename().string().c_str(), "%d-of-%d", &k, &n) == 2 && n > 0) cuts.insert(n);
+  }
+  std::set<int> left(missing.begin(), missing.end());
+  left.insert(failed.begin(), failed.end());
+  for (const int n : cuts) {
+    for (int k = 1; k <= n; ++k) {
+      const auto trials = shard_trials(plan, k, n);
+      if (std::none_of(trials.begin(), trials.end(), [&](int t) { return left.count(t) > 0; })) continue;
+      out << fmt::format("to finish:  doe run PLAN -o {} --shard {}/{} --resume{}   (then doe merge again)\n", shell_word(dir), k, n,
+                         failed.empty() ? "" : " --retry-failed");
+    }
+  }
+  if (cuts.empty()) {
+    std::string list = ranges(std::vector<int>(left.begin(), left.end()));
+    std::erase(list, ' ');
+    out << fmt::format("to finish:  doe run PLAN -o {} --trials {}   (then doe merge again)\n", shell_word(dir), list);
+  }
+  return kExitTrialsFailed;
+}
+
 int command_status(const std::string& dir, std::ostream& out) {
+  namespace fs = std::filesystem;
+  // A run cut into shards and not merged yet: each shard's progress.
+  if (!fs::exists(fs::path(dir) / ResultStore::kFileName) && fs::is_directory(fs::path(dir) / "shards")) {
+    std::vector<fs::path> parts;
+    for (const auto& entry : fs::directory_iterator(fs::path(dir) / "shards")) {
+      if (fs::exists(entry.path() / ResultStore::kFileName)) parts.push_back(entry.path());
+    }
+    std::sort(parts.begin(), parts.end());
+    out << fmt::format("{}: not merged yet ({} shard store(s); doe merge {} gathers them)\n", dir, parts.size(), shell_word(dir));
+    for (const auto& part : parts) {
+      const ResultStore shard = ResultStore::open(part);
+      int done = 0, failed = 0;
+      for (const auto& [n, r] : shard.trials()) (r.status == "done" ? done : failed) += 1;
+      out << fmt::format("  {}: done {}, failed {}\n", part.filename().string(), done, failed);
+    }
+    return 0;
+  }
   const ResultStore store = ResultStore::open(dir);
   const StoredPlan& plan = store.plan();
   const auto trials = store.trials();

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <ctime>
 #include <map>
+#include <numeric>
+#include <set>
 #include <memory>
 
 #include <fmt/format.h>
@@ -23,27 +25,6 @@ std::string clock_text(double seconds) {
   return fmt::format("{}:{:02d}:{:02d}", s / 3600, (s / 60) % 60, s % 60);
 }
 
-// Holds an exclusive lock on DIR/.lock so that two runs never write one store.
-class DirectoryLock {
- public:
-  explicit DirectoryLock(const fs::path& dir) {
-    const fs::path path = dir / ".lock";
-    fd_ = ::open(path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw StoreError(fmt::format("cannot create {}", path.string()));
-    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-      ::close(fd_);
-      throw StoreError(fmt::format("another doe run is writing {}; wait for it or use another -o directory",
-                                   dir.string()));
-    }
-  }
-  DirectoryLock(const DirectoryLock&) = delete;
-  DirectoryLock& operator=(const DirectoryLock&) = delete;
-  ~DirectoryLock() { ::close(fd_); }
-
- private:
-  int fd_ = -1;
-};
-
 }  // namespace
 
 evaluation::Request trial_request(const Plan& plan, const Trial& trial) {
@@ -57,6 +38,18 @@ evaluation::Request trial_request(const Plan& plan, const Trial& trial) {
   request.cost = plan.engine->cost ? plan.engine->cost(request.parameters) : 1.0;
   return request;
 }
+
+DirectoryLock::DirectoryLock(const fs::path& dir) {
+  const fs::path path = dir / ".lock";
+  fd_ = ::open(path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw StoreError(fmt::format("cannot create {}", path.string()));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    throw StoreError(fmt::format("another doe run is writing {}; wait for it or use another -o directory", dir.string()));
+  }
+}
+
+DirectoryLock::~DirectoryLock() { ::close(fd_); }
 
 TrialRecord trial_record(const Plan& plan, const Trial& trial, evaluation::Result result) {
   TrialRecord record;
@@ -142,15 +135,22 @@ RunSummary run_plan(const Plan& plan, const fs::path& dir, const RunOptions& opt
                                  "results: use another -o directory",
                                  file.string(), store.plan().hash, plan.hash));
   }
-  const auto existing = store.trials();
+  const auto existing_all = store.trials();
+  const std::set<int> wanted(options.trials.begin(), options.trials.end());
+  auto in_run = [&](int number) { return wanted.empty() || wanted.count(number) > 0; };
+  std::map<int, TrialRecord> existing;
+  for (const auto& [number, record] : existing_all) {
+    if (in_run(number)) existing.emplace(number, record);
+  }
   std::vector<Trial> pending;
   for (const auto& trial : plan.trials()) {
+    if (!in_run(trial.number)) continue;
     const auto it = existing.find(trial.number);
     if (it == existing.end() || (options.retry_failed && it->second.status != "done")) pending.push_back(trial);
   }
 
   RunSummary summary;
-  summary.total = plan.trial_count();
+  summary.total = wanted.empty() ? plan.trial_count() : static_cast<int>(wanted.size());
   for (const auto& [number, record] : existing) {
     if (record.status == "done") ++summary.done;
     else ++summary.failed;
@@ -230,5 +230,70 @@ RunSummary run_plan(const Plan& plan, const fs::path& dir, const RunOptions& opt
   summary.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
   return summary;
 }
+
+std::vector<int> shard_trials(const Plan& plan, int shard, int shards) {
+  if (shards < 1 || shard < 1 || shard > shards) throw std::invalid_argument(fmt::format("shard {} of {} does not exist", shard, shards));
+  const auto trials = plan.trials();
+  std::vector<double> cost;
+  for (const auto& trial : trials) cost.push_back(trial_request(plan, trial).cost);
+  std::vector<std::size_t> order(trials.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+  std::vector<int> out;
+  for (std::size_t i = static_cast<std::size_t>(shard - 1); i < order.size(); i += static_cast<std::size_t>(shards)) {
+    out.push_back(trials[order[i]].number);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+namespace {
+
+int whole_number_in(const std::string& text, const std::string& what) {
+  std::size_t used = 0;
+  int value = 0;
+  try {
+    value = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size()) throw std::invalid_argument(fmt::format("'{}' in {} is not a whole number", text, what));
+  return value;
+}
+
+}  // namespace
+
+std::pair<int, int> parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) throw std::invalid_argument(fmt::format("'{}' is not K/N (shard K of N, for instance 2/8)", text));
+  const int k = whole_number_in(text.substr(0, slash), "--shard");
+  const int n = whole_number_in(text.substr(slash + 1), "--shard");
+  if (n < 1 || n > 100000) throw std::invalid_argument(fmt::format("--shard {}: N must be from 1 to 100000", text));
+  if (k < 1 || k > n) throw std::invalid_argument(fmt::format("--shard {}: K must be from 1 to N = {}", text, n));
+  return {k, n};
+}
+
+std::vector<int> parse_trial_list(const std::string& text, int count) {
+  std::set<int> numbers;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const auto comma = text.find(',', start);
+    std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    std::erase(item, ' ');
+    if (item.empty()) throw std::invalid_argument(fmt::format("--trials '{}': an empty item (write 1-9,12)", text));
+    const auto dash = item.find('-', 1);
+    const int first = whole_number_in(item.substr(0, dash), "--trials");
+    const int last = dash == std::string::npos ? first : whole_number_in(item.substr(dash + 1), "--trials");
+    if (first < 1 || last > count || first > last) {
+      throw std::invalid_argument(fmt::format("--trials '{}': {} is not a range within the plan's trials 1-{}", text, item, count));
+    }
+    for (int t = first; t <= last; ++t) numbers.insert(t);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return {numbers.begin(), numbers.end()};
+}
+
+fs::path shard_directory(const fs::path& dir, const std::string& name) { return dir / "shards" / name; }
 
 }  // namespace ptdoe::doe

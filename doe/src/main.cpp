@@ -131,6 +131,12 @@ int main(int argc, char** argv) {
   run->add_flag("--retry-failed", options.retry_failed, "with --resume: run failed trials again");
   run->add_flag("-q,--quiet", quiet, "no progress line");
   run->add_option("--fidelity", fidelity, fidelity_help);
+  ptdoe::doe::ShardChoice part;
+  auto* shard_option = run->add_option("--shard", part.shard, "run only shard K of N (K/N) into DIR/shards/K-of-N, for an array job; then doe merge DIR");
+  run->add_option("--trials", part.trials, "run only these trials (1-9,12) into DIR/shards/trials-LIST; then doe merge DIR")->excludes(shard_option);
+
+  auto* merge = app.add_subcommand("merge", "gather the shard stores under DIR/shards into DIR/results.h5");
+  merge->add_option("DIR", dir, "run directory the shards were run with (-o)")->required();
 
   auto* status = app.add_subcommand("status", "done, failed and pending trials of a run");
   status->add_option("DIR", dir, "run directory (or its results.h5)")->required();
@@ -267,9 +273,10 @@ int main(int argc, char** argv) {
         options.progress = &std::cerr;
         options.progress_in_place = isatty(STDERR_FILENO) != 0;
       }
-      return ptdoe::doe::command_run(plan_path, dir, options, g_stop, std::cout, fidelity);
+      return ptdoe::doe::command_run(plan_path, dir, options, g_stop, std::cout, fidelity, part);
     }
     if (*status) return ptdoe::doe::command_status(dir, std::cout);
+    if (*merge) return ptdoe::doe::command_merge(dir, std::cout);
     if (*exporter) return ptdoe::doe::command_export(dir, table, std::cout);
     if (*schema) return ptdoe::doe::command_schema(simulator, std::cout);
     if (*analyze) return ptdoe::doe::command_analyze(source, json_path, std::cout);

@@ -410,6 +410,13 @@ const std::vector<sim::ScenePreset>& presets() {
 
 }  // namespace
 
+double spreading_cost(const sim::ParameterSet& p) {
+  const double particles_volume = p.number("sample.length") * p.number("sample.width") * p.number("powder.dose");
+  const double travel_time = (p.number("sample.length") + p.number("blade.length")) / p.number("u_tr") + p.number("relax_time");
+  const double time_step = p.number("time_step_fraction") * dem::rayleigh_time(0.5 * p.number("powder.d_min"), dem::material_of(p, "material"));
+  return particles_volume * travel_time / time_step;
+}
+
 sim::EngineInfo engine_info() {
   sim::EngineInfo info;
   info.kind = "dem.spreading";
@@ -517,6 +524,7 @@ sim::EngineInfo engine_info() {
     if (p.number("measure.grid") > 0.1 * p.number("sample.width")) throw sim::InvalidParameters("measure.grid is coarser than a tenth of the sample");
   };
   info.make = [] { return std::make_unique<SpreadingScene>(); };
+  info.cost = spreading_cost;
   return info;
 }
 

@@ -231,6 +231,33 @@ TEST(SpreadingScene, SharedHeapGivesTheSameTrialAsItsOwn) {
   }
 }
 
+// Without a cache (a trial run alone) nothing is shared: each run builds its own heap.
+TEST(SpreadingScene, WithoutACacheEveryTrialBuildsItsHeap) {
+  const sim::EngineInfo info = engine_info();
+  const sim::ParameterSet p = tiny_scene(info, "heap: {seed: 13, min_settle_time: 0.1e-3}\npowder: {dose: 0.05e-3}\nu_tr: 1.0\nrelax_time: 0\n");
+  sim::TrialContext alone;
+  alone.seed = 1;
+  EXPECT_EQ(info.make()->run(p, alone).diagnostics.at("heap_reused"), 0.0);
+  EXPECT_EQ(info.make()->run(p, alone).diagnostics.at("heap_reused"), 0.0);
+}
+
+// The scheduling cost: the blade's travel time over the time step, times the powder over the
+// sample. The quick strip (0.4 mm sample, 0.25 mm blade, relax 1 ms) at 0.01 m/s travels 65 ms + 1
+// ms, at 0.1 m/s 6.5 + 1 ms: 66 / 7.5 = 8.8 times the cost; twice the width is twice the cost.
+TEST(SpreadingScene, CostFollowsTravelTimeAndPowder) {
+  const sim::EngineInfo info = engine_info();
+  auto at = [&](const char* extra) {
+    YAML::Node scene = YAML::Load(std::string("{fidelity: quick, relax_time: 1 ms, blade: {length: 0.25 mm}, ") + extra + "}");
+    sim::Diagnostics d;
+    scene = sim::with_preset(info, scene, "", d, "scene");
+    return spreading_cost(sim::resolve_parameters(info.scene, scene));
+  };
+  const double slow = at("u_tr: 0.01 m/s, sample: {length: 0.4 mm, width: 0.2 mm}");
+  EXPECT_NEAR(at("u_tr: 0.1 m/s, sample: {length: 0.4 mm, width: 0.2 mm}") / slow, 7.5 / 66.0, 1e-12);
+  EXPECT_NEAR(at("u_tr: 0.01 m/s, sample: {length: 0.4 mm, width: 0.4 mm}") / slow, 2.0, 1e-12);
+  EXPECT_TRUE(info.cost);
+}
+
 // Which seed builds the heap: a fixed one, the replicate's (the default), or the trial's own.
 TEST(SpreadingScene, HeapSeedFollowsTheReplicateUnlessFixed) {
   sim::TrialContext in_plan;

@@ -29,8 +29,19 @@ class UsageError : public std::runtime_error {
 
 // `fidelity` (empty: the plan's own) selects an engine's fidelity preset in plan, run, sim and calibrate.
 int command_plan(const std::string& plan_path, bool csv, std::ostream& out, const std::string& fidelity = "");
+// A part of a plan run on its own (an array task of a batch scheduler): `shard` "K/N" or `trials`
+// "1-9,12" (at most one), written to its own store under DIR/shards/ that `doe merge DIR` gathers.
+struct ShardChoice {
+  std::string shard;
+  std::string trials;
+};
 int command_run(const std::string& plan_path, const std::string& dir, const RunOptions& options,
-                const std::atomic<bool>& stop, std::ostream& out, const std::string& fidelity = "");
+                const std::atomic<bool>& stop, std::ostream& out, const std::string& fidelity = "", const ShardChoice& part = {});
+// Gathers the shard stores under DIR/shards/ into DIR/results.h5: refuses shards of another plan
+// (hash) before writing anything, takes every trial not yet done in the store (a done record over a
+// failed one), reports what is failed or missing with the commands that finish it; running it
+// again adds nothing. Exit status 0 when every trial is done, kExitTrialsFailed otherwise.
+int command_merge(const std::string& dir, std::ostream& out);
 int command_status(const std::string& dir, std::ostream& out);
 // CSV (responses in the plan's units), or with `table` an aligned table for reading.
 int command_export(const std::string& dir, bool table, std::ostream& out);

@@ -7,6 +7,8 @@
 #include <functional>
 #include <memory>
 #include <ostream>
+#include <string>
+#include <vector>
 
 #include "ptdoe/doe/plan.hpp"
 #include "ptdoe/evaluation/evaluator.hpp"
@@ -21,6 +23,8 @@ struct RunOptions {
   double commit_interval_s = 0.5;  // how long finished trials may wait for the next commit
   std::ostream* progress = nullptr;  // where the progress line goes (nullptr: nowhere)
   bool progress_in_place = false;    // rewrite one line (a terminal) instead of printing lines
+  // Only these trial numbers (a shard's); empty: every trial of the plan.
+  std::vector<int> trials;
   // Where the trials run: empty, `jobs` threads of this process.
   std::function<std::unique_ptr<evaluation::Evaluator>()> evaluator_factory;
 };
@@ -33,6 +37,19 @@ struct RunSummary {
   int ran = 0;  // trials finished in this call
   bool interrupted = false;
   double wall_time_s = 0.0;
+};
+
+// An exclusive lock on DIR/.lock, so that two runs (or a run and a merge) never write one store;
+// throws StoreError when another process holds it.
+class DirectoryLock {
+ public:
+  explicit DirectoryLock(const std::filesystem::path& dir);
+  DirectoryLock(const DirectoryLock&) = delete;
+  DirectoryLock& operator=(const DirectoryLock&) = delete;
+  ~DirectoryLock();
+
+ private:
+  int fd_ = -1;
 };
 
 // A trial as the evaluator runs it: the plan's parameters for it, its seeds, the engine's cost estimate.
@@ -49,5 +66,16 @@ TrialRecord run_trial(const Plan& plan, const Trial& trial, const std::atomic<bo
 // what finished and returns with `interrupted` set.
 RunSummary run_plan(const Plan& plan, const std::filesystem::path& dir, const RunOptions& options,
                     const std::atomic<bool>& stop);
+
+// Shards for batch schedulers: shard K of N (1-based) holds every N-th trial of the plan in the
+// order of the engine's cost estimate, most costly first (ties by trial number), so that the long
+// trials are dealt out evenly. Depends on the plan alone.
+std::vector<int> shard_trials(const Plan& plan, int shard, int shards);
+// "K/N" as (K, N); throws std::invalid_argument with the reason.
+std::pair<int, int> parse_shard(const std::string& text);
+// "1-9,12" as trial numbers within 1..count, sorted, each once; throws std::invalid_argument.
+std::vector<int> parse_trial_list(const std::string& text, int count);
+// Where a shard's store lives: DIR/shards/K-of-N (DIR/shards/trials-LIST for a list).
+std::filesystem::path shard_directory(const std::filesystem::path& dir, const std::string& name);
 
 }  // namespace ptdoe::doe

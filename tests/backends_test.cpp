@@ -1,0 +1,306 @@
+// The same plan run by every backend gives the same store: threads in one process, shards run as
+// separate processes at the same time (as a batch scheduler's array tasks would) and merged, a shard
+// killed mid-run and resumed. Real engines, real child processes, real files.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <fcntl.h>
+
+#include <chrono>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "process.hpp"
+#include "ptdoe/doe/dispatcher.hpp"
+#include "ptdoe/doe/plan.hpp"
+#include "ptdoe/doe/result_store.hpp"
+#include "temp_dir.hpp"
+
+namespace ptdoe::doe {
+namespace {
+
+using ptdoe::testing::run_doe;
+using ptdoe::testing::TempDir;
+
+// A cut of the MC L9 (3 000 walks a trial instead of 20 000: about 0.3 s each).
+constexpr const char* kMcPlan = R"(name: mc_cut
+simulator: compaction.mc
+array: L9
+seed: 20261215
+factors:
+  - {name: wall_friction, levels: [0.05, 0.10, 0.15]}
+  - {name: height, unit: mm, levels: [2, 4, 8]}
+  - {name: voidage, levels: [0.45, 0.49, 0.53]}
+  - {name: particles.d_max, unit: um, levels: [250, 300, 350]}
+responses:
+  - {name: bottom_fraction, goal: larger}
+  - {name: wall_pressure_mid, unit: MPa}
+scene:
+  diameter: 1 in
+  applied_load: 4 tonf
+  particles: {d_min: 200 um}
+  walks: 3000
+)";
+
+// Four tiny spreading trials on a shared heap (a 0.3 x 0.16 mm strip at the quick preset): the shards
+// build their heaps in their own processes and must still give the bits of the threads' run.
+constexpr const char* kSpreadingPlan = R"(name: spreading_cut
+simulator: dem.spreading
+array: L4
+seed: 5
+factors:
+  - {name: u_tr, unit: m/s, levels: [0.2, 0.4]}
+  - {name: A_vib, unit: um, levels: [0, 5]}
+responses:
+  - {name: LTD, unit: um}
+  - {name: SCR}
+  - {name: Sq, unit: um}
+scene:
+  fidelity: quick
+  f_vib: 2000 Hz
+  sample: {length: 0.3 mm, width: 0.16 mm}
+  blade: {length: 0.15 mm}
+  powder: {dose: 0.15 mm}
+  relax_time: 0.3 ms
+)";
+
+std::filesystem::path write_plan(const TempDir& dir, const char* text, const std::string& name = "plan.yaml") {
+  const auto path = dir / name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// What may differ between two runs of one trial: how long it took, and who built a shared heap.
+bool timing(const std::string& name) {
+  return name.find("wall_time") != std::string::npos || name.find("wall_seconds") != std::string::npos ||
+         name.find("per_second") != std::string::npos || name == "heap_reused";
+}
+
+// Every trial of `b` is that of `a`: status, seed, responses, diagnostics and notes (timings aside)
+// and every artifact, value for value.
+void expect_same_store(const std::filesystem::path& a, const std::filesystem::path& b) {
+  const ResultStore sa = ResultStore::open(a), sb = ResultStore::open(b);
+  EXPECT_EQ(sa.plan().hash, sb.plan().hash);
+  const auto ta = sa.trials(), tb = sb.trials();
+  ASSERT_EQ(ta.size(), tb.size());
+  for (const auto& [number, ra] : ta) {
+    const TrialRecord& rb = tb.at(number);
+    EXPECT_EQ(ra.status, rb.status) << number;
+    EXPECT_EQ(ra.seed, rb.seed) << number;
+    EXPECT_EQ(ra.responses, rb.responses) << number;
+    for (const auto& [name, text] : ra.notes) {
+      if (name != "time_split") EXPECT_EQ(text, rb.notes.at(name)) << number << " " << name;
+    }
+    for (const auto& [name, value] : ra.diagnostics) {
+      if (!timing(name)) EXPECT_EQ(value, rb.diagnostics.at(name)) << number << " " << name;
+    }
+    EXPECT_EQ(sa.artifact_names(number), sb.artifact_names(number)) << number;
+    for (const auto& name : sa.artifact_names(number)) {
+      EXPECT_EQ(sa.artifact(number, name)->values, sb.artifact(number, name)->values) << number << " " << name;
+    }
+  }
+}
+
+// The CSV export without its wall-time column.
+std::string export_without_times(const std::filesystem::path& dir) {
+  const auto out = run_doe({"export", dir.string()});
+  EXPECT_EQ(out.status, 0) << out.output;
+  std::string kept;
+  std::istringstream lines(out.output);
+  int wall_column = -1;
+  for (std::string line; std::getline(lines, line);) {
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream in(line);
+    while (std::getline(in, cell, ',')) cells.push_back(cell);
+    if (wall_column < 0) wall_column = static_cast<int>(std::find(cells.begin(), cells.end(), "wall_time_s") - cells.begin());
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      if (static_cast<int>(c) != wall_column) kept += cells[c] + ",";
+    }
+    kept += "\n";
+  }
+  return kept;
+}
+
+// Starts doe without waiting for it (output to a file).
+pid_t start_doe(const std::vector<std::string>& arguments, const std::filesystem::path& log) {
+  std::vector<std::string> args = arguments;
+  args.insert(args.begin(), PTDOE_DOE_EXE);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  pid_t pid = -1;
+  EXPECT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  return pid;
+}
+
+int wait_for(pid_t pid) {
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+void expect_shards_equal_threads(const char* plan_text, int shards) {
+  TempDir dir("ptdoe_backends");
+  const auto plan = write_plan(dir, plan_text);
+  const auto threads = run_doe({"run", plan.string(), "-o", (dir / "threads").string(), "-q", "-j", "2"});
+  ASSERT_EQ(threads.status, 0) << threads.output;
+  std::vector<pid_t> tasks;
+  for (int k = 1; k <= shards; ++k) {
+    tasks.push_back(start_doe({"run", plan.string(), "-o", (dir / "sharded").string(), "-q", "-j", "1", "--shard",
+                               std::to_string(k) + "/" + std::to_string(shards)},
+                              dir / ("shard" + std::to_string(k) + ".log")));
+  }
+  for (const pid_t pid : tasks) EXPECT_EQ(wait_for(pid), 0);
+  const auto merged = run_doe({"merge", (dir / "sharded").string()});
+  ASSERT_EQ(merged.status, 0) << merged.output;
+  expect_same_store(dir / "threads", dir / "sharded");
+  EXPECT_EQ(export_without_times(dir / "threads"), export_without_times(dir / "sharded"));
+  // Merging again adds nothing and changes nothing.
+  const auto again = run_doe({"merge", (dir / "sharded").string()});
+  EXPECT_EQ(again.status, 0) << again.output;
+  EXPECT_NE(again.output.find("0 new trial record(s) from " + std::to_string(shards) + " shard(s)"), std::string::npos) << again.output;
+  expect_same_store(dir / "threads", dir / "sharded");
+}
+
+TEST(Backends, McShardsRunConcurrentlyAndMergedEqualThreads) { expect_shards_equal_threads(kMcPlan, 3); }
+
+TEST(Backends, SpreadingShardsBuildTheirOwnHeapAndEqualThreads) { expect_shards_equal_threads(kSpreadingPlan, 2); }
+
+// Shard K of N: every trial in exactly one shard, the costliest dealt out first. In the spreading
+// cut the slow blade (0.2 m/s, trials 1 and 2) travels the 0.45 mm of sample and blade in 2.25 ms, the
+// fast one in 1.125 ms, each then relaxes 0.3 ms: 2.55 / 1.425 the cost. One slow trial to each of two shards,
+// where plain order (1-2 | 3-4) would give one shard both.
+TEST(Backends, ShardsPartitionThePlanAndSpreadTheCostlyTrials) {
+  const Plan plan = parse_plan(kSpreadingPlan, "cut.yaml");
+  EXPECT_EQ(plan.trials()[0].values[0], 0.2);
+  EXPECT_EQ(plan.trials()[1].values[0], 0.2);
+  EXPECT_NEAR(trial_request(plan, plan.trials()[0]).cost / trial_request(plan, plan.trials()[2]).cost, 2.55 / 1.425, 1e-9);
+  const auto one = shard_trials(plan, 1, 2), two = shard_trials(plan, 2, 2);
+  EXPECT_EQ(one, (std::vector<int>{1, 3}));
+  EXPECT_EQ(two, (std::vector<int>{2, 4}));
+  const Plan mc = parse_plan(kMcPlan, "mc.yaml");  // no cost estimate: every trial alike, dealt in order
+  std::set<int> all;
+  for (int k = 1; k <= 4; ++k) {
+    for (const int t : shard_trials(mc, k, 4)) EXPECT_TRUE(all.insert(t).second) << t;
+  }
+  EXPECT_EQ(all.size(), 9u);
+  EXPECT_EQ(shard_trials(mc, 1, 4), (std::vector<int>{1, 5, 9}));
+  EXPECT_TRUE(shard_trials(mc, 3, 12).size() == 1 && shard_trials(mc, 12, 12).empty());
+}
+
+// A shard killed mid-run (SIGKILL, as a scheduler's time limit or a dead node would) keeps the
+// trials it had committed; --resume runs only the rest, and the merged store is the threads' run.
+TEST(Backends, AKilledShardResumesAndMergesToTheSameStore) {
+  TempDir dir("ptdoe_backends");
+  const auto plan = write_plan(dir, kMcPlan);
+  ASSERT_EQ(run_doe({"run", plan.string(), "-o", (dir / "threads").string(), "-q"}).status, 0);
+  const auto shard_store = dir / "sharded" / "shards" / "1-of-1" / "results.h5";
+  const pid_t pid = start_doe({"run", plan.string(), "-o", (dir / "sharded").string(), "-q", "-j", "1", "--shard", "1/1"}, dir / "killed.log");
+  // Kill it once a trial is committed and before the last (trials take about 0.3 s each).
+  std::size_t committed = 0;
+  for (int i = 0; i < 600 && committed == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (std::filesystem::exists(shard_store)) {
+      try {
+        committed = ResultStore::open(shard_store.parent_path()).trials().size();
+      } catch (const std::exception&) {
+      }
+    }
+  }
+  ::kill(pid, SIGKILL);
+  EXPECT_EQ(wait_for(pid), 128 + SIGKILL);
+  ASSERT_GT(committed, 0u);
+  const std::size_t kept = ResultStore::open(shard_store.parent_path()).trials().size();
+  ASSERT_LT(kept, 9u) << "the shard finished before it was killed";
+  const auto merged_early = run_doe({"merge", (dir / "sharded").string()});
+  EXPECT_EQ(merged_early.status, 3) << merged_early.output;
+  EXPECT_NE(merged_early.output.find("missing: "), std::string::npos) << merged_early.output;
+  EXPECT_NE(merged_early.output.find("--shard 1/1 --resume"), std::string::npos) << merged_early.output;
+  const auto resumed = run_doe({"run", plan.string(), "-o", (dir / "sharded").string(), "-q", "--shard", "1/1", "--resume"});
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find(fmt::format("{} run now", 9 - kept)), std::string::npos) << resumed.output;
+  ASSERT_EQ(run_doe({"merge", (dir / "sharded").string()}).status, 0);
+  expect_same_store(dir / "threads", dir / "sharded");
+}
+
+// The documented Slurm scripts, run as the array's tasks would be (scripts/slurm/run_locally.sh
+// starts every task of shard.sbatch at once, then merge.sbatch): the store is the threads' run. Then
+// one shard lost: resubmit.sh asks the scheduler (a stand-in sbatch that records its arguments, as no
+// cluster is here) for that shard alone, and a merge after it.
+TEST(Backends, SlurmScriptsRunTheShardsAndResubmitTheMissingOne) {
+  TempDir dir("ptdoe_backends");
+  const auto plan = write_plan(dir, kMcPlan);
+  ASSERT_EQ(run_doe({"run", plan.string(), "-o", (dir / "threads").string(), "-q"}).status, 0);
+  const std::string scripts = std::string(PTDOE_SOURCE_DIR) + "/scripts/slurm/";
+  const std::string env = std::string("DOE=") + PTDOE_DOE_EXE;
+  const auto local = ptdoe::testing::run_program({"env", env, "bash", scripts + "run_locally.sh", "3", plan.string(), (dir / "slurm").string()});
+  ASSERT_EQ(local.status, 0) << local.output;
+  expect_same_store(dir / "threads", dir / "slurm");
+  std::filesystem::remove_all(dir / "slurm" / "shards" / "2-of-3");
+  std::filesystem::remove(dir / "slurm" / "results.h5");
+  const auto bin = dir / "bin";
+  std::filesystem::create_directories(bin);
+  std::ofstream(bin / "sbatch") << "#!/bin/sh\necho \"$@\" >> " << (dir / "sbatch.log").string() << "\necho 4242\n";
+  std::filesystem::permissions(bin / "sbatch", std::filesystem::perms::owner_all);
+  const std::string path = "PATH=" + bin.string() + ":" + std::getenv("PATH");
+  const auto again = ptdoe::testing::run_program({"env", env, path, "bash", scripts + "resubmit.sh", "3", plan.string(), (dir / "slurm").string()});
+  ASSERT_EQ(again.status, 0) << again.output;
+  std::ifstream log(dir / "sbatch.log");
+  std::string array_line, merge_line;
+  std::getline(log, array_line);
+  std::getline(log, merge_line);
+  EXPECT_NE(array_line.find("--array=2 "), std::string::npos) << array_line;
+  EXPECT_NE(array_line.find("shard.sbatch 3 "), std::string::npos) << array_line;
+  EXPECT_NE(merge_line.find("--dependency=afterany:4242"), std::string::npos) << merge_line;
+  EXPECT_NE(merge_line.find("merge.sbatch"), std::string::npos) << merge_line;
+}
+
+// A shard of another plan (another seed) is refused, naming its file, before anything is written.
+TEST(Backends, MergeRefusesAShardOfAnotherPlan) {
+  TempDir dir("ptdoe_backends");
+  const auto plan = write_plan(dir, kMcPlan);
+  std::string other_text = kMcPlan;
+  other_text.replace(other_text.find("seed: 20261215"), 14, "seed: 7");
+  const auto other = write_plan(dir, other_text.c_str(), "other.yaml");
+  ASSERT_EQ(run_doe({"run", plan.string(), "-o", (dir / "p").string(), "-q", "--trials", "1-2"}).status, 0);
+  ASSERT_EQ(run_doe({"run", other.string(), "-o", (dir / "p").string(), "-q", "--trials", "3"}).status, 0);
+  const auto merged = run_doe({"merge", (dir / "p").string()});
+  EXPECT_EQ(merged.status, 1) << merged.output;
+  EXPECT_NE(merged.output.find("trials-3"), std::string::npos) << merged.output;
+  EXPECT_NE(merged.output.find("another plan"), std::string::npos) << merged.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "p" / "results.h5"));
+}
+
+// Mistaken shard arguments are usage errors (exit 2) that say what is allowed.
+TEST(Backends, BadShardArgumentsAreUsageErrors) {
+  TempDir dir("ptdoe_backends");
+  const auto plan = write_plan(dir, kMcPlan);
+  for (const std::vector<std::string> extra : {std::vector<std::string>{"--shard", "0/3"}, {"--shard", "4/3"}, {"--shard", "x"},
+                                               {"--trials", "2-12"}, {"--trials", "3,,4"}, {"--shard", "1/2", "--trials", "1"}}) {
+    std::vector<std::string> args = {"run", plan.string(), "-o", (dir / "p").string(), "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto out = run_doe(args);
+    EXPECT_EQ(out.status, 2) << extra[1] << ": " << out.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "p" / "shards"));
+  const auto none = run_doe({"merge", (dir / "nothing").string()});
+  EXPECT_EQ(none.status, 1);
+  EXPECT_NE(none.output.find("no shard stores"), std::string::npos) << none.output;
+}
+
+}  // namespace
+}  // namespace ptdoe::doe
