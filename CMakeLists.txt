@@ -43,6 +43,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(MPI COMPONENTS C)  # optional: the MPI backend of the evaluator
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(PTDOE_NATIVE)

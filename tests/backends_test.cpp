@@ -10,6 +10,7 @@
 #include <fcntl.h>
 
 #include <chrono>
+#include <iterator>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -20,6 +21,7 @@
 #include "process.hpp"
 #include "ptdoe/doe/dispatcher.hpp"
 #include "ptdoe/doe/plan.hpp"
+#include "ptdoe/evaluation/mpi.hpp"
 #include "ptdoe/doe/result_store.hpp"
 #include "temp_dir.hpp"
 
@@ -267,6 +269,122 @@ TEST(Backends, SlurmScriptsRunTheShardsAndResubmitTheMissingOne) {
   EXPECT_NE(array_line.find("shard.sbatch 3 "), std::string::npos) << array_line;
   EXPECT_NE(merge_line.find("--dependency=afterany:4242"), std::string::npos) << merge_line;
   EXPECT_NE(merge_line.find("merge.sbatch"), std::string::npos) << merge_line;
+}
+
+// mpirun's command line: root needs --allow-run-as-root; --oversubscribe lets 3 ranks share 2 cores.
+std::vector<std::string> mpirun(int ranks, std::vector<std::string> doe_arguments) {
+  std::vector<std::string> args = {"mpirun", "--oversubscribe", "-np", std::to_string(ranks)};
+  if (::geteuid() == 0) args.insert(args.begin() + 1, "--allow-run-as-root");
+  args.push_back(PTDOE_DOE_EXE);
+  args.insert(args.end(), doe_arguments.begin(), doe_arguments.end());
+  return args;
+}
+
+void expect_mpi_equals_threads(const char* plan_text) {
+  if (!evaluation::mpi::available()) GTEST_SKIP() << "built without MPI";
+  TempDir dir("ptdoe_backends");
+  const auto plan = write_plan(dir, plan_text);
+  ASSERT_EQ(run_doe({"run", plan.string(), "-o", (dir / "threads").string(), "-q"}).status, 0);
+  const auto mpi = ptdoe::testing::run_program(mpirun(3, {"run", plan.string(), "-o", (dir / "mpi").string(), "-q"}));
+  ASSERT_EQ(mpi.status, 0) << mpi.output;
+  expect_same_store(dir / "threads", dir / "mpi");
+  EXPECT_EQ(export_without_times(dir / "threads"), export_without_times(dir / "mpi"));
+}
+
+// Rank 0 writes the store, ranks 1 and 2 run the trials (each spreading rank builds the heap itself).
+TEST(Backends, McUnderMpirunEqualsThreads) { expect_mpi_equals_threads(kMcPlan); }
+TEST(Backends, SpreadingUnderMpirunEqualsThreads) { expect_mpi_equals_threads(kSpreadingPlan); }
+
+// The pid of a rank of the job mpirun `parent` started (its children carry OMPI_COMM_WORLD_RANK).
+pid_t rank_pid(pid_t parent, int rank) {
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream status(entry.path() / "status");
+    bool child = false;
+    for (std::string line; std::getline(status, line);) {
+      if (line.rfind("PPid:", 0) == 0) child = std::stol(line.substr(5)) == parent;
+    }
+    if (!child) continue;
+    std::ifstream environ_file(entry.path() / "environ");
+    std::string environment((std::istreambuf_iterator<char>(environ_file)), std::istreambuf_iterator<char>());
+    if (environment.find(std::string("OMPI_COMM_WORLD_RANK=") + std::to_string(rank) + '\0') != std::string::npos) {
+      return static_cast<pid_t>(std::stol(name));
+    }
+  }
+  return -1;
+}
+
+// A worker rank killed mid-run (SIGKILL: a dead node) ends the job, as Open MPI does; the trials the
+// store had committed stay, and `doe run --resume` without mpirun finishes the rest: the store is
+// the threads' run.
+TEST(Backends, AWorkerKilledUnderMpirunLeavesTheStoreToResume) {
+  if (!evaluation::mpi::available()) GTEST_SKIP() << "built without MPI";
+  TempDir dir("ptdoe_backends");
+  const auto plan = write_plan(dir, kMcPlan);
+  ASSERT_EQ(run_doe({"run", plan.string(), "-o", (dir / "threads").string(), "-q"}).status, 0);
+  auto args = mpirun(3, {"run", plan.string(), "-o", (dir / "mpi").string(), "-q"});
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  const std::string log = (dir / "mpirun.log").string();
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  pid_t job = -1;
+  ASSERT_EQ(posix_spawnp(&job, argv[0], &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  std::size_t committed = 0;
+  for (int i = 0; i < 600 && committed == 0; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    try {
+      if (std::filesystem::exists(dir / "mpi" / "results.h5")) committed = ResultStore::open(dir / "mpi").trials().size();
+    } catch (const std::exception&) {
+    }
+  }
+  const pid_t worker = rank_pid(job, 1);
+  ASSERT_GT(worker, 0);
+  ::kill(worker, SIGKILL);
+  EXPECT_NE(wait_for(job), 0);  // the job ends with its worker
+  const std::size_t kept = ResultStore::open(dir / "mpi").trials().size();
+  ASSERT_GT(kept, 0u);
+  ASSERT_LT(kept, 9u) << "the job finished before its worker was killed";
+  const auto resumed = run_doe({"run", plan.string(), "-o", (dir / "mpi").string(), "-q", "--resume"});
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  expect_same_store(dir / "threads", dir / "mpi");
+}
+
+// Calibration and confirmation farm their runs to the ranks the same way, with the same answers.
+TEST(Backends, CalibrateAndConfirmUnderMpirunEqualThreads) {
+  if (!evaluation::mpi::available()) GTEST_SKIP() << "built without MPI";
+  TempDir dir("ptdoe_backends");
+  std::ofstream(dir / "janssen.yaml") << "simulator: compaction.janssen\nscene:\n  height: 10 mm\n  diameter: 20 mm\n  internal_friction: 0.45\n";
+  const std::vector<std::string> calibrate = {"calibrate", (dir / "janssen.yaml").string(), "--parameter", "wall_friction", "--low", "0.05",
+                                              "--high", "0.15", "--parameter", "height", "--low", "5 mm", "--high", "15 mm",
+                                              "--response", "bottom_fraction", "--target", "0.8", "--response", "wall_pressure_mid",
+                                              "--target", "20 MPa", "--rounds", "2"};
+  const auto threads = run_doe(calibrate);
+  ASSERT_EQ(threads.status, 0) << threads.output;
+  const auto mpi = ptdoe::testing::run_program(mpirun(3, calibrate));
+  ASSERT_EQ(mpi.status, 0) << mpi.output;
+  EXPECT_EQ(threads.output, mpi.output);
+
+  const auto plan = write_plan(dir, kMcPlan);
+  ASSERT_EQ(run_doe({"run", plan.string(), "-o", (dir / "a").string(), "-q"}).status, 0);
+  std::filesystem::copy(dir / "a", dir / "b", std::filesystem::copy_options::recursive);
+  const auto confirm_threads = run_doe({"confirm", (dir / "a").string()});
+  ASSERT_EQ(confirm_threads.status, 0) << confirm_threads.output;
+  const auto confirm_mpi = ptdoe::testing::run_program(mpirun(3, {"confirm", (dir / "b").string()}));
+  ASSERT_EQ(confirm_mpi.status, 0) << confirm_mpi.output;
+  const auto ca = ResultStore::open(dir / "a").confirmations(), cb = ResultStore::open(dir / "b").confirmations();
+  ASSERT_EQ(ca.size(), cb.size());
+  ASSERT_GT(ca.size(), 0u);
+  for (std::size_t i = 0; i < ca.size(); ++i) {
+    EXPECT_EQ(ca[i].label, cb[i].label);
+    EXPECT_EQ(ca[i].run.responses, cb[i].run.responses);
+    EXPECT_EQ(ca[i].predicted, cb[i].predicted);
+  }
 }
 
 // A shard of another plan (another seed) is refused, naming its file, before anything is written.

@@ -169,7 +169,7 @@ class PointRunner {
  public:
   PointRunner(const Problem& problem, const CalibrateOptions& options, const std::atomic<bool>& stop, std::ostream& out)
       : problem_(problem), stop_(stop), out_(out), seeds_(std::max(1, options.seeds)),
-        evaluator_(evaluation::make_thread_evaluator(options.jobs)) {
+        evaluator_(evaluation::make_evaluator(options.jobs)) {
     for (const auto& r : problem.responses) {
       if (std::find(scenes_.begin(), scenes_.end(), r.scene) == scenes_.end()) scenes_.push_back(r.scene);
     }

@@ -630,7 +630,7 @@ int command_confirm(const std::string& dir, const std::atomic<bool>& stop, std::
     requests.push_back(std::move(request));
     trials.push_back(std::move(trial));
   }
-  auto evaluator = evaluation::make_thread_evaluator(std::min<int>(evaluation::resolve_jobs(0), static_cast<int>(points.size())));
+  auto evaluator = evaluation::make_evaluator(std::min<int>(evaluation::resolve_jobs(0), static_cast<int>(points.size())));
   evaluator->map(std::move(requests));
   std::vector<ConfirmationRecord> records;
   for (auto& result : evaluator->synchronize(&stop)) {
@@ -739,7 +739,7 @@ int command_sim(const std::string& scene_path, const std::string& json_path, con
   const sim::EngineInfo* engine = loaded.engine;
   const sim::ParameterSet& parameters = loaded.parameters;
   const std::uint64_t seed = loaded.seed;
-  auto evaluator = evaluation::make_thread_evaluator(1);
+  auto evaluator = evaluation::make_evaluator(1);
   evaluation::Request request;
   request.engine = engine;
   request.parameters = parameters;

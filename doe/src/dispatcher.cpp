@@ -162,10 +162,8 @@ RunSummary run_plan(const Plan& plan, const fs::path& dir, const RunOptions& opt
     }
   }
 
-  std::unique_ptr<evaluation::Evaluator> evaluator = options.evaluator_factory
-                                                         ? options.evaluator_factory()
-                                                         : evaluation::make_thread_evaluator(std::min<int>(
-                                                               evaluation::resolve_jobs(options.jobs), std::max<int>(1, static_cast<int>(pending.size()))));
+  std::unique_ptr<evaluation::Evaluator> evaluator =
+      evaluation::make_evaluator(std::min<int>(evaluation::resolve_jobs(options.jobs), std::max<int>(1, static_cast<int>(pending.size()))));
   std::map<int, const Trial*> by_number;
   std::vector<evaluation::Request> requests;
   for (const auto& trial : pending) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <csignal>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,8 @@
 
 #include "ptdoe/doe/commands.hpp"
 #include "ptdoe/doe/version.hpp"
+#include "ptdoe/evaluation/mpi.hpp"
+#include "registry/registry.hpp"
 #include "ptdoe/sim/schema.hpp"
 
 namespace {
@@ -101,7 +104,7 @@ std::string option_hints(const CLI::App& app, const CLI::App* sub, int argc, cha
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run_command(int argc, char** argv) {
   CLI::App app{"doe: design-of-experiments driver for particle-technology simulation"};
   app.name("doe");
   app.set_version_flag("--version", [] { return ptdoe::doe::version_text(); }, "the version, commit, compiler and libraries");
@@ -311,4 +314,24 @@ int main(int argc, char** argv) {
     return ptdoe::doe::kExitError;
   }
   return 0;
+}
+
+// Under `mpirun -np N` (N > 1) rank 0 runs the command with the MPI backend and the other ranks serve
+// its requests; otherwise the command runs on threads.
+int main(int argc, char** argv) {
+  std::unique_ptr<ptdoe::evaluation::mpi::Session> mpi;
+  if (ptdoe::evaluation::mpi::launched_with_several_ranks()) {
+    try {
+      mpi = std::make_unique<ptdoe::evaluation::mpi::Session>(argc, argv);
+    } catch (const std::exception& error) {
+      std::cerr << "doe: error: " << error.what() << '\n';
+      return ptdoe::doe::kExitError;
+    }
+    if (mpi->rank() > 0) {
+      install_signal_handlers();
+      return mpi->serve([](const std::string& kind) { return ptdoe::engines::find(kind); }, g_stop);
+    }
+    ptdoe::evaluation::install_backend([&mpi](int) { return mpi->evaluator(); });
+  }
+  return run_command(argc, argv);
 }

@@ -153,4 +153,18 @@ class ThreadEvaluator final : public Evaluator {
 
 std::unique_ptr<Evaluator> make_thread_evaluator(int jobs) { return std::make_unique<ThreadEvaluator>(jobs); }
 
+namespace {
+Backend& installed_backend() {
+  static Backend backend;
+  return backend;
+}
+}  // namespace
+
+void install_backend(Backend backend) { installed_backend() = std::move(backend); }
+
+std::unique_ptr<Evaluator> make_evaluator(int jobs) {
+  const Backend& backend = installed_backend();
+  return backend ? backend(jobs) : make_thread_evaluator(jobs);
+}
+
 }  // namespace ptdoe::evaluation

@@ -5,11 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
+#include <limits>
 #include <thread>
 
 #include <fmt/format.h>
 
 #include "ptdoe/evaluation/evaluator.hpp"
+#include "ptdoe/evaluation/wire.hpp"
 #include "ptdoe/janssen/janssen.hpp"
 
 namespace ptdoe::evaluation {
@@ -161,6 +164,61 @@ TEST(SharedCache, BuildsOnceAndForgetsAFailedBuild) {
   EXPECT_THROW(cache.get<int>("bad", [&]() -> int { throw std::runtime_error("no heap"); }, r), std::runtime_error);
   EXPECT_EQ(*cache.get<int>("bad", [] { return 7; }, r), 7);
   EXPECT_FALSE(r);
+}
+
+}  // namespace
+}  // namespace ptdoe::evaluation
+
+namespace ptdoe::evaluation {
+namespace {
+
+// A request and a result survive the bytes between processes bit for bit: doubles that need all 17
+// digits, NaN and infinity, texts and lists, an artifact, a note that is not UTF-8.
+TEST(Wire, RequestsAndResultsRoundTripExactly) {
+  Request request;
+  request.id = 17;
+  request.engine = &janssen();
+  request.parameters = janssen_at(0.1, 0.01);
+  request.parameters.set_number("odd", 0.1 + 0.2);
+  request.parameters.set_list("curve", {1e-300, -0.0, 3.0000000000000004});
+  request.trial = 5;
+  request.seed = 18446744073709551557ull;
+  request.shared_seed = 3;
+  request.cost = 2.5;
+  const Request back = decode_request(encode_request(request), [](const std::string& kind) {
+    return kind == "compaction.janssen" ? &janssen() : nullptr;
+  });
+  EXPECT_EQ(back.id, 17u);
+  EXPECT_EQ(back.engine, &janssen());
+  EXPECT_EQ(back.parameters.numbers(), request.parameters.numbers());
+  EXPECT_EQ(back.parameters.texts(), request.parameters.texts());
+  EXPECT_EQ(back.parameters.lists(), request.parameters.lists());
+  EXPECT_EQ(back.seed, request.seed);
+  EXPECT_EQ(back.shared_seed, 3u);
+  EXPECT_EQ(back.trial, 5);
+  EXPECT_THROW(decode_request(encode_request(request), [](const std::string&) { return nullptr; }), std::runtime_error);
+
+  Result result;
+  result.id = 4;
+  result.status = "done";
+  result.wall_time_s = 1.25;
+  result.outcome.responses = {{"a", 1.0 / 3.0}, {"nan", std::numeric_limits<double>::quiet_NaN()}, {"inf", -std::numeric_limits<double>::infinity()}};
+  result.outcome.diagnostics = {{"steps", 4069550.0}};
+  result.outcome.notes = {{"raw", std::string("\xff\xfe bytes")}};
+  result.outcome.artifacts = {{"height_map", {2, 3}, {0.1, 0.2, 0.3, 0.4, 0.5, 6e-7}, "m"}};
+  const Result r = decode_result(encode_result(result));
+  EXPECT_EQ(r.id, 4u);
+  EXPECT_EQ(r.status, "done");
+  EXPECT_EQ(r.outcome.responses.at("a"), 1.0 / 3.0);
+  EXPECT_TRUE(std::isnan(r.outcome.responses.at("nan")));
+  EXPECT_EQ(r.outcome.responses.at("inf"), -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(r.outcome.diagnostics, result.outcome.diagnostics);
+  EXPECT_EQ(r.outcome.notes, result.outcome.notes);
+  ASSERT_EQ(r.outcome.artifacts.size(), 1u);
+  EXPECT_EQ(r.outcome.artifacts[0].shape, result.outcome.artifacts[0].shape);
+  EXPECT_EQ(r.outcome.artifacts[0].values, result.outcome.artifacts[0].values);
+  EXPECT_EQ(r.outcome.artifacts[0].unit, "m");
+  EXPECT_THROW(decode_result(Bytes{0x01, 0x02}), std::runtime_error);
 }
 
 }  // namespace

@@ -17,7 +17,7 @@
 namespace ptdoe::doe {
 
 struct RunOptions {
-  int jobs = 0;               // worker threads; 0 = the number of cores
+  int jobs = 0;               // worker threads (the thread backend's; under mpirun the ranks decide); 0 = the number of cores
   bool resume = false;        // continue an existing store
   bool retry_failed = false;  // with resume: run failed trials again
   double commit_interval_s = 0.5;  // how long finished trials may wait for the next commit
@@ -25,8 +25,6 @@ struct RunOptions {
   bool progress_in_place = false;    // rewrite one line (a terminal) instead of printing lines
   // Only these trial numbers (a shard's); empty: every trial of the plan.
   std::vector<int> trials;
-  // Where the trials run: empty, `jobs` threads of this process.
-  std::function<std::unique_ptr<evaluation::Evaluator>()> evaluator_factory;
 };
 
 struct RunSummary {

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -71,5 +72,11 @@ std::unique_ptr<Evaluator> make_thread_evaluator(int jobs);
 
 // The number of worker threads `jobs` means here (0: the cores).
 int resolve_jobs(int jobs);
+
+// The backend of this process: threads unless another was installed (`doe` under mpirun installs
+// the MPI one on rank 0). Every command gets its evaluator here; `jobs` is the thread backend's.
+using Backend = std::function<std::unique_ptr<Evaluator>(int jobs)>;
+void install_backend(Backend backend);
+std::unique_ptr<Evaluator> make_evaluator(int jobs);
 
 }  // namespace ptdoe::evaluation
