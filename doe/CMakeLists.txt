@@ -16,7 +16,7 @@ target_include_directories(ptdoe_doe
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(ptdoe_doe
-  PUBLIC ptdoe::sim ptdoe::evaluation ptdoe::engines ptdoe::stats ptdoe::reports ptdoe::dem_spreading yaml-cpp fmt::fmt Threads::Threads
+  PUBLIC ptdoe::sim ptdoe::evaluation ptdoe::engines ptdoe::stats ptdoe::reports yaml-cpp fmt::fmt Threads::Threads
   PRIVATE GSL::gsl Boost::headers)
 
 add_executable(doe src/main.cpp)

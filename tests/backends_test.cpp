@@ -62,7 +62,7 @@ factors:
   - {name: A_vib, unit: um, levels: [0, 5]}
 responses:
   - {name: LTD, unit: um}
-  - {name: SCR}
+  - {name: SCR, goal: larger}
   - {name: Sq, unit: um}
 scene:
   fidelity: quick
@@ -98,10 +98,14 @@ void expect_same_store(const std::filesystem::path& a, const std::filesystem::pa
     EXPECT_EQ(ra.seed, rb.seed) << number;
     EXPECT_EQ(ra.responses, rb.responses) << number;
     for (const auto& [name, text] : ra.notes) {
-      if (name != "time_split") EXPECT_EQ(text, rb.notes.at(name)) << number << " " << name;
+      if (name != "time_split") {
+        EXPECT_EQ(text, rb.notes.at(name)) << number << " " << name;
+      }
     }
     for (const auto& [name, value] : ra.diagnostics) {
-      if (!timing(name)) EXPECT_EQ(value, rb.diagnostics.at(name)) << number << " " << name;
+      if (!timing(name)) {
+        EXPECT_EQ(value, rb.diagnostics.at(name)) << number << " " << name;
+      }
     }
     EXPECT_EQ(sa.artifact_names(number), sb.artifact_names(number)) << number;
     for (const auto& name : sa.artifact_names(number)) {
@@ -181,6 +185,23 @@ void expect_shards_equal_threads(const char* plan_text, int shards) {
 TEST(Backends, McShardsRunConcurrentlyAndMergedEqualThreads) { expect_shards_equal_threads(kMcPlan, 3); }
 
 TEST(Backends, SpreadingShardsBuildTheirOwnHeapAndEqualThreads) { expect_shards_equal_threads(kSpreadingPlan, 2); }
+
+// The report draws the maps the engine declared (the height map's artifact carries its grid step),
+// for the best and the worst layer, without knowing the spreading engine.
+TEST(Backends, ReportDrawsTheMapsAnEngineDeclares) {
+  TempDir dir("ptdoe_backends");
+  const auto plan = write_plan(dir, kSpreadingPlan);
+  ASSERT_EQ(run_doe({"run", plan.string(), "-o", (dir / "run").string(), "-q"}).status, 0);
+  const ResultStore store = ResultStore::open(dir / "run");
+  EXPECT_GT(store.artifact(1, "height_map")->grid_step, 0.0);
+  EXPECT_EQ(store.artifact(1, "layer")->grid_step, 0.0);
+  const auto report = run_doe({"report", (dir / "run").string(), "-o", (dir / "report").string()});
+  ASSERT_EQ(report.status, 0) << report.output;
+  std::ifstream md(dir / "report" / "report.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("## Layer height maps"), std::string::npos) << text.substr(0, 2000);
+  EXPECT_NE(text.find("best SCR"), std::string::npos);
+}
 
 // Shard K of N: every trial in exactly one shard, the costliest dealt out first. In the spreading
 // cut the slow blade (0.2 m/s, trials 1 and 2) travels the 0.45 mm of sample and blade in 2.25 ms, the
@@ -407,7 +428,7 @@ TEST(Backends, MergeRefusesAShardOfAnotherPlan) {
 TEST(Backends, BadShardArgumentsAreUsageErrors) {
   TempDir dir("ptdoe_backends");
   const auto plan = write_plan(dir, kMcPlan);
-  for (const std::vector<std::string> extra : {std::vector<std::string>{"--shard", "0/3"}, {"--shard", "4/3"}, {"--shard", "x"},
+  for (const std::vector<std::string>& extra : {std::vector<std::string>{"--shard", "0/3"}, {"--shard", "4/3"}, {"--shard", "x"},
                                                {"--trials", "2-12"}, {"--trials", "3,,4"}, {"--shard", "1/2", "--trials", "1"}}) {
     std::vector<std::string> args = {"run", plan.string(), "-o", (dir / "p").string(), "-q"};
     args.insert(args.end(), extra.begin(), extra.end());

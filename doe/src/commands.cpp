@@ -22,7 +22,6 @@
 #include "command_support.hpp"
 #include "ptdoe/doe/analysis_input.hpp"
 #include "ptdoe/doe/plan.hpp"
-#include "ptdoe/dem_spreading/surface_metrics.hpp"
 #include "ptdoe/reports/report.hpp"
 #include "ptdoe/doe/result_store.hpp"
 #include "ptdoe/stats/text.hpp"
@@ -524,21 +523,23 @@ std::vector<std::pair<int, std::string>> best_and_worst_trials(const Plan& plan,
   return chosen;
 }
 
-// The layers of the best and the worst trial (the paper's Figure 6 shows one such layer), where
-// the engine stores height maps.
+// Every map an engine stored (an artifact with a grid step: the spreading layer's height map, as
+// the paper's Figure 6 shows one) of the best and the worst trial, whichever engine stored it.
 std::vector<reports::HeightMapFigure> report_height_maps(const Plan& plan, const ResultStore& store) {
   std::vector<reports::HeightMapFigure> out;
-  if (!plan.base_parameters.has("measure.map_step")) return out;
   for (const auto& [trial, label] : best_and_worst_trials(plan, store)) {
-    const auto map = store.artifact(trial, "height_map");
-    if (!map || map->shape.size() != 2) continue;
-    reports::HeightMapFigure figure;
-    figure.label = label;
-    figure.rows = map->shape[0];
-    figure.columns = map->shape[1];
-    figure.step = plan.base_parameters.number("measure.map_step");
-    figure.values = map->values;
-    out.push_back(std::move(figure));
+    const auto names = store.artifact_names(trial);
+    for (const auto& name : names) {
+      const auto map = store.artifact(trial, name);
+      if (!map || map->shape.size() != 2 || !(map->grid_step > 0.0)) continue;
+      reports::HeightMapFigure figure;
+      figure.label = label;
+      figure.rows = map->shape[0];
+      figure.columns = map->shape[1];
+      figure.step = map->grid_step;
+      figure.values = map->values;
+      out.push_back(std::move(figure));
+    }
   }
   return out;
 }
@@ -768,83 +769,4 @@ int command_sim(const std::string& scene_path, const std::string& json_path, con
 
 }  // namespace ptdoe::doe
 
-namespace ptdoe::doe {
 
-dem_spreading::LayerSelection layer_from_table(const stats::CsvTable& table, const dem_spreading::MetricSettings& settings) {
-  std::vector<int> columns;
-  for (const char* name : {"diameter", "x", "y", "z"}) {
-    const int c = table.column(name);
-    if (c < 0) throw stats::CsvError(fmt::format("{}: no column '{}' (a layer has columns id,diameter,x,y,z in metres)", table.file, name));
-    columns.push_back(c);
-  }
-  std::vector<dem_spreading::LayerRow> particles;
-  for (std::size_t r = 0; r < table.rows.size(); ++r) {
-    particles.push_back({table.lines[r],
-                         {table.number(r, columns[0]), table.number(r, columns[1]), table.number(r, columns[2]), table.number(r, columns[3])}});
-  }
-  dem_spreading::LayerSelection selection;
-  try {
-    selection = dem_spreading::select_layer(particles, settings);
-  } catch (const dem_spreading::LayerError& error) {
-    throw stats::CsvError(fmt::format("{}:{}: {}", table.file, error.line, error.what()));
-  }
-  if (selection.layer.empty()) {
-    throw stats::CsvError(fmt::format("{}: no particle centre lies over the {:g} x {:g} um sample centred at the origin ({} particle(s) in "
-                                      "the table): check --square-um and that the table is in metres with the sample at the origin",
-                                      table.file, settings.square * 1e6, settings.side_y() * 1e6, particles.size()));
-  }
-  return selection;
-}
-
-int command_metrics(const std::string& layer_csv, const MetricsOptions& options, const std::string& json_path, std::ostream& out) {
-  dem_spreading::MetricSettings settings;
-  settings.square = options.square_um * 1e-6;
-  settings.width = options.width_um * 1e-6;
-  settings.grid = options.grid_um * 1e-6;
-  settings.nominal_thickness = options.h_th_um * 1e-6;
-  settings.density = options.density;
-  // The grid's memory, before any is taken: a too fine grid is refused with its figure.
-  const double bytes = dem_spreading::metrics_memory_bytes(settings);
-  const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * static_cast<double>(sysconf(_SC_PAGE_SIZE));
-  if (bytes > 0.5 * memory) {
-    throw UsageError(fmt::format("a {:g} um grid over {:g} x {:g} um needs {:.3g} GB, more than half of this machine's {:.3g} GB: "
-                                         "use a coarser --grid-um", options.grid_um, options.square_um, settings.side_y() * 1e6,
-                                         bytes * 1e-9, memory * 1e-9));
-  }
-  try {
-    dem_spreading::grid_shape(settings);
-  } catch (const std::invalid_argument& error) {
-    throw UsageError(fmt::format("--grid-um {:g}, --square-um {:g}: {}", options.grid_um, options.square_um, error.what()));
-  }
-  const dem_spreading::LayerSelection selection = layer_from_table(stats::read_csv(layer_csv), settings);
-  const std::vector<dem_spreading::LayerParticle>& layer = selection.layer;
-  if (selection.outside > 0) {
-    out << fmt::format("note: {} of {} particles ({:.1f} % of the volume) have their centres outside the sample: they are not part of the "
-                       "layer (its heights and the mass behind PD_tr count only the particles over the sample)\n",
-                       selection.outside, layer.size() + selection.outside, 100.0 * selection.outside_volume_share);
-  }
-  const auto start = std::chrono::steady_clock::now();
-  const dem_spreading::SurfaceMetrics m = dem_spreading::surface_metrics(layer, settings);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const std::vector<std::pair<std::string, double>> values = {
-      {"mean_height_um", m.mean_height * 1e6}, {"LTD_um", m.ltd * 1e6}, {"SCR_pct", m.scr * 100.0}, {"Sq_um", m.sq * 1e6},
-      {"Sa_um", m.sa * 1e6}, {"Ssk", m.ssk}, {"Sku", m.sku}, {"PD_tr_pct", m.pd_tr * 100.0}};
-  std::vector<std::vector<std::string>> rows = {{"metric", "value"}};
-  for (const auto& [name, value] : values) rows.push_back({name, fmt::format("{:.6g}", value)});
-  print_table(out, rows);
-  out << fmt::format("{} particles in the layer, layer mass {:.4g} kg, {} x {} nodes in {:.3f} s\n", layer.size(), m.layer_mass, m.nodes_x,
-                     m.nodes_y, seconds);
-  if (!json_path.empty()) {
-    nlohmann::json json = nlohmann::json::object();
-    for (const auto& [name, value] : values) json[name] = value;
-    json["particles"] = layer.size();
-    json["particles_outside"] = selection.outside;
-    json["layer_mass_kg"] = m.layer_mass;
-    json["nodes_x"] = m.nodes_x;
-    json["nodes_y"] = m.nodes_y;
-    write_json(json_path, json);
-  }
-  return 0;
-}
-
-}  // namespace ptdoe::doe

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <csignal>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -201,19 +202,25 @@ int run_command(int argc, char** argv) {
   calibrate->add_option("--json", calibration.json_path, "also write the result and every run as JSON");
   calibrate->add_option("--fidelity", calibration.fidelity, fidelity_help);
 
-  std::string layer_csv;
-  ptdoe::doe::MetricsOptions metric_options;
-  auto* metrics = app.add_subcommand("metrics", "surface metrics of a spread layer (LTD, SCR, Sq, Sa, Ssk, Sku, PD_tr)");
-  metrics->add_option("LAYER", layer_csv,
-                      "particle table: columns diameter,x,y,z in metres (id and others ignored), the sample centred at the origin and "
-                      "the substrate at z = 0; the layer is the particles whose centres lie over the sample: its heights and the mass "
-                      "behind PD_tr count only them")->required();
-  metrics->add_option("--square-um", metric_options.square_um, "side of the sample square [um] (along x for a rectangle)")->check(positive_number());
-  metrics->add_option("--width-um", metric_options.width_um, "the sample's side along y when it is a rectangle [um]")->check(positive_number());
-  metrics->add_option("--grid-um", metric_options.grid_um, "grid step [um]")->check(positive_number());
-  metrics->add_option("--h-th-um", metric_options.h_th_um, "nominal layer thickness h_th [um]")->check(positive_number());
-  metrics->add_option("--density", metric_options.density, "solid density [kg/m3]")->check(positive_number());
-  metrics->add_option("--json", json_path, "also write the metrics as JSON");
+  // The engines' own commands (the spreading engine's `metrics`), built from their declarations.
+  struct RegisteredCommand {
+    const ptdoe::sim::EngineCommand* command;
+    CLI::App* app;
+    std::map<std::string, std::string> given;
+  };
+  std::vector<RegisteredCommand> engine_commands;
+  for (const auto& engine : ptdoe::engines::all()) {
+    for (const auto& command : engine.commands) engine_commands.push_back({&command, nullptr, {}});
+  }
+  for (auto& registered : engine_commands) {
+    registered.app = app.add_subcommand(registered.command->name, registered.command->summary);
+    for (const auto& option : registered.command->options) {
+      const std::string help = option.help + (option.default_value.empty() ? "" : " (default " + option.default_value + ")");
+      auto* added = registered.app->add_option(option.name, registered.given[option.name], help);
+      if (option.required) added->required();
+      if (option.positive_number) added->check(positive_number());
+    }
+  }
 
   std::string help_topic;
   auto* help = app.add_subcommand("help", "the commands, or one command's options");
@@ -284,7 +291,20 @@ int run_command(int argc, char** argv) {
     if (*schema) return ptdoe::doe::command_schema(simulator, std::cout);
     if (*analyze) return ptdoe::doe::command_analyze(source, json_path, std::cout);
     if (*report) return ptdoe::doe::command_report(source, out_dir, std::cout);
-    if (*metrics) return ptdoe::doe::command_metrics(layer_csv, metric_options, json_path, std::cout);
+    for (auto& registered : engine_commands) {
+      if (!*registered.app) continue;
+      std::map<std::string, std::string> values;
+      for (const auto& option : registered.command->options) {
+        const bool given = registered.app->count(option.name) > 0;
+        if (given) values[option.name] = registered.given[option.name];
+        else if (!option.default_value.empty()) values[option.name] = option.default_value;
+      }
+      try {
+        return registered.command->run(values, std::cout);
+      } catch (const ptdoe::sim::CommandLineError& error) {
+        throw ptdoe::doe::UsageError(error.what());
+      }
+    }
     if (*simulate) {
       install_signal_handlers();
       return ptdoe::doe::command_sim(scene_path, json_path, g_stop, std::cout, fidelity);

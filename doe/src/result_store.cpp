@@ -66,6 +66,7 @@ void write_artifact(hid_t parent, const sim::Artifact& artifact) {
           "write dataset " + artifact.name);
   }
   write_string(set.get(), "unit", artifact.unit);
+  if (artifact.grid_step > 0.0) write_double(set.get(), "grid_step", artifact.grid_step);
 }
 
 void write_record_as(hid_t parent, const std::string& name, const TrialRecord& record,
@@ -343,6 +344,7 @@ std::optional<sim::Artifact> ResultStore::read_artifact(int trial, const std::st
   out.shape.assign(dims.begin(), dims.end());
   out.values = read_doubles(artifacts.get(), name);
   out.unit = read_string(set.get(), "unit");
+  if (H5Aexists(set.get(), "grid_step") > 0) out.grid_step = read_double(set.get(), "grid_step");
   return out;
 }
 

@@ -232,6 +232,21 @@ TEST_F(StoreTest, ArtifactsAreStoredCompressed) {
   EXPECT_LT(fs::file_size(store.path()), 60000u * 8u / 4u);  // constant data deflates far below raw size
 }
 
+// A map's grid step comes back with it (the report draws such artifacts as images); an array
+// without one reads 0.
+TEST_F(StoreTest, ArtifactsKeepTheirGridStep) {
+  const Plan plan = parse_plan(kPlan, "p.yaml");
+  ResultStore store = ResultStore::create(dir_, plan);
+  TrialRecord record = run_trial(plan, plan.trials()[0], no_stop_);
+  record.artifacts.push_back({"height_map", {2, 3}, {1, 2, 3, 4, 5, 6}, "m", 2.5e-6});
+  record.artifacts.push_back({"table", {2, 2}, {1, 2, 3, 4}, "1"});
+  store.commit({record});
+  const ResultStore again = ResultStore::open(dir_);
+  EXPECT_EQ(again.artifact(1, "height_map")->grid_step, 2.5e-6);
+  EXPECT_EQ(again.artifact(1, "height_map")->values, (std::vector<double>{1, 2, 3, 4, 5, 6}));
+  EXPECT_EQ(again.artifact(1, "table")->grid_step, 0.0);
+}
+
 TEST(TrialGroupName, PadsToTheTrialCount) {
   EXPECT_EQ(trial_group_name(7, 27), "007");
   EXPECT_EQ(trial_group_name(7, 1620), "0007");

@@ -44,7 +44,7 @@ Request decode_request(const Bytes& bytes, const EngineLookup& find) {
 Bytes encode_result(const Result& result) {
   json artifacts = json::array();
   for (const auto& a : result.outcome.artifacts) {
-    artifacts.push_back({{"name", a.name}, {"shape", a.shape}, {"values", a.values}, {"unit", a.unit}});
+    artifacts.push_back({{"name", a.name}, {"shape", a.shape}, {"values", a.values}, {"unit", a.unit}, {"grid_step", a.grid_step}});
   }
   const json j = {{"id", result.id},
                   {"status", result.status},
@@ -71,7 +71,7 @@ Result decode_result(const Bytes& bytes) {
     for (const auto& a : j.at("artifacts")) {
       result.outcome.artifacts.push_back(
           {a.at("name").get<std::string>(), a.at("shape").get<std::vector<std::size_t>>(), a.at("values").get<std::vector<double>>(),
-           a.at("unit").get<std::string>()});
+           a.at("unit").get<std::string>(), a.at("grid_step").get<double>()});
     }
     return result;
   } catch (const json::exception& error) {

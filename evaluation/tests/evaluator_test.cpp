@@ -205,7 +205,7 @@ TEST(Wire, RequestsAndResultsRoundTripExactly) {
   result.outcome.responses = {{"a", 1.0 / 3.0}, {"nan", std::numeric_limits<double>::quiet_NaN()}, {"inf", -std::numeric_limits<double>::infinity()}};
   result.outcome.diagnostics = {{"steps", 4069550.0}};
   result.outcome.notes = {{"raw", std::string("\xff\xfe bytes")}};
-  result.outcome.artifacts = {{"height_map", {2, 3}, {0.1, 0.2, 0.3, 0.4, 0.5, 6e-7}, "m"}};
+  result.outcome.artifacts = {{"height_map", {2, 3}, {0.1, 0.2, 0.3, 0.4, 0.5, 6e-7}, "m", 2e-6}};
   const Result r = decode_result(encode_result(result));
   EXPECT_EQ(r.id, 4u);
   EXPECT_EQ(r.status, "done");
@@ -218,6 +218,7 @@ TEST(Wire, RequestsAndResultsRoundTripExactly) {
   EXPECT_EQ(r.outcome.artifacts[0].shape, result.outcome.artifacts[0].shape);
   EXPECT_EQ(r.outcome.artifacts[0].values, result.outcome.artifacts[0].values);
   EXPECT_EQ(r.outcome.artifacts[0].unit, "m");
+  EXPECT_EQ(r.outcome.artifacts[0].grid_step, 2e-6);
   EXPECT_THROW(decode_result(Bytes{0x01, 0x02}), std::runtime_error);
 }
 

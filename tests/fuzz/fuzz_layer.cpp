@@ -7,7 +7,7 @@
 
 #include "expected.hpp"
 #include "ptdoe/dem_spreading/surface_metrics.hpp"
-#include "ptdoe/doe/commands.hpp"
+#include "ptdoe/dem_spreading/metrics_command.hpp"
 #include "ptdoe/stats/csv.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   settings.grid = 5e-6;
   try {
     const ptdoe::stats::CsvTable table = ptdoe::stats::parse_csv(std::string(reinterpret_cast<const char*>(data), size), "fuzz.csv");
-    const auto selection = ptdoe::doe::layer_from_table(table, settings);
+    const auto selection = ptdoe::dem_spreading::layer_from_table(table, settings);
     const auto metrics = ptdoe::dem_spreading::surface_metrics(selection.layer, settings);
     if (!std::isfinite(metrics.mean_height) || !std::isfinite(metrics.sq) || metrics.scr < 0.0 || metrics.scr > 1.0) std::abort();
   } catch (const ptdoe::stats::CsvError&) {

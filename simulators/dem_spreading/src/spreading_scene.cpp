@@ -25,6 +25,7 @@
 #include "ptdoe/dem/packing.hpp"
 #include "ptdoe/dem/scene_parts.hpp"
 #include "ptdoe/dem/size_distribution.hpp"
+#include "ptdoe/dem_spreading/metrics_command.hpp"
 #include "ptdoe/dem_spreading/spreading.hpp"
 #include "ptdoe/dem_spreading/surface_metrics.hpp"
 
@@ -378,7 +379,8 @@ class SpreadingScene final : public sim::Simulator {
       const GridShape shape = grid_shape(coarse);
       std::vector<double> map = height_map(layer, coarse);
       for (double& h : map) h = std::max(h, 0.0);
-      out.artifacts.push_back({"height_map", {static_cast<std::size_t>(shape.ny), static_cast<std::size_t>(shape.nx)}, std::move(map), "m"});
+      out.artifacts.push_back(
+          {"height_map", {static_cast<std::size_t>(shape.ny), static_cast<std::size_t>(shape.nx)}, std::move(map), "m", coarse.grid});
     } catch (const std::invalid_argument&) {
       out.notes["height_map"] = "measure.map_step does not divide the sample's sides; no height map stored";
     }
@@ -525,6 +527,7 @@ sim::EngineInfo engine_info() {
   };
   info.make = [] { return std::make_unique<SpreadingScene>(); };
   info.cost = spreading_cost;
+  info.commands = {metrics_command()};
   return info;
 }
 

@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "ptdoe/dem_spreading/surface_metrics.hpp"
 #include "ptdoe/doe/dispatcher.hpp"
 #include "ptdoe/stats/csv.hpp"
 
@@ -71,21 +70,6 @@ LoadedScene parse_scene(const std::string& text, const std::string& file, const 
 // scene: follows) and optionally `seed:`; prints the responses and diagnostics.
 int command_sim(const std::string& scene_path, const std::string& json_path, const std::atomic<bool>& stop, std::ostream& out,
                 const std::string& fidelity = "");
-// Surface metrics of a layer given as a particle table (columns id,diameter,x,y,z in metres, the
-// sample square centred at the origin, the substrate at z = 0). The layer is the particles whose
-// centres lie over the sample, as the spreading engine measures it; the others are counted in a
-// note. Tables implausible for metres, particles below the substrate, an empty sample and grids
-// too fine for the machine's memory are refused.
-struct MetricsOptions {
-  double square_um = 1000.0;
-  double width_um = 0.0;  // the sample's y side when it is a rectangle (0: a square)
-  double grid_um = 1.0;
-  double h_th_um = 100.0;
-  double density = 3820.0;
-};
-// The layer of a particle table (the checks above); throws stats::CsvError naming file and line.
-dem_spreading::LayerSelection layer_from_table(const stats::CsvTable& table, const dem_spreading::MetricSettings& settings);
-int command_metrics(const std::string& layer_csv, const MetricsOptions& options, const std::string& json_path, std::ostream& out);
 int command_confirm(const std::string& dir, const std::atomic<bool>& stop, std::ostream& out);
 // Sets scene parameters so that engine responses reach targets (the work of adhesion that
 // reproduces a measured angle of repose; two surface energies against a repose and an avalanche

@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -65,6 +66,9 @@ struct Artifact {
   std::vector<std::size_t> shape;
   std::vector<double> values;  // row-major
   std::string unit;            // SI unit of the values
+  // A map on a regular grid (shape rows x columns, a height field): the grid's spacing in metres, so
+  // that the report draws it as an image; 0 for any other array.
+  double grid_step = 0.0;
 };
 
 struct TrialOutcome {
@@ -78,6 +82,30 @@ class Simulator {
  public:
   virtual ~Simulator() = default;
   virtual TrialOutcome run(const ParameterSet& parameters, const TrialContext& context) = 0;
+};
+
+// A command an engine adds to `doe` (the spreading engine's `doe metrics`), its options declared as
+// data so that the driver builds the command line without knowing the engine.
+struct CommandOption {
+  std::string name;           // "--grid-um", or a positional argument in capitals ("LAYER")
+  std::string help;
+  std::string default_value;  // passed when the option is not given; empty: absent
+  bool positive_number = false;  // the driver refuses anything but a number above 0
+  bool required = false;
+};
+
+// Raised by an engine's command for a value its options cannot take: a mistake on the command line.
+class CommandLineError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct EngineCommand {
+  std::string name;
+  std::string summary;
+  std::vector<CommandOption> options;
+  // The values by option name (those given, and the defaults); returns the exit status.
+  std::function<int(const std::map<std::string, std::string>& values, std::ostream& out)> run;
 };
 
 // What the registry knows of an engine kind.
@@ -105,6 +133,8 @@ struct EngineInfo {
   // A trial's cost relative to others of the engine (particles x steps, walks x steps): the
   // evaluator starts the most costly first. May be empty (every trial alike).
   std::function<double(const ParameterSet&)> cost;
+  // Commands of its own that `doe` offers beside the generic ones.
+  std::vector<EngineCommand> commands;
   std::string unavailable_reason;  // why `make` is empty
 };
 
