@@ -207,7 +207,7 @@ TEST_F(Cli, DocumentationLinksResolve) {
 // `simulators/dem/bench/compare_liggghts.sh`) exists, so that a moved or renamed file leaves no
 // stale reference behind.
 TEST_F(Cli, DocumentationPathsExist) {
-  const std::regex path(R"(`((?:plans|scenes|scripts|simulators|tests|doe|stats|reports|cmake)/[A-Za-z0-9_./-]*[A-Za-z0-9_/])[ `])");
+  const std::regex path(R"(`((?:plans|scenes|scripts|simulators|tests|doe|stats|reports|cmake|evaluation)/[A-Za-z0-9_./-]*[A-Za-z0-9_/])[ `])");
   int paths = 0;
   for (const auto& page : documentation_pages()) {
     const std::string body = read_text(page);

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <set>
 #include <sstream>
 #include <string_view>
@@ -172,6 +173,74 @@ int command_plan(const std::string& plan_path, bool csv, std::ostream& out, cons
     rows.push_back(cells);
   }
   print_table(out, rows);
+  return 0;
+}
+
+int command_estimate(const std::string& plan_path, const std::string& from_dir, int jobs, bool csv, std::ostream& out,
+                     const std::string& fidelity) {
+  const Plan plan = load_plan(plan_path, fidelity);
+  const auto trials = plan.trials();
+  std::vector<double> cost;
+  for (const auto& t : trials) cost.push_back(trial_request(plan, t).cost);
+  double rate = plan.engine->cost ? plan.engine->seconds_per_cost : 0.0;
+  std::string source = rate > 0.0 ? fmt::format("{}'s measured rate, {:.4g} s per unit", plan.simulator, rate) : "";
+  if (!from_dir.empty()) {
+    const ResultStore store = ResultStore::open(from_dir);
+    const Plan ran = stored_plan(store);
+    if (ran.simulator != plan.simulator) {
+      throw std::runtime_error(fmt::format("{} ran {}, not this plan's {}: its rate says nothing of this engine", store.path().string(),
+                                           ran.simulator, plan.simulator));
+    }
+    double seconds = 0.0, units = 0.0;
+    int done = 0;
+    const auto ran_trials = ran.trials();
+    for (const auto& [number, record] : store.trials()) {
+      if (record.status != "done") continue;
+      seconds += record.wall_time_s;
+      units += ran.engine->cost ? trial_request(ran, ran_trials.at(static_cast<std::size_t>(number - 1))).cost : 1.0;
+      ++done;
+    }
+    if (done == 0 || !(units > 0.0)) throw std::runtime_error(fmt::format("{} has no finished trial to take a rate from", store.path().string()));
+    rate = seconds / units;
+    source = fmt::format("the {} finished trial(s) of {}, {:.4g} s per unit", done, store.path().string(), rate);
+  }
+  const bool timed = rate > 0.0;
+  if (csv) {
+    std::vector<std::vector<std::string>> rows = {{"trial", "cost", "predicted_s"}};
+    for (std::size_t i = 0; i < trials.size(); ++i) {
+      rows.push_back({std::to_string(trials[i].number), number(cost[i]), timed ? number(rate * cost[i]) : ""});
+    }
+    write_csv_rows(out, rows);
+    return 0;
+  }
+  out << fmt::format("Plan {} ({}): {} trial(s); cost {}\n", plan.name, plan.simulator, trials.size(),
+                     plan.engine->cost ? "the engine's estimate (particles x steps for DEM), relative" : "unknown to the engine: every trial alike");
+  out << (timed ? "predicted from " + source : std::string("no rate: give --from DIR, a finished run of this engine, for seconds")) << "\n\n";
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> header = {"trial"};
+  for (const auto& f : plan.factors) header.push_back(fmt::format("{} [{}]", f.name, f.unit));
+  header.push_back("cost");
+  if (timed) header.push_back("predicted [s]");
+  rows.push_back(header);
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    std::vector<std::string> cells = {std::to_string(trials[i].number)};
+    for (const double v : trials[i].values) cells.push_back(number(v));
+    cells.push_back(fmt::format("{:.4g}", cost[i]));
+    if (timed) cells.push_back(fmt::format("{:.3g}", rate * cost[i]));
+    rows.push_back(std::move(cells));
+  }
+  print_table(out, rows);
+  if (!timed) return 0;
+  // The wall time when `jobs` workers each take the most costly trial left (as doe run does).
+  const int workers = evaluation::resolve_jobs(jobs);
+  std::vector<double> order = cost;
+  std::sort(order.begin(), order.end(), std::greater<>());
+  std::vector<double> load(static_cast<std::size_t>(workers), 0.0);
+  for (const double c : order) *std::min_element(load.begin(), load.end()) += rate * c;
+  const double total = rate * std::accumulate(cost.begin(), cost.end(), 0.0);
+  out << fmt::format("\ntotal {:.4g} core-s ({:.3g} h); on {} worker(s), the most costly first: about {:.4g} s wall ({:.3g} h)\n", total,
+                     total / 3600.0, workers, *std::max_element(load.begin(), load.end()),
+                     *std::max_element(load.begin(), load.end()) / 3600.0);
   return 0;
 }
 

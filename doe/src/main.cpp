@@ -126,6 +126,12 @@ int run_command(int argc, char** argv) {
   plan->add_option("PLAN", plan_path, "plan file (YAML)")->required();
   plan->add_flag("--csv", csv, "comma-separated output");
   plan->add_option("--fidelity", fidelity, fidelity_help);
+  bool estimate = false;
+  std::string estimate_from;
+  int estimate_jobs = 0;
+  plan->add_flag("--estimate", estimate, "each trial's cost estimate and predicted time, the total, and the wall time on --jobs workers");
+  plan->add_option("--from", estimate_from, "with --estimate: take the rate from this finished run of the engine")->needs("--estimate");
+  plan->add_option("-j,--jobs", estimate_jobs, "with --estimate: workers (default: the cores)")->check(whole_number(1, 100000))->needs("--estimate");
 
   auto* run = app.add_subcommand("run", "run every trial, writing DIR/results.h5");
   run->add_option("PLAN", plan_path, "plan file (YAML)")->required();
@@ -272,7 +278,10 @@ int run_command(int argc, char** argv) {
   }
 
   try {
-    if (*plan) return ptdoe::doe::command_plan(plan_path, csv, std::cout, fidelity);
+    if (*plan) {
+      if (estimate) return ptdoe::doe::command_estimate(plan_path, estimate_from, estimate_jobs, csv, std::cout, fidelity);
+      return ptdoe::doe::command_plan(plan_path, csv, std::cout, fidelity);
+    }
     if (*run) {
       if (options.retry_failed && !options.resume) {
         std::cerr << "doe: --retry-failed needs --resume\n";

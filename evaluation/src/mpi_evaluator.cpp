@@ -62,7 +62,7 @@ class MpiEvaluator final : public Evaluator {
     while (finished_.empty() && outstanding_ > 0) {
       if (!poll()) {
         if (std::chrono::steady_clock::now() >= deadline) break;
-        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        std::this_thread::sleep_for(std::chrono::microseconds(100));  // short against any trial, idle for the workers
       }
     }
     std::vector<Result> out(std::make_move_iterator(finished_.begin()), std::make_move_iterator(finished_.end()));

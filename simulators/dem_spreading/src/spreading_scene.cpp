@@ -413,10 +413,20 @@ const std::vector<sim::ScenePreset>& presets() {
 }  // namespace
 
 double spreading_cost(const sim::ParameterSet& p) {
-  const double particles_volume = p.number("sample.length") * p.number("sample.width") * p.number("powder.dose");
+  double particles = static_cast<double>(p.integer("powder.count"));
+  if (particles <= 0.0) {
+    // As many as the dose asks: its volume over the mean particle volume of the size distribution
+    // (a fixed sample of it, so the estimate depends on the parameters alone).
+    sim::ParameterSet sample = p;
+    sample.set_number("powder.count", 4000.0);
+    std::mt19937_64 random(1);
+    double volume = 0.0;
+    for (const double r : dem::sample_radii(sample, "powder", random)) volume += 4.0 / 3.0 * kPi * r * r * r;
+    particles = p.number("sample.length") * p.number("sample.width") * p.number("powder.dose") / (volume / 4000.0);
+  }
   const double travel_time = (p.number("sample.length") + p.number("blade.length")) / p.number("u_tr") + p.number("relax_time");
   const double time_step = p.number("time_step_fraction") * dem::rayleigh_time(0.5 * p.number("powder.d_min"), dem::material_of(p, "material"));
-  return particles_volume * travel_time / time_step;
+  return particles * travel_time / time_step;
 }
 
 sim::EngineInfo engine_info() {
@@ -527,6 +537,9 @@ sim::EngineInfo engine_info() {
   };
   info.make = [] { return std::make_unique<SpreadingScene>(); };
   info.cost = spreading_cost;
+  // Measured 2026-12-18 on the 2-core machine of this project's runs: the quick L27's 27 trials took
+  // 513 s of trial time for 5.17e9 particle-steps (doe plan --estimate --from DIR gives a run's own).
+  info.seconds_per_cost = 1.0e-7;
   info.commands = {metrics_command()};
   return info;
 }

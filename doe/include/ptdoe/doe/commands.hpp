@@ -34,6 +34,11 @@ struct ShardChoice {
   std::string shard;
   std::string trials;
 };
+// The plan's trials with the engine's cost estimate and the predicted seconds of each (the
+// engine's measured rate, or with `from_dir` the rate of that run's finished trials: wall time over
+// cost), their total, and the wall time on `jobs` workers handed the most costly trial first.
+int command_estimate(const std::string& plan_path, const std::string& from_dir, int jobs, bool csv, std::ostream& out,
+                     const std::string& fidelity = "");
 int command_run(const std::string& plan_path, const std::string& dir, const RunOptions& options,
                 const std::atomic<bool>& stop, std::ostream& out, const std::string& fidelity = "", const ShardChoice& part = {});
 // Gathers the shard stores under DIR/shards/ into DIR/results.h5: refuses shards of another plan

@@ -133,6 +133,9 @@ struct EngineInfo {
   // A trial's cost relative to others of the engine (particles x steps, walks x steps): the
   // evaluator starts the most costly first. May be empty (every trial alike).
   std::function<double(const ParameterSet&)> cost;
+  // Seconds of one core per unit of `cost`, as measured on a reference machine (the engine's page
+  // says which): `doe plan --estimate` turns costs into times with it. 0: not measured.
+  double seconds_per_cost = 0.0;
   // Commands of its own that `doe` offers beside the generic ones.
   std::vector<EngineCommand> commands;
   std::string unavailable_reason;  // why `make` is empty

@@ -27,9 +27,9 @@ dem::Wall trial_blade(const sim::ParameterSet& p, double start);
 // trial's seed outside a plan); -1 the trial's own seed (a new heap every trial).
 std::uint64_t heap_seed(long setting, const sim::TrialContext& context);
 
-// A trial's cost relative to another's, for scheduling: the powder's volume over the sample (the
-// particles) times the blade phase's steps ((sample + blade length) / u_tr + relax_time, over the
-// time step).
+// A trial's cost, for scheduling and estimates: the particle-steps of its blade phase, the particles
+// (`powder.count`, or the dose over the sample divided by the distribution's mean particle volume)
+// times the steps ((sample + blade length) / u_tr + relax_time, over the time step).
 double spreading_cost(const sim::ParameterSet& p);
 
 sim::EngineInfo engine_info();
