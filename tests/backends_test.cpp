@@ -408,6 +408,50 @@ TEST(Backends, CalibrateAndConfirmUnderMpirunEqualThreads) {
   }
 }
 
+// doe plan --estimate: without a cost model every trial is alike, so with the rate of a finished
+// run (--from) each is predicted at that run's mean wall time, and 9 trials on 2 workers take 5 of
+// them; a run of another engine is refused; the spreading cut's slow trials cost 2.55 / 1.425 the
+// fast ones (the cost test above) at the engine's own rate.
+TEST(Backends, EstimateUsesTheRateOfAFinishedRun) {
+  TempDir dir("ptdoe_backends");
+  const auto plan = write_plan(dir, kMcPlan);
+  ASSERT_EQ(run_doe({"run", plan.string(), "-o", (dir / "run").string(), "-q"}).status, 0);
+  double wall = 0.0;
+  for (const auto& [n, r] : ResultStore::open(dir / "run").trials()) wall += r.wall_time_s;
+  const auto none = run_doe({"plan", plan.string(), "--estimate"});
+  ASSERT_EQ(none.status, 0) << none.output;
+  EXPECT_NE(none.output.find("no rate: give --from DIR"), std::string::npos) << none.output;
+  const auto from = run_doe({"plan", plan.string(), "--estimate", "--from", (dir / "run").string(), "-j", "2", "--csv"});
+  ASSERT_EQ(from.status, 0) << from.output;
+  std::istringstream rows(from.output);
+  std::string line;
+  std::getline(rows, line);
+  EXPECT_EQ(line, "trial,cost,predicted_s");
+  int count = 0;
+  while (std::getline(rows, line)) {
+    const double predicted = std::stod(line.substr(line.rfind(',') + 1));
+    EXPECT_NEAR(predicted, wall / 9.0, 1e-9 * wall) << line;
+    ++count;
+  }
+  EXPECT_EQ(count, 9);
+  const auto text = run_doe({"plan", plan.string(), "--estimate", "--from", (dir / "run").string(), "-j", "2"});
+  EXPECT_NE(text.output.find(fmt::format("on 2 worker(s), the most costly first: about {:.4g} s wall", 5.0 * wall / 9.0)), std::string::npos)
+      << text.output;
+  const auto spreading = write_plan(dir, kSpreadingPlan, "spreading.yaml");
+  const auto other = run_doe({"plan", spreading.string(), "--estimate", "--from", (dir / "run").string()});
+  EXPECT_EQ(other.status, 1);
+  EXPECT_NE(other.output.find("ran compaction.mc, not this plan's dem.spreading"), std::string::npos) << other.output;
+  const auto own = run_doe({"plan", spreading.string(), "--estimate", "--csv"});
+  ASSERT_EQ(own.status, 0) << own.output;
+  std::istringstream s_rows(own.output);
+  std::getline(s_rows, line);
+  std::vector<double> seconds;
+  while (std::getline(s_rows, line)) seconds.push_back(std::stod(line.substr(line.rfind(',') + 1)));
+  ASSERT_EQ(seconds.size(), 4u);
+  EXPECT_NEAR(seconds[0] / seconds[2], 2.55 / 1.425, 1e-9);
+  EXPECT_GT(seconds[0], 0.0);
+}
+
 // A shard of another plan (another seed) is refused, naming its file, before anything is written.
 TEST(Backends, MergeRefusesAShardOfAnotherPlan) {
   TempDir dir("ptdoe_backends");
