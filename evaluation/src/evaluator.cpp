@@ -52,6 +52,18 @@ std::vector<Result> Evaluator::synchronize(const std::atomic<bool>* stop) {
   return all;
 }
 
+Result cancelled_result(std::size_t id) {
+  Result r;
+  r.id = id;
+  r.status = "cancelled";
+  r.message = "interrupted";
+  return r;
+}
+
+std::deque<Request>::iterator most_costly(std::deque<Request>& waiting) {
+  return std::max_element(waiting.begin(), waiting.end(), [](const Request& a, const Request& b) { return a.cost < b.cost; });
+}
+
 int resolve_jobs(int jobs) { return jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
 namespace {
@@ -69,7 +81,7 @@ class ThreadEvaluator final : public Evaluator {
     outstanding_ += requests.size();
     for (auto& request : requests) {
       if (cancel_.load()) {
-        finished_.push_back(cancelled(request.id));
+        finished_.push_back(cancelled_result(request.id));
         ready_.notify_all();
         continue;
       }
@@ -92,7 +104,7 @@ class ThreadEvaluator final : public Evaluator {
   void cancel() override {
     std::lock_guard lock(mutex_);
     cancel_ = true;
-    for (const auto& request : waiting_) finished_.push_back(cancelled(request.id));
+    for (const auto& request : waiting_) finished_.push_back(cancelled_result(request.id));
     waiting_.clear();
     stopping_ = true;
     work_.notify_all();
@@ -107,14 +119,6 @@ class ThreadEvaluator final : public Evaluator {
   int workers() const override { return jobs_; }
 
  private:
-  static Result cancelled(std::size_t id) {
-    Result r;
-    r.id = id;
-    r.status = "cancelled";
-    r.message = "interrupted";
-    return r;
-  }
-
   void work() {
     std::unique_lock lock(mutex_);
     while (true) {
@@ -124,8 +128,7 @@ class ThreadEvaluator final : public Evaluator {
       if (waiting_.empty()) return;  // stopping
       // The most costly waiting request first (the earliest among equals): long trials do not
       // start last and leave the other workers idle at the end.
-      const auto next = std::max_element(waiting_.begin(), waiting_.end(),
-                                         [](const Request& a, const Request& b) { return a.cost < b.cost; });
+      const auto next = most_costly(waiting_);
       Request request = std::move(*next);
       waiting_.erase(next);
       lock.unlock();

@@ -51,7 +51,7 @@ class MpiEvaluator final : public Evaluator {
   void map(std::vector<Request> requests) override {
     outstanding_ += requests.size();
     for (auto& request : requests) {
-      if (cancelled_) finished_.push_back(cancelled(request.id));
+      if (cancelled_) finished_.push_back(cancelled_result(request.id));
       else waiting_.push_back(std::move(request));
     }
     dispatch();
@@ -75,7 +75,7 @@ class MpiEvaluator final : public Evaluator {
   // interrupted from here; an interrupt reaches every rank through mpirun).
   void cancel() override {
     cancelled_ = true;
-    for (const auto& request : waiting_) finished_.push_back(cancelled(request.id));
+    for (const auto& request : waiting_) finished_.push_back(cancelled_result(request.id));
     waiting_.clear();
   }
 
@@ -83,19 +83,11 @@ class MpiEvaluator final : public Evaluator {
   int workers() const override { return static_cast<int>(busy_.size()) - 1; }
 
  private:
-  static Result cancelled(std::size_t id) {
-    Result r;
-    r.id = id;
-    r.status = "cancelled";
-    r.message = "interrupted";
-    return r;
-  }
-
   // Sends the most costly waiting request to each free worker.
   void dispatch() {
     for (std::size_t worker = 1; worker < busy_.size() && !waiting_.empty(); ++worker) {
       if (busy_[worker]) continue;
-      const auto next = std::max_element(waiting_.begin(), waiting_.end(), [](const Request& a, const Request& b) { return a.cost < b.cost; });
+      const auto next = most_costly(waiting_);
       send(encode_request(*next), static_cast<int>(worker), kRequestTag);
       waiting_.erase(next);
       busy_[worker] = true;

@@ -8,6 +8,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <string>
@@ -65,6 +66,11 @@ class Evaluator {
   // `stop` (when given) becoming true cancels the rest.
   std::vector<Result> synchronize(const std::atomic<bool>* stop = nullptr);
 };
+
+// What a backend returns for a request it did not run because the evaluation was cancelled.
+Result cancelled_result(std::size_t id);
+// The request a free worker takes next: the most costly waiting, the earliest mapped among equals.
+std::deque<Request>::iterator most_costly(std::deque<Request>& waiting);
 
 // The thread backend: `jobs` worker threads in this process (0: one per core), started as requests
 // arrive, sharing one cache for the evaluator's life.
