@@ -215,14 +215,26 @@ TEST(Backends, ShardsPartitionThePlanAndSpreadTheCostlyTrials) {
   const auto one = shard_trials(plan, 1, 2), two = shard_trials(plan, 2, 2);
   EXPECT_EQ(one, (std::vector<int>{1, 3}));
   EXPECT_EQ(two, (std::vector<int>{2, 4}));
-  const Plan mc = parse_plan(kMcPlan, "mc.yaml");  // no cost estimate: every trial alike, dealt in order
+  // Janssen has no cost estimate: every trial alike, dealt in plan order.
+  const Plan janssen = load_plan(std::string(PTDOE_SOURCE_DIR) + "/plans/compaction_janssen_l9.yaml");
   std::set<int> all;
   for (int k = 1; k <= 4; ++k) {
-    for (const int t : shard_trials(mc, k, 4)) EXPECT_TRUE(all.insert(t).second) << t;
+    for (const int t : shard_trials(janssen, k, 4)) EXPECT_TRUE(all.insert(t).second) << t;
   }
   EXPECT_EQ(all.size(), 9u);
-  EXPECT_EQ(shard_trials(mc, 1, 4), (std::vector<int>{1, 5, 9}));
-  EXPECT_TRUE(shard_trials(mc, 3, 12).size() == 1 && shard_trials(mc, 12, 12).empty());
+  EXPECT_EQ(shard_trials(janssen, 1, 4), (std::vector<int>{1, 5, 9}));
+  EXPECT_TRUE(shard_trials(janssen, 3, 12).size() == 1 && shard_trials(janssen, 12, 12).empty());
+  // The MC engine's cost is walks x layers (height over the mean diameter): its 8 mm compacts of
+  // 200-250 um particles cost 4 x 250 / 225 times its 2 mm compacts of 200-300 um ones.
+  const Plan mc = parse_plan(kMcPlan, "mc.yaml");
+  double cost_2mm_300um = 0.0, cost_8mm_250um = 0.0;
+  for (const auto& t : mc.trials()) {
+    const double cost = trial_request(mc, t).cost;
+    if (t.values[1] == 2.0 && t.values[3] == 300.0) cost_2mm_300um = cost;
+    if (t.values[1] == 8.0 && t.values[3] == 250.0) cost_8mm_250um = cost;
+  }
+  ASSERT_GT(cost_2mm_300um, 0.0);
+  EXPECT_NEAR(cost_8mm_250um / cost_2mm_300um, 4.0 * (200.0 + 300.0) / (200.0 + 250.0), 1e-9);
 }
 
 // A shard killed mid-run (SIGKILL, as a scheduler's time limit or a dead node would) keeps the
@@ -408,13 +420,13 @@ TEST(Backends, CalibrateAndConfirmUnderMpirunEqualThreads) {
   }
 }
 
-// doe plan --estimate: without a cost model every trial is alike, so with the rate of a finished
-// run (--from) each is predicted at that run's mean wall time, and 9 trials on 2 workers take 5 of
-// them; a run of another engine is refused; the spreading cut's slow trials cost 2.55 / 1.425 the
-// fast ones (the cost test above) at the engine's own rate.
+// doe plan --estimate: Janssen has no cost model, every trial is alike, so with the rate of a
+// finished run (--from) each is predicted at that run's mean wall time, and 9 trials on 2 workers
+// take 5 of them; a run of another engine is refused; the spreading cut's slow trials cost
+// 2.55 / 1.425 the fast ones (the cost test above) at the engine's own rate.
 TEST(Backends, EstimateUsesTheRateOfAFinishedRun) {
   TempDir dir("ptdoe_backends");
-  const auto plan = write_plan(dir, kMcPlan);
+  const std::filesystem::path plan = std::string(PTDOE_SOURCE_DIR) + "/plans/compaction_janssen_l9.yaml";
   ASSERT_EQ(run_doe({"run", plan.string(), "-o", (dir / "run").string(), "-q"}).status, 0);
   double wall = 0.0;
   for (const auto& [n, r] : ResultStore::open(dir / "run").trials()) wall += r.wall_time_s;
@@ -440,7 +452,7 @@ TEST(Backends, EstimateUsesTheRateOfAFinishedRun) {
   const auto spreading = write_plan(dir, kSpreadingPlan, "spreading.yaml");
   const auto other = run_doe({"plan", spreading.string(), "--estimate", "--from", (dir / "run").string()});
   EXPECT_EQ(other.status, 1);
-  EXPECT_NE(other.output.find("ran compaction.mc, not this plan's dem.spreading"), std::string::npos) << other.output;
+  EXPECT_NE(other.output.find("ran compaction.janssen, not this plan's dem.spreading"), std::string::npos) << other.output;
   const auto own = run_doe({"plan", spreading.string(), "--estimate", "--csv"});
   ASSERT_EQ(own.status, 0) << own.output;
   std::istringstream s_rows(own.output);

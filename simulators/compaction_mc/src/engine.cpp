@@ -299,6 +299,10 @@ sim::EngineInfo engine_info() {
   };
   info.check = check_parameters;
   info.make = [] { return std::make_unique<McSimulator>(); };
+  // A walk crosses the compact's height particle by particle at least: walks x layers.
+  info.cost = [](const sim::ParameterSet& p) {
+    return p.number("walks") * p.number("height") / (0.5 * (p.number("particles.d_min") + p.number("particles.d_max")));
+  };
   return info;
 }
 
