@@ -281,6 +281,11 @@ TEST_F(Analysis, Table6TaguchiTablesAndWeightedMeansMatchR) {
           actual = row["ss"].get<double>();
         }
       }
+    } else if (kind == "additive_ci_half") {
+      // Taguchi's interval of the additive prediction at the optimum (all four factors predict).
+      const auto& i = j["responses"][response]["optimum"]["additive_interval_95"];
+      actual = 0.5 * (i[1].get<double>() - i[0].get<double>());
+      EXPECT_NEAR(0.5 * (i[1].get<double>() + i[0].get<double>()), j["responses"][response]["optimum"]["predicted_additive"].get<double>(), 1e-9);
     } else if (kind == "wm_weight") {
       actual = j["weighted_mean"][response]["weights"][source].get<double>();
     } else if (kind == "wm_slope" || kind == "wm_intercept" || kind == "wm_r2") {
@@ -291,7 +296,7 @@ TEST_F(Analysis, Table6TaguchiTablesAndWeightedMeansMatchR) {
     EXPECT_TRUE(near(actual, expected)) << line << ": got " << actual;
     ++checked;
   }
-  EXPECT_EQ(checked, 132);  // 3 responses x (24 level means + 16 ANOVA rows) + 2 fits x 6
+  EXPECT_EQ(checked, 135);  // 3 responses x (24 level means + 16 ANOVA rows + the additive interval) + 2 fits x 6
   // Ranks follow the deltas of the S/N table (R's level means give u_tr, A_vib, f_vib, theta_rel
   // for |LTD|).
   const auto& sn = j["responses"]["absLTD"]["taguchi"]["sn"];

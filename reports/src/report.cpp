@@ -161,11 +161,12 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
         rows.push_back({r.name + " [" + r.unit + "]", r.goal, fmt::format("{}", fmt::join(matters, "; ")), r.optimum,
                         r.has_prediction ? num(r.predicted) : "",
                         r.has_regression ? fmt::format("{:.0f} % ({:.0f} %)", 100.0 * r.r2, 100.0 * r.r2_adj) : "",
-                        r.has_regression ? fmt::format("{:.0f} %", r.error_pct) : ""});
+                        r.has_regression ? fmt::format("{:.0f} %", r.error_pct) : "",
+                        r.has_prediction && r.interval.valid() ? num(r.interval.low) + " to " + num(r.interval.high) + " (" + r.interval_kind + ")" : ""});
         warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
       }
       doc.table({"response", "goal", "what matters (share of the variation, its p, verdict)", "optimum", "predicted",
-                 "R² (adjusted)", "error"},
+                 "R² (adjusted)", "error", "95 % interval of the prediction"},
                 rows);
       for (const auto& w : warnings) doc.paragraph("Warning: " + w);
       if (warnings.empty()) doc.paragraph("No warning: every model fits well and names a significant factor.");
@@ -195,6 +196,9 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
     for (const auto& name : in.factor_names) header.push_back(name);
     header.push_back("predicted (additive)");
     header.push_back("predicted (regression)");
+    header.push_back("95 % confidence interval (additive)");
+    header.push_back("95 % prediction interval (regression)");
+    auto interval = [](const stats::Interval& i) { return i.valid() ? num(i.low) + " to " + num(i.high) : std::string(); };
     std::vector<std::vector<std::string>> rows;
     for (const auto& r : a.responses) {
       if (!r.optimum.available) continue;
@@ -202,12 +206,16 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
       for (double v : r.optimum.values) row.push_back(std::isnan(v) ? "not estimable" : num(v));
       row.push_back(num(r.optimum.predicted_additive));
       row.push_back(r.optimum.predicted_regression ? num(*r.optimum.predicted_regression) : "");
+      row.push_back(interval(r.optimum.additive_interval));
+      row.push_back(interval(r.optimum.regression_interval));
       rows.push_back(row);
     }
     for (const auto& w : a.weighted_means) {
       std::vector<std::string> row = {"weighted mean (" + w.against + " fit)", "smaller", "mean"};
       for (double v : w.optimum.values) row.push_back(std::isnan(v) ? "not estimable" : num(v));
       row.push_back(num(w.optimum.predicted_additive));
+      row.push_back("");
+      row.push_back("");
       row.push_back("");
       rows.push_back(row);
     }

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <set>
 
+#include <boost/math/distributions/fisher_f.hpp>
 #include <fmt/format.h>
 
 #include "ptdoe/stats/expression.hpp"
@@ -81,6 +82,21 @@ Optimum optimum_from(const std::vector<LevelTable>& basis_table, bool larger, co
     o.predicted_additive += means[f].means[static_cast<std::size_t>(level)] - grand_mean;
   }
   return o;
+}
+
+// Taguchi's 95 % confidence interval of the additive prediction (Roy's form): the error variance of
+// the categorical ANOVA of means over the effective number of runs behind the prediction.
+Interval additive_interval(const Optimum& o, const CategoricalAnova& anova, const AnalysisInput& in) {
+  const auto error = std::find_if(anova.rows.begin(), anova.rows.end(), [](const CategoricalRow& r) { return r.source.rfind("Error", 0) == 0; });
+  if (error == anova.rows.end() || error->dof < 1 || !(error->ms > 0.0)) return {};
+  int dof = 0;
+  for (std::size_t f = 0; f < o.levels.size(); ++f) {
+    if (o.levels[f] >= 0) dof += static_cast<int>(in.level_values[f].size()) - 1;
+  }
+  const double effective_runs = static_cast<double>(in.array_levels.size()) / (1.0 + dof);
+  const double f = boost::math::quantile(boost::math::complement(boost::math::fisher_f_distribution<double>(1.0, error->dof), 0.05));
+  const double half = std::sqrt(f * error->ms / effective_runs);
+  return {o.predicted_additive - half, o.predicted_additive + half};
 }
 
 // Which factors the observations can estimate. A factor seen at one level has no effect to
@@ -300,6 +316,8 @@ Analysis analyse(const AnalysisInput& in) {
       ra.optimum.basis = "mean";
     }
     if (ra.optimum.available && ra.regression) ra.optimum.predicted_regression = ra.regression->predict(ra.optimum.values);
+    if (ra.optimum.available && ra.regression && ra.optimum.complete()) ra.optimum.regression_interval = ra.regression->interval_at(ra.optimum.values);
+    if (ra.optimum.available && ra.anova_means) ra.optimum.additive_interval = additive_interval(ra.optimum, *ra.anova_means, in);
     out.responses.push_back(std::move(ra));
   }
 
@@ -383,6 +401,9 @@ nlohmann::json optimum_json(const Optimum& o, const AnalysisInput& in) {
   nlohmann::json out = {{"basis", o.basis}, {"values", levels}, {"levels", index},
                         {"predicted_additive", number(o.predicted_additive)}};
   out["predicted_regression"] = o.predicted_regression ? number(*o.predicted_regression) : nlohmann::json(nullptr);
+  auto interval = [](const Interval& i) { return i.valid() ? nlohmann::json::array({i.low, i.high}) : nlohmann::json(nullptr); };
+  out["additive_interval_95"] = interval(o.additive_interval);
+  out["regression_prediction_interval_95"] = interval(o.regression_interval);
   return out;
 }
 
@@ -545,8 +566,18 @@ void print_analysis(std::ostream& out, const Analysis& a) {
         settings.push_back(with_unit(a.input.factor_names[f], r.optimum.values[f], a.input.factor_units[f]));
       }
       out << fmt::format("Optimum (by {}): {}\n", r.optimum.basis, fmt::join(settings, ", "));
-      out << fmt::format("  predicted {}: {:.5g} (additive model)", r.name, r.optimum.predicted_additive);
-      if (r.optimum.predicted_regression) out << fmt::format(", {:.5g} (regression)", *r.optimum.predicted_regression);
+      out << fmt::format("  predicted {}: {:.5g} (additive model", r.name, r.optimum.predicted_additive);
+      if (r.optimum.additive_interval.valid()) {
+        out << fmt::format("; 95 % confidence interval {:.5g} .. {:.5g}", r.optimum.additive_interval.low, r.optimum.additive_interval.high);
+      }
+      out << ")";
+      if (r.optimum.predicted_regression) {
+        out << fmt::format(", {:.5g} (regression", *r.optimum.predicted_regression);
+        if (r.optimum.regression_interval.valid()) {
+          out << fmt::format("; 95 % prediction interval {:.5g} .. {:.5g}", r.optimum.regression_interval.low, r.optimum.regression_interval.high);
+        }
+        out << ")";
+      }
       out << '\n';
     }
     for (const auto& w : r.warnings) out << "  warning: " << w << '\n';

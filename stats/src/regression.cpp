@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include <boost/math/distributions/fisher_f.hpp>
+#include <boost/math/distributions/students_t.hpp>
 
 namespace ptdoe::stats {
 namespace {
@@ -20,6 +21,7 @@ struct Fit {
   Eigen::VectorXd beta;
   double sse = 0.0;
   int rank = 0;
+  Eigen::MatrixXd unscaled_covariance;  // (X'X)^-1, from the QR (full rank only)
 };
 
 Fit least_squares(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
@@ -35,6 +37,15 @@ Fit least_squares(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
   const Eigen::VectorXd b = qr.solve(y);
   fit.beta = b.cwiseQuotient(scale);
   fit.sse = (y - Xs * b).squaredNorm();
+  if (fit.rank == Xs.cols()) {
+    // Xs P = Q R, so (Xs'Xs)^-1 = P R^-1 R^-T P' and (X'X)^-1 = S^-1 (Xs'Xs)^-1 S^-1, S the scales.
+    const Eigen::Index k = Xs.cols();
+    const Eigen::MatrixXd r = qr.matrixR().topLeftCorner(k, k).triangularView<Eigen::Upper>();
+    const Eigen::MatrixXd r_inverse = r.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(k, k));
+    const Eigen::MatrixXd p = qr.colsPermutation();
+    const Eigen::MatrixXd scaled = p * r_inverse * r_inverse.transpose() * p.transpose();
+    fit.unscaled_covariance = scale.cwiseInverse().asDiagonal() * scaled * scale.cwiseInverse().asDiagonal();
+  }
   return fit;
 }
 
@@ -71,17 +82,36 @@ double f_upper_tail(double f, double d1, double d2) {
   return boost::math::cdf(boost::math::complement(boost::math::fisher_f_distribution<double>(d1, d2), f));
 }
 
-double RegressionResult::predict(const std::vector<double>& x) const {
-  double value = coefficients.front();
-  for (std::size_t t = 0; t < model.size(); ++t) {
+std::vector<double> RegressionResult::design_row(const std::vector<double>& x) const {
+  std::vector<double> row = {1.0};
+  for (const auto& term : model) {
     double v = 1.0;
-    for (int f : model[t].factors) {
+    for (int f : term.factors) {
       const double raw = x[static_cast<std::size_t>(f)];
       v *= coded ? (raw - centre[static_cast<std::size_t>(f)]) / half_range[static_cast<std::size_t>(f)] : raw;
     }
-    value += coefficients[t + 1] * v;
+    row.push_back(v);
   }
+  return row;
+}
+
+double RegressionResult::predict(const std::vector<double>& x) const {
+  const std::vector<double> row = design_row(x);
+  double value = 0.0;
+  for (std::size_t j = 0; j < row.size(); ++j) value += coefficients[j] * row[j];
   return value;
+}
+
+Interval RegressionResult::interval_at(const std::vector<double>& x, double level, bool prediction) const {
+  const int dof = error.dof;
+  if (dof < 1 || unscaled_covariance.size() == 0 || !(s > 0.0) || !(level > 0.0 && level < 1.0)) return {};
+  const std::vector<double> row = design_row(x);
+  const Eigen::Map<const Eigen::VectorXd> x0(row.data(), static_cast<Eigen::Index>(row.size()));
+  const double leverage = x0.dot(unscaled_covariance * x0);
+  const double half = boost::math::quantile(boost::math::students_t_distribution<double>(dof), 0.5 + 0.5 * level) * s *
+                      std::sqrt((prediction ? 1.0 : 0.0) + leverage);
+  const double centre_value = predict(x);
+  return {centre_value - half, centre_value + half};
 }
 
 RegressionResult regression_anova(const Eigen::MatrixXd& factors, const Eigen::VectorXd& y,
@@ -165,6 +195,7 @@ RegressionResult regression_anova(const Eigen::MatrixXd& factors, const Eigen::V
   out.r2 = sst > 0.0 ? 1.0 - sse / sst : kNaN;
   out.r2_adj = sst > 0.0 ? 1.0 - mse / (sst / static_cast<double>(n - 1)) : kNaN;
   out.s = std::sqrt(mse);
+  out.unscaled_covariance = full.unscaled_covariance;
   const Eigen::VectorXd fitted = X * full.beta;
   out.fitted.assign(fitted.data(), fitted.data() + n);
   for (Eigen::Index i = 0; i < n; ++i) out.residuals.push_back(y(i) - fitted(i));

@@ -100,6 +100,8 @@ std::vector<ResponseSummary> summarise(const Analysis& analysis) {
       s.optimum = fmt::format("{}", fmt::join(parts, ", "));
       s.has_prediction = true;
       s.predicted = r.optimum.predicted_regression ? *r.optimum.predicted_regression : r.optimum.predicted_additive;
+      s.interval = r.optimum.predicted_regression ? r.optimum.regression_interval : r.optimum.additive_interval;
+      s.interval_kind = r.optimum.predicted_regression ? "prediction interval" : "confidence interval (additive)";
       // A prediction beyond the range the response cannot leave (the engine's: a fraction's 0..1),
       // a percentage outside 0-100 % or a negative value of a response never negative in the data:
       // flagged, not clamped.

@@ -96,6 +96,19 @@ void compare(const std::string& dataset, const Data& data, const std::string& re
   expect_close(r.regression.f, g.get(dataset, response, coded, "regression_f"), 0.0, "regression F");
   expect_close(r.regression.p, g.get(dataset, response, coded, "regression_p"), 0.0, "regression p");
   EXPECT_EQ(r.error.dof, 27 - static_cast<int>(model.size()) - 1);
+  // 95 % intervals at two points against R's predict.lm: of one new run (prediction) and of the
+  // mean response (confidence). Same relative 1e-6, on the interval's scale.
+  const std::vector<std::pair<std::string, std::vector<double>>> points = {{"A", {0.01, 2000, 5, 5}}, {"B", {0.05, 1000, 2.5, 0}}};
+  for (const auto& [label, x] : points) {
+    const Interval pi = r.interval_at(x, 0.95, true), ci = r.interval_at(x, 0.95, false);
+    const double scale = std::abs(g.get(dataset, response, coded, "pi_high", label)) + std::abs(g.get(dataset, response, coded, "pi_low", label));
+    expect_close(pi.low, g.get(dataset, response, coded, "pi_low", label), scale, "prediction interval low at " + label);
+    expect_close(pi.high, g.get(dataset, response, coded, "pi_high", label), scale, "prediction interval high at " + label);
+    expect_close(ci.low, g.get(dataset, response, coded, "ci_low", label), scale, "confidence interval low at " + label);
+    expect_close(ci.high, g.get(dataset, response, coded, "ci_high", label), scale, "confidence interval high at " + label);
+    EXPECT_LT(pi.low, ci.low);
+    EXPECT_GT(pi.high, ci.high);
+  }
 }
 
 const std::vector<std::string> kPaperTerms = {"u_tr", "f_vib", "A_vib", "theta_rel", "u_tr*f_vib", "u_tr*A_vib", "u_tr*theta_rel"};

@@ -58,6 +58,28 @@ analyse <- function(dataset, data, response, terms, coded) {
       pf(s$fstatistic[1], s$fstatistic[2], s$fstatistic[3], lower.tail = FALSE))
   add(dataset, response, coded, "error_ss", "", sum(residuals(fit)^2))
   add(dataset, response, coded, "total_ss", "", sum((d[[response]] - mean(d[[response]]))^2))
+  # 95 % intervals at two points (in the factors' own units): of the mean response there
+  # (confidence) and of one new run there (prediction), R's predict.lm.
+  points <- data.frame(u_tr = c(0.01, 0.05), f_vib = c(2000, 1000), A_vib = c(5, 2.5), theta_rel = c(5, 0))
+  labels <- c("A", "B")
+  if (coded) {
+    for (f in factors) {
+      lo <- min(data[[f]]); hi <- max(data[[f]])
+      points[[f]] <- (points[[f]] - (lo + hi) / 2) / ((hi - lo) / 2)
+    }
+  }
+  for (t in terms) {
+    parts <- strsplit(t, "\\*")[[1]]
+    points[[gsub("\\*", "_x_", t)]] <- Reduce(`*`, lapply(parts, function(p) points[[p]]))
+  }
+  pi <- predict(fit, newdata = points, interval = "prediction", level = 0.95)
+  ci <- predict(fit, newdata = points, interval = "confidence", level = 0.95)
+  for (k in 1:2) {
+    add(dataset, response, coded, "pi_low", labels[k], pi[k, "lwr"])
+    add(dataset, response, coded, "pi_high", labels[k], pi[k, "upr"])
+    add(dataset, response, coded, "ci_low", labels[k], ci[k, "lwr"])
+    add(dataset, response, coded, "ci_high", labels[k], ci[k, "upr"])
+  }
 }
 
 paper_terms <- c("u_tr", "f_vib", "A_vib", "theta_rel", "u_tr*f_vib", "u_tr*A_vib", "u_tr*theta_rel")

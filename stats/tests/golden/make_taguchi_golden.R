@@ -31,6 +31,13 @@ anova_rows <- function(response, kind, y) {
     source <- if (names[k] == "Residuals") "Error" else names[k]
     add(response, paste0(kind, "_ss"), source, s[k, "Df"], s[k, "Sum Sq"])
   }
+  # Taguchi's 95 % confidence interval of the additive prediction from all four factors (Roy:
+  # +- sqrt(F(0.05; 1, error dof) V_e / n_eff), n_eff = N / (1 + the factors' 8 degrees of freedom)).
+  error <- which(names == "Residuals")
+  n_eff <- nrow(d) / (1 + 8)
+  if (kind == "anova_means") {
+    add(response, "additive_ci_half", "", s[error, "Df"], sqrt(qf(0.95, 1, s[error, "Df"]) * s[error, "Mean Sq"] / n_eff))
+  }
 }
 
 for (r in list(c("absLTD", "smaller"), c("SCR", "larger"), c("Sq", "smaller"))) {

@@ -69,6 +69,11 @@ struct Optimum {
   bool complete() const;
   double predicted_additive = 0.0;
   std::optional<double> predicted_regression;
+  // 95 % intervals: Taguchi's confidence interval of the additive prediction (+- sqrt(F(0.05; 1,
+  // error dof) V_e / n_eff), n_eff = rows / (1 + the predicting factors' degrees of freedom), V_e the
+  // categorical ANOVA's error of means) and the regression's t-based prediction interval for one run.
+  Interval additive_interval;
+  Interval regression_interval;
 };
 
 struct ResponseAnalysis {

@@ -3,6 +3,8 @@
 // factor values, uncoded unless asked) and chosen products of two factors, solved by QR on
 // column-equilibrated predictors, never by the normal equations.
 
+#include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,13 @@ struct AnovaRow {
   double p = 0.0;
 };
 
+// An interval [low, high]; NaN ends where it cannot be computed (no error degrees of freedom).
+struct Interval {
+  double low = std::numeric_limits<double>::quiet_NaN();
+  double high = std::numeric_limits<double>::quiet_NaN();
+  bool valid() const { return std::isfinite(low) && std::isfinite(high); }
+};
+
 struct RegressionResult {
   std::vector<AnovaRow> terms;
   AnovaRow regression;
@@ -49,7 +58,14 @@ struct RegressionResult {
 
   // The model's prediction at factor values x (in the factors' own units).
   double predict(const std::vector<double>& x) const;
+  // The t-based interval at x holding `level` of the probability: of one new run there
+  // (`prediction`, s sqrt(1 + x0'(X'X)^-1 x0)) or of the mean response there (s sqrt(x0'(X'X)^-1 x0)),
+  // on the error's degrees of freedom; invalid without error degrees of freedom or scatter.
+  Interval interval_at(const std::vector<double>& x, double level = 0.95, bool prediction = true) const;
+  // The model's predictors at x: 1, then each term's value (coded where the fit is).
+  std::vector<double> design_row(const std::vector<double>& x) const;
   std::vector<Term> model;
+  Eigen::MatrixXd unscaled_covariance;  // (X'X)^-1 of the fitted predictors
 };
 
 // Thrown for a model the data cannot determine (a term that is a combination of the others).

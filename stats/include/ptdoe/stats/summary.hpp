@@ -28,6 +28,10 @@ struct ResponseSummary {
   std::string optimum;                 // "u_tr = 0.01 m/s, f_vib = 2000 Hz" or "" without a goal
   double predicted = 0.0;              // the regression's prediction at the optimum (the additive model's without one)
   bool has_prediction = false;
+  // Its 95 % interval: the regression's prediction interval for one run there, or Taguchi's
+  // confidence interval of the additive prediction where that is the prediction.
+  Interval interval;
+  std::string interval_kind;  // "prediction interval" | "confidence interval (additive)"
   double r2 = 0.0, r2_adj = 0.0, error_pct = 0.0;
   bool has_regression = false;
   std::vector<std::string> warnings;  // in words
