@@ -8,9 +8,9 @@
 #include <cmath>
 #include <ctime>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <set>
-#include <memory>
 
 #include <fmt/format.h>
 
@@ -83,13 +83,17 @@ TrialRecord trial_record(const Plan& plan, const Trial& trial, evaluation::Resul
   if (problem.empty()) {
     // A derived response that is not a number (1/(h - 5) at h = 5, sqrt of a negative) fails
     // the trial as an engine's NaN does, rather than leave a blank cell in a "done" row.
-    const auto values = plan.response_values(outcome.responses, trial.values);
-    for (const auto& response : plan.responses) {
-      const double v = values.at(response.name);
-      if (response.derived() && !std::isfinite(v)) {
-        problem = fmt::format("derived response '{}' = {} is {}", response.name, response.expression, std::isnan(v) ? "NaN" : "infinite");
-        break;
+    try {
+      const auto values = plan.response_values(outcome.responses, trial.values);
+      for (const auto& response : plan.responses) {
+        const double v = values.at(response.name);
+        if (response.derived() && !std::isfinite(v)) {
+          problem = fmt::format("derived response '{}' = {} is {}", response.name, response.expression, std::isnan(v) ? "NaN" : "infinite");
+          break;
+        }
       }
+    } catch (const std::exception& error) {
+      problem = error.what();
     }
   }
   record.responses = std::move(outcome.responses);
