@@ -313,8 +313,24 @@ std::vector<std::string> mpirun(int ranks, std::vector<std::string> doe_argument
   return args;
 }
 
+// Whether this machine can run an MPI job at all (a container without shared memory or process
+// tracing cannot): the backend's tests need that, not more. Asked once.
+const std::string& mpi_unusable() {
+  static const std::string reason = [] {
+    if (!evaluation::mpi::available()) return std::string("built without MPI");
+    std::vector<std::string> args = {"mpirun", "--oversubscribe", "-np", "2", "true"};
+    if (::geteuid() == 0) args.insert(args.begin() + 1, "--allow-run-as-root");
+    const auto probe = ptdoe::testing::run_program(args);
+    return probe.status == 0 ? std::string() : "mpirun cannot start a job here: " + probe.output;
+  }();
+  return reason;
+}
+
+#define SKIP_WITHOUT_MPI() \
+  if (!mpi_unusable().empty()) GTEST_SKIP() << mpi_unusable()
+
 void expect_mpi_equals_threads(const char* plan_text) {
-  if (!evaluation::mpi::available()) GTEST_SKIP() << "built without MPI";
+  SKIP_WITHOUT_MPI();
   TempDir dir("ptdoe_backends");
   const auto plan = write_plan(dir, plan_text);
   ASSERT_EQ(run_doe({"run", plan.string(), "-o", (dir / "threads").string(), "-q"}).status, 0);
@@ -352,7 +368,7 @@ pid_t rank_pid(pid_t parent, int rank) {
 // store had committed stay, and `doe run --resume` without mpirun finishes the rest: the store is
 // the threads' run.
 TEST(Backends, AWorkerKilledUnderMpirunLeavesTheStoreToResume) {
-  if (!evaluation::mpi::available()) GTEST_SKIP() << "built without MPI";
+  SKIP_WITHOUT_MPI();
   TempDir dir("ptdoe_backends");
   const auto plan = write_plan(dir, kMcPlan);
   ASSERT_EQ(run_doe({"run", plan.string(), "-o", (dir / "threads").string(), "-q"}).status, 0);
@@ -390,7 +406,7 @@ TEST(Backends, AWorkerKilledUnderMpirunLeavesTheStoreToResume) {
 
 // Calibration and confirmation farm their runs to the ranks the same way, with the same answers.
 TEST(Backends, CalibrateAndConfirmUnderMpirunEqualThreads) {
-  if (!evaluation::mpi::available()) GTEST_SKIP() << "built without MPI";
+  SKIP_WITHOUT_MPI();
   TempDir dir("ptdoe_backends");
   std::ofstream(dir / "janssen.yaml") << "simulator: compaction.janssen\nscene:\n  height: 10 mm\n  diameter: 20 mm\n  internal_friction: 0.45\n";
   const std::vector<std::string> calibrate = {"calibrate", (dir / "janssen.yaml").string(), "--parameter", "wall_friction", "--low", "0.05",
