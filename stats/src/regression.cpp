@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -199,6 +200,39 @@ RegressionResult regression_anova(const Eigen::MatrixXd& factors, const Eigen::V
   const Eigen::VectorXd fitted = X * full.beta;
   out.fitted.assign(fitted.data(), fitted.data() + n);
   for (Eigen::Index i = 0; i < n; ++i) out.residuals.push_back(y(i) - fitted(i));
+  out.contribution_intervals = bootstrap_contributions(X, out.fitted, out.residuals, error_dof);
+  return out;
+}
+
+std::vector<Interval> bootstrap_contributions(const Eigen::MatrixXd& design, const std::vector<double>& fitted,
+                                              const std::vector<double>& residuals, int error_dof, int samples, std::uint64_t seed) {
+  const Eigen::Index n = design.rows(), k = design.cols();
+  std::vector<Interval> out(static_cast<std::size_t>(std::max<Eigen::Index>(0, k - 1)));
+  double spread = 0.0;
+  for (const double r : residuals) spread += r * r;
+  if (error_dof < 1 || !(spread > 0.0) || samples < 40 || n < 2) return out;
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(design);
+  const Eigen::MatrixXd q = qr.householderQ() * Eigen::MatrixXd::Identity(n, k);
+  const double inflation = std::sqrt(static_cast<double>(n) / error_dof);
+  std::mt19937_64 random(seed);
+  std::uniform_int_distribution<Eigen::Index> pick(0, n - 1);
+  std::vector<std::vector<double>> shares(static_cast<std::size_t>(k - 1), std::vector<double>(static_cast<std::size_t>(samples)));
+  Eigen::VectorXd y(n);
+  for (int b = 0; b < samples; ++b) {
+    for (Eigen::Index i = 0; i < n; ++i) y(i) = fitted[static_cast<std::size_t>(i)] + inflation * residuals[static_cast<std::size_t>(pick(random))];
+    const double total = (y.array() - y.mean()).square().sum();
+    const Eigen::VectorXd z = q.transpose() * y;
+    for (Eigen::Index j = 1; j < k; ++j) shares[static_cast<std::size_t>(j - 1)][static_cast<std::size_t>(b)] = total > 0.0 ? 100.0 * z(j) * z(j) / total : 0.0;
+  }
+  // Percentiles by the nearest rank of the sorted shares (R's quantile type 1).
+  auto percentile = [&](std::vector<double>& v, double fraction) {
+    const auto rank = static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(v.size())));
+    return v[std::clamp<std::size_t>(rank, 1, v.size()) - 1];
+  };
+  for (std::size_t j = 0; j < shares.size(); ++j) {
+    std::sort(shares[j].begin(), shares[j].end());
+    out[j] = {percentile(shares[j], 0.025), percentile(shares[j], 0.975)};
+  }
   return out;
 }
 

@@ -96,6 +96,19 @@ void compare(const std::string& dataset, const Data& data, const std::string& re
   expect_close(r.regression.f, g.get(dataset, response, coded, "regression_f"), 0.0, "regression F");
   expect_close(r.regression.p, g.get(dataset, response, coded, "regression_p"), 0.0, "regression p");
   EXPECT_EQ(r.error.dof, 27 - static_cast<int>(model.size()) - 1);
+  // The bootstrap intervals of the contributions against R's own resampling of the same scheme
+  // (20 000 samples, set.seed(7)): two random streams, so agreement is to the Monte Carlo error,
+  // about 0.15 points at our 4 000 samples; 1 point allows six of those. Each interval holds the
+  // observed share unless the share sits in a skewed tail (it is a percentile interval).
+  ASSERT_EQ(r.contribution_intervals.size(), model.size());
+  for (std::size_t t = 0; t < model.size(); ++t) {
+    const Interval& ci = r.contribution_intervals[t];
+    EXPECT_NEAR(ci.low, g.get(dataset, response, coded, "boot_low", model[t]), 1.0) << "bootstrap low " << model[t];
+    EXPECT_NEAR(ci.high, g.get(dataset, response, coded, "boot_high", model[t]), 1.0) << "bootstrap high " << model[t];
+    EXPECT_LE(ci.low, ci.high);
+    EXPECT_GE(ci.low, 0.0);
+    EXPECT_LE(ci.high, 100.0);
+  }
   // 95 % intervals at two points against R's predict.lm: of one new run (prediction) and of the
   // mean response (confidence). Same relative 1e-6, on the interval's scale.
   const std::vector<std::pair<std::string, std::vector<double>>> points = {{"A", {0.01, 2000, 5, 5}}, {"B", {0.05, 1000, 2.5, 0}}};

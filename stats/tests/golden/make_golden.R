@@ -72,6 +72,24 @@ analyse <- function(dataset, data, response, terms, coded) {
     parts <- strsplit(t, "\\*")[[1]]
     points[[gsub("\\*", "_x_", t)]] <- Reduce(`*`, lapply(parts, function(p) points[[p]]))
   }
+  # The residual bootstrap of the terms' sequential contributions (percent): fitted values plus
+  # residuals resampled with replacement, scaled by sqrt(n / error dof); each sample's sequential
+  # sums of squares are its squared effects on the fit's QR (what anova.lm reports); 20 000
+  # samples, so the percentiles' own Monte Carlo error is a few hundredths of a point.
+  set.seed(7)
+  n <- nrow(d)
+  inflation <- sqrt(n / fit$df.residual)
+  qr_x <- fit$qr
+  shares <- matrix(0, 20000, length(terms))
+  for (b in 1:20000) {
+    y_star <- fitted(fit) + inflation * sample(residuals(fit), n, replace = TRUE)
+    effects <- qr.qty(qr_x, y_star)
+    shares[b, ] <- 100 * effects[1 + seq_along(terms)]^2 / sum((y_star - mean(y_star))^2)
+  }
+  for (i in seq_along(terms)) {
+    add(dataset, response, coded, "boot_low", terms[i], quantile(shares[, i], 0.025, type = 1))
+    add(dataset, response, coded, "boot_high", terms[i], quantile(shares[, i], 0.975, type = 1))
+  }
   pi <- predict(fit, newdata = points, interval = "prediction", level = 0.95)
   ci <- predict(fit, newdata = points, interval = "confidence", level = 0.95)
   for (k in 1:2) {

@@ -4,6 +4,7 @@
 // column-equilibrated predictors, never by the normal equations.
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
@@ -66,6 +67,9 @@ struct RegressionResult {
   std::vector<double> design_row(const std::vector<double>& x) const;
   std::vector<Term> model;
   Eigen::MatrixXd unscaled_covariance;  // (X'X)^-1 of the fitted predictors
+  // 95 % intervals of each term's contribution (percent, in the order of `terms`) by a residual
+  // bootstrap: is a share real or scatter? Invalid without error degrees of freedom.
+  std::vector<Interval> contribution_intervals;
 };
 
 // Thrown for a model the data cannot determine (a term that is a combination of the others).
@@ -77,6 +81,16 @@ class SingularModel : public std::runtime_error {
 // Fits y on the terms; `factors` is n x k (column j = factor j), y has n values.
 RegressionResult regression_anova(const Eigen::MatrixXd& factors, const Eigen::VectorXd& y,
                                    const std::vector<Term>& terms, bool coded = false);
+
+// The residual bootstrap of the terms' sequential contributions: `samples` responses made of the
+// fitted values plus residuals drawn with replacement, scaled by sqrt(n / error dof) so that their
+// variance is the model's; each projected on the same design (one QR without pivoting: the squared
+// components of Q'y are the sequential sums of squares); the 2.5 and 97.5 percentiles of each
+// term's share of the total. A fixed seed makes it repeatable. `design` is X (n x (terms + 1), the
+// intercept first) as fitted.
+std::vector<Interval> bootstrap_contributions(const Eigen::MatrixXd& design, const std::vector<double>& fitted,
+                                              const std::vector<double>& residuals, int error_dof, int samples = 4000,
+                                              std::uint64_t seed = 20261218);
 
 // Upper tail P(F > f) of Fisher's F(d1, d2), computed directly as a complement so that it stays
 // accurate far below the double epsilon (down to about 1e-300).
