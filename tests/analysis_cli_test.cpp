@@ -164,6 +164,8 @@ TEST_F(Analysis, ReportRendersInChromiumWithEveryPlot) {
   EXPECT_LT(summary, md.find("## Design and results"));
   const std::string first_screen = md.substr(summary, md.find("## Design and results") - summary);
   for (const char* share : {"u\\_tr 87 %", "u\\_tr 78 %", "u\\_tr 66 %"}) EXPECT_NE(first_screen.find(share), std::string::npos) << share << "\n" << first_screen;
+  // Each share with its bootstrap interval (R's resampling gives |LTD|'s u_tr 79.7-91.6 %: the golden).
+  EXPECT_NE(first_screen.find("u\\_tr 87 % (95 % interval 80-92 %"), std::string::npos) << first_screen;
   // Headless Chromium loads the page and reports the DOM it built: every plot is an inline SVG.
   const std::string chromium =
       "chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking "

@@ -155,8 +155,11 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
       for (const auto& r : summaries) {
         std::vector<std::string> matters;
         for (const auto& f : r.dominant) {
-          matters.push_back(std::isfinite(f.p) ? fmt::format("{} {:.0f} % (p = {:.2g}, {})", f.name, f.contribution_pct, f.p, f.verdict)
-                                               : fmt::format("{} {:.0f} % ({})", f.name, f.contribution_pct, f.verdict));
+          const std::string interval = f.contribution_interval.valid()
+                                           ? fmt::format("95 % interval {:.0f}-{:.0f} %, ", f.contribution_interval.low, f.contribution_interval.high)
+                                           : "";
+          matters.push_back(std::isfinite(f.p) ? fmt::format("{} {:.0f} % ({}p = {:.2g}, {})", f.name, f.contribution_pct, interval, f.p, f.verdict)
+                                               : fmt::format("{} {:.0f} % ({}{})", f.name, f.contribution_pct, interval, f.verdict));
         }
         rows.push_back({r.name + " [" + r.unit + "]", r.goal, fmt::format("{}", fmt::join(matters, "; ")), r.optimum,
                         r.has_prediction ? num(r.predicted) : "",
@@ -165,7 +168,7 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
                         r.has_prediction && r.interval.valid() ? num(r.interval.low) + " to " + num(r.interval.high) + " (" + r.interval_kind + ")" : ""});
         warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
       }
-      doc.table({"response", "goal", "what matters (share of the variation, its p, verdict)", "optimum", "predicted",
+      doc.table({"response", "goal", "what matters (share of the variation, its 95 % interval, its p, verdict)", "optimum", "predicted",
                  "R² (adjusted)", "error", "95 % interval of the prediction"},
                 rows);
       for (const auto& w : warnings) doc.paragraph("Warning: " + w);

@@ -423,8 +423,11 @@ nlohmann::json to_json(const Analysis& a) {
     if (r.regression) {
       const auto& g = *r.regression;
       nlohmann::json terms = nlohmann::json::array();
-      for (const auto& t : g.terms) {
+      for (std::size_t k = 0; k < g.terms.size(); ++k) {
+        const auto& t = g.terms[k];
+        const Interval ci = k < g.contribution_intervals.size() ? g.contribution_intervals[k] : Interval{};
         terms.push_back({{"name", t.name}, {"dof", t.dof}, {"seq_ss", number(t.seq_ss)}, {"contribution_pct", number(t.contribution_pct)},
+                         {"contribution_ci_95", ci.valid() ? nlohmann::json::array({ci.low, ci.high}) : nlohmann::json(nullptr)},
                          {"adj_ss", number(t.adj_ss)}, {"adj_ms", number(t.adj_ms)}, {"f", number(t.f)}, {"p", number(t.p)}});
       }
       nlohmann::json coefficients = nlohmann::json::object();
@@ -546,6 +549,12 @@ void print_analysis(std::ostream& out, const Analysis& a) {
       row(g.total, false);
       table(out, rows);
       out << fmt::format("  S = {:.6g}   R-sq = {:.2f}%   R-sq(adj) = {:.2f}%\n", g.s, 100.0 * g.r2, 100.0 * g.r2_adj);
+      std::vector<std::string> intervals;
+      for (std::size_t k = 0; k < g.terms.size() && k < g.contribution_intervals.size(); ++k) {
+        const Interval& ci = g.contribution_intervals[k];
+        if (ci.valid()) intervals.push_back(fmt::format("{} {:.1f}-{:.1f}%", g.terms[k].name, ci.low, ci.high));
+      }
+      if (!intervals.empty()) out << "  Contributions, 95 % intervals (residual bootstrap): " << fmt::format("{}", fmt::join(intervals, ", ")) << '\n';
       out << "  " << r.equation << '\n';
     }
     print_level_table(out, "Response table for means", r.means);

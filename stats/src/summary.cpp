@@ -75,7 +75,9 @@ std::vector<ResponseSummary> summarise(const Analysis& analysis) {
       for (const AnovaRow* t : terms) {
         if (!s.dominant.empty() && t->contribution_pct < 5.0) break;
         const double p = sequential_p(g, *t);
-        s.dominant.push_back({t->name, t->contribution_pct, p, significance_verdict(p)});
+        const auto k = static_cast<std::size_t>(t - g.terms.data());
+        s.dominant.push_back({t->name, t->contribution_pct, p, significance_verdict(p),
+                              k < g.contribution_intervals.size() ? g.contribution_intervals[k] : Interval{}});
       }
       if (g.r2_adj < 0.5) {
         s.warnings.push_back(fmt::format("{}: a weak model: adjusted R² {:.0f} %; its shares and optimum rest on little", r.name, 100.0 * g.r2_adj));

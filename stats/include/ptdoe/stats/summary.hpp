@@ -20,6 +20,7 @@ struct FactorEffect {
   double contribution_pct = 0.0;
   double p = 0.0;  // of its sequential sum of squares (the one its share is); NaN without error degrees of freedom
   std::string verdict;
+  Interval contribution_interval;  // 95 %, the residual bootstrap's
 };
 
 struct ResponseSummary {
