@@ -1,0 +1,31 @@
+# Both angles of the paper's powder over the two works of adhesion (issue 21): a first map, one seed
+# a point unless said. Each run is `doe sim` of scenes/repose_large.yaml or scenes/drum_powder.yaml
+# (threads: 1) with contact.work_of_adhesion and wall_contact.work_of_adhesion set as listed, at
+# commit 9a1a0d4 (2026-12-18; the engine and both scenes are unchanged since), one core each on this
+# machine's 2 cores shared with other work; wall times include that sharing. Angles in degrees.
+repose_scene: scenes/repose_large.yaml   # 12 000 generated, 8 971 in the heap
+drum_scene: scenes/drum_powder.yaml      # 1 397 particles, 1 mm drum, 30 rpm, 0.3 of a turn
+measured: {repose_angle: 25.8, avalanche_angle: 36.7}
+points:
+  - gamma_particle_mJ_m2: 0.2
+    gamma_steel_mJ_m2: 0.01
+    seed: 1
+    repose: {repose_angle: 20.94, fit_r2: 0.951, wall_s: 726}
+    drum: {avalanche_angle: 29.59, rest_angle: 24.76, dynamic_angle: 27.25, avalanches: 8, wall_s: 1327}
+  - gamma_particle_mJ_m2: 0.2
+    gamma_steel_mJ_m2: 0.027
+    seed: 1
+    repose: {repose_angle: 24.68, fit_r2: 0.979, wall_s: 1628}
+    drum: {avalanche_angle: 36.31, rest_angle: 30.33, dynamic_angle: 33.34, avalanches: 7, wall_s: 1335}
+  - gamma_particle_mJ_m2: 0.2
+    gamma_steel_mJ_m2: 0.027
+    seed: 2
+    repose: REPOSE_S2_ENTRY
+    drum: {avalanche_angle: 44.57, rest_angle: 39.39, dynamic_angle: 41.81, avalanches: 10, wall_s: 1641}
+  - gamma_particle_mJ_m2: 0.25
+    gamma_steel_mJ_m2: 0.027
+    seed: 1
+    repose: {repose_angle: 26.04, fit_r2: 0.923, wall_s: 1062}
+    drum: {avalanche_angle: 39.31, rest_angle: 33.63, dynamic_angle: 36.47, avalanches: 7, wall_s: 1613}
+# The defaults (0.2 / 0.05), from the engine page: repose 25.6 (mean of seeds 1 and 2), drum 45.9
+# (seed 1: 6 avalanches, rest 39.0).
