@@ -20,7 +20,7 @@ points:
   - gamma_particle_mJ_m2: 0.2
     gamma_steel_mJ_m2: 0.027
     seed: 2
-    repose: REPOSE_S2_ENTRY
+    repose: {repose_angle: 25.52, fit_r2: 0.967, wall_s: 733}
     drum: {avalanche_angle: 44.57, rest_angle: 39.39, dynamic_angle: 41.81, avalanches: 10, wall_s: 1641}
   - gamma_particle_mJ_m2: 0.25
     gamma_steel_mJ_m2: 0.027
