@@ -106,7 +106,6 @@ class ThreadEvaluator final : public Evaluator {
     cancel_ = true;
     for (const auto& request : waiting_) finished_.push_back(cancelled_result(request.id));
     waiting_.clear();
-    stopping_ = true;
     work_.notify_all();
     ready_.notify_all();
   }
@@ -123,9 +122,9 @@ class ThreadEvaluator final : public Evaluator {
     std::unique_lock lock(mutex_);
     while (true) {
       ++idle_;
-      work_.wait(lock, [&] { return stopping_ || !waiting_.empty(); });
+      work_.wait(lock, [&] { return cancel_.load() || !waiting_.empty(); });
       --idle_;
-      if (waiting_.empty()) return;  // stopping
+      if (waiting_.empty()) return;  // cancelled
       // The most costly waiting request first (the earliest among equals): long trials do not
       // start last and leave the other workers idle at the end.
       const auto next = most_costly(waiting_);
@@ -147,7 +146,6 @@ class ThreadEvaluator final : public Evaluator {
   std::vector<std::thread> pool_;
   std::size_t outstanding_ = 0;
   int idle_ = 0;
-  bool stopping_ = false;
   std::atomic<bool> cancel_{false};
   sim::SharedCache cache_;
 };

@@ -28,6 +28,17 @@ sim::ParameterSet janssen_at(double wall_friction, double height, long slices = 
   return sim::resolve_parameters(janssen().scene, scene);
 }
 
+// `count` requests, ids 0.., of the Janssen engine at `parameters`.
+std::vector<Request> janssen_requests(std::size_t count, const sim::ParameterSet& parameters) {
+  std::vector<Request> out(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    out[i].id = i;
+    out[i].engine = &janssen();
+    out[i].parameters = parameters;
+  }
+  return out;
+}
+
 std::vector<Request> grid_requests() {
   std::vector<Request> out;
   std::size_t id = 0;
@@ -72,13 +83,8 @@ TEST(ThreadEvaluator, ResultsAreTheEnginesOwnWhateverTheWorkers) {
 // the other requests are unaffected.
 TEST(ThreadEvaluator, AnEngineErrorIsAFailedResult) {
   auto evaluator = make_thread_evaluator(2);
-  std::vector<Request> requests(2);
-  for (std::size_t i = 0; i < 2; ++i) {
-    requests[i].id = i;
-    requests[i].engine = &janssen();
-  }
+  std::vector<Request> requests = janssen_requests(2, janssen_at(0.1, 0.01));
   requests[0].parameters = janssen_at(0.5, 0.01);  // above mu_i / (1 + mu_i) = 0.2: Unckel has no real root
-  requests[1].parameters = janssen_at(0.1, 0.01);
   evaluator->map(std::move(requests));
   const auto results = evaluator->synchronize();
   ASSERT_EQ(results.size(), 2u);
@@ -91,16 +97,9 @@ TEST(ThreadEvaluator, AnEngineErrorIsAFailedResult) {
 // order mapped): the finishing order says so.
 TEST(ThreadEvaluator, MostCostlyWaitingRequestRunsFirst) {
   auto evaluator = make_thread_evaluator(1);
-  std::vector<Request> requests;
   const std::vector<double> costs = {1.0, 5.0, 2.0, 5.0, 0.5};
-  for (std::size_t i = 0; i < costs.size(); ++i) {
-    Request r;
-    r.id = i;
-    r.engine = &janssen();
-    r.parameters = janssen_at(0.1, 0.01);
-    r.cost = costs[i];
-    requests.push_back(std::move(r));
-  }
+  std::vector<Request> requests = janssen_requests(costs.size(), janssen_at(0.1, 0.01));
+  for (std::size_t i = 0; i < costs.size(); ++i) requests[i].cost = costs[i];
   evaluator->map(std::move(requests));
   std::vector<std::size_t> order;
   while (evaluator->outstanding() > 0) {
@@ -113,12 +112,7 @@ TEST(ThreadEvaluator, MostCostlyWaitingRequestRunsFirst) {
 // interval; the request that had not started comes back cancelled too, and nothing hangs.
 TEST(ThreadEvaluator, StopCancelsRunningAndWaitingRequests) {
   auto evaluator = make_thread_evaluator(1);
-  std::vector<Request> requests(2);
-  for (std::size_t i = 0; i < 2; ++i) {
-    requests[i].id = i;
-    requests[i].engine = &janssen();
-    requests[i].parameters = janssen_at(0.1, 0.01, 4000000000L);
-  }
+  std::vector<Request> requests = janssen_requests(2, janssen_at(0.1, 0.01, 4000000000L));
   evaluator->map(std::move(requests));
   std::atomic<bool> stop{false};
   std::thread stopper([&] {
