@@ -187,10 +187,13 @@ class PointRunner {
     // values[point][response][seed]
     std::vector<std::vector<std::vector<double>>> values(
         xs.size(), std::vector<std::vector<double>>(problem_.responses.size(), std::vector<double>(static_cast<std::size_t>(seeds_))));
+    // Task t is point t / per_point, in the scene and at the seed its remainder names.
+    auto scene_of = [&](std::size_t t) { return scenes_[(t % per_point) / static_cast<std::size_t>(seeds_)]; };
+    auto seed_of = [&](std::size_t t) { return t % static_cast<std::size_t>(seeds_); };
     std::vector<evaluation::Request> requests;
     for (std::size_t t = 0; t < tasks; ++t) {
-      const std::size_t point = t / per_point, scene = scenes_[(t % per_point) / static_cast<std::size_t>(seeds_)];
-      const int seed = static_cast<int>(t % static_cast<std::size_t>(seeds_));
+      const std::size_t point = t / per_point, scene = scene_of(t);
+      const std::size_t seed = seed_of(t);
       const LoadedScene& loaded = problem_.scenes[scene];
       evaluation::Request request;
       request.id = t;
@@ -199,7 +202,7 @@ class PointRunner {
       for (std::size_t i = 0; i < xs[point].size(); ++i) request.parameters.set_number(problem_.parameters[i].key, xs[point][i]);
       if (loaded.engine->check) loaded.engine->check(request.parameters);
       request.trial = static_cast<int>(first + point) + 1;
-      request.seed = loaded.seed + static_cast<std::uint64_t>(seed);
+      request.seed = loaded.seed + seed;
       if (loaded.engine->cost) request.cost = loaded.engine->cost(request.parameters);
       requests.push_back(std::move(request));
     }
@@ -216,10 +219,8 @@ class PointRunner {
           failures.push_back(std::move(result));
           continue;
         }
-        const std::size_t scene = scenes_[(t % per_point) / static_cast<std::size_t>(seeds_)];
-        const std::uint64_t seed = t % static_cast<std::size_t>(seeds_);
         try {
-          record(result.outcome, xs[point], scene, seed, values[point]);
+          record(result.outcome, xs[point], scene_of(t), seed_of(t), values[point]);
         } catch (const std::exception& error) {
           result.status = "failed";
           result.message = error.what();
@@ -236,8 +237,7 @@ class PointRunner {
       const auto first_failure = std::min_element(failures.begin(), failures.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
       if (std::any_of(failures.begin(), failures.end(), [](const auto& f) { return f.status == "cancelled"; })) throw sim::Cancelled();
       const std::size_t point = first_failure->id / per_point;
-      const std::size_t scene = scenes_[(first_failure->id % per_point) / static_cast<std::size_t>(seeds_)];
-      throw std::runtime_error(fmt::format("{} at {}: {}", problem_.scene_names[scene], describe(xs[point]), first_failure->message));
+      throw std::runtime_error(fmt::format("{} at {}: {}", problem_.scene_names[scene_of(first_failure->id)], describe(xs[point]), first_failure->message));
     }
     std::vector<std::size_t> indices;
     for (auto& p : done) {

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -238,9 +239,9 @@ int command_estimate(const std::string& plan_path, const std::string& from_dir, 
   std::vector<double> load(static_cast<std::size_t>(workers), 0.0);
   for (const double c : order) *std::min_element(load.begin(), load.end()) += rate * c;
   const double total = rate * std::accumulate(cost.begin(), cost.end(), 0.0);
+  const double wall = *std::max_element(load.begin(), load.end());
   out << fmt::format("\ntotal {:.4g} core-s ({:.3g} h); on {} worker(s), the most costly first: about {:.4g} s wall ({:.3g} h)\n", total,
-                     total / 3600.0, workers, *std::max_element(load.begin(), load.end()),
-                     *std::max_element(load.begin(), load.end()) / 3600.0);
+                     total / 3600.0, workers, wall, wall / 3600.0);
   return 0;
 }
 
@@ -292,17 +293,9 @@ int command_run(const std::string& plan_path, const std::string& dir, const RunO
 int command_merge(const std::string& dir, std::ostream& out) {
   namespace fs = std::filesystem;
   const fs::path root(dir);
-  const fs::path shards_dir = root / "shards";
-  std::vector<fs::path> parts;
-  std::error_code ec;
-  if (fs::is_directory(shards_dir, ec)) {
-    for (const auto& entry : fs::directory_iterator(shards_dir)) {
-      if (entry.is_directory() && fs::exists(entry.path() / ResultStore::kFileName)) parts.push_back(entry.path());
-    }
-  }
-  std::sort(parts.begin(), parts.end());
+  const std::vector<fs::path> parts = shard_stores(root);
   if (parts.empty()) {
-    throw std::runtime_error(fmt::format("no shard stores under {} (run  doe run PLAN -o {} --shard K/N  first)", shards_dir.string(),
+    throw std::runtime_error(fmt::format("no shard stores under {} (run  doe run PLAN -o {} --shard K/N  first)", (root / "shards").string(),
                                          shell_word(dir)));
   }
   DirectoryLock lock(root);
@@ -310,26 +303,29 @@ int command_merge(const std::string& dir, std::ostream& out) {
   std::vector<ResultStore> stores;
   for (const auto& part : parts) stores.push_back(ResultStore::open(part));
   const fs::path main_file = root / ResultStore::kFileName;
-  const bool had_main = fs::exists(main_file);
-  const std::string hash = had_main ? ResultStore::open(root).plan().hash : stores.front().plan().hash;
+  std::optional<ResultStore> existing;
+  if (fs::exists(main_file)) existing = ResultStore::open(root);
+  const std::string hash = existing ? existing->plan().hash : stores.front().plan().hash;
   for (const auto& store : stores) {
     if (store.plan().hash != hash) {
       throw StoreError(fmt::format("{} was made from another plan (hash {}, {} {}): nothing was merged; remove it or merge it elsewhere",
-                                   store.path().string(), store.plan().hash, had_main ? main_file.string() : stores.front().path().string(),
+                                   store.path().string(), store.plan().hash, existing ? main_file.string() : stores.front().path().string(),
                                    hash));
     }
   }
-  ResultStore main = had_main ? ResultStore::open(root) : ResultStore::create(root, stored_plan(stores.front()));
+  ResultStore main = existing ? std::move(*existing) : ResultStore::create(root, stored_plan(stores.front()));
   if (main.plan().hash != hash) throw StoreError(fmt::format("{}: the plan rebuilt from the shards has hash {}, not {}", main_file.string(), main.plan().hash, hash));
-  std::map<int, TrialRecord> have = main.trials();
+  // A record already kept stays unless the candidate is done and it is not.
+  auto stays = [](const TrialRecord& kept, const TrialRecord& candidate) { return kept.status == "done" || candidate.status != "done"; };
+  const std::map<int, TrialRecord> have = main.trials();
   std::vector<TrialRecord> taken;
   std::map<int, std::size_t> taken_at;  // trial -> index in taken
   for (const auto& store : stores) {
-    for (auto& [number, record] : store.trials()) {
+    for (const auto& [number, record] : store.trials()) {
       const auto in_main = have.find(number);
-      if (in_main != have.end() && (in_main->second.status == "done" || record.status != "done")) continue;
+      if (in_main != have.end() && stays(in_main->second, record)) continue;
       const auto already = taken_at.find(number);
-      if (already != taken_at.end() && (taken[already->second].status == "done" || record.status != "done")) continue;
+      if (already != taken_at.end() && stays(taken[already->second], record)) continue;
       TrialRecord full = record;
       for (const auto& name : store.artifact_names(number)) {
         if (auto artifact = store.artifact(number, name)) full.artifacts.push_back(std::move(*artifact));
@@ -367,9 +363,10 @@ int command_merge(const std::string& dir, std::ostream& out) {
   std::set<int> left(missing.begin(), missing.end());
   left.insert(failed.begin(), failed.end());
   for (const int n : cuts) {
-    for (int k = 1; k <= n; ++k) {
-      const auto trials = shard_trials(plan, k, n);
-      if (std::none_of(trials.begin(), trials.end(), [&](int t) { return left.count(t) > 0; })) continue;
+    const std::vector<int> shard_of = shard_assignment(plan, n);
+    std::set<int> unfinished;
+    for (const int t : left) unfinished.insert(shard_of[static_cast<std::size_t>(t - 1)]);
+    for (const int k : unfinished) {
       out << fmt::format("to finish:  doe run PLAN -o {} --shard {}/{} --resume{}   (then doe merge again)\n", shell_word(dir), k, n,
                          failed.empty() ? "" : " --retry-failed");
     }
@@ -385,12 +382,8 @@ int command_merge(const std::string& dir, std::ostream& out) {
 int command_status(const std::string& dir, std::ostream& out) {
   namespace fs = std::filesystem;
   // A run cut into shards and not merged yet: each shard's progress.
-  if (!fs::exists(fs::path(dir) / ResultStore::kFileName) && fs::is_directory(fs::path(dir) / "shards")) {
-    std::vector<fs::path> parts;
-    for (const auto& entry : fs::directory_iterator(fs::path(dir) / "shards")) {
-      if (fs::exists(entry.path() / ResultStore::kFileName)) parts.push_back(entry.path());
-    }
-    std::sort(parts.begin(), parts.end());
+  const std::vector<fs::path> parts = fs::exists(fs::path(dir) / ResultStore::kFileName) ? std::vector<fs::path>{} : shard_stores(dir);
+  if (!parts.empty()) {
     out << fmt::format("{}: not merged yet ({} shard store(s); doe merge {} gathers them)\n", dir, parts.size(), shell_word(dir));
     for (const auto& part : parts) {
       const ResultStore shard = ResultStore::open(part);

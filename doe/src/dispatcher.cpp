@@ -4,6 +4,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
@@ -233,19 +234,26 @@ RunSummary run_plan(const Plan& plan, const fs::path& dir, const RunOptions& opt
   return summary;
 }
 
-std::vector<int> shard_trials(const Plan& plan, int shard, int shards) {
-  if (shards < 1 || shard < 1 || shard > shards) throw std::invalid_argument(fmt::format("shard {} of {} does not exist", shard, shards));
+std::vector<int> shard_assignment(const Plan& plan, int shards) {
+  if (shards < 1) throw std::invalid_argument(fmt::format("a plan cannot be cut into {} shards", shards));
   const auto trials = plan.trials();
   std::vector<double> cost;
   for (const auto& trial : trials) cost.push_back(trial_request(plan, trial).cost);
   std::vector<std::size_t> order(trials.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+  std::vector<int> shard_of(trials.size());
+  for (std::size_t i = 0; i < order.size(); ++i) shard_of[order[i]] = static_cast<int>(i % static_cast<std::size_t>(shards)) + 1;
+  return shard_of;
+}
+
+std::vector<int> shard_trials(const Plan& plan, int shard, int shards) {
+  if (shards < 1 || shard < 1 || shard > shards) throw std::invalid_argument(fmt::format("shard {} of {} does not exist", shard, shards));
+  const std::vector<int> shard_of = shard_assignment(plan, shards);
   std::vector<int> out;
-  for (std::size_t i = static_cast<std::size_t>(shard - 1); i < order.size(); i += static_cast<std::size_t>(shards)) {
-    out.push_back(trials[order[i]].number);
+  for (std::size_t i = 0; i < shard_of.size(); ++i) {
+    if (shard_of[i] == shard) out.push_back(static_cast<int>(i) + 1);
   }
-  std::sort(out.begin(), out.end());
   return out;
 }
 
@@ -297,5 +305,16 @@ std::vector<int> parse_trial_list(const std::string& text, int count) {
 }
 
 fs::path shard_directory(const fs::path& dir, const std::string& name) { return dir / "shards" / name; }
+
+std::vector<fs::path> shard_stores(const fs::path& dir) {
+  std::vector<fs::path> parts;
+  std::error_code ec;
+  if (!fs::is_directory(dir / "shards", ec)) return parts;
+  for (const auto& entry : fs::directory_iterator(dir / "shards")) {
+    if (entry.is_directory() && fs::exists(entry.path() / ResultStore::kFileName)) parts.push_back(entry.path());
+  }
+  std::sort(parts.begin(), parts.end());
+  return parts;
+}
 
 }  // namespace ptdoe::doe

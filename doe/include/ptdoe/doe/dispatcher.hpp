@@ -69,11 +69,15 @@ RunSummary run_plan(const Plan& plan, const std::filesystem::path& dir, const Ru
 // order of the engine's cost estimate, most costly first (ties by trial number), so that the long
 // trials are dealt out evenly. Depends on the plan alone.
 std::vector<int> shard_trials(const Plan& plan, int shard, int shards);
+// The shard (1..N) of every trial, trial 1 first: the cut shard_trials takes its part of.
+std::vector<int> shard_assignment(const Plan& plan, int shards);
 // "K/N" as (K, N); throws std::invalid_argument with the reason.
 std::pair<int, int> parse_shard(const std::string& text);
 // "1-9,12" as trial numbers within 1..count, sorted, each once; throws std::invalid_argument.
 std::vector<int> parse_trial_list(const std::string& text, int count);
 // Where a shard's store lives: DIR/shards/K-of-N (DIR/shards/trials-LIST for a list).
 std::filesystem::path shard_directory(const std::filesystem::path& dir, const std::string& name);
+// The shard stores of a run directory (DIR/shards/*/results.h5), in name order; none without shards.
+std::vector<std::filesystem::path> shard_stores(const std::filesystem::path& dir);
 
 }  // namespace ptdoe::doe
