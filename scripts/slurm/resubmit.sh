@@ -4,13 +4,8 @@
 #
 #   scripts/slurm/resubmit.sh N PLAN DIR [doe run options]
 set -euo pipefail
-if [ $# -lt 3 ]; then
-  echo "usage: $0 N PLAN DIR [doe run options]" >&2
-  exit 2
-fi
-shards=$1 plan=$2 dir=$3
-shift 3
-here=$(cd "$(dirname "$0")" && pwd)
+# shellcheck source=scripts/slurm/arguments.sh
+. "$(dirname "$0")/arguments.sh"
 doe=${DOE:-build/doe/doe}
 tasks=()
 for k in $(seq 1 "$shards"); do

@@ -5,13 +5,8 @@
 #
 #   scripts/slurm/run_locally.sh N PLAN DIR [doe run options]
 set -uo pipefail
-if [ $# -lt 3 ]; then
-  echo "usage: $0 N PLAN DIR [doe run options]" >&2
-  exit 2
-fi
-shards=$1 plan=$2 dir=$3
-shift 3
-here=$(cd "$(dirname "$0")" && pwd)
+# shellcheck source=scripts/slurm/arguments.sh
+. "$(dirname "$0")/arguments.sh"
 pids=()
 for k in $(seq 1 "$shards"); do
   SLURM_ARRAY_TASK_ID=$k SLURM_CPUS_PER_TASK=1 bash "$here/shard.sbatch" "$shards" "$plan" "$dir" "$@" &
