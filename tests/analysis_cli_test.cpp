@@ -412,6 +412,17 @@ TEST_F(Analysis, ReportPrintsTheNumbersOfTheAnalysis) {
     if (!(*optimum)["predicted_regression"].is_null()) {
       EXPECT_PRINTED(row[8], (*optimum)["predicted_regression"].get<double>());
     }
+    // The 95 % intervals, "low to high", as the analysis computed them (none for a weighted mean).
+    for (const auto& [column, key] : {std::pair<std::size_t, const char*>{9, "additive_interval_95"}, {10, "regression_prediction_interval_95"}}) {
+      if (!optimum->contains(key) || (*optimum)[key].is_null()) {
+        EXPECT_EQ(row[column], "") << row[0];
+        continue;
+      }
+      const auto to = row[column].find(" to ");
+      ASSERT_NE(to, std::string::npos) << row[column];
+      EXPECT_PRINTED(row[column].substr(0, to), (*optimum)[key][0].get<double>());
+      EXPECT_PRINTED(row[column].substr(to + 4), (*optimum)[key][1].get<double>());
+    }
     ++checked;
   }
   EXPECT_EQ(checked, 7);

@@ -11,10 +11,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <future>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <numbers>
 #include <random>
 #include <sstream>
