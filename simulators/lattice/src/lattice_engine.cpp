@@ -27,6 +27,7 @@ LatticeSettings settings_of(const sim::ParameterSet& p) {
   s.area_factor = p.number("area_factor");
   s.reference_load = p.number("load_per_node");
   s.max_redistribution_passes = static_cast<int>(p.integer("max_redistribution_passes"));
+  s.contacts_open = p.flag("contacts_open");
   return s;
 }
 
@@ -108,9 +109,23 @@ class LatticeSimulator final : public sim::Simulator {
     out.diagnostics["pivot_ratio_max"] = totals.pivot_ratio;
     out.diagnostics["equilibrium_residual_max"] = totals.residual;
     out.diagnostics["tensile_contacts_max"] = totals.tensile;
+    out.diagnostics["contact_changes"] = totals.changes;
+    out.diagnostics["open_contacts_max"] = totals.open;
+    out.diagnostics["unresolved_contacts_max"] = totals.unresolved;
+    out.diagnostics["unresolved_ratio_max"] = totals.unresolved_ratio;
+    out.diagnostics["open_contact_overlap_max"] = totals.overlap;  // over the grain's radius, at a stage's end
     if (totals.tensile > 0) {
-      out.notes["tensile_contacts"] = fmt::format("up to {} contact(s) carried tension at a stage; the model does not let a contact open, so "
-                                                  "results past that point hold contacts that would have parted", totals.tensile);
+      out.notes["tensile_contacts"] =
+          settings.contacts_open
+              ? fmt::format("up to {} contact(s) stayed closed in tension at a stage: parting them would have left a grain free to move",
+                            totals.tensile)
+              : fmt::format("up to {} contact(s) carried tension at a stage (contacts_open is off, as in the seed's lattice)", totals.tensile);
+    }
+    if (totals.unresolved > 0) {
+      out.notes["unresolved_contacts"] = fmt::format("up to {} contact(s) stayed above the friction coefficient at a stage: the grains' statics "
+                                                     "fix their forces, so those grains would slide or roll, which the small-strain lattice "
+                                                     "cannot follow; peak_stress_ratio leaves them out",
+                                                     totals.unresolved);
     }
     out.diagnostics["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (!totals.converged) out.notes["redistribution"] = "some stage reached max_redistribution_passes with a ratio still above the friction";
@@ -121,7 +136,7 @@ class LatticeSimulator final : public sim::Simulator {
 
  private:
   struct Totals {
-    double stages = 0, passes = 0, max_passes = 0, pivot_ratio = 0, residual = 0, tensile = 0;
+    double stages = 0, passes = 0, max_passes = 0, pivot_ratio = 0, residual = 0, tensile = 0, changes = 0, open = 0, unresolved = 0, unresolved_ratio = 0, overlap = 0;
     bool converged = true;
     void add(const StageReport& r) {
       ++stages;
@@ -131,6 +146,11 @@ class LatticeSimulator final : public sim::Simulator {
       residual = std::max(residual, r.equilibrium_residual);
       converged = converged && r.converged;
       tensile = std::max(tensile, static_cast<double>(r.tensile_contacts));
+      changes += r.contact_changes;
+      open = std::max(open, static_cast<double>(r.open_contacts));
+      unresolved = std::max(unresolved, static_cast<double>(r.unresolved_contacts));
+      unresolved_ratio = std::max(unresolved_ratio, r.max_unresolved_ratio);
+      overlap = std::max(overlap, r.max_overlap);
     }
   };
 
@@ -220,6 +240,10 @@ sim::EngineInfo engine_info() {
       sim::real_field("report_strain", "shear strain at which peak_stress_ratio is taken (seed 001's Fig 4.5a: 0.1 %)")
           .above(0.0).at_most(1.0).def(0.001),
       sim::integer_field("max_redistribution_passes", "most redistributions (one node each) in one stage").at_least(1).at_most(1e9).def(100000.0),
+      sim::boolean_field("contacts_open",
+                         "a contact (grain, wall or bottom) that would carry tension parts, and closes again when its gap does; off: "
+                         "every contact holds, as in seed 001's lattice (its array never pulls one)")
+          .def(1.0),
   }, "settings of lattice.shear");
   info.responses = {
       {"peak_stress_ratio", Dimension::Dimensionless, "largest shear stress ratio on vertical planes at report_strain"},

@@ -163,6 +163,7 @@ LatticeModel LatticeModel::from_discs(const std::vector<Disc>& discs, double wid
     }
   }
   m.external_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(2 * m.truss_.nodes()));
+  m.displacement_ = m.external_;
   m.truss_.factorise();
   return m;
 }
@@ -186,8 +187,19 @@ Vec2 delivered_force(const Truss& truss, const std::vector<std::size_t>& bars, s
 
 }  // namespace
 
+Vec2 LatticeModel::displacement_of(std::size_t node) const {
+  return {displacement_(static_cast<Eigen::Index>(2 * node)), displacement_(static_cast<Eigen::Index>(2 * node + 1))};
+}
+
 void LatticeModel::evaluate_contacts() {
   for (auto& c : contacts_) {
+    if (c.open) {
+      // Nothing passes an open contact; its gap is the separation of its two sides along the normal.
+      c.normal_force = c.shear_force = 0.0;
+      const Vec2 other = c.boundary == Boundary::none ? displacement_of(c.node_b) : c.support_displacement;
+      c.gap = dot(other - displacement_of(c.node), c.normal);
+      continue;
+    }
     const Vec2 f = delivered_force(truss_, c.bars_a, c.node);
     // Along the centre line: a grain that presses on the contact pushes it away from its centre.
     c.normal_force = dot(f, c.normal);
@@ -217,12 +229,17 @@ static void resolve_at_node(const Truss& truss, const std::vector<std::size_t>& 
 // The grain-grain contact with the largest ratio above mu: its excess shear (sr - mu) N (eq. 3.9)
 // taken off as internal forces in both grains' bars there, and the lattice solved for them at the
 // same factorisation. False when no ratio exceeds mu.
-bool LatticeModel::redistribute_worst(Eigen::VectorXd& du, StageReport& report) {
+bool LatticeModel::redistribute_worst(StageReport& report) {
   const double mu = settings_.material.friction;
   std::size_t worst = kNone;
   double worst_ratio = mu * (1.0 + settings_.ratio_tolerance);
+  // A contact whose excess shear is round-off of the load is left alone: where a contact carries
+  // next to nothing (beside one that opened, say) its ratio is a ratio of round-off errors, which
+  // no redistribution can bring down.
+  const double round_off = 1e-12 * settings_.reference_load;
   for (std::size_t i = 0; i < contacts_.size(); ++i) {
-    if (contacts_[i].boundary != Boundary::none) continue;
+    if (contacts_[i].boundary != Boundary::none || unresolved_[i]) continue;
+    if (std::abs(contacts_[i].shear_force) - mu * contacts_[i].normal_force <= round_off) continue;
     if (contacts_[i].ratio() > worst_ratio) {
       worst_ratio = contacts_[i].ratio();
       worst = i;
@@ -236,16 +253,22 @@ bool LatticeModel::redistribute_worst(Eigen::VectorXd& du, StageReport& report) 
   std::vector<double> internal(truss_.bars().size(), 0.0);
   resolve_at_node(truss_, c.bars_a, c.node, change, internal);
   resolve_at_node(truss_, c.bars_b, c.node, -1.0 * change, internal);
-  const Eigen::VectorXd d = truss_.solve(truss_.internal_force_loads(internal), Eigen::VectorXd::Zero(du.size()));
-  truss_.add_elastic_forces(d);
+  apply(truss_.solve(truss_.internal_force_loads(internal), Eigen::VectorXd::Zero(external_.size())));
   for (std::size_t b = 0; b < internal.size(); ++b) {
     if (internal[b] == 0.0) continue;
     truss_.bar(b).force += internal[b];
     truss_.bar(b).internal_force += internal[b];
   }
-  du += d;
   ++report.passes;
   evaluate_contacts();
+  // Where a pass takes (nearly) nothing off the excess, or the excess keeps coming back, the grains'
+  // statics fix the contact's force (a grain left with two load-bearing contacts passes its load
+  // along their chord, say): friction cannot hold it, the grain would slide or roll, and the
+  // small-strain lattice cannot follow. The contact is left for the rest of the stage and reported.
+  if (std::abs(c.shear_force) - mu * c.normal_force > (1.0 - settings_.min_redistribution_progress) * excess ||
+      ++passes_at_[worst] >= settings_.max_passes_per_contact) {
+    unresolved_[worst] = 1;
+  }
   return true;
 }
 
@@ -273,16 +296,38 @@ StageReport LatticeModel::stage(const Eigen::VectorXd& prescribed_increment, dou
   // The load increment: what the current bar forces leave unbalanced of the external loads (zero
   // but for the geometry's update and round-off after the first stage).
   const Eigen::VectorXd unbalanced = external_ + truss_.bar_forces_on_nodes();
-  Eigen::VectorXd du = truss_.solve(unbalanced, prescribed_increment);
-  truss_.add_elastic_forces(du);
+  apply(truss_.solve(unbalanced, prescribed_increment));
   evaluate_contacts();
-  while (report.passes < settings_.max_redistribution_passes && redistribute_worst(du, report)) {
+  unresolved_.assign(contacts_.size(), 0);
+  passes_at_.assign(contacts_.size(), 0);
+  // Open contacts that the increment made overlap close first; then, until nothing changes, the
+  // most tensile contact opens or the worst excess shear is redistributed. Within a stage contacts
+  // only close and then only open, so the stage ends (an opened contact that the redistribution
+  // makes overlap again closes at the next stage's start: at most an increment's overlap, reported).
+  if (settings_.contacts_open) {
+    while (report.contact_changes < settings_.max_contact_changes && change_worst_contact(false, report)) {
+    }
   }
-  report.converged = report.passes < settings_.max_redistribution_passes;
+  for (;;) {
+    if (settings_.contacts_open && report.contact_changes < settings_.max_contact_changes && change_worst_contact(true, report)) continue;
+    if (report.passes < settings_.max_redistribution_passes && redistribute_worst(report)) continue;
+    break;
+  }
+  report.converged = report.passes < settings_.max_redistribution_passes && report.contact_changes < settings_.max_contact_changes;
   evaluate_contacts();
-  for (const auto& c : contacts_) {
+  for (std::size_t i = 0; i < contacts_.size(); ++i) {
+    const Contact& c = contacts_[i];
+    if (unresolved_[i] && c.ratio() > settings_.material.friction * (1.0 + settings_.ratio_tolerance)) {
+      ++report.unresolved_contacts;
+      report.max_unresolved_ratio = std::max(report.max_unresolved_ratio, c.ratio());
+      continue;
+    }
     if (c.vertical_plane()) report.max_vertical_ratio = std::max(report.max_vertical_ratio, c.ratio());
-    if (c.boundary != Boundary::top && c.normal_force < 0.0) ++report.tensile_contacts;
+    if (c.boundary != Boundary::top && !c.open && c.normal_force < 0.0) ++report.tensile_contacts;
+    if (c.open) {
+      ++report.open_contacts;
+      report.max_overlap = std::max(report.max_overlap, -c.gap / grains_[c.grain_a].radius);
+    }
   }
   // Equilibrium on the updated geometry: the imbalance at the free degrees of freedom.
   const Eigen::VectorXd residual = external_ + truss_.bar_forces_on_nodes();
@@ -314,7 +359,10 @@ StageReport LatticeModel::shear(double d_gamma) {
     // The triangular distribution: each wall node (at its grain's equator) moved by d_gamma times its
     // height above the bottom, as built, so that the increments add up to gamma times it.
     const double height = grains_[c.grain_a].centre.y;
-    prescribed(static_cast<Eigen::Index>(2 * c.node)) = d_gamma * height;
+    prescribed(static_cast<Eigen::Index>(2 * c.node)) = d_gamma * height;  // read only while the contact is closed
+  }
+  for (auto& c : contacts_) {
+    if (c.boundary == Boundary::left_wall || c.boundary == Boundary::right_wall) c.support_displacement.x += d_gamma * grains_[c.grain_a].centre.y;
   }
   return stage(prescribed, shear_strain_ + d_gamma);
 }
@@ -344,6 +392,100 @@ double LatticeModel::wall_stress_ratio() const {
   return walls > 0 && bottoms > 0 && bottom != 0.0 ? (wall / walls) / (bottom / bottoms) : 0.0;
 }
 
+void LatticeModel::apply(const Eigen::VectorXd& du) {
+  truss_.add_elastic_forces(du);
+  displacement_ += du;
+}
+
+// The closed contact in the most tension beyond the tolerance opens (`opening`), or the open one
+// that overlaps most closes; either is re-solved at once. False when none is left to change.
+bool LatticeModel::change_worst_contact(bool opening, StageReport& report) {
+  std::size_t worst = kNone;
+  double most = opening ? settings_.opening_tolerance * settings_.reference_load : 0.0;
+  for (std::size_t i = 0; i < contacts_.size(); ++i) {
+    const Contact& c = contacts_[i];
+    if (c.boundary == Boundary::top || c.open != !opening || (opening && c.held_in_tension)) continue;
+    // An overlap counts beyond round-off of the displacements (1e-12 of the grain).
+    const double measure = opening ? -c.normal_force : -c.gap - 1e-12 * grains_[c.grain_a].radius;
+    if (measure > most) most = measure, worst = i;
+  }
+  if (worst == kNone) return false;
+  if (opening) open_contact(worst);
+  else close_contact(worst);
+  ++report.contact_changes;
+  try {
+    truss_.factorise();
+  } catch (const Mechanism&) {
+    // Parting this contact would leave a grain free to move (a grain held only there, or at two
+    // contacts in line): the small-strain lattice cannot follow a grain that falls away, so the
+    // contact stays closed, in tension, and is reported.
+    if (!opening) throw;
+    join_sides(worst);
+    contacts_[worst].held_in_tension = true;
+    truss_.factorise();
+    return true;
+  }
+  // What the change left unbalanced at the free nodes, solved at the new stiffness.
+  apply(truss_.solve(external_ + truss_.bar_forces_on_nodes(), Eigen::VectorXd::Zero(external_.size())));
+  evaluate_contacts();
+  return true;
+}
+
+void LatticeModel::open_contact(std::size_t i) {
+  Contact& c = contacts_[i];
+  if (c.boundary == Boundary::none) {
+    if (c.node_b == kNone) {
+      c.node_b = truss_.add_node(truss_.position(c.node));
+      external_.conservativeResize(static_cast<Eigen::Index>(2 * truss_.nodes()));
+      displacement_.conservativeResize(external_.size());
+      external_.tail(2).setZero();
+    } else {
+      truss_.release(c.node_b, 0);
+      truss_.release(c.node_b, 1);
+    }
+    displacement_.segment(static_cast<Eigen::Index>(2 * c.node_b), 2) = displacement_.segment(static_cast<Eigen::Index>(2 * c.node), 2);
+    for (const std::size_t b : c.bars_b) truss_.reattach(b, c.node, c.node_b);
+  } else {
+    truss_.release(c.node, 0);
+    if (c.boundary == Boundary::bottom) truss_.release(c.node, 1);
+  }
+  c.open = true;
+  c.gap = 0.0;
+}
+
+// The two sides joined again where grain a's side is (a boundary's node moved onto its support):
+// the bars of the side that moves change their forces by that move, so that the overlap is taken up.
+void LatticeModel::close_contact(std::size_t i) {
+  Contact& c = contacts_[i];
+  Eigen::VectorXd move = Eigen::VectorXd::Zero(external_.size());
+  if (c.boundary == Boundary::none) {
+    move.segment(static_cast<Eigen::Index>(2 * c.node_b), 2) =
+        displacement_.segment(static_cast<Eigen::Index>(2 * c.node), 2) - displacement_.segment(static_cast<Eigen::Index>(2 * c.node_b), 2);
+  } else {
+    const Vec2 onto = c.support_displacement - displacement_of(c.node);
+    move(static_cast<Eigen::Index>(2 * c.node)) = onto.x;
+    if (c.boundary == Boundary::bottom) move(static_cast<Eigen::Index>(2 * c.node + 1)) = onto.y;
+  }
+  apply(move);
+  join_sides(i);
+}
+
+// The contact's two sides made one node again (a boundary's node held again), with no move: after
+// close_contact's move, or to take back an opening before anything was solved on it.
+void LatticeModel::join_sides(std::size_t i) {
+  Contact& c = contacts_[i];
+  if (c.boundary == Boundary::none) {
+    for (const std::size_t b : c.bars_b) truss_.reattach(b, c.node_b, c.node);
+    // The spare node keeps no bar; held, it stays out of the stiffness until the contact opens again.
+    truss_.prescribe(c.node_b, 0);
+    truss_.prescribe(c.node_b, 1);
+  } else {
+    truss_.prescribe(c.node, 0);
+    if (c.boundary == Boundary::bottom) truss_.prescribe(c.node, 1);
+  }
+  c.open = false;
+  c.gap = 0.0;
+}
 
 std::size_t LatticeModel::grain_of_node(std::size_t node) const {
   for (std::size_t g = 0; g < grains_.size(); ++g) {
@@ -351,6 +493,7 @@ std::size_t LatticeModel::grain_of_node(std::size_t node) const {
   }
   for (const auto& c : contacts_) {
     if (c.node == node) return c.grain_a;
+    if (c.node_b == node) return c.grain_b;
   }
   return kNone;
 }

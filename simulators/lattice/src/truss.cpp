@@ -30,6 +30,21 @@ void Truss::prescribe(std::size_t node, int dof) {
   analysed_ = false;
 }
 
+void Truss::release(std::size_t node, int dof) {
+  fixed_.at(2 * node + static_cast<std::size_t>(dof)) = 0;
+  analysed_ = false;
+}
+
+void Truss::reattach(std::size_t b, std::size_t from, std::size_t to) {
+  Bar& bar = bars_.at(b);
+  if (to >= nodes()) throw std::invalid_argument("a bar is reattached to a node of the truss");
+  if (bar.first == from) bar.first = to;
+  else if (bar.second == from) bar.second = to;
+  else throw std::invalid_argument(fmt::format("bar {} does not end at node {}", b, from));
+  if (bar.first == bar.second) throw std::invalid_argument("a bar joins two distinct nodes of the truss");
+  analysed_ = false;
+}
+
 Vec2 Truss::direction(std::size_t b) const {
   const Vec2 d = position_[bars_[b].second] - position_[bars_[b].first];
   return (1.0 / length(d)) * d;

@@ -96,7 +96,7 @@ Peak vertical_peak(const LatticeModel& m) {
 // bottom" (here 0.205, rows 0-2: within 0.02 of 0.2); the contacts "at the center of the bottom"
 // reach mu = 0.5 at gamma = 0.00245 (here on that very stage: at 0.0024 none, at 0.00245 one, in
 // the middle columns of the lowest rows). Along the way the invariants hold: no ratio above mu once
-// a stage's redistribution is done, every node balanced to round-off.
+// a stage's redistribution is done, every node balanced to round-off, no contact parted.
 TEST(Lattice, SimpleShearReproducesTheSeedsOnset) {
   const double mu = 0.5;
   LatticeModel m = LatticeModel::regular_array(8, 8, kRadius, seed_settings(0.819));
@@ -110,6 +110,10 @@ TEST(Lattice, SimpleShearReproducesTheSeedsOnset) {
     gamma += 0.00005;
     EXPECT_LT(r.equilibrium_residual, 1e-12) << gamma;
     EXPECT_TRUE(r.converged);
+    // The seed's array never pulls a contact and its friction is always satisfied: what the
+    // machinery for random packings does (parting, leaving a contact unresolved) stays idle here.
+    EXPECT_EQ(r.contact_changes, 0) << gamma;
+    EXPECT_EQ(r.unresolved_contacts, 0) << gamma;
     for (const auto& c : m.contacts()) {
       if (c.boundary == Boundary::none) {
         EXPECT_LE(c.ratio(), mu * (1.0 + 1e-9)) << gamma;

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
+#include <stdexcept>
 
 #include "ptdoe/lattice/lattice_model.hpp"
 #include "ptdoe/lattice/packing.hpp"
@@ -92,6 +94,121 @@ TEST(Packing, LooseGrainIsTakenOut) {
   EXPECT_EQ(removed, (std::vector<std::size_t>{2}));
   EXPECT_EQ(m.grains().size(), 4u);
   EXPECT_LT(m.load(4.5).equilibrium_residual, 1e-12);
+}
+
+}  // namespace
+
+namespace {
+
+using namespace ptdoe::lattice;
+
+// A disc resting in the pocket of two discs side by side on the bottom, the left one against the
+// left wall, the right one clear of the right wall: the upper disc's load wedges them apart, so
+// the seed's lattice, held at the bottom contacts, pulls their side contact. Opened, the right
+// disc keeps only its bottom contact and the upper disc's: a two-force body, its force along the
+// line between those points, 15 degrees from the vertical; by the upper disc's symmetry the left
+// disc's force mirrors it and its wall carries nothing. So both upper contacts carry N = P / 2
+// along their 30-degree normals and S = (P / 2) tan 15 degrees across them, and both bottom contacts
+// P / 2 up and (P / 2) tan 15 degrees outward. To round-off of the load (1e-9).
+TEST(OpeningContacts, AWedgedPairPartsIntoTwoForceBodies) {
+  const double r = kRadius, width = 4.2 * r, load = 4.5;
+  const std::vector<Disc> discs = {{{r, r}, r}, {{3 * r, r}, r}, {{2 * r, r + std::sqrt(3.0) * r}, r}};
+  const auto side_contact = [](const LatticeModel& m) {
+    for (const auto& c : m.contacts()) {
+      if (c.boundary == Boundary::none && c.grain_a == 0 && c.grain_b == 1) return c;
+    }
+    throw std::logic_error("no side contact");
+  };
+  LatticeSettings kept;
+  kept.contacts_open = false;
+  kept.update_areas = false;
+  LatticeModel closed = LatticeModel::from_discs(discs, width, kept);
+  closed.load(load);
+  ASSERT_LT(side_contact(closed).normal_force, -0.1 * load);  // the seed's lattice pulls it
+
+  LatticeSettings opening = kept;
+  opening.contacts_open = true;
+  LatticeModel m = LatticeModel::from_discs(discs, width, opening);
+  const StageReport report = m.load(load);
+  EXPECT_EQ(report.contact_changes, 1);
+  EXPECT_EQ(report.open_contacts, 1);
+  EXPECT_EQ(report.tensile_contacts, 0);
+  EXPECT_LT(report.equilibrium_residual, 1e-12);
+  const Contact side = side_contact(m);
+  EXPECT_TRUE(side.open);
+  EXPECT_EQ(side.normal_force, 0.0);
+  EXPECT_GT(side.gap, 0.0);  // the discs part
+  const double tan15 = std::tan(std::numbers::pi / 12.0);
+  int upper = 0, bottoms = 0;
+  for (const auto& c : m.contacts()) {
+    if (c.boundary == Boundary::none && c.grain_b == 2) ++upper;
+    if (c.boundary == Boundary::bottom) ++bottoms;
+    if ((c.boundary == Boundary::none && c.grain_b == 2) || c.boundary == Boundary::bottom) {
+      EXPECT_NEAR(c.normal_force, load / 2, 1e-9 * load);
+      EXPECT_NEAR(std::abs(c.shear_force), load / 2 * tan15, 1e-9 * load);
+    }
+    if (c.boundary == Boundary::left_wall) {
+      EXPECT_NEAR(c.normal_force, 0.0, 1e-9 * load);
+    }
+  }
+  EXPECT_EQ(upper, 2);
+  EXPECT_EQ(bottoms, 2);
+}
+
+// The same pocket with both lower discs clear of the walls: parted, the three discs would be a
+// four-bar linkage (two discs pivoting on their bottom contacts, the upper one coupling them), free
+// to move. The contact stays closed, in tension, flagged, and every node still balances.
+TEST(OpeningContacts, AContactWhoseOpeningWouldFreeAGrainStaysClosed) {
+  const double r = kRadius, load = 4.5;
+  const std::vector<Disc> discs = {{{2 * r, r}, r}, {{4 * r, r}, r}, {{3 * r, r + std::sqrt(3.0) * r}, r}};
+  LatticeModel m = LatticeModel::from_discs(discs, 8 * r, LatticeSettings{});
+  const StageReport report = m.load(load);
+  EXPECT_EQ(report.open_contacts, 0);
+  EXPECT_EQ(report.tensile_contacts, 1);
+  EXPECT_LT(report.equilibrium_residual, 1e-12);
+  int held = 0;
+  for (const auto& c : m.contacts()) held += c.held_in_tension;
+  EXPECT_EQ(held, 1);
+}
+
+// Two grains side by side between the walls, loaded; the walls then move right by the shear times
+// the grains' height. The right wall leaves its grain: its contact opens (nothing pulls, a gap as
+// wide as the wall's lead on the grain); moved back, the contact closes at the next stage's start
+// and, the areas held and no contact sliding (mu 10), every bar's force is again what the load
+// alone gave (1e-9 of the load: the forces are the same linear function of the same displacements).
+TEST(OpeningContacts, AWallContactOpensAndClosesAgainReversibly) {
+  LatticeSettings s;
+  s.update_areas = false;
+  s.material.friction = 10.0;
+  LatticeModel m = LatticeModel::regular_array(2, 1, kRadius, s);
+  const StageReport loaded = m.load(4.5);
+  EXPECT_EQ(loaded.open_contacts, 0);
+  std::vector<double> after_load;
+  for (const auto& bar : m.truss().bars()) after_load.push_back(bar.force);
+  const auto right_wall = [&] {
+    for (const auto& c : m.contacts()) {
+      if (c.boundary == Boundary::right_wall) return c;
+    }
+    throw std::logic_error("no right wall contact");
+  };
+  ASSERT_GT(right_wall().normal_force, 0.0);
+
+  const StageReport out = m.shear(0.02);
+  EXPECT_EQ(out.contact_changes, 1);
+  EXPECT_EQ(out.tensile_contacts, 0);
+  EXPECT_LT(out.equilibrium_residual, 1e-12);
+  EXPECT_TRUE(right_wall().open);
+  EXPECT_EQ(right_wall().normal_force, 0.0);
+  EXPECT_GT(right_wall().gap, 0.0);
+  EXPECT_LT(right_wall().gap, 0.02 * kRadius);  // no more than the wall moved
+
+  const StageReport back = m.shear(-0.02);
+  EXPECT_EQ(back.contact_changes, 1);
+  EXPECT_EQ(back.open_contacts, 0);
+  EXPECT_LT(back.equilibrium_residual, 1e-12);
+  EXPECT_FALSE(right_wall().open);
+  ASSERT_EQ(m.truss().bars().size(), after_load.size());
+  for (std::size_t b = 0; b < after_load.size(); ++b) EXPECT_NEAR(m.truss().bars()[b].force, after_load[b], 1e-9 * 4.5) << "bar " << b;
 }
 
 }  // namespace

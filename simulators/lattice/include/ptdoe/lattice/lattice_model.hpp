@@ -11,6 +11,15 @@
 // again with the same factorisation, node by node, until no ratio exceeds it; then the areas and
 // the stresses are updated and the next increment applied (the flow chart, Fig 3.6).
 //
+// Contacts that open: a contact (with a grain, a wall or the bottom) never carries tension. Where one
+// would, its node is split, grain b's bars moved to a node of their own (a wall's or the bottom's
+// node released), and the lattice solved again for what that leaves unbalanced; while it is open it
+// carries nothing and its gap is followed, and where the gap closes the two nodes are joined again
+// at grain a's position (the bars' forces changed by that last move), so that no overlap is lost.
+// A contact whose opening would leave a grain free to move stays closed, in tension, and is reported.
+// One contact changes at a time: at a stage's start the most overlapping open ones close, then the
+// most tensile open, between passes of the friction redistribution.
+//
 // Small strain: the nodes are not moved between stages, where the seed's flow chart updates their
 // coordinates. At its strains (at most 0.3 %) that turns bars by at most 0.3 %; done without the
 // geometric stiffness it amplified a checkerboard of the horizontal contact forces from stage to
@@ -61,6 +70,11 @@ struct Contact {
   double normal_force = 0.0;  // compression positive, as grain a delivers it
   double shear_force = 0.0;   // along the normal turned +90 degrees
   double area = 0.0;          // the Hertz contact area at the last area update
+  bool open = false;          // parted: it carries nothing (grain b's bars meet at node_b, a boundary's node is free)
+  std::size_t node_b = static_cast<std::size_t>(-1);  // grain b's own node while open (made at the first opening)
+  double gap = 0.0;           // while open: the separation along the normal (m)
+  Vec2 support_displacement;  // a boundary contact: its wall's (the bottom's) displacement so far
+  bool held_in_tension = false;  // opening it would free a grain (a mechanism): it stays closed
   bool vertical_plane() const { return boundary == Boundary::none && std::abs(normal.x) > std::abs(normal.y); }
   double ratio() const { return normal_force > 0.0 ? std::abs(shear_force) / normal_force : 0.0; }
 };
@@ -81,6 +95,11 @@ struct LatticeSettings {
   int max_redistribution_passes = 2000;  // per stage
   double ratio_tolerance = 1e-9;   // redistribution stops when no ratio exceeds mu (1 + this)
   bool update_areas = true;        // the main bars' areas from the stage's contact forces (its step 2)
+  bool contacts_open = true;       // a contact in tension opens; false keeps every contact (the seed's lattice)
+  double opening_tolerance = 1e-9;  // a contact opens beyond this fraction of the reference load in tension
+  int max_contact_changes = 10000;  // openings and closings per stage
+  double min_redistribution_progress = 0.01;  // a pass taking less of a contact's excess leaves it unresolved
+  int max_passes_per_contact = 500;  // redistributions at one contact in a stage before it is left unresolved
 };
 
 // What one stage's redistribution did.
@@ -90,8 +109,13 @@ struct StageReport {
   bool converged = true;
   double pivot_ratio = 0.0;
   double equilibrium_residual = 0.0;  // the largest nodal force imbalance, over the largest load
-  double max_vertical_ratio = 0.0;    // the largest tau / sigma on vertical planes
-  int tensile_contacts = 0;           // contacts (walls and the bottom included) whose normal force pulls
+  double max_vertical_ratio = 0.0;    // the largest tau / sigma on vertical planes (unresolved contacts apart)
+  int unresolved_contacts = 0;        // contacts above mu that no redistribution could bring down (grains friction cannot hold)
+  double max_unresolved_ratio = 0.0;  // the largest tau / sigma among them
+  int tensile_contacts = 0;           // closed contacts (walls and the bottom included) whose normal force pulls
+  int contact_changes = 0;            // contacts opened or closed
+  int open_contacts = 0;              // open at the end of the stage (boundaries included)
+  double max_overlap = 0.0;           // the largest overlap of an open contact at the end, over its grain's radius
 };
 
 class LatticeModel {
@@ -107,7 +131,8 @@ class LatticeModel {
   // two contacts, again as their neighbours lose theirs, then any the factorisation finds free to
   // move (a mechanism: two contacts in line, say). `removed` lists them (indices into `discs`).
   static LatticeModel from_packing(std::vector<Disc> discs, double width, const LatticeSettings& settings, std::vector<std::size_t>& removed);
-  // The grain a node belongs to (its centre, or the first grain at its contact).
+  // The grain a node belongs to (its centre, or the first grain at its contact, or grain b at an
+  // open contact's second node).
   std::size_t grain_of_node(std::size_t node) const;
 
   const std::vector<Grain>& grains() const { return grains_; }
@@ -131,7 +156,13 @@ class LatticeModel {
  private:
   StageReport stage(const Eigen::VectorXd& prescribed_increment, double shear_strain);
   void evaluate_contacts();
-  bool redistribute_worst(Eigen::VectorXd& du, StageReport& report);
+  bool redistribute_worst(StageReport& report);
+  bool change_worst_contact(bool opening, StageReport& report);
+  void open_contact(std::size_t i);
+  void close_contact(std::size_t i);
+  void join_sides(std::size_t i);
+  void apply(const Eigen::VectorXd& du);
+  Vec2 displacement_of(std::size_t node) const;
   void update_areas();
   std::size_t add_main_bar(std::size_t grain, std::size_t node);
 
@@ -141,6 +172,9 @@ class LatticeModel {
   std::vector<Contact> contacts_;
   std::vector<std::array<std::size_t, 3>> diagonal_of_;  // per bar: a diagonal's two contacts and its grain; npos for main bars
   Eigen::VectorXd external_;  // the external loads (2 per node)
+  Eigen::VectorXd displacement_;  // every node's displacement so far (2 per node)
+  std::vector<char> unresolved_;   // per contact, this stage: redistribution makes no headway there
+  std::vector<int> passes_at_;     // per contact, this stage: redistributions there
   int columns_ = 0, rows_ = 0;
   double height_ = 0.0, shear_strain_ = 0.0;
 };

@@ -55,6 +55,11 @@ class Truss {
   std::size_t add_bar(std::size_t first, std::size_t second, double modulus, double area);
   // Prescribes a degree of freedom (0 x, 1 y) of a node; its displacement is given per solve.
   void prescribe(std::size_t node, int dof);
+  // Frees a prescribed degree of freedom again (a contact with a wall that opens).
+  void release(std::size_t node, int dof);
+  // Moves bar b's end at node `from` to node `to` (a contact node split between two grains, or
+  // joined again). Its force is kept.
+  void reattach(std::size_t b, std::size_t from, std::size_t to);
 
   std::size_t nodes() const { return position_.size(); }
   const std::vector<Bar>& bars() const { return bars_; }
@@ -67,7 +72,9 @@ class Truss {
   bool prescribed(std::size_t node, int dof) const { return fixed_[2 * node + static_cast<std::size_t>(dof)] != 0; }
 
   // Assembles and factorises the free block of the stiffness at the current areas and geometry
-  // (the pattern is analysed on the first call). Throws Mechanism where a pivot vanishes.
+  // (the pattern is analysed on the first call, and again after the structure changed: a node or a
+  // bar added, a bar reattached, a degree of freedom prescribed or released). Throws Mechanism
+  // where a pivot vanishes.
   void factorise();
   // The displacement increment (2 per node) for nodal load increments `loads` (2 per node; read at
   // free degrees of freedom) and prescribed displacement increments `prescribed` (read at
