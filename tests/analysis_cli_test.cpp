@@ -431,7 +431,7 @@ TEST_F(Analysis, ReportPrintsTheNumbersOfTheAnalysis) {
     SCOPED_TRACE(name);
     const auto& res = j["responses"][name];
     const std::string section = "## " + std::regex_replace(std::string(name), std::regex("_"), "\\_") + " ";
-    // Regression ANOVA: Source | DF | Seq SS | Contribution | Adj SS | Adj MS | F | P.
+    // Regression ANOVA: Source | DF | Seq SS | Contribution | Adj SS | Adj MS | F | P | its 95 % interval.
     const auto anova = markdown_table(md, section, "### Regression ANOVA");
     ASSERT_EQ(anova.size(), 1u + 1u + res["regression"]["terms"].size() + 2u);
     for (const auto& row : anova) {
@@ -453,6 +453,17 @@ TEST_F(Analysis, ReportPrintsTheNumbersOfTheAnalysis) {
         EXPECT_PRINTED(row[5], term(res, row[0], "adj_ms"));
         EXPECT_PRINTED(row[6], term(res, row[0], "f"));
         EXPECT_PRINTED(row[7], term(res, row[0], "p"));
+        // The share's 95 % bootstrap interval, "low to high%".
+        const nlohmann::json* ci = nullptr;
+        for (const auto& t : reg["terms"]) {
+          if (t["name"] == row[0]) ci = &t["contribution_ci_95"];
+        }
+        ASSERT_NE(ci, nullptr);
+        ASSERT_FALSE(ci->is_null()) << row[0];
+        const auto to = row[8].find(" to ");
+        ASSERT_NE(to, std::string::npos) << row[8];
+        EXPECT_PRINTED(row[8].substr(0, to), (*ci)[0].get<double>());
+        EXPECT_PRINTED(row[8].substr(to + 4, row[8].size() - to - 5), (*ci)[1].get<double>());
       }
     }
     // Response tables: Level | factors..., rows 1-3, Delta, Rank.

@@ -302,34 +302,44 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
       const auto& g = *r.regression;
       doc.heading(3, std::string("Regression ANOVA (") + (g.coded ? "coded" : "uncoded") + " predictors)");
       std::vector<std::vector<std::string>> rows;
-      auto add = [&](const stats::AnovaRow& x, bool tested) {
+      auto add = [&](const stats::AnovaRow& x, bool tested, const stats::Interval& share) {
         rows.push_back({x.name, std::to_string(x.dof), num(x.seq_ss, 6), fmt::format("{:.2f}%", x.contribution_pct),
                         tested || x.name == "Error" ? num(x.adj_ss, 6) : "", tested || x.name == "Error" ? num(x.adj_ms, 6) : "",
-                        tested ? num(x.f, 4) : "", tested ? num(x.p, 3) : ""});
+                        tested ? num(x.f, 4) : "", tested ? num(x.p, 3) : "",
+                        share.valid() ? fmt::format("{:.1f} to {:.1f}%", share.low, share.high) : ""});
       };
-      add(g.regression, std::isfinite(g.regression.f));
-      for (const auto& t : g.terms) add(t, std::isfinite(t.f));
-      add(g.error, false);
-      add(g.total, false);
-      doc.table({"Source", "DF", "Seq SS", "Contribution", "Adj SS", "Adj MS", "F", "P"}, rows);
+      add(g.regression, std::isfinite(g.regression.f), {});
+      for (std::size_t k = 0; k < g.terms.size(); ++k) {
+        add(g.terms[k], std::isfinite(g.terms[k].f), k < g.contribution_intervals.size() ? g.contribution_intervals[k] : stats::Interval{});
+      }
+      add(g.error, false, {});
+      add(g.total, false, {});
+      doc.table({"Source", "DF", "Seq SS", "Contribution", "Adj SS", "Adj MS", "F", "P", "Contribution, 95 % interval"}, rows);
       doc.paragraph(fmt::format("Regression equation: {}.  S = {}, R-sq = {:.2f}%, R-sq(adj) = {:.2f}%.", r.equation, num(g.s),
                                 100.0 * g.r2, 100.0 * g.r2_adj));
       // Contribution bars.
       {
         const std::string path = plot.begin(r.name + "_contributions", 760, 320);
-        std::vector<std::vector<std::string>> data;
+        std::vector<std::vector<std::string>> data, bars;
         std::vector<std::string> labels;
-        for (const auto& t : g.terms) {
-          data.push_back({fmt::format("{}", data.size()), fmt::format("{:.10g}", t.contribution_pct)});
-          labels.push_back(t.name);
+        for (std::size_t k = 0; k < g.terms.size(); ++k) {
+          data.push_back({fmt::format("{}", data.size()), fmt::format("{:.10g}", g.terms[k].contribution_pct)});
+          labels.push_back(g.terms[k].name);
+          if (k < g.contribution_intervals.size() && g.contribution_intervals[k].valid()) {
+            const auto& ci = g.contribution_intervals[k];
+            bars.push_back({data.back()[0], data.back()[1], fmt::format("{:.10g}", ci.low), fmt::format("{:.10g}", ci.high)});
+          }
         }
         data.push_back({fmt::format("{}", data.size()), fmt::format("{:.10g}", g.error.contribution_pct)});
         labels.push_back("Error");
         const std::string block = plot.block(data);
+        // Each term's 95 % interval (the residual bootstrap) as an error bar: is its share real or scatter?
+        const std::string intervals = bars.empty() ? "" : ", " + plot.block(bars) + " using 1:2:3:4 with yerrorbars lc rgb '#000000' pt 0 ps 0 lw 1.5 notitle";
         plot.raw() << "set style fill solid 0.7\nset boxwidth 0.6\nset ylabel 'contribution (%)'\n" << xtics(labels, 0)
-                   << "set xtics rotate by -30\nset yrange [0:*]\nplot " << block << " using 1:2 with boxes lc rgb '#1f4e9a'\n"
+                   << "set xtics rotate by -30\nset yrange [0:*]\nplot " << block << " using 1:2 with boxes lc rgb '#1f4e9a' notitle" << intervals << "\n"
                    << "unset ylabel\nset xtics norotate autofreq\nset yrange [*:*]\n";
-        doc.figure(path, r.name + ": contribution of each term (sequential SS / total SS)");
+        doc.figure(path, r.name + (bars.empty() ? ": contribution of each term (sequential SS / total SS)"
+                                                : ": contribution of each term (sequential SS / total SS), with its 95 % interval (residual bootstrap)"));
       }
       // Residuals against fitted values, and their normal probability plot.
       {
