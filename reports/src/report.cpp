@@ -29,7 +29,11 @@ class PlotScript {
   PlotScript() {
     text_ << "set terminal svg size 960,320 dynamic noenhanced font 'DejaVu Sans,11' background rgb 'white'\n"
              "set grid\nset key noautotitle\nset style line 1 lc rgb '#1f4e9a' lw 2 pt 7 ps 0.8\n"
-             "set style line 2 lc rgb '#999999' lw 1 dt 2\n";
+             // Reference lines (grand mean, zero, fits): orange and dashed, apart from the grey grid.
+             "set style line 2 lc rgb '#d95f02' lw 1.5 dt 2\n"
+             // A perceptually uniform colour map (viridis, sampled at nine points) for maps and fields.
+             "set palette defined (0 '#440154', 1 '#472d7b', 2 '#3b528b', 3 '#2c728e', 4 '#21918c', 5 '#28ae80', 6 '#5ec962', "
+             "7 '#addc30', 8 '#fde725')\n";
   }
   // Starts a plot written to plots/NAME.svg (NAME made file-safe and unique: two labels that
   // differ only in punctuation get two files); returns the relative path.
@@ -76,9 +80,12 @@ std::string xtics(const std::vector<std::string>& labels, int first = 1) {
 
 std::string main_effects(PlotScript& plot, const std::string& name, const std::vector<stats::LevelTable>& tables, double grand,
                          const std::string& ylabel, const stats::AnalysisInput& in) {
-  const std::string path = plot.begin(name);
+  // One panel per factor, about the size of an interaction plot, two to a row.
+  const std::size_t columns = std::min<std::size_t>(2, std::max<std::size_t>(1, tables.size()));
+  const std::size_t rows_of_panels = (tables.size() + columns - 1) / columns;
+  const std::string path = plot.begin(name, static_cast<int>(480 * columns), static_cast<int>(340 * rows_of_panels + 30));
   auto& s = plot.raw();
-  s << fmt::format("set multiplot layout 1,{} title {}\n", tables.size(), quoted(ylabel));
+  s << fmt::format("set multiplot layout {},{} title {}\nset ylabel {}\n", rows_of_panels, columns, quoted(ylabel), quoted(ylabel));
   double lo = grand, hi = grand;
   for (const auto& t : tables) {
     for (double m : t.means) {
@@ -101,7 +108,7 @@ std::string main_effects(PlotScript& plot, const std::string& name, const std::v
     s << xtics(labels);
     s << fmt::format("plot {} using 1:2 with linespoints ls 1, {} with lines ls 2\n", data, grand);
   }
-  s << "unset multiplot\nset xrange [*:*]\nset yrange [*:*]\nunset xlabel\nset xtics autofreq\n";
+  s << "unset multiplot\nset xrange [*:*]\nset yrange [*:*]\nunset xlabel\nunset ylabel\nset xtics autofreq\n";
   return path;
 }
 
@@ -269,9 +276,9 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
         }
       }
       const std::string data = plot.block(rows);
-      plot.raw() << "set size ratio -1\nset xlabel 'x [um]'\nset ylabel 'y [um]'\nset cblabel 'height [um]'\nset palette rgb 33,13,10\n"
+      plot.raw() << "set size ratio -1\nset xlabel 'x [um]'\nset ylabel 'y [um]'\nset cblabel 'height [um]'\n"
                  << "unset grid\nset autoscale fix\nplot " << data << " using 1:2:3 with image\n"
-                 << "set size noratio\nset grid\nunset cblabel\nset autoscale\n";
+                 << "set size noratio\nset grid\nunset cblabel\nunset xlabel\nunset ylabel\nset autoscale\n";
       doc.figure(path, "Height map: " + m.label);
     }
   }
@@ -287,8 +294,8 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
       }
       const std::string data = plot.block(rows);
       plot.raw() << "set size ratio -1\nset offsets graph 0.04, graph 0.04, graph 0.04, graph 0.04\nset xlabel 'x [mm]'\n"
-                 << "set ylabel 'y [mm]'\nset cblabel " << gnuplot_literal(f.quantity) << "\nset palette rgb 33,13,10\nplot " << data
-                 << " using 1:2:3 with points pt 7 ps 1.6 palette notitle\nset size noratio\nset offsets 0, 0, 0, 0\nunset cblabel\n";
+                 << "set ylabel 'y [mm]'\nset cblabel " << gnuplot_literal(f.quantity) << "\nplot " << data
+                 << " using 1:2:3 with points pt 7 ps 1.6 palette notitle\nset size noratio\nset offsets 0, 0, 0, 0\nunset cblabel\nunset xlabel\nunset ylabel\n";
       doc.figure(path, "Field: " + f.label);
     }
   }
@@ -335,7 +342,7 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
         const std::string block = plot.block(data);
         // Each term's 95 % interval (the residual bootstrap) as an error bar: is its share real or scatter?
         const std::string intervals = bars.empty() ? "" : ", " + plot.block(bars) + " using 1:2:3:4 with yerrorbars lc rgb '#000000' pt 0 ps 0 lw 1.5 notitle";
-        plot.raw() << "set style fill solid 0.7\nset boxwidth 0.6\nset ylabel 'contribution (%)'\n" << xtics(labels, 0)
+        plot.raw() << "set style fill solid 0.7\nset boxwidth 0.6\nunset xlabel\nset ylabel 'share of the total sum of squares (%)'\n" << xtics(labels, 0)
                    << "set xtics rotate by -30\nset yrange [0:*]\nplot " << block << " using 1:2 with boxes lc rgb '#1f4e9a' notitle" << intervals << "\n"
                    << "unset ylabel\nset xtics norotate autofreq\nset yrange [*:*]\n";
         doc.figure(path, r.name + (bars.empty() ? ": contribution of each term (sequential SS / total SS)"
@@ -360,12 +367,14 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
         }
         const std::string a_block = plot.block(scatter);
         const std::string b_block = plot.block(probability);
-        plot.raw() << "set multiplot layout 1,2\n"
-                   << "set xlabel 'fitted value'\nset ylabel 'residual'\nplot " << a_block << " using 1:2 with points ls 1, 0 with lines ls 2\n"
-                   << "set xlabel 'residual'\nset ylabel 'normal quantile'\n"
+        // Margins (5 % of each axis) so that no point sits on the frame.
+        plot.raw() << "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\nset multiplot layout 1,2\n"
+                   << "set xlabel " << quoted("fitted " + r.name + " [" + r.unit + "]") << "\nset ylabel " << quoted("residual [" + r.unit + "]")
+                   << "\nplot " << a_block << " using 1:2 with points ls 1, 0 with lines ls 2\n"
+                   << "set xlabel " << quoted("residual [" + r.unit + "]") << "\nset ylabel 'normal quantile'\n"
                    << fmt::format("plot {} using 1:2 with points ls 1, x / {} with lines ls 2\n", b_block, g.s > 0 ? g.s : 1.0)
-                   << "unset multiplot\nunset xlabel\nunset ylabel\n";
-        doc.figure(path, r.name + ": residuals against fitted values, and normal probability plot (line: residual = S x quantile)");
+                   << "unset multiplot\nunset xlabel\nunset ylabel\nset offsets 0, 0, 0, 0\n";
+        doc.figure(path, r.name + ": residuals against fitted values, and normal probability plot (dashed: residual = S x quantile)");
       }
     }
     doc.heading(3, "Response table for means");
@@ -377,7 +386,7 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
       level_table(doc, r.sn);
       const double sn_grand = std::accumulate(r.sn_by_row.begin(), r.sn_by_row.end(), 0.0) / static_cast<double>(r.sn_by_row.size());
       doc.figure(main_effects(plot, r.name + "_main_sn", r.sn, sn_grand, "S/N of " + r.name + " (dB)", in),
-                 r.name + ": main effects of the S/N ratios");
+                 r.name + ": main effects of the S/N ratios (dashed: grand mean)");
     }
     for (const auto& im : r.interaction_means) {
       const std::string& fa = in.factor_names[static_cast<std::size_t>(im.first)];

@@ -1,7 +1,9 @@
 // The report with hostile labels: text from a plan, a table or a results file is drawn as
 // written and never runs as a command, in gnuplot, Markdown or HTML.
 
+#include <cstdlib>
 #include <filesystem>
+#include <regex>
 #include <fstream>
 #include <sstream>
 
@@ -154,6 +156,76 @@ TEST_F(HostileReport, LabelsWithTheSameSlugGetTheirOwnPlots) {
   for (const auto& entry : fs::directory_iterator(dir_ / "out" / "plots")) svgs += entry.path().extension() == ".svg";
   EXPECT_EQ(svgs, files.figures);
   EXPECT_EQ(files.figures, 3 * 5);
+}
+
+// The page reads well: every axis carries its quantity and unit and no label leaks from one plot
+// into the next (the height map's "x [um]" once reached the contribution chart); the main effects
+// drawn in panels of an interaction plot's size, two to a row; the height map in a perceptually
+// uniform colour map (viridis runs from dark violet, #440154, to yellow, #fde725; the rainbow it
+// replaced has neither); a navigation bar linking every section to an anchor that exists; no script.
+TEST_F(HostileReport, PlotsAreLabelledAndThePageNavigable) {
+  stats::AnalysisInput in = hostile_input({"R1", "R2"}, {"mm", "N"}, "A", "mm");
+  const stats::Analysis analysis = stats::analyse(in);
+  ReportInput input;
+  input.title = "layout";
+  input.analysis = &analysis;
+  input.height_maps.push_back({"map", 3, 3, 1e-6, {1e-6, 2e-6, 3e-6, 4e-6, 5e-6, 6e-6, 7e-6, 8e-6, 9e-6}});
+  const ReportFiles files = write_report(input, dir_ / "out");
+  const fs::path plots = dir_ / "out" / "plots";
+  for (const std::string response : {"R1", "R2"}) {
+    SCOPED_TRACE(response);
+    const std::string unit = response == "R1" ? "mm" : "N";
+    const std::string contributions = read(plots / (response + "_contributions.svg"));
+    EXPECT_EQ(contributions.find("x [um]"), std::string::npos);
+    EXPECT_NE(contributions.find("share of the total sum of squares (%)"), std::string::npos);
+    const std::string residuals = read(plots / (response + "_residuals.svg"));
+    EXPECT_NE(residuals.find("fitted " + response + " [" + unit + "]"), std::string::npos);
+    EXPECT_NE(residuals.find("residual [" + unit + "]"), std::string::npos);
+    const std::string means = read(plots / (response + "_main_means.svg"));
+    EXPECT_NE(means.find("width=\"960\" height=\"370\""), std::string::npos) << means.substr(0, 400);
+    EXPECT_NE(means.find("A [mm]"), std::string::npos);
+    EXPECT_NE(means.find("B [-]"), std::string::npos);
+  }
+  // The colour box's colours, as gnuplot's SVG writes them (rgb( 68,   1,  84)): some within 8 of
+  // each of viridis's ends (the box samples the map in steps: here its last is rgb(248, 230, 38)).
+  const std::string map = read(plots / "height_map_map.svg");
+  const std::regex colour(R"(rgb\(\s*(\d+),\s*(\d+),\s*(\d+)\))");
+  bool dark = false, bright = false;
+  for (auto it = std::sregex_iterator(map.begin(), map.end(), colour); it != std::sregex_iterator(); ++it) {
+    const int r = std::stoi((*it)[1]), g = std::stoi((*it)[2]), b = std::stoi((*it)[3]);
+    dark = dark || (std::abs(r - 68) <= 8 && std::abs(g - 1) <= 8 && std::abs(b - 84) <= 8);
+    bright = bright || (std::abs(r - 253) <= 8 && std::abs(g - 231) <= 8 && std::abs(b - 37) <= 8);
+  }
+  EXPECT_TRUE(dark);
+  EXPECT_TRUE(bright);
+  const std::string html = read(files.html);
+  EXPECT_EQ(html.find("<script"), std::string::npos);
+  const auto nav_start = html.find("<nav>"), nav_end = html.find("</nav>");
+  ASSERT_NE(nav_start, std::string::npos);
+  const std::string nav = html.substr(nav_start, nav_end - nav_start);
+  int links = 0;
+  for (std::size_t at = nav.find("href=\"#"); at != std::string::npos; at = nav.find("href=\"#", at + 1)) {
+    const std::string anchor = nav.substr(at + 7, nav.find('"', at + 7) - at - 7);
+    EXPECT_NE(html.find("<h2 id=\"" + anchor + "\">"), std::string::npos) << anchor;
+    ++links;
+  }
+  EXPECT_EQ(links, 6);  // summary, design, optimum, R1, R2, height maps
+  for (const std::string section : {">Summary<", ">R1<", ">R2<", ">Layer height maps<"}) EXPECT_NE(nav.find(section), std::string::npos) << section;
+}
+
+// Long tables fold behind a checkbox (no script) and print unfolded; short ones stay open.
+TEST(DocumentLayout, LongTablesFoldAndShortOnesDoNot) {
+  Document doc;
+  doc.heading(2, "Long");
+  doc.table({"k"}, std::vector<std::vector<std::string>>(13, {"1"}));
+  doc.heading(2, "Short");
+  doc.table({"k"}, std::vector<std::vector<std::string>>(12, {"1"}));
+  const std::string html = doc.html("t", ".");
+  const auto fold = html.find("class=\"folded\"");
+  ASSERT_NE(fold, std::string::npos);
+  EXPECT_EQ(html.find("class=\"folded\"", fold + 1), std::string::npos);  // the short one is not folded
+  EXPECT_LT(html.find("13 rows"), html.find("id=\"section-2\""));
+  EXPECT_NE(html.find("@media print{nav,.fold+label{display:none}.folded{display:block!important}"), std::string::npos);
 }
 
 }  // namespace
