@@ -1,4 +1,5 @@
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <random>
 #include <tuple>
@@ -254,6 +255,58 @@ TEST(ExpectedLinearShare, HandDerivedCases) {
   EXPECT_NEAR(expected_linear_share({0.01, 0.05, 0.1}, 9, 3.7), 0.71545, 2e-5);
   EXPECT_NEAR(expected_linear_share({0.1, 0.05, 0.01}, 9, 3.7), 0.71545, 2e-5);  // order does not matter
   EXPECT_THROW(expected_linear_share({1.0}, 9, 1.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ptdoe::stats
+
+namespace ptdoe::stats {
+namespace {
+
+// The bootstrap's intervals cover the share they estimate: on a replicated synthetic design (the
+// 3^3 factorial, y = 5 + 1.0 a + 0.35 b + N(0, 1), c inert) whose expected shares are known from
+// 2 000 noise draws (40 %, 7 % and 2 %; their Monte Carlo error under 0.3 points), the 95 %
+// intervals of 300 further draws hold the expected share of a in 90-98.5 % of the draws (300
+// draws: the binomial sd of a 95 % coverage is 1.3 points, so the band is about -4 and +3 sd; the
+// streams are seeded, so the test is repeatable), and those of the weak b and the inert c in at
+// least 90 % (a share cannot fall below 0, so near 0 an interval covers more: here 98.7 % for b).
+// An interval centred on the wrong value covers less; one that ignores the scatter, far less.
+TEST(BootstrapIntervals, CoverTheExpectedSharesOfAReplicatedDesign) {
+  const int n = 27;
+  Eigen::MatrixXd x(n, 3);
+  for (int i = 0; i < n; ++i) {
+    x(i, 0) = i / 9 - 1;
+    x(i, 1) = (i / 3) % 3 - 1;
+    x(i, 2) = i % 3 - 1;
+  }
+  const std::vector<std::string> names = {"a", "b", "c"};
+  const std::vector<Term> model = {parse_term("a", names), parse_term("b", names), parse_term("c", names)};
+  std::mt19937_64 random(1);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  auto draw = [&] {
+    Eigen::VectorXd y(n);
+    for (int i = 0; i < n; ++i) y(i) = 5.0 + 1.0 * x(i, 0) + 0.35 * x(i, 1) + noise(random);
+    return regression_anova(x, y, model);
+  };
+  std::vector<double> expected(3, 0.0);
+  const int targets = 2000, trials = 300;
+  for (int k = 0; k < targets; ++k) {
+    const RegressionResult r = draw();
+    for (std::size_t t = 0; t < 3; ++t) expected[t] += r.terms[t].contribution_pct / targets;
+  }
+  EXPECT_NEAR(expected[0], 40.3, 1.0);  // the draws as designed: a strong, b weak, c inert
+  EXPECT_NEAR(expected[1], 6.9, 1.0);
+  EXPECT_NEAR(expected[2], 2.2, 1.0);
+  std::vector<int> covered(3, 0);
+  for (int k = 0; k < trials; ++k) {
+    const RegressionResult r = draw();
+    for (std::size_t t = 0; t < 3; ++t) covered[t] += r.contribution_intervals[t].low <= expected[t] && expected[t] <= r.contribution_intervals[t].high;
+  }
+  EXPECT_GE(covered[0], static_cast<int>(0.90 * trials)) << "a";
+  EXPECT_LE(covered[0], static_cast<int>(0.985 * trials)) << "a";
+  EXPECT_GE(covered[1], static_cast<int>(0.90 * trials)) << "b";
+  EXPECT_GE(covered[2], static_cast<int>(0.90 * trials)) << "c";
+  std::printf("coverage of a, b, c: %d, %d, %d of %d\n", covered[0], covered[1], covered[2], trials);
 }
 
 }  // namespace
