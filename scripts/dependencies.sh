@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev libgsl-dev libyaml-cpp-dev libhdf5-dev hdf5-tools libboost-dev
-  libcli11-dev libfmt-dev nlohmann-json3-dev
+  libcli11-dev libfmt-dev nlohmann-json3-dev python3-h5py
   libopenmpi-dev openmpi-bin
   gnuplot-nox chromium python3
   libgtest-dev libgmock-dev

@@ -8,7 +8,9 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <tuple>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -188,6 +190,41 @@ TEST_F(Cli, ReadmeTutorialRunsAsWritten) {
   EXPECT_EQ(rows, 10);  // the header and nine trials
 }
 
+// The plan reference's Python (h5py) and R (hdf5r) blocks, run as written on the tutorial's run:
+// each lists the plan's names and every trial's responses. Skipped where the interpreter or its
+// HDF5 package is missing (scripts/dependencies.sh installs python3-h5py; R is optional).
+TEST_F(Cli, StoreReadsInPythonAndR) {
+  const std::string page = read_text(source("doe/README.md"));
+  const auto block = [&](const std::string& fence) {
+    const auto start = page.find("```" + fence + "\n");
+    if (start == std::string::npos) return std::string();
+    const auto body = start + fence.size() + 4;
+    return page.substr(body, page.find("```", body) - body);
+  };
+  const fs::path folder = dir_ / "reading";
+  ASSERT_EQ(doe("run " + source("plans/compaction_janssen_l9.yaml") + " -o " + (folder / "runs/my_study").string()).status, 0);
+  int ran = 0;
+  for (const auto& [fence, probe, interpreter, expected] :
+       {std::tuple<std::string, std::string, std::string, std::string>{"python", "/usr/bin/python3 -c 'import h5py'", "/usr/bin/python3",
+                                                                      "factors: ['wall_friction [-]', 'internal_friction [-]', 'height [mm]'"},
+        {"r", "Rscript -e 'library(hdf5r)'", "Rscript", "\"bottom_fraction\""}}) {
+    SCOPED_TRACE(fence);
+    const std::string code = block(fence);
+    ASSERT_FALSE(code.empty());
+    if (std::system((probe + " > /dev/null 2>&1").c_str()) != 0) continue;
+    const fs::path script = folder / ("read." + fence);
+    std::ofstream(script) << code;
+    const fs::path output = folder / ("read_" + fence + ".txt");
+    const std::string command = "cd '" + folder.string() + "' && " + interpreter + " '" + script.string() + "' > '" + output.string() + "' 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0) << read_text(output);
+    const std::string printed = read_text(output);
+    EXPECT_NE(printed.find(expected), std::string::npos) << printed;
+    EXPECT_NE(printed.find("wall_pressure_mid"), std::string::npos) << printed;
+    ++ran;
+  }
+  if (ran == 0) GTEST_SKIP() << "neither python3 with h5py nor R with hdf5r is installed";
+}
+
 // Every relative link of the README, the changelog and the other pages leads to a file of the repository.
 TEST_F(Cli, DocumentationLinksResolve) {
   int links = 0;
@@ -262,6 +299,13 @@ TEST_F(Cli, RunStatusAndExport) {
     EXPECT_GT(std::stod(p), 1.0);
     EXPECT_LT(std::stod(p), 38.7);
   }
+  // --units names each column's unit in the header; the values are the same.
+  const Result with_units = doe("export " + out.string() + " --units");
+  ASSERT_EQ(with_units.status, 0);
+  EXPECT_EQ(with_units.output.substr(0, with_units.output.find('\n')),
+            "trial,row,replicate,status,wall_friction [-],internal_friction [-],height [mm],diameter [mm],bottom_fraction [-],"
+            "friction_loss_fraction [-],wall_pressure_mid [MPa],wall_time_s,message");
+  EXPECT_EQ(column(with_units.output, "wall_pressure_mid [MPa]"), pressure);
   // Running again into the same directory is refused; nothing is lost.
   const Result again = doe("run " + source("plans/compaction_janssen_l9.yaml") + " -o " + out.string());
   EXPECT_EQ(again.status, 1);

@@ -35,6 +35,12 @@ Result doe(const std::string& arguments) {
 
 using ptdoe::testing::run_scene;
 
+std::string fmt_snapshot(std::size_t k) {
+  char name[64];
+  std::snprintf(name, sizeof name, "trial_0001_%05zu.h5", k);
+  return name;
+}
+
 std::string measured_scene(const std::string& file) {
   return "simulator: dem.bed\nscene:\n  box: {x: 1 mm, y: 1 mm, z: 1.2 mm, periodic_y: true}\n  particles: {from_file: " +
          std::string(PTDOE_SHARED_DIR) + "/reference/liggghts_baseline/" + file +
@@ -139,6 +145,52 @@ TEST(DemScenes, MetricsCommandOnALatticeLayer) {
   EXPECT_NE(bad.output.find("ptdoe_layer.csv:3: column diameter: 'big' is not a number"), std::string::npos) << bad.output;
   fs::remove(layer);
   fs::remove(json);
+}
+
+// Snapshots from a scene, for ParaView: `doe sim` writes one HDF5 file each `every` of simulated
+// time (the first after the first step) and an XDMF index listing them all, in time order, each
+// with its particle count; the trial's note names the index. In a plan the folder lies under the
+// run's directory and each trial has its own series.
+TEST(DemScenes, SnapshotsFromASceneAndFromAPlan) {
+  const ptdoe::testing::TempDir temp("ptdoe_snapshots");
+  const std::string bed =
+      "  box: {x: 0.25 mm, y: 0.25 mm, z: 0.4 mm}\n  particles: {count: 200}\n"
+      "  insertion: {z_low: 0.02 mm, z_high: 0.4 mm, velocity_z: -0.3 m/s}\n  duration: 1 ms\n"
+      "  measure: {z_low: 0.02 mm, z_high: 0.05 mm}\n";
+  const fs::path folder = temp.path() / "snaps";
+  const nlohmann::json j = run_scene("simulator: dem.bed\nseed: 3\nscene:\n" + bed + "  output: {snapshots: {every: 0.25 ms, folder: '" +
+                                     folder.string() + "'}}\n");
+  EXPECT_EQ(j["diagnostics"]["snapshots"].get<double>(), 5);  // at 0 (one step in), 0.25, 0.5, 0.75 and 1 ms
+  const fs::path index = folder / "trial_0001.xmf";
+  EXPECT_EQ(j["notes"]["snapshots"].get<std::string>(), index.string());
+  std::ifstream in(index);
+  std::stringstream xmf;
+  xmf << in.rdbuf();
+  const std::string text = xmf.str();
+  std::vector<double> times;
+  for (auto at = text.find("<Time Value=\""); at != std::string::npos; at = text.find("<Time Value=\"", at + 1)) {
+    times.push_back(std::stod(text.substr(at + 13)));
+  }
+  ASSERT_EQ(times.size(), 5u);
+  const double dt = j["diagnostics"]["time_step"].get<double>();
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    EXPECT_NEAR(times[k], 0.25e-3 * static_cast<double>(k), dt + 1e-12) << k;  // within a step of its mark
+    EXPECT_TRUE(fs::exists(folder / fmt_snapshot(k))) << k;
+  }
+  EXPECT_NE(text.find("NumberOfElements=\"200\""), std::string::npos);
+
+  // A plan over two trials: DIR/snapshots/trial_0001.xmf and trial_0002.xmf.
+  const fs::path plan = temp.path() / "plan.yaml";
+  std::ofstream(plan) << "name: snapshots\nsimulator: dem.bed\narray: L4\nfactors:\n  - {name: duration, unit: ms, levels: [0.5, 1]}\n"
+                         "responses:\n  - {name: packing_fraction}\nscene:\n"
+                      << bed.substr(0, bed.find("  duration")) << "  measure: {z_low: 0.02 mm, z_high: 0.05 mm}\n"
+                      << "  output: {snapshots: {every: 0.5 ms}}\n";
+  const fs::path run = temp.path() / "run";
+  const Result ran = doe("run " + plan.string() + " -o " + run.string() + " -q");
+  ASSERT_EQ(ran.status, 0) << ran.output;
+  for (const char* trial : {"trial_0001.xmf", "trial_0002.xmf", "trial_0003.xmf", "trial_0004.xmf"}) {
+    EXPECT_TRUE(fs::exists(run / "snapshots" / trial)) << trial;
+  }
 }
 
 TEST(DemScenes, BadScenesAreReportedWithTheirLine) {

@@ -417,14 +417,16 @@ int command_status(const std::string& dir, std::ostream& out) {
   return 0;
 }
 
-int command_export(const std::string& dir, bool table, std::ostream& out) {
+int command_export(const std::string& dir, bool table, bool units, std::ostream& out) {
   const ResultStore store = ResultStore::open(dir);
   const Plan plan = stored_plan(store);
   const auto trials = plan.trials();
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> header = {"trial", "row", "replicate", "status"};
-  for (const auto& f : plan.factors) header.push_back(table ? fmt::format("{} [{}]", f.name, f.unit) : f.name);
-  for (const auto& r : plan.responses) header.push_back(table ? fmt::format("{} [{}]", r.name, r.unit) : r.name);
+  // The values are in the plan's units: each column names its own where asked (the table always).
+  const bool labelled = table || units;
+  for (const auto& f : plan.factors) header.push_back(labelled ? fmt::format("{} [{}]", f.name, f.unit) : f.name);
+  for (const auto& r : plan.responses) header.push_back(labelled ? fmt::format("{} [{}]", r.name, r.unit) : r.name);
   header.insert(header.end(), {"wall_time_s", "message"});
   rows.push_back(header);
   for (const auto& [number_, record] : store.trials()) {

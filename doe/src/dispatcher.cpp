@@ -28,7 +28,7 @@ std::string clock_text(double seconds) {
 
 }  // namespace
 
-evaluation::Request trial_request(const Plan& plan, const Trial& trial) {
+evaluation::Request trial_request(const Plan& plan, const Trial& trial, const fs::path& output_dir) {
   evaluation::Request request;
   request.id = static_cast<std::size_t>(trial.number);
   request.engine = plan.engine;
@@ -37,6 +37,7 @@ evaluation::Request trial_request(const Plan& plan, const Trial& trial) {
   request.seed = trial.seed;
   request.shared_seed = sim::replicate_seed(plan.seed, trial.replicate);
   request.cost = plan.engine->cost ? plan.engine->cost(request.parameters) : 1.0;
+  request.output_dir = output_dir.empty() ? std::string() : fs::absolute(output_dir).string();
   return request;
 }
 
@@ -173,7 +174,7 @@ RunSummary run_plan(const Plan& plan, const fs::path& dir, const RunOptions& opt
   std::vector<evaluation::Request> requests;
   for (const auto& trial : pending) {
     by_number[trial.number] = &trial;
-    requests.push_back(trial_request(plan, trial));
+    requests.push_back(trial_request(plan, trial, dir));
   }
 
   const auto start = Clock::now();

@@ -156,6 +156,8 @@ int run_command(int argc, char** argv) {
   bool table = false;
   auto* csv_flag = exporter->add_flag("--csv", csv, "comma-separated values (the default)");
   exporter->add_flag("--table", table, "an aligned table with units, for reading")->excludes(csv_flag);
+  bool units = false;
+  exporter->add_flag("--units", units, "CSV: each factor's and response's unit in its header cell (\"height [mm]\")");
 
   auto* schema = app.add_subcommand("schema", "the documented plan schema with every default");
   schema->add_option("SIMULATOR", simulator, "show only this engine's scene");
@@ -296,7 +298,7 @@ int run_command(int argc, char** argv) {
     }
     if (*status) return ptdoe::doe::command_status(dir, std::cout);
     if (*merge) return ptdoe::doe::command_merge(dir, std::cout);
-    if (*exporter) return ptdoe::doe::command_export(dir, table, std::cout);
+    if (*exporter) return ptdoe::doe::command_export(dir, table, units, std::cout);
     if (*schema) return ptdoe::doe::command_schema(simulator, std::cout);
     if (*analyze) return ptdoe::doe::command_analyze(source, json_path, std::cout);
     if (*report) return ptdoe::doe::command_report(source, out_dir, std::cout);

@@ -23,13 +23,8 @@ using namespace h5;
 namespace {
 
 constexpr const char* kFormat = "ptdoe-results";
-constexpr long kFormatVersion = 1;
-
-std::string join_lines(const std::vector<std::string>& items) {
-  std::string out;
-  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? "\n" : "") + items[i];
-  return out;
-}
+// 2: the factors' and responses' names and units as string arrays (1: newline-joined text, still read).
+constexpr long kFormatVersion = 2;
 
 std::vector<std::string> split_lines(const std::string& text) {
   std::vector<std::string> out;
@@ -67,6 +62,8 @@ void write_artifact(hid_t parent, const sim::Artifact& artifact) {
   }
   write_string(set.get(), "unit", artifact.unit);
   if (artifact.grid_step > 0.0) write_double(set.get(), "grid_step", artifact.grid_step);
+  if (!artifact.column_names.empty()) write_string_array(set.get(), "column_names", artifact.column_names);
+  if (!artifact.column_units.empty()) write_string_array(set.get(), "column_units", artifact.column_units);
 }
 
 void write_record_as(hid_t parent, const std::string& name, const TrialRecord& record,
@@ -245,11 +242,11 @@ ResultStore ResultStore::create(const fs::path& dir, const Plan& plan) {
     write_int(g, "trial_count", plan.trial_count());
     write_int(g, "replicates", plan.replicates);
     write_uint64(g, "seed", plan.seed);
-    write_text(g, "factor_names", join_lines(factor_names));
-    write_string(g, "factor_units", join_lines(factor_units));
-    write_text(g, "response_names", join_lines(response_names));
-    write_string(g, "response_units", join_lines(response_units));
-    write_string(g, "response_si_units", join_lines(response_si_units));
+    write_string_array(g, "factor_names", factor_names);
+    write_string_array(g, "factor_units", factor_units);
+    write_string_array(g, "response_names", response_names);
+    write_string_array(g, "response_units", response_units);
+    write_string_array(g, "response_si_units", response_si_units);
     std::vector<int> levels;
     std::vector<double> values;
     for (const auto& t : trials) {
@@ -293,11 +290,24 @@ ResultStore ResultStore::open(const fs::path& dir) {
     p.created_at = read_string(g, "created_at");
     p.trial_count = static_cast<int>(read_int(g, "trial_count"));
     p.replicates = static_cast<int>(read_int(g, "replicates"));
-    p.factor_names = split_lines(read_text(g, "factor_names"));
-    p.factor_units = split_lines(read_string(g, "factor_units"));
-    p.response_names = split_lines(read_text(g, "response_names"));
-    p.response_units = split_lines(read_string(g, "response_units"));
-    p.response_si_units = split_lines(read_string(g, "response_si_units"));
+    // Format 1 joined each list into one newline-separated string (a name list over 16 KiB as a dataset).
+    const auto names = [&](const std::string& key) {
+      return version >= 2 ? read_string_array(g, key) : split_lines(read_text(g, key));
+    };
+    p.factor_names = names("factor_names");
+    p.factor_units = names("factor_units");
+    p.response_names = names("response_names");
+    p.response_units = names("response_units");
+    p.response_si_units = names("response_si_units");
+    if (version < 2) {
+      // Joined text lost a trailing empty unit.
+      p.factor_units.resize(p.factor_names.size());
+      p.response_units.resize(p.response_names.size());
+      p.response_si_units.resize(p.response_names.size());
+    } else if (p.factor_units.size() != p.factor_names.size() || p.response_units.size() != p.response_names.size() ||
+               p.response_si_units.size() != p.response_names.size()) {
+      throw StoreError("the names and units of /plan do not pair up");
+    }
     if (!has_link(h5.get(), "trials")) throw StoreError("no /trials group");
   } catch (const StoreError& error) {
     throw StoreError(fmt::format("{} is not a ptdoe results store ({})", file.string(), error.what()));
@@ -345,6 +355,8 @@ std::optional<sim::Artifact> ResultStore::read_artifact(int trial, const std::st
   out.values = read_doubles(artifacts.get(), name);
   out.unit = read_string(set.get(), "unit");
   if (H5Aexists(set.get(), "grid_step") > 0) out.grid_step = read_double(set.get(), "grid_step");
+  if (H5Aexists(set.get(), "column_names") > 0) out.column_names = read_string_array(set.get(), "column_names");
+  if (H5Aexists(set.get(), "column_units") > 0) out.column_units = read_string_array(set.get(), "column_units");
   return out;
 }
 

@@ -225,7 +225,7 @@ TEST_F(StoreTest, ArtifactsAreStoredCompressed) {
   const Plan plan = parse_plan(kPlan, "p.yaml");
   ResultStore store = ResultStore::create(dir_, plan);
   TrialRecord record = run_trial(plan, plan.trials()[0], no_stop_);
-  sim::Artifact map{"height_map", {300, 200}, std::vector<double>(60000, 1.5e-6), "m"};
+  sim::Artifact map{"height_map", {300, 200}, std::vector<double>(60000, 1.5e-6), "m", 0.0, {}, {}};
   record.artifacts.push_back(map);
   store.commit({record});
   EXPECT_EQ(store.trials().at(1).status, "done");
@@ -233,18 +233,22 @@ TEST_F(StoreTest, ArtifactsAreStoredCompressed) {
 }
 
 // A map's grid step comes back with it (the report draws such artifacts as images); an array
-// without one reads 0.
+// without one reads 0. A table's column names and units come back as written, and sit on the
+// dataset as string arrays, where h5py or hdf5r find them.
 TEST_F(StoreTest, ArtifactsKeepTheirGridStep) {
   const Plan plan = parse_plan(kPlan, "p.yaml");
   ResultStore store = ResultStore::create(dir_, plan);
   TrialRecord record = run_trial(plan, plan.trials()[0], no_stop_);
-  record.artifacts.push_back({"height_map", {2, 3}, {1, 2, 3, 4, 5, 6}, "m", 2.5e-6});
-  record.artifacts.push_back({"table", {2, 2}, {1, 2, 3, 4}, "1"});
+  record.artifacts.push_back({"height_map", {2, 3}, {1, 2, 3, 4, 5, 6}, "m", 2.5e-6, {}, {}});
+  record.artifacts.push_back({"table", {2, 2}, {1, 2, 3, 4}, "m, N", 0.0, {"depth µm", "force, \"net\""}, {"m", "N"}});
   store.commit({record});
   const ResultStore again = ResultStore::open(dir_);
   EXPECT_EQ(again.artifact(1, "height_map")->grid_step, 2.5e-6);
   EXPECT_EQ(again.artifact(1, "height_map")->values, (std::vector<double>{1, 2, 3, 4, 5, 6}));
   EXPECT_EQ(again.artifact(1, "table")->grid_step, 0.0);
+  EXPECT_EQ(again.artifact(1, "table")->column_names, (std::vector<std::string>{"depth µm", "force, \"net\""}));
+  EXPECT_EQ(again.artifact(1, "table")->column_units, (std::vector<std::string>{"m", "N"}));
+  EXPECT_TRUE(again.artifact(1, "height_map")->column_names.empty());
 }
 
 TEST(TrialGroupName, PadsToTheTrialCount) {

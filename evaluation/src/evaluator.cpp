@@ -21,6 +21,7 @@ Result evaluate(const Request& request, const std::atomic<bool>& cancel, sim::Sh
     context.seed = request.seed;
     context.cancel = &cancel;
     context.shared_seed = request.shared_seed;
+    context.output_dir = request.output_dir;
     context.cache = cache;
     result.outcome = request.engine->make()->run(request.parameters, context);
     result.status = "done";

@@ -16,7 +16,8 @@ Bytes encode_request(const Request& request) {
                   {"trial", request.trial},
                   {"seed", request.seed},
                   {"shared_seed", request.shared_seed},
-                  {"cost", request.cost}};
+                  {"cost", request.cost},
+                  {"output_dir", request.output_dir}};
   return json::to_cbor(j);
 }
 
@@ -35,6 +36,7 @@ Request decode_request(const Bytes& bytes, const EngineLookup& find) {
     request.seed = j.at("seed").get<std::uint64_t>();
     request.shared_seed = j.at("shared_seed").get<std::uint64_t>();
     request.cost = j.at("cost").get<double>();
+    request.output_dir = j.at("output_dir").get<std::string>();
     return request;
   } catch (const json::exception& error) {
     throw std::runtime_error(std::string("not an evaluation request: ") + error.what());
@@ -44,7 +46,8 @@ Request decode_request(const Bytes& bytes, const EngineLookup& find) {
 Bytes encode_result(const Result& result) {
   json artifacts = json::array();
   for (const auto& a : result.outcome.artifacts) {
-    artifacts.push_back({{"name", a.name}, {"shape", a.shape}, {"values", a.values}, {"unit", a.unit}, {"grid_step", a.grid_step}});
+    artifacts.push_back({{"name", a.name}, {"shape", a.shape}, {"values", a.values}, {"unit", a.unit}, {"grid_step", a.grid_step},
+                         {"column_names", a.column_names}, {"column_units", a.column_units}});
   }
   const json j = {{"id", result.id},
                   {"status", result.status},
@@ -71,7 +74,8 @@ Result decode_result(const Bytes& bytes) {
     for (const auto& a : j.at("artifacts")) {
       result.outcome.artifacts.push_back(
           {a.at("name").get<std::string>(), a.at("shape").get<std::vector<std::size_t>>(), a.at("values").get<std::vector<double>>(),
-           a.at("unit").get<std::string>(), a.at("grid_step").get<double>()});
+           a.at("unit").get<std::string>(), a.at("grid_step").get<double>(), a.at("column_names").get<std::vector<std::string>>(),
+           a.at("column_units").get<std::vector<std::string>>()});
     }
     return result;
   } catch (const json::exception& error) {

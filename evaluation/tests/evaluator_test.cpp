@@ -179,6 +179,7 @@ TEST(Wire, RequestsAndResultsRoundTripExactly) {
   request.seed = 18446744073709551557ull;
   request.shared_seed = 3;
   request.cost = 2.5;
+  request.output_dir = "/runs/a run";
   const Request back = decode_request(encode_request(request), [](const std::string& kind) {
     return kind == "compaction.janssen" ? &janssen() : nullptr;
   });
@@ -190,6 +191,7 @@ TEST(Wire, RequestsAndResultsRoundTripExactly) {
   EXPECT_EQ(back.seed, request.seed);
   EXPECT_EQ(back.shared_seed, 3u);
   EXPECT_EQ(back.trial, 5);
+  EXPECT_EQ(back.output_dir, "/runs/a run");
   EXPECT_THROW(decode_request(encode_request(request), [](const std::string&) { return nullptr; }), std::runtime_error);
 
   Result result;
@@ -199,7 +201,8 @@ TEST(Wire, RequestsAndResultsRoundTripExactly) {
   result.outcome.responses = {{"a", 1.0 / 3.0}, {"nan", std::numeric_limits<double>::quiet_NaN()}, {"inf", -std::numeric_limits<double>::infinity()}};
   result.outcome.diagnostics = {{"steps", 4069550.0}};
   result.outcome.notes = {{"raw", std::string("\xff\xfe bytes")}};
-  result.outcome.artifacts = {{"height_map", {2, 3}, {0.1, 0.2, 0.3, 0.4, 0.5, 6e-7}, "m", 2e-6}};
+  result.outcome.artifacts = {{"height_map", {2, 3}, {0.1, 0.2, 0.3, 0.4, 0.5, 6e-7}, "m", 2e-6, {}, {}},
+                              {"table", {1, 2}, {1.0, 2.0}, "m, N", 0.0, {"x", "force"}, {"m", "N"}}};
   const Result r = decode_result(encode_result(result));
   EXPECT_EQ(r.id, 4u);
   EXPECT_EQ(r.status, "done");
@@ -208,11 +211,13 @@ TEST(Wire, RequestsAndResultsRoundTripExactly) {
   EXPECT_EQ(r.outcome.responses.at("inf"), -std::numeric_limits<double>::infinity());
   EXPECT_EQ(r.outcome.diagnostics, result.outcome.diagnostics);
   EXPECT_EQ(r.outcome.notes, result.outcome.notes);
-  ASSERT_EQ(r.outcome.artifacts.size(), 1u);
+  ASSERT_EQ(r.outcome.artifacts.size(), 2u);
   EXPECT_EQ(r.outcome.artifacts[0].shape, result.outcome.artifacts[0].shape);
   EXPECT_EQ(r.outcome.artifacts[0].values, result.outcome.artifacts[0].values);
   EXPECT_EQ(r.outcome.artifacts[0].unit, "m");
   EXPECT_EQ(r.outcome.artifacts[0].grid_step, 2e-6);
+  EXPECT_EQ(r.outcome.artifacts[1].column_names, (std::vector<std::string>{"x", "force"}));
+  EXPECT_EQ(r.outcome.artifacts[1].column_units, (std::vector<std::string>{"m", "N"}));
   EXPECT_THROW(decode_result(Bytes{0x01, 0x02}), std::runtime_error);
 }
 

@@ -113,6 +113,56 @@ std::string read_text(hid_t object, const std::string& name) {
   return value;
 }
 
+// Fixed-length strings, null-padded to the longest: variable-length ones keep their text in a
+// global heap whose references a damaged file can point anywhere (the library then crashes on
+// reading), where a fixed-length array is bounded by its declared size, which is checked first.
+void write_string_array(hid_t object, const std::string& name, const std::vector<std::string>& values) {
+  if (H5Aexists(object, name.c_str()) > 0) check(H5Adelete(object, name.c_str()), "replace attribute " + name);
+  std::size_t longest = 1;
+  for (const auto& v : values) longest = std::max(longest, v.size());
+  Handle type = checked(H5Tcopy(H5T_C_S1), H5Tclose, "copy string type");
+  check(H5Tset_size(type.get(), longest), "size string type");
+  check(H5Tset_strpad(type.get(), H5T_STR_NULLPAD), "pad string type");
+  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "set string encoding");
+  const hsize_t count = values.size();
+  Handle space = checked(H5Screate_simple(1, &count, nullptr), H5Sclose, "create dataspace");
+  Handle attribute = checked(H5Acreate2(object, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                             "create attribute " + name);
+  std::string buffer(values.size() * longest, '\0');
+  for (std::size_t i = 0; i < values.size(); ++i) buffer.replace(i * longest, values[i].size(), values[i]);
+  if (!values.empty()) check(H5Awrite(attribute.get(), type.get(), buffer.data()), "write attribute " + name);
+}
+
+bool is_string_array(hid_t object, const std::string& name) {
+  Handle attribute = open_attribute(object, name);
+  Handle type = checked(H5Aget_type(attribute.get()), H5Tclose, "read attribute type");
+  Handle space = checked(H5Aget_space(attribute.get()), H5Sclose, "read attribute dataspace");
+  return H5Tget_class(type.get()) == H5T_STRING && H5Tis_variable_str(type.get()) == 0 && H5Sget_simple_extent_ndims(space.get()) == 1;
+}
+
+std::vector<std::string> read_string_array(hid_t object, const std::string& name) {
+  if (!is_string_array(object, name)) throw Error("attribute '" + name + "' is not an array of fixed-length strings");
+  Handle attribute = open_attribute(object, name);
+  Handle type = checked(H5Aget_type(attribute.get()), H5Tclose, "read attribute type");
+  Handle space = checked(H5Aget_space(attribute.get()), H5Sclose, "read attribute dataspace");
+  hsize_t count = 0;
+  H5Sget_simple_extent_dims(space.get(), &count, nullptr);
+  const std::size_t size = H5Tget_size(type.get());
+  if (size == 0 || size > kLongestAttribute || count > 100000 || static_cast<double>(count) * static_cast<double>(size) > kLongestAttribute) {
+    throw Error("attribute '" + name + "' has an implausible size (damaged file?)");
+  }
+  std::string buffer(static_cast<std::size_t>(count) * size, '\0');
+  if (count > 0) check(H5Aread(attribute.get(), type.get(), buffer.data()), "read attribute " + name);
+  std::vector<std::string> values;
+  for (std::size_t i = 0; i < count; ++i) {
+    std::string value = buffer.substr(i * size, size);
+    const auto end = value.find('\0');
+    if (end != std::string::npos) value.resize(end);
+    values.push_back(std::move(value));
+  }
+  return values;
+}
+
 std::vector<std::string> attribute_names(hid_t object) {
   std::vector<std::string> names;
   H5O_info_t info;

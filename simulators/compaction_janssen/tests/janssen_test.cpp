@@ -102,7 +102,10 @@ TEST(Janssen, CancellationIsHonoured) {
   p.set_text("method", "quadrature");
   p.set_number("slices", 1e8);
   std::atomic<bool> cancel{true};
-  sim::TrialContext context{1, 1, &cancel};
+  sim::TrialContext context;
+  context.trial = 1;
+  context.seed = 1;
+  context.cancel = &cancel;
   EXPECT_THROW(engine_info().make()->run(p, context), sim::Cancelled);
 }
 

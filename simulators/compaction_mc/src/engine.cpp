@@ -189,7 +189,7 @@ class McSimulator final : public sim::Simulator {
     out.notes["mode"] = w.mode == Mode::Stable ? "stable" : "faithful";
     out.notes["tensile_contacts"] = w.tensile == TensileContacts::Reverse ? "reverse" : "resample";
     const std::size_t n = s.profile.depth.size();
-    sim::Artifact profile{"depth_profile", {n, 4}, {}, "m, 1, 1, 1"};
+    sim::Artifact profile{"depth_profile", {n, 4}, {}, "m, 1, 1, 1", 0.0, {"depth", "transmitted", "friction_loss", "wall_pressure"}, {"m", "1", "1", "1"}};
     for (std::size_t i = 0; i < n; ++i) {
       profile.values.insert(profile.values.end(), {s.profile.depth[i], s.profile.transmitted[i],
                                                    s.profile.friction_loss[i], s.profile.wall_pressure[i]});
@@ -199,7 +199,7 @@ class McSimulator final : public sim::Simulator {
     const auto cols = static_cast<std::size_t>(r.tally.grid_nz + 1);
     const double per_walk = 1.0 / r.tally.injected;
     auto diagram = [&](const char* name, const std::vector<double>& values) {
-      sim::Artifact a{name, {rows, cols}, values, "1"};
+      sim::Artifact a{name, {rows, cols}, values, "1", 0.0, {}, {}};
       for (double& v : a.values) v *= per_walk;
       out.artifacts.push_back(std::move(a));
     };

@@ -59,6 +59,7 @@ class BedScene final : public sim::Simulator {
     Engine engine({particle, wall}, {{interaction_of(p, "contact"), interaction_of(p, "wall_contact")},
                                      {interaction_of(p, "wall_contact"), interaction_of(p, "wall_contact")}},
                   settings);
+    attach_snapshots(engine, p, context);
     std::vector<std::pair<Vec3, Vec3>> planes = {{{0, 0, 0}, {0, 0, 1}}, {{0, 0, box.z}, {0, 0, -1}}, {{0, 0, 0}, {1, 0, 0}},
                                                  {{box.x, 0, 0}, {-1, 0, 0}}};
     if (!periodic) planes.insert(planes.end(), {{{0, 0, 0}, {0, 1, 0}}, {{0, box.y, 0}, {0, -1, 0}}});
@@ -100,6 +101,7 @@ class BedScene final : public sim::Simulator {
     const auto& t = engine.timings();
     out.notes["time_split"] = fmt::format("neighbour {:.2f} s, contacts {:.2f} s, walls {:.2f} s, integration {:.2f} s", t.neighbour_s,
                                           t.contacts_s, t.walls_s, t.integration_s);
+    report_snapshots(engine, p, context, out);
     return out;
   }
 };
@@ -111,6 +113,7 @@ sim::EngineInfo bed_engine_info() {
   info.kind = "dem.bed";
   info.summary = "DEM: powder poured into a box and settled; packing fraction and coordination number";
   info.scene = sim::object_field("scene", {
+      output_fields(),
       sim::object_field("box", {
           sim::quantity_field("x", Dimension::Length, "mm", "box length in x").above(0.0).def(1e-3),
           sim::quantity_field("y", Dimension::Length, "mm", "box length in y").above(0.0).def(1e-3),

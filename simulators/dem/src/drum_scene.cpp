@@ -67,6 +67,7 @@ class DrumScene final : public sim::Simulator {
     settings.period_low_y = -0.5 * width;
     settings.period_high_y = 0.5 * width;
     Engine engine({particle, wall}, {{pp, pw}, {pw, pw}}, settings);
+    attach_snapshots(engine, p, context);
     // The drum's wall: thin plates round the circle in (x, z), extruded along z x x = +y across the period.
     for (Wall& plate : ring_of_plates(radius, 0.05 * radius, sides, 0.5, {1, 0, 0}, {0, 0, 1}, -width, width)) engine.add_wall(std::move(plate));
     // The plates' flats lie inside the circle by up to R (1 - cos(pi / sides)).
@@ -154,7 +155,8 @@ class DrumScene final : public sim::Simulator {
     } else if (found.rests.empty()) {
       out.notes["rest_angle"] = "the run ended inside the only avalanche: no rest angle";
     }
-    out.artifacts.push_back({"surface_angle", {history.size() / 3, 3}, std::move(history), "s, rad, rad"});
+    report_snapshots(engine, p, context, out);
+    out.artifacts.push_back({"surface_angle", {history.size() / 3, 3}, std::move(history), "s, rad, rad", 0.0, {"time", "drum_angle", "surface_angle"}, {"s", "rad", "rad"}});
     return out;
   }
 };
@@ -166,6 +168,7 @@ sim::EngineInfo drum_engine_info() {
   info.kind = "dem.drum";
   info.summary = "DEM: avalanche angle of a powder in a rotating drum (a periodic slice, in the drum's frame)";
   info.scene = sim::object_field("scene", {
+      output_fields(),
       sim::object_field("drum", {
           sim::quantity_field("radius", Dimension::Length, "mm", "inner radius of the drum").above(0.0).def(0.5e-3),
           sim::quantity_field("width", Dimension::Length, "mm", "length of the periodic slice along the axis (at least d_max)").above(0.0).def(0.15e-3),

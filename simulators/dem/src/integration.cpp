@@ -214,6 +214,20 @@ void Engine::step() {
   compute_forces(true, check_moved ? moved : -1);  // with the second half kick
   ++step_;
   if (settings_.diagnostics_every > 0 && step_ % settings_.diagnostics_every == 0) check();
+  if (snapshots_ && time_ >= next_snapshot_ && snapshots_written_ < snapshots_most_) {
+    snapshots_->write(*this);
+    ++snapshots_written_;
+    while (next_snapshot_ <= time_) next_snapshot_ += snapshot_every_;
+  }
+}
+
+void Engine::set_snapshots(std::shared_ptr<SnapshotSeries> series, double every, int most) {
+  if (series && !(every > 0.0)) throw std::invalid_argument("snapshots need a positive interval");
+  snapshots_ = std::move(series);
+  snapshot_every_ = every;
+  next_snapshot_ = time_;
+  snapshots_most_ = most;
+  snapshots_written_ = 0;
 }
 
 void Engine::run(long steps) {

@@ -139,6 +139,7 @@ class ReposeScene final : public sim::Simulator {
     settings.sort_every = 10;  // contact partners close in memory
     settings.skin = p.number("skin");
     Engine engine({particle, steel}, {{pp, pw}, {pw, pw}}, settings);
+    attach_snapshots(engine, p, context);
     Wall floor = Wall::plane({0, 0, 0}, {0, 0, 1});
     floor.material = 1;
     engine.add_wall(floor);
@@ -202,6 +203,7 @@ class ReposeScene final : public sim::Simulator {
     out.diagnostics["time_step_s"] = settings.time_step;
     out.diagnostics["bins_used"] = fit.bins_used;
     out.diagnostics["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report_snapshots(engine, p, context, out);
     return out;
   }
 };
@@ -213,6 +215,7 @@ sim::EngineInfo repose_engine_info() {
   info.kind = "dem.repose";
   info.summary = "DEM: angle of repose by lifting a cylinder of powder off the substrate";
   info.scene = sim::object_field("scene", {
+      output_fields(),
       sim::object_field("cylinder", {
           sim::quantity_field("radius", Dimension::Length, "mm", "inner radius of the cylinder").above(0.0).def(0.25e-3),
           sim::quantity_field("height", Dimension::Length, "mm", "height of the cylinder's wall").above(0.0).def(1.5e-3),

@@ -243,3 +243,45 @@ void check_powder(const sim::ParameterSet& p, const std::string& prefix) {
 }
 
 }  // namespace ptdoe::dem
+
+namespace ptdoe::dem {
+
+sim::Field output_fields() {
+  return sim::object_field("output", {
+      sim::object_field("snapshots", {
+          sim::quantity_field("every", sim::Dimension::Time, "ms",
+                              "simulated time between snapshots of every particle (position, radius, velocity, spin, force) for "
+                              "ParaView; 0: none")
+              .at_least(0.0).def(0.0),
+          sim::string_field("folder", "folder for the snapshot files, under the run's directory (doe sim: the current one)")
+              .def(std::string("snapshots")),
+          sim::integer_field("most", "most snapshots a trial writes").at_least(1).at_most(100000).def(1000.0),
+      }, "snapshots of the particles (HDF5 files and an XDMF index, NAME.xmf, that ParaView opens)"),
+  }, "files a trial writes besides its results");
+}
+
+namespace {
+std::filesystem::path snapshot_folder(const sim::ParameterSet& p, const sim::TrialContext& context) {
+  const std::filesystem::path folder = p.text("output.snapshots.folder");
+  return folder.is_absolute() || context.output_dir.empty() ? folder : context.output_dir / folder;
+}
+std::string snapshot_name(const sim::TrialContext& context) { return fmt::format("trial_{:04d}", context.trial); }
+}  // namespace
+
+void attach_snapshots(Engine& engine, const sim::ParameterSet& p, const sim::TrialContext& context) {
+  const double every = p.number("output.snapshots.every");
+  if (!(every > 0.0)) return;
+  engine.set_snapshots(std::make_shared<SnapshotSeries>(snapshot_folder(p, context), snapshot_name(context)), every,
+                       static_cast<int>(p.integer("output.snapshots.most")));
+}
+
+void report_snapshots(const Engine& engine, const sim::ParameterSet& p, const sim::TrialContext& context, sim::TrialOutcome& out) {
+  if (!(p.number("output.snapshots.every") > 0.0)) return;
+  out.diagnostics["snapshots"] = engine.snapshots_written();
+  out.notes["snapshots"] = (snapshot_folder(p, context) / (snapshot_name(context) + ".xmf")).string();
+  if (engine.snapshots_written() >= p.integer("output.snapshots.most")) {
+    out.notes["snapshots_most"] = "output.snapshots.most reached: the later part of the run has no snapshots";
+  }
+}
+
+}  // namespace ptdoe::dem

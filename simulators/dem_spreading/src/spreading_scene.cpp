@@ -260,6 +260,8 @@ class SpreadingScene final : public sim::Simulator {
     }
     const auto blade_start = std::chrono::steady_clock::now();  // a trial that waited for its heap counts from here
     dem::Engine engine = heap->engine;  // this trial's copy
+    // Snapshots of the spreading (the heap's build is shared between trials and has none).
+    dem::attach_snapshots(engine, p, context);
     const std::size_t in_heap = engine.particles().size();
     // The resting rule is the trial's own (the heap may have been built for another trial).
     engine.set_wake_speed(p.flag("skip.freeze") ? p.number("skip.freeze_speed") : 0.0);
@@ -378,11 +380,12 @@ class SpreadingScene final : public sim::Simulator {
       std::vector<double> map = height_map(layer, coarse);
       for (double& h : map) h = std::max(h, 0.0);
       out.artifacts.push_back(
-          {"height_map", {static_cast<std::size_t>(shape.ny), static_cast<std::size_t>(shape.nx)}, std::move(map), "m", coarse.grid});
+          {"height_map", {static_cast<std::size_t>(shape.ny), static_cast<std::size_t>(shape.nx)}, std::move(map), "m", coarse.grid, {}, {}});
     } catch (const std::invalid_argument&) {
       out.notes["height_map"] = "measure.map_step does not divide the sample's sides; no height map stored";
     }
-    out.artifacts.push_back({"layer", {layer.size(), 5}, std::move(table), "m"});
+    dem::report_snapshots(engine, p, context, out);
+    out.artifacts.push_back({"layer", {layer.size(), 5}, std::move(table), "m", 0.0, {"id", "diameter", "x", "y", "z"}, {"1", "m", "m", "m", "m"}});
     return out;
   }
 };
@@ -433,6 +436,7 @@ sim::EngineInfo engine_info() {
   info.summary = "DEM powder spreading with a vibrating doctor blade (seed 002): layer thickness, coverage, roughness, packing";
   info.presets = presets();
   info.scene = sim::object_field("scene", {
+      dem::output_fields(),
       sim::choice_field("fidelity", {"quick", "standard", "fine"},
                         "preset filling the keys not given: quick (a strip, minutes for an L27), standard (the paper), fine (stiffer, smaller step)")
           .def(std::string("standard")),

@@ -51,7 +51,8 @@ void check_parameters(const sim::ParameterSet& p) {
 // The contacts as an artifact: x, y of the node, normal and shear force, ratio, plane (1 vertical,
 // 0 horizontal, -1 a boundary).
 sim::Artifact contact_table(const LatticeModel& m, const std::string& name) {
-  sim::Artifact a{name, {m.contacts().size(), 6}, {}, "SI (m, N)"};
+  sim::Artifact a{name, {m.contacts().size(), 6}, {}, "SI (m, N)", 0.0, {"x", "y", "normal_force", "shear_force", "stress_ratio", "plane"},
+                  {"m", "m", "N", "N", "1", "1"}};
   for (const auto& c : m.contacts()) {
     const Vec2 at = m.truss().position(c.node);
     a.values.insert(a.values.end(), {at.x, at.y, c.normal_force, c.shear_force, c.ratio(),
@@ -63,7 +64,7 @@ sim::Artifact contact_table(const LatticeModel& m, const std::string& name) {
 // The stress ratio on vertical planes at each such contact (x, y, tau / sigma): the field of the
 // seed's contour plots (Fig 4.5), which the report draws for the best and the worst trial.
 sim::Artifact vertical_ratio_field(const LatticeModel& m, const std::string& name) {
-  sim::Artifact a{name, {0, 3}, {}, "m, m, -"};
+  sim::Artifact a{name, {0, 3}, {}, "m, m, -", 0.0, {"x", "y", "stress_ratio"}, {"m", "m", "1"}};
   for (const auto& c : m.contacts()) {
     if (!c.vertical_plane()) continue;
     const Vec2 at = m.truss().position(c.node);

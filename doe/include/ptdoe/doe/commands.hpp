@@ -48,7 +48,8 @@ int command_run(const std::string& plan_path, const std::string& dir, const RunO
 int command_merge(const std::string& dir, std::ostream& out);
 int command_status(const std::string& dir, std::ostream& out);
 // CSV (responses in the plan's units), or with `table` an aligned table for reading.
-int command_export(const std::string& dir, bool table, std::ostream& out);
+// `units`: the CSV header names each factor's and response's unit ("height [mm]"), as the table does.
+int command_export(const std::string& dir, bool table, bool units, std::ostream& out);
 int command_schema(const std::string& simulator, std::ostream& out);
 
 // Where an analysis reads its data: a run directory, or a CSV table with the plan it follows.

@@ -51,7 +51,8 @@ class DirectoryLock {
 };
 
 // A trial as the evaluator runs it: the plan's parameters for it, its seeds, the engine's cost estimate.
-evaluation::Request trial_request(const Plan& plan, const Trial& trial);
+// `output_dir`: where the trial may write files beside the store (the run's directory).
+evaluation::Request trial_request(const Plan& plan, const Trial& trial, const std::filesystem::path& output_dir = {});
 // The record of a trial from its evaluation: a missing or non-finite response (an engine's or a
 // derived one) fails it with the reason.
 TrialRecord trial_record(const Plan& plan, const Trial& trial, evaluation::Result result);

@@ -27,6 +27,7 @@ struct Request {
   std::uint64_t seed = 0;         // the trial's seed
   std::uint64_t shared_seed = 0;  // shared by the trials of a replicate (0: none)
   double cost = 1.0;              // relative cost estimate: the most costly waiting request runs first
+  std::string output_dir;         // the context's output_dir (a run's directory; empty: the current one)
 };
 
 struct Result {

@@ -3,6 +3,7 @@
 // statistics: they receive resolved SI parameters and a seed, and return named SI responses.
 
 #include <atomic>
+#include <filesystem>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -53,6 +54,9 @@ struct TrialContext {
   // What the trials of this run share, owned by whoever runs them (the evaluator); nullptr: nothing
   // is shared and every trial builds what it needs itself (the same bits either way).
   SharedCache* cache = nullptr;
+  // Where files a trial writes beside the store go (a DEM scene's snapshots): the run's directory
+  // in a plan; empty, the current directory (`doe sim`).
+  std::filesystem::path output_dir;
   std::uint64_t common_seed() const { return shared_seed != 0 ? shared_seed : seed; }
   bool cancelled() const { return cancel != nullptr && cancel->load(std::memory_order_relaxed); }
   void throw_if_cancelled() const {
@@ -69,6 +73,10 @@ struct Artifact {
   // A map on a regular grid (shape rows x columns, a height field): the grid's spacing in metres, so
   // that the report draws it as an image; 0 for any other array.
   double grid_step = 0.0;
+  // A table (shape rows x columns): each column's name and SI unit, stored as attributes so that
+  // the dataset reads without this program; empty for a map or where not given.
+  std::vector<std::string> column_names;
+  std::vector<std::string> column_units;
 };
 
 struct TrialOutcome {

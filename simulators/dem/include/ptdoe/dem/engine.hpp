@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -16,6 +17,7 @@
 #include "ptdoe/dem/contact.hpp"
 #include "ptdoe/dem/contact_laws.hpp"
 #include "ptdoe/dem/vec3.hpp"
+#include "ptdoe/dem/output.hpp"
 #include "ptdoe/dem/walls.hpp"
 
 namespace ptdoe::dem {
@@ -144,6 +146,11 @@ class Engine {
   std::size_t frozen_count() const;
 
   double time() const { return time_; }
+  // Snapshots into `series` every `every` seconds of simulated time, the first after the next step,
+  // at most `most` of them (nullptr: none). Copies of the engine share the series: attach it to the
+  // engine that runs, after any copy.
+  void set_snapshots(std::shared_ptr<SnapshotSeries> series, double every, int most);
+  int snapshots_written() const { return snapshots_written_; }
   long steps() const { return step_; }
   const Particles& particles() const { return p_; }
   Particles& particles() { return p_; }
@@ -305,6 +312,9 @@ class Engine {
   // Velocities the forces see (synchronised or half-step).
   std::vector<double> ux_, uy_, uz_, ox_, oy_, oz_;
   double time_ = 0.0;
+  std::shared_ptr<SnapshotSeries> snapshots_;
+  double snapshot_every_ = 0.0, next_snapshot_ = 0.0;
+  int snapshots_most_ = 0, snapshots_written_ = 0;
   long step_ = 0;
   long builds_ = 0;
   bool forces_valid_ = false;

@@ -59,4 +59,13 @@ Interaction interaction_of(const sim::ParameterSet& p, const std::string& prefix
 // The check a contact needs beyond per-key ranges: at most one cohesion model.
 void check_interaction(const sim::ParameterSet& p, const std::string& prefix);
 
+// `output.snapshots`: every scene's snapshots for ParaView (HDF5 files and an XDMF index).
+sim::Field output_fields();
+// Attaches the scene's snapshots, if it asks for them, to the engine that runs: into
+// OUTPUT_DIR/FOLDER/ as trial_NNNN_*.h5 and trial_NNNN.xmf (OUTPUT_DIR the run's directory in a
+// plan, the current one for `doe sim`).
+void attach_snapshots(Engine& engine, const sim::ParameterSet& p, const sim::TrialContext& context);
+// The trial's note of where its snapshots are, and how many were written.
+void report_snapshots(const Engine& engine, const sim::ParameterSet& p, const sim::TrialContext& context, sim::TrialOutcome& out);
+
 }  // namespace ptdoe::dem
