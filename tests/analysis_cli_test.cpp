@@ -9,6 +9,8 @@
 #include <fstream>
 #include <map>
 #include <regex>
+
+#include <boost/math/distributions/fisher_f.hpp>
 #include <set>
 #include <sstream>
 
@@ -509,6 +511,97 @@ TEST_F(Analysis, ReportPrintsTheNumbersOfTheAnalysis) {
 // first contact reaches mu on the 0.245 % stage, so a shear stopped at 0.24 % has no sliding
 // contact and no first_critical_strain, one stopped at 0.245 % has it and at least one of the 112
 // grain contacts sliding; the peak ratio at 0.1 % is the seed's 0.2 (within 0.02, the model test's).
+// The report's first screen says what the analysis says: for the main job's plan on Table 6, each
+// response's summary row names its terms in the order of their shares (the first the largest of
+// the regression), each share, bootstrap interval and p-value as the analysis JSON has them (to the
+// digits printed), the optimum's levels and prediction with its 95 % interval, R², adjusted R² and
+// the error's share; and every warning the analysis raised is on the page. A summary that named
+// the wrong factor, rounded a share from another term or dropped a warning fails.
+TEST_F(Analysis, ReportSummarySaysWhatTheAnalysisSays) {
+  const std::string json_path = (dir_ / "summary.json").string();
+  ASSERT_EQ(doe("analyze --csv " + kTable6 + " --plan " + kSpreading + " --json " + json_path).status, 0);
+  ASSERT_EQ(doe("report --csv " + kTable6 + " --plan " + kSpreading + " -o " + (dir_ / "summary_report").string()).status, 0);
+  const nlohmann::json j = nlohmann::json::parse(read(json_path));
+  const std::string md = read(dir_ / "summary_report" / "report.md");
+  const auto table = markdown_table(md, "## Summary", "## Summary");
+  ASSERT_EQ(table.size(), 1u + j["responses"].size());
+  const std::regex term_pattern(R"(([A-Za-z_*]+) (\d+) % \(95 % interval (\d+)-(\d+) %, p = ([0-9.e+-]+), ([a-z ]+)\))");
+  int rows = 0, terms_checked = 0;
+  for (const auto& row : table) {
+    if (row[0] == "response") continue;
+    const std::string name = row[0].substr(0, row[0].find(' '));
+    SCOPED_TRACE(name);
+    const auto& res = j["responses"][name];
+    const auto& reg = res["regression"];
+    // The terms, in the order printed: shares falling, the first the regression's largest.
+    double largest = -1.0, previous = 1e9;
+    std::string largest_name;
+    for (const auto& t : reg["terms"]) {
+      if (t["contribution_pct"].get<double>() > largest) largest = t["contribution_pct"].get<double>(), largest_name = t["name"];
+    }
+    bool first = true;
+    for (auto it = std::sregex_iterator(row[2].begin(), row[2].end(), term_pattern); it != std::sregex_iterator(); ++it) {
+      const std::string term_name = (*it)[1];
+      const nlohmann::json* term = nullptr;
+      for (const auto& t : reg["terms"]) {
+        if (t["name"] == term_name) term = &t;
+      }
+      ASSERT_NE(term, nullptr) << term_name;
+      if (first) {
+        EXPECT_EQ(term_name, largest_name);
+      }
+      first = false;
+      const double share = (*term)["contribution_pct"].get<double>();
+      EXPECT_LE(share, previous + 1e-9);
+      previous = share;
+      EXPECT_NEAR(std::stod((*it)[2]), share, 0.5 + 1e-9) << term_name;
+      EXPECT_NEAR(std::stod((*it)[3]), (*term)["contribution_ci_95"][0].get<double>(), 0.5 + 1e-9) << term_name;
+      EXPECT_NEAR(std::stod((*it)[4]), (*term)["contribution_ci_95"][1].get<double>(), 0.5 + 1e-9) << term_name;
+      // The sequential F test of the share (its SS over the error's mean square), by Boost's F
+      // distribution; printed to two significant digits.
+      const double f = (*term)["seq_ss"].get<double>() / (*term)["dof"].get<double>() / reg["error"]["ms"].get<double>();
+      const double p = boost::math::cdf(boost::math::complement(
+          boost::math::fisher_f_distribution<double>((*term)["dof"].get<double>(), reg["error"]["dof"].get<double>()), f));
+      EXPECT_NEAR(std::stod((*it)[5]), p, 0.051 * p) << term_name;
+      EXPECT_EQ(std::string((*it)[6]), p < 0.05 ? "significant" : p < 0.10 ? "weak" : "not distinguishable from noise") << term_name;
+      ++terms_checked;
+    }
+    EXPECT_FALSE(first) << "no term named";
+    // R² (adjusted) and the error's share, in whole percent.
+    const std::regex r2_pattern(R"((\d+) % \((\d+) %\))");
+    std::smatch r2;
+    ASSERT_TRUE(std::regex_match(row[5], r2, r2_pattern)) << row[5];
+    EXPECT_NEAR(std::stod(r2[1]), 100.0 * reg["r2"].get<double>(), 0.5 + 1e-9);
+    EXPECT_NEAR(std::stod(r2[2]), 100.0 * reg["r2_adj"].get<double>(), 0.5 + 1e-9);
+    EXPECT_NEAR(std::stod(row[6]), reg["error"]["contribution_pct"].get<double>(), 0.5 + 1e-9);
+    // The optimum, its prediction and interval: a goal response's, none for goal none.
+    const auto& optimum = res["optimum"];
+    if (res["goal"] == "none") {
+      EXPECT_EQ(row[3], "");
+    } else {
+      for (const std::string factor : {"u_tr", "f_vib", "A_vib", "theta_rel"}) {
+        const auto at = row[3].find(factor + " = ");
+        ASSERT_NE(at, std::string::npos) << row[3];
+        const std::string value = row[3].substr(at + factor.size() + 3);
+        EXPECT_PRINTED(value.substr(0, value.find(' ')), optimum["values"][factor].get<double>());
+      }
+      EXPECT_PRINTED(row[4], optimum["predicted_regression"].get<double>());
+      const auto to = row[7].find(" to ");
+      ASSERT_NE(to, std::string::npos) << row[7];
+      EXPECT_PRINTED(row[7].substr(0, to), optimum["regression_prediction_interval_95"][0].get<double>());
+      const std::string high = row[7].substr(to + 4);  // "25.612 (prediction interval)"
+      EXPECT_PRINTED(high.substr(0, high.find(' ')), optimum["regression_prediction_interval_95"][1].get<double>());
+    }
+    // Every warning of the analysis, on the page.
+    for (const auto& w : res["warnings"]) {
+      EXPECT_NE(unescape_markdown(md).find(w.get<std::string>()), std::string::npos) << w;
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, 9);
+  EXPECT_GE(terms_checked, 14);
+}
+
 TEST_F(Analysis, LatticeEngineReportsTheSeedsOnset) {
   auto sim = [&](const std::string& max_strain) {
     const std::string scene = write("onset" + max_strain + ".yaml", "simulator: lattice.shear\nscene:\n  area_factor: 0.819\n  shear: {max_strain: " +
