@@ -225,6 +225,18 @@ TEST_F(Cli, StoreReadsInPythonAndR) {
   if (ran == 0) GTEST_SKIP() << "neither python3 with h5py nor R with hdf5r is installed";
 }
 
+// The script that regenerates the lattice page's cost table runs and prints the table's rows
+// (here for the two smallest arrays: the nodes and unknowns are the lattice's, not timings).
+TEST_F(Cli, LatticeBenchmarkScriptPrintsItsTable) {
+  const fs::path output = dir_ / "bench.txt";
+  const std::string command = "'" + source("scripts/bench_lattice.sh") + "' 16 2000 > '" + output.string() + "' 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(output);
+  const std::string table = read_text(output);
+  EXPECT_NE(table.find("| 8 x 8 (the seed's) | 208 | 384 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| 16 x 16 | 800 | 1 536 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("by `scripts/bench_lattice.sh`"), std::string::npos) << table;
+}
+
 // Every relative link of the README, the changelog and the other pages leads to a file of the repository.
 TEST_F(Cli, DocumentationLinksResolve) {
   int links = 0;

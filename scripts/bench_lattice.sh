@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# The lattice engine's cost against size, as the table in simulators/lattice/README.md:
+#   scripts/bench_lattice.sh [LARGEST_SIDE DENSE_LIMIT]            prints the table
+#   scripts/bench_lattice.sh --write [LARGEST_SIDE DENSE_LIMIT]    and replaces it in the page
+# Regular arrays from seed 001's 8 x 8 up to LARGEST_SIDE (default 578: about a million nodes), on
+# one core, by build/simulators/lattice/lattice_bench; the dense LDL^T only up to DENSE_LIMIT free
+# unknowns (default 6200). Its peak memory is the largest lattice's. Other work on the machine
+# slows the figures: run it on a quiet machine.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+write=0
+if [ "${1:-}" = "--write" ]; then write=1; shift; fi
+largest=${1:-578}
+dense=${2:-6200}
+bench=build/simulators/lattice/lattice_bench
+[ -x "$bench" ] || { echo "bench_lattice: build first ($bench is missing)" >&2; exit 1; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+/usr/bin/time -v "$bench" "$largest" "$dense" > "$work/out.txt" 2> "$work/time.txt"
+
+table=$(python3 - "$work/out.txt" "$work/time.txt" "$largest" "$dense" <<'PY'
+import sys, datetime, os, re
+out, timing, largest, dense = open(sys.argv[1]).read().splitlines(), open(sys.argv[2]).read(), sys.argv[3], sys.argv[4]
+def figure(x):  # two or three significant digits, never an exponent
+    return f"{x:.0f}" if x >= 100 else f"{x:.1f}" if x >= 10 else f"{x:.2f}" if x >= 1 else f"{x:.2g}"
+def duration(s):
+    s = float(s)
+    if s != s: return ""
+    if s < 1e-3: return f"{figure(s * 1e6)} us"
+    if s < 1.0: return f"{figure(s * 1e3)} ms"
+    return f"{figure(s)} s"
+def grouped(n): return f"{int(n):,}".replace(",", " ")
+rows, exponents, ratio = [], "", ""
+for line in out:
+    cells = line.split()
+    if len(cells) == 9 and cells[0].isdigit():
+        side, nodes, dofs, build, fac, solve, stage, dense_s, pivots = cells
+        label = f"{side} x {side}" + (" (the seed's)" if side == "8" else "")
+        if dense_s != "nan":
+            ratio = f" The sparse factorisation is {float(dense_s) / float(fac):,.0f} times the dense one's speed at {grouped(dofs)} unknowns.".replace(",", " ")
+        rows.append(f"| {label} | {grouped(nodes)} | {grouped(dofs)} | {duration(fac)} | {duration(solve)} | {duration(stage)} | {duration(dense_s) if dense_s != 'nan' else ''} |")
+    elif line.startswith("scaling exponent"):
+        m = re.findall(r"([0-9.]+)", line.split(":", 1)[1])
+        exponents = f"From 10^4 nodes up the factorisation grows as nodes^{m[0]} and a solve as nodes^{m[1]} (least squares on the logs)."
+peak = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", timing).group(1)) / 1024 / 1024
+cpu = next(line.split(":", 1)[1].strip() for line in open("/proc/cpuinfo") if line.startswith("model name"))
+print(f"Measured {datetime.date.today()} on one core of {os.cpu_count()} ({cpu}), by `scripts/bench_lattice.sh` "
+      f"(`lattice_bench {largest} {dense}`):")
+print()
+print("| array | nodes | free dofs | factorise | one solve (a redistribution pass) | an elastic stage | dense LDL^T |")
+print("| ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+print("\n".join(rows))
+print()
+memory = f"{peak:.1f} GB" if peak >= 1 else f"{peak * 1024:.0f} MB"
+print(f"{exponents}{ratio} The largest lattice peaked at {memory}.".strip())
+PY
+)
+echo "$table"
+if [ $write -eq 1 ]; then
+  python3 - "$table" <<'PY'
+import sys
+path = "simulators/lattice/README.md"
+text = open(path).read()
+begin, end = "<!-- bench_lattice: begin -->", "<!-- bench_lattice: end -->"
+if begin not in text: sys.exit(path + " has no bench_lattice block")
+head, rest = text.split(begin, 1)
+_, tail = rest.split(end, 1)
+open(path, "w").write(head + begin + "\n" + sys.argv[1] + "\n" + end + tail)
+PY
+  echo "wrote the table into simulators/lattice/README.md"
+fi
