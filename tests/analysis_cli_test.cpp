@@ -600,6 +600,24 @@ TEST_F(Analysis, ReportSummarySaysWhatTheAnalysisSays) {
   }
   EXPECT_EQ(rows, 9);
   EXPECT_GE(terms_checked, 14);
+  // The multi-response answer: each weighted-mean fit's R² and optimum, in the summary (before the
+  // design); and, for a table, how to confirm the optima on the engine.
+  const std::string summary = unescape_markdown(md.substr(md.find("## Summary"), md.find("## Design and results") - md.find("## Summary")));
+  for (const std::string against : {"Ssk", "Sku"}) {
+    SCOPED_TRACE(against);
+    const auto& w = j["weighted_mean"][against];
+    const auto at = summary.find("that a straight line in " + against + " explains best, R² ");
+    ASSERT_NE(at, std::string::npos) << summary;
+    const std::string line = summary.substr(at, summary.find('\n', at) - at);
+    EXPECT_NEAR(std::stod(line.substr(line.find("R² ") + 4)), w["r2"].get<double>(), 0.005 + 1e-9);
+    for (const std::string factor : {"u_tr", "f_vib", "A_vib", "theta_rel"}) {
+      const auto f = line.find(factor + " = ");
+      ASSERT_NE(f, std::string::npos) << line;
+      const std::string value = line.substr(f + factor.size() + 3);
+      EXPECT_PRINTED(value.substr(0, value.find(' ')), w["optimum"]["values"][factor].get<double>());
+    }
+  }
+  EXPECT_NE(summary.find("No confirmation runs: the data come from a table"), std::string::npos);
 }
 
 TEST_F(Analysis, LatticeEngineReportsTheSeedsOnset) {
@@ -685,6 +703,10 @@ TEST_F(Analysis, LatticePlanKeepsItsClosedFormsThroughThePlan) {
 TEST_F(Analysis, ConfirmRunsTheEngineAtTheOptimum) {
   const fs::path out = dir_ / "run";
   ASSERT_EQ(doe("run " + std::string(PTDOE_SOURCE_DIR) + "/plans/compaction_janssen_l9.yaml -o " + out.string() + " -q").status, 0);
+  // Before the confirmation the report's summary says how to run it, with the run's directory.
+  ASSERT_EQ(doe("report " + out.string() + " -o " + (dir_ / "before").string()).status, 0);
+  EXPECT_NE(unescape_markdown(read(dir_ / "before" / "report.md")).find("No confirmation runs yet: `doe confirm " + out.string() + "`"),
+            std::string::npos);
   const Result c = doe("confirm " + out.string());
   ASSERT_EQ(c.status, 0) << c.output;
   EXPECT_NE(c.output.find("optimum for bottom_fraction"), std::string::npos) << c.output;
@@ -703,6 +725,9 @@ TEST_F(Analysis, ConfirmRunsTheEngineAtTheOptimum) {
   const nlohmann::json j = nlohmann::json::parse(read(json_path));
   const auto table = markdown_table(read(dir_ / "report" / "report.md"), "## Confirmation runs", "## Confirmation runs");
   ASSERT_EQ(table.size(), 4u);
+  // After it, the summary points to them with the largest departure from a prediction.
+  EXPECT_NE(read(dir_ / "report" / "report.md").find("Confirmation runs: 1 point(s), in the section below; the largest departure"),
+            std::string::npos);
   const std::vector<std::string> header = {"point", "wall_friction", "internal_friction", "height", "diameter", "response", "predicted", "simulated", "deviation"};
   EXPECT_EQ(table[0], header);
   const std::map<std::string, double> point = {{"wall_friction", 0.05}, {"internal_friction", 0.45}, {"height", 5.0}, {"diameter", 30.0}};

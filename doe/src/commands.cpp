@@ -636,6 +636,7 @@ int command_report(const AnalysisSourceOptions& source, const std::string& out_d
   if (!source.dir.empty()) {
     const ResultStore store = ResultStore::open(source.dir);
     input.confirmations = report_confirmations(loaded.plan, store.confirmations());
+    input.run_dir = source.dir;
     input.height_maps = report_height_maps(loaded.plan, store);
     input.point_fields = report_point_fields(loaded.plan, store);
   }

@@ -180,6 +180,42 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
                 rows);
       for (const auto& w : warnings) doc.paragraph("Warning: " + w);
       if (warnings.empty()) doc.paragraph("No warning: every model fits well and names a significant factor.");
+      // The answer across the responses, and whether the engine has confirmed the optima.
+      for (const auto& w : a.weighted_means) {
+        if (!w.optimum.available) continue;
+        std::vector<std::string> levels;
+        for (std::size_t f = 0; f < in.factor_names.size() && f < w.optimum.values.size(); ++f) {
+          levels.push_back(fmt::format("{} = {} {}", in.factor_names[f], num(w.optimum.values[f]), in.factor_units[f]));
+        }
+        std::vector<std::string> weighted;
+        for (std::size_t c = 0; c < w.criteria.size() && c < w.fit.weights.size(); ++c) weighted.push_back(fmt::format("{:.2f} ({})", w.fit.weights[c], w.criteria[c]));
+        doc.paragraph(fmt::format("Across the responses (the weighted mean of the normalised criteria, {}, that a straight line in {} "
+                                  "explains best, R² {:.2f}): {}.",
+                                  fmt::join(weighted, " + "), w.against, w.fit.line.r2, fmt::join(levels, ", ")));
+      }
+      if (!input.confirmations.empty()) {
+        double worst = 0.0;
+        std::string worst_what;
+        for (const auto& c : input.confirmations) {
+          for (const auto& [name, simulated] : c.simulated) {
+            const auto p = c.predicted.find(name);
+            if (p == c.predicted.end() || p->second == 0.0) continue;
+            const double deviation = 100.0 * (simulated - p->second) / p->second;
+            if (std::abs(deviation) > std::abs(worst)) worst = deviation, worst_what = c.label + ", " + name;
+          }
+        }
+        doc.paragraph(worst_what.empty()
+                          ? fmt::format("Confirmation runs: {} point(s), in the section below.", input.confirmations.size())
+                          : fmt::format("Confirmation runs: {} point(s), in the section below; the largest departure from the "
+                                        "regression's prediction is {:+.1f} % ({}).",
+                                        input.confirmations.size(), worst, worst_what));
+      } else if (!input.run_dir.empty()) {
+        doc.paragraph("No confirmation runs yet: `doe confirm " + input.run_dir +
+                      "` runs the engine at each response's optimum and adds the results to this report.");
+      } else {
+        doc.paragraph("No confirmation runs: the data come from a table; run the plan (`doe run`) and then `doe confirm DIR` to check the "
+                      "optima on the engine.");
+      }
     }
   }
 

@@ -45,6 +45,7 @@ struct ReportInput {
   std::string source;  // where the data came from
   const stats::Analysis* analysis = nullptr;
   std::vector<Confirmation> confirmations;
+  std::string run_dir;  // the run's directory where the data are a run's (empty for a table): for `doe confirm DIR`
   std::vector<HeightMapFigure> height_maps;
   std::vector<PointFieldFigure> point_fields;
 };
