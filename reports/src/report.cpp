@@ -442,7 +442,7 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
       auto& s = plot.raw();
       s << fmt::format("set key outside right title {}\nset xlabel {}\nset ylabel {}\nset xrange [0.5:{}]\n", quoted(fb),
                        quoted(fa + " [" + in.factor_units[static_cast<std::size_t>(im.first)] + "]"),
-                       quoted("mean of " + r.name), la.size() + 0.5)
+                       quoted("mean of " + r.name + " [" + r.unit + "]"), la.size() + 0.5)
         << xtics(labels) << "plot ";
       for (std::size_t j = 0; j < lb.size(); ++j) {
         s << (j ? ", " : "") << fmt::format("{} using 1:{} with linespoints lw 2 pt 7 title {}", block, j + 2, level_label(lb[j]));

@@ -185,6 +185,8 @@ TEST_F(HostileReport, PlotsAreLabelledAndThePageNavigable) {
     EXPECT_NE(means.find("width=\"960\" height=\"370\""), std::string::npos) << means.substr(0, 400);
     EXPECT_NE(means.find("A [mm]"), std::string::npos);
     EXPECT_NE(means.find("B [-]"), std::string::npos);
+    const std::string interaction = read(plots / (response + "_interaction_A_B.svg"));
+    EXPECT_NE(interaction.find("mean of " + response + " [" + unit + "]"), std::string::npos);
   }
   // The colour box's colours, as gnuplot's SVG writes them (rgb( 68,   1,  84)): some within 8 of
   // each of viridis's ends (the box samples the map in steps: here its last is rgb(248, 230, 38)).

@@ -26,6 +26,26 @@ double sequential_p(const RegressionResult& g, const AnovaRow& term) {
   return f_upper_tail(term.seq_ss / term.dof / g.error.adj_ms, term.dof, g.error.dof);
 }
 
+// A factor's curvature in words: its level means, and how far the middle levels lie from the
+// straight line through the end levels (empty for an interaction or a factor with two levels).
+std::string curvature(const ResponseAnalysis& r, const std::string& factor) {
+  for (const auto& t : r.means) {
+    if (t.factor != factor || t.means.size() < 3 || t.level_values.size() != t.means.size()) continue;
+    const double x0 = t.level_values.front(), x1 = t.level_values.back(), y0 = t.means.front(), y1 = t.means.back();
+    if (!(x1 != x0) || !std::isfinite(y0) || !std::isfinite(y1)) return "";
+    double worst = 0.0;
+    for (std::size_t l = 1; l + 1 < t.means.size(); ++l) {
+      const double departure = t.means[l] - (y0 + (y1 - y0) * (t.level_values[l] - x0) / (x1 - x0));
+      if (std::abs(departure) > std::abs(worst)) worst = departure;
+    }
+    std::vector<std::string> means;
+    for (double m : t.means) means.push_back(fmt::format("{:.4g}", m));
+    return fmt::format(": its level means are {} {}, the middle {} the line through the ends by {:.3g} {}", fmt::join(means, ", "), r.unit,
+                       worst > 0 ? "above" : "below", std::abs(worst), r.unit);
+  }
+  return "";
+}
+
 // Whether the categorical ANOVA (factors as categories) calls a factor significant where the
 // regression (a straight line in it) does not, or the other way round: a curved effect, or one
 // the line overstates.
@@ -45,10 +65,11 @@ void compare_anovas(const ResponseAnalysis& r, ResponseSummary& s) {
       }
       s.warnings.push_back(fmt::format(
           "{}: the regression calls {} {} (p = {:.3g}) but the categorical ANOVA {} (p = {:.3g}, {} error degrees of freedom); the "
-          "regression assumes a straight line in each factor, the categorical ANOVA does not, so {}",
+          "regression assumes a straight line in each factor, the categorical ANOVA does not, so {}{}",
           r.name, term.name, line ? "significant" : "not significant", p, categories ? "significant" : "not significant", row.p,
           error_dof, categories ? "its effect is probably curved (see its main-effects plot)"
-                                : "the line may overstate an effect the levels do not show, or the categorical ANOVA lacks the power to see it"));
+                                : "the line may overstate an effect the levels do not show, or the categorical ANOVA lacks the power to see it",
+          curvature(r, term.name)));
     }
   }
 }

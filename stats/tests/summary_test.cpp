@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <regex>
 
 #include <gtest/gtest.h>
 
@@ -91,6 +92,15 @@ TEST(Summary, CurvedEffectMakesTheAnovasDisagree) {
   for (const auto& w : s[0].warnings) all += w + "\n";
   EXPECT_NE(all.find("calls C not significant"), std::string::npos) << all;
   EXPECT_NE(all.find("probably curved"), std::string::npos) << all;
+  // The curvature shown: C's level means about 10, 0 and 10 (the noise is 0.05 of the unit), the
+  // middle about 10 below the line through the ends.
+  const std::regex shown(R"(its level means are ([0-9.e+-]+), ([0-9.e+-]+), ([0-9.e+-]+) .*, the middle below the line through the ends by ([0-9.e+-]+))");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(all, m, shown)) << all;
+  EXPECT_NEAR(std::stod(m[1]), 10.0, 0.2);
+  EXPECT_NEAR(std::stod(m[2]), 0.0, 0.2);
+  EXPECT_NEAR(std::stod(m[3]), 10.0, 0.2);
+  EXPECT_NEAR(std::stod(m[4]), 10.0, 0.2);
 }
 
 // A coverage-like percentage whose every trial lies at or below 100 % (the best row of L9 has C at
