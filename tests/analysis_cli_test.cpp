@@ -589,8 +589,15 @@ TEST_F(Analysis, ReportSummarySaysWhatTheAnalysisSays) {
       const auto to = row[7].find(" to ");
       ASSERT_NE(to, std::string::npos) << row[7];
       EXPECT_PRINTED(row[7].substr(0, to), optimum["regression_prediction_interval_95"][0].get<double>());
-      const std::string high = row[7].substr(to + 4);  // "25.612 (prediction interval)"
+      const std::string high = row[7].substr(to + 4);  // "25.612 (prediction interval); additive model 21.278, 19.983 to 22.573"
       EXPECT_PRINTED(high.substr(0, high.find(' ')), optimum["regression_prediction_interval_95"][1].get<double>());
+      // Beside it the Taguchi additive model's prediction and confidence interval.
+      const std::regex additive(R"(; additive model ([0-9.e+-]+), ([0-9.e+-]+) to ([0-9.e+-]+)$)");
+      std::smatch a;
+      ASSERT_TRUE(std::regex_search(row[7], a, additive)) << row[7];
+      EXPECT_PRINTED(std::string(a[1]), optimum["predicted_additive"].get<double>());
+      EXPECT_PRINTED(std::string(a[2]), optimum["additive_interval_95"][0].get<double>());
+      EXPECT_PRINTED(std::string(a[3]), optimum["additive_interval_95"][1].get<double>());
     }
     // Every warning of the analysis, on the page.
     for (const auto& w : res["warnings"]) {

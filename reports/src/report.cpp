@@ -172,7 +172,10 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
                         r.has_prediction ? num(r.predicted) : "",
                         r.has_regression ? fmt::format("{:.0f} % ({:.0f} %)", 100.0 * r.r2, 100.0 * r.r2_adj) : "",
                         r.has_regression ? fmt::format("{:.0f} %", r.error_pct) : "",
-                        r.has_prediction && r.interval.valid() ? num(r.interval.low) + " to " + num(r.interval.high) + " (" + r.interval_kind + ")" : ""});
+                        (r.has_prediction && r.interval.valid() ? num(r.interval.low) + " to " + num(r.interval.high) + " (" + r.interval_kind + ")" : "") +
+                            (r.has_additive ? "; additive model " + num(r.additive_predicted) +
+                                                  (r.additive_interval.valid() ? ", " + num(r.additive_interval.low) + " to " + num(r.additive_interval.high) : "")
+                                            : "")});
         warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
       }
       doc.table({"response", "goal", "what matters (share of the variation, its 95 % interval, its p, verdict)", "optimum", "predicted",

@@ -125,6 +125,11 @@ std::vector<ResponseSummary> summarise(const Analysis& analysis) {
       s.predicted = r.optimum.predicted_regression ? *r.optimum.predicted_regression : r.optimum.predicted_additive;
       s.interval = r.optimum.predicted_regression ? r.optimum.regression_interval : r.optimum.additive_interval;
       s.interval_kind = r.optimum.predicted_regression ? "prediction interval" : "confidence interval (additive)";
+      if (r.optimum.predicted_regression) {
+        s.has_additive = true;
+        s.additive_predicted = r.optimum.predicted_additive;
+        s.additive_interval = r.optimum.additive_interval;
+      }
       // A prediction beyond the range the response cannot leave (the engine's: a fraction's 0..1),
       // a percentage outside 0-100 % or a negative value of a response never negative in the data:
       // flagged, not clamped.

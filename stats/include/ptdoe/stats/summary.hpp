@@ -33,6 +33,10 @@ struct ResponseSummary {
   // confidence interval of the additive prediction where that is the prediction.
   Interval interval;
   std::string interval_kind;  // "prediction interval" | "confidence interval (additive)"
+  // Beside a regression's prediction: the Taguchi additive model's, with its confidence interval.
+  bool has_additive = false;
+  double additive_predicted = 0.0;
+  Interval additive_interval;
   double r2 = 0.0, r2_adj = 0.0, error_pct = 0.0;
   bool has_regression = false;
   std::vector<std::string> warnings;  // in words
