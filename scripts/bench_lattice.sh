@@ -16,11 +16,17 @@ bench=build/simulators/lattice/lattice_bench
 [ -x "$bench" ] || { echo "bench_lattice: build first ($bench is missing)" >&2; exit 1; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-/usr/bin/time -v "$bench" "$largest" "$dense" > "$work/out.txt" 2> "$work/time.txt"
+# The bench under python3, which reads its peak memory afterwards (no GNU time needed).
+python3 - "$bench" "$largest" "$dense" "$work/out.txt" "$work/peak.txt" <<'PY'
+import resource, subprocess, sys
+with open(sys.argv[4], "w") as out:
+    subprocess.run(sys.argv[1:4], stdout=out, check=True)
+open(sys.argv[5], "w").write(str(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss))
+PY
 
-table=$(python3 - "$work/out.txt" "$work/time.txt" "$largest" "$dense" <<'PY'
+table=$(python3 - "$work/out.txt" "$work/peak.txt" "$largest" "$dense" <<'PY'
 import sys, datetime, os, re
-out, timing, largest, dense = open(sys.argv[1]).read().splitlines(), open(sys.argv[2]).read(), sys.argv[3], sys.argv[4]
+out, peak_kib, largest, dense = open(sys.argv[1]).read().splitlines(), int(open(sys.argv[2]).read()), sys.argv[3], sys.argv[4]
 def figure(x):  # two or three significant digits, never an exponent
     return f"{x:.0f}" if x >= 100 else f"{x:.1f}" if x >= 10 else f"{x:.2f}" if x >= 1 else f"{x:.2g}"
 def duration(s):
@@ -42,7 +48,7 @@ for line in out:
     elif line.startswith("scaling exponent"):
         m = re.findall(r"([0-9.]+)", line.split(":", 1)[1])
         exponents = f"From 10^4 nodes up the factorisation grows as nodes^{m[0]} and a solve as nodes^{m[1]} (least squares on the logs)."
-peak = int(re.search(r"Maximum resident set size \(kbytes\): (\d+)", timing).group(1)) / 1024 / 1024
+peak = peak_kib / 1024 / 1024
 cpu = next(line.split(":", 1)[1].strip() for line in open("/proc/cpuinfo") if line.startswith("model name"))
 print(f"Measured {datetime.date.today()} on one core of {os.cpu_count()} ({cpu}), by `scripts/bench_lattice.sh` "
       f"(`lattice_bench {largest} {dense}`):")
