@@ -27,5 +27,27 @@ points:
     seed: 1
     repose: {repose_angle: 26.04, fit_r2: 0.923, wall_s: 1062}
     drum: {avalanche_angle: 39.31, rest_angle: 33.63, dynamic_angle: 36.47, avalanches: 7, wall_s: 1613}
+  # Seeds 3 and up at (0.2, 0.027), 2026-12-18 (ninth session), commit 389156c's engine (unchanged
+  # since for these scenes), one core each beside other work (the drum runs shared the machine
+  # with builds and test suites; wall times include that):
+  - gamma_particle_mJ_m2: 0.2
+    gamma_steel_mJ_m2: 0.027
+    seed: 3
+    repose: {repose_angle: 20.55, fit_r2: 0.969, wall_s: 640}
+    drum: {avalanche_angle: 37.27, rest_angle: 31.97, dynamic_angle: 35.03, avalanches: 6, wall_s: 1062}
+  - gamma_particle_mJ_m2: 0.2
+    gamma_steel_mJ_m2: 0.027
+    seed: 4
+    drum: {avalanche_angle: 36.23, rest_angle: 30.47, dynamic_angle: 33.07, avalanches: 6, wall_s: 1232}
+  - gamma_particle_mJ_m2: 0.2
+    gamma_steel_mJ_m2: 0.027
+    seed: 5
+    drum: {avalanche_angle: 41.08, rest_angle: 36.38, dynamic_angle: 38.67, avalanches: 7, wall_s: 1754}
+  - gamma_particle_mJ_m2: 0.2
+    gamma_steel_mJ_m2: 0.027
+    seed: 6
+    drum: {avalanche_angle: 37.35, rest_angle: 30.69, dynamic_angle: 34.27, avalanches: 7, wall_s: 1928}
+# At (0.2, 0.027): drum seeds 1-6 36.31, 44.57, 37.27, 36.23, 41.08, 37.35 (mean 38.80, sd 3.34);
+# repose seeds 1-3 24.68, 25.52, 20.55 (mean 23.58, sd 2.66).
 # The defaults (0.2 / 0.05), from the engine page: repose 25.6 (mean of seeds 1 and 2), drum 45.9
 # (seed 1: 6 avalanches, rest 39.0).
