@@ -217,7 +217,8 @@ void Engine::step() {
   if (snapshots_ && time_ >= next_snapshot_ && snapshots_written_ < snapshots_most_) {
     snapshots_->write(*this);
     ++snapshots_written_;
-    while (next_snapshot_ <= time_) next_snapshot_ += snapshot_every_;
+    // The next mark after now, in one step however short the interval (no loop over marks).
+    next_snapshot_ += snapshot_every_ * (std::floor((time_ - next_snapshot_) / snapshot_every_) + 1.0);
   }
 }
 
