@@ -691,7 +691,8 @@ int command_confirm(const std::string& dir, const std::atomic<bool>& stop, std::
       const auto it = std::find(levels.begin(), levels.end(), trial.values[f]);
       trial.levels.push_back(it == levels.end() ? -1 : static_cast<int>(it - levels.begin()));
     }
-    evaluation::Request request = trial_request(plan, trial);
+    // Files a confirmation run writes (DEM snapshots) go beside the run's, numbered after its trials.
+    evaluation::Request request = trial_request(plan, trial, dir);
     request.id = k;
     requests.push_back(std::move(request));
     trials.push_back(std::move(trial));
