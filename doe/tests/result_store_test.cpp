@@ -11,6 +11,7 @@
 #include "ptdoe/doe/dispatcher.hpp"
 #include "ptdoe/doe/result_store.hpp"
 #include "ptdoe/janssen/janssen.hpp"
+#include "ptdoe/sim/h5.hpp"
 
 namespace ptdoe::doe {
 namespace {
@@ -249,6 +250,27 @@ TEST_F(StoreTest, ArtifactsKeepTheirGridStep) {
   EXPECT_EQ(again.artifact(1, "table")->column_names, (std::vector<std::string>{"depth µm", "force, \"net\""}));
   EXPECT_EQ(again.artifact(1, "table")->column_units, (std::vector<std::string>{"m", "N"}));
   EXPECT_TRUE(again.artifact(1, "height_map")->column_names.empty());
+}
+
+// The store's string arrays round-trip whatever their size: a few names as an attribute, more than
+// an object header holds (64 KiB of attributes) as a dataset of the same fixed-length strings;
+// empty strings, commas, quotes and UTF-8 kept as written.
+TEST_F(StoreTest, StringArraysOfAnySizeRoundTrip) {
+  const fs::path file = dir_ / "strings.h5";
+  fs::create_directories(dir_);
+  std::vector<std::string> small = {"height", "", "force, \"net\"", "µm²"};
+  std::vector<std::string> large;
+  for (int i = 0; i < 600; ++i) large.push_back(std::string(150, static_cast<char>('a' + i % 26)) + std::to_string(i));
+  {
+    h5::Handle f = h5::checked(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "create");
+    h5::write_string_array(f.get(), "small", small);
+    h5::write_string_array(f.get(), "large", large);
+  }
+  h5::Handle f = h5::checked(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open");
+  EXPECT_FALSE(h5::has_link(f.get(), "small"));  // an attribute
+  EXPECT_TRUE(h5::has_link(f.get(), "large"));   // a dataset: 600 x 153 bytes
+  EXPECT_EQ(h5::read_string_array(f.get(), "small"), small);
+  EXPECT_EQ(h5::read_string_array(f.get(), "large"), large);
 }
 
 TEST(TrialGroupName, PadsToTheTrialCount) {

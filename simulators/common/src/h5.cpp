@@ -116,43 +116,19 @@ std::string read_text(hid_t object, const std::string& name) {
 // Fixed-length strings, null-padded to the longest: variable-length ones keep their text in a
 // global heap whose references a damaged file can point anywhere (the library then crashes on
 // reading), where a fixed-length array is bounded by its declared size, which is checked first.
-void write_string_array(hid_t object, const std::string& name, const std::vector<std::string>& values) {
-  if (H5Aexists(object, name.c_str()) > 0) check(H5Adelete(object, name.c_str()), "replace attribute " + name);
-  std::size_t longest = 1;
-  for (const auto& v : values) longest = std::max(longest, v.size());
+// Over 16 KiB (an object header holds at most 64 KiB of attributes) the array becomes a dataset.
+namespace {
+constexpr std::size_t kLongestArrayAttribute = 16 * 1024;
+
+Handle string_type(std::size_t size) {
   Handle type = checked(H5Tcopy(H5T_C_S1), H5Tclose, "copy string type");
-  check(H5Tset_size(type.get(), longest), "size string type");
+  check(H5Tset_size(type.get(), size), "size string type");
   check(H5Tset_strpad(type.get(), H5T_STR_NULLPAD), "pad string type");
   check(H5Tset_cset(type.get(), H5T_CSET_UTF8), "set string encoding");
-  const hsize_t count = values.size();
-  Handle space = checked(H5Screate_simple(1, &count, nullptr), H5Sclose, "create dataspace");
-  Handle attribute = checked(H5Acreate2(object, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
-                             "create attribute " + name);
-  std::string buffer(values.size() * longest, '\0');
-  for (std::size_t i = 0; i < values.size(); ++i) buffer.replace(i * longest, values[i].size(), values[i]);
-  if (!values.empty()) check(H5Awrite(attribute.get(), type.get(), buffer.data()), "write attribute " + name);
+  return type;
 }
 
-bool is_string_array(hid_t object, const std::string& name) {
-  Handle attribute = open_attribute(object, name);
-  Handle type = checked(H5Aget_type(attribute.get()), H5Tclose, "read attribute type");
-  Handle space = checked(H5Aget_space(attribute.get()), H5Sclose, "read attribute dataspace");
-  return H5Tget_class(type.get()) == H5T_STRING && H5Tis_variable_str(type.get()) == 0 && H5Sget_simple_extent_ndims(space.get()) == 1;
-}
-
-std::vector<std::string> read_string_array(hid_t object, const std::string& name) {
-  if (!is_string_array(object, name)) throw Error("attribute '" + name + "' is not an array of fixed-length strings");
-  Handle attribute = open_attribute(object, name);
-  Handle type = checked(H5Aget_type(attribute.get()), H5Tclose, "read attribute type");
-  Handle space = checked(H5Aget_space(attribute.get()), H5Sclose, "read attribute dataspace");
-  hsize_t count = 0;
-  H5Sget_simple_extent_dims(space.get(), &count, nullptr);
-  const std::size_t size = H5Tget_size(type.get());
-  if (size == 0 || size > kLongestAttribute || count > 100000 || static_cast<double>(count) * static_cast<double>(size) > kLongestAttribute) {
-    throw Error("attribute '" + name + "' has an implausible size (damaged file?)");
-  }
-  std::string buffer(static_cast<std::size_t>(count) * size, '\0');
-  if (count > 0) check(H5Aread(attribute.get(), type.get(), buffer.data()), "read attribute " + name);
+std::vector<std::string> split_padded(const std::string& buffer, std::size_t count, std::size_t size) {
   std::vector<std::string> values;
   for (std::size_t i = 0; i < count; ++i) {
     std::string value = buffer.substr(i * size, size);
@@ -161,6 +137,58 @@ std::vector<std::string> read_string_array(hid_t object, const std::string& name
     values.push_back(std::move(value));
   }
   return values;
+}
+}  // namespace
+
+void write_string_array(hid_t object, const std::string& name, const std::vector<std::string>& values) {
+  if (H5Aexists(object, name.c_str()) > 0) check(H5Adelete(object, name.c_str()), "replace attribute " + name);
+  if (has_link(object, name)) check(H5Ldelete(object, name.c_str(), H5P_DEFAULT), "replace dataset " + name);
+  std::size_t longest = 1;
+  for (const auto& v : values) longest = std::max(longest, v.size());
+  const Handle type = string_type(longest);
+  const hsize_t count = values.size();
+  Handle space = checked(H5Screate_simple(1, &count, nullptr), H5Sclose, "create dataspace");
+  std::string buffer(values.size() * longest, '\0');
+  for (std::size_t i = 0; i < values.size(); ++i) buffer.replace(i * longest, values[i].size(), values[i]);
+  if (buffer.size() > kLongestArrayAttribute) {
+    Handle set = checked(H5Dcreate2(object, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+                         "create dataset " + name);
+    if (!values.empty()) check(H5Dwrite(set.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()), "write dataset " + name);
+    return;
+  }
+  Handle attribute = checked(H5Acreate2(object, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                             "create attribute " + name);
+  if (!values.empty()) check(H5Awrite(attribute.get(), type.get(), buffer.data()), "write attribute " + name);
+}
+
+bool is_string_array(hid_t object, const std::string& name) {
+  const bool dataset = has_link(object, name);
+  Handle handle = dataset ? checked(H5Dopen2(object, name.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + name) : open_attribute(object, name);
+  Handle type = checked(dataset ? H5Dget_type(handle.get()) : H5Aget_type(handle.get()), H5Tclose, "read type of " + name);
+  Handle space = checked(dataset ? H5Dget_space(handle.get()) : H5Aget_space(handle.get()), H5Sclose, "read dataspace of " + name);
+  return H5Tget_class(type.get()) == H5T_STRING && H5Tis_variable_str(type.get()) == 0 && H5Sget_simple_extent_ndims(space.get()) == 1;
+}
+
+std::vector<std::string> read_string_array(hid_t object, const std::string& name) {
+  if (!is_string_array(object, name)) throw Error("'" + name + "' is not an array of fixed-length strings");
+  const bool dataset = has_link(object, name);
+  Handle handle = dataset ? checked(H5Dopen2(object, name.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + name) : open_attribute(object, name);
+  Handle type = checked(dataset ? H5Dget_type(handle.get()) : H5Aget_type(handle.get()), H5Tclose, "read type of " + name);
+  Handle space = checked(dataset ? H5Dget_space(handle.get()) : H5Aget_space(handle.get()), H5Sclose, "read dataspace of " + name);
+  hsize_t count = 0;
+  H5Sget_simple_extent_dims(space.get(), &count, nullptr);
+  const std::size_t size = H5Tget_size(type.get());
+  const double bytes = static_cast<double>(count) * static_cast<double>(size);
+  if (size == 0 || size > kLongestAttribute || count > 1000000 || bytes > 64.0 * kLongestAttribute) {
+    throw Error("'" + name + "' has an implausible size (damaged file?)");
+  }
+  if (dataset) check_plausible_size(handle.get(), bytes, name);
+  std::string buffer(static_cast<std::size_t>(count) * size, '\0');
+  if (count > 0) {
+    check(dataset ? H5Dread(handle.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()) : H5Aread(handle.get(), type.get(), buffer.data()),
+          "read " + name);
+  }
+  return split_padded(buffer, static_cast<std::size_t>(count), size);
 }
 
 std::vector<std::string> attribute_names(hid_t object) {
