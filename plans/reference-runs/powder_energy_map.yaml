@@ -47,7 +47,15 @@ points:
     gamma_steel_mJ_m2: 0.027
     seed: 6
     drum: {avalanche_angle: 37.35, rest_angle: 30.69, dynamic_angle: 34.27, avalanches: 7, wall_s: 1928}
+  - gamma_particle_mJ_m2: 0.2
+    gamma_steel_mJ_m2: 0.027
+    seed: 4
+    repose: {repose_angle: 22.65, fit_r2: 0.961, wall_s: 1309}
+  - gamma_particle_mJ_m2: 0.2
+    gamma_steel_mJ_m2: 0.027
+    seed: 5
+    repose: {repose_angle: 23.13, fit_r2: 0.963, wall_s: 1284}
 # At (0.2, 0.027): drum seeds 1-6 36.31, 44.57, 37.27, 36.23, 41.08, 37.35 (mean 38.80, sd 3.34);
-# repose seeds 1-3 24.68, 25.52, 20.55 (mean 23.58, sd 2.66).
+# repose seeds 1-5 24.68, 25.52, 20.55, 22.65, 23.13 (mean 23.31, sd 1.93).
 # The defaults (0.2 / 0.05), from the engine page: repose 25.6 (mean of seeds 1 and 2), drum 45.9
 # (seed 1: 6 avalanches, rest 39.0).
