@@ -242,10 +242,6 @@ void check_powder(const sim::ParameterSet& p, const std::string& prefix) {
   }
 }
 
-}  // namespace ptdoe::dem
-
-namespace ptdoe::dem {
-
 sim::Field output_fields() {
   return sim::object_field("output", {
       sim::object_field("snapshots", {
