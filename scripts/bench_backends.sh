@@ -83,16 +83,4 @@ print("(wall time of the schedule from the trials' measured times, and in bracke
 PY
 )
 echo "$table"
-if [ $write -eq 1 ]; then
-  python3 - "$table" <<'PY'
-import sys, re
-path = "doe/README.md"
-text = open(path).read()
-begin, end = "<!-- bench_backends: begin -->", "<!-- bench_backends: end -->"
-if begin not in text: sys.exit("doe/README.md has no bench_backends block")
-head, rest = text.split(begin, 1)
-_, tail = rest.split(end, 1)
-open(path, "w").write(head + begin + "\n" + sys.argv[1] + "\n" + end + tail)
-PY
-  echo "wrote the table into doe/README.md"
-fi
+if [ $write -eq 1 ]; then scripts/write_table_block.py doe/README.md bench_backends "$table"; fi

@@ -62,16 +62,4 @@ print(f"{exponents}{ratio} The largest lattice peaked at {memory}.".strip())
 PY
 )
 echo "$table"
-if [ $write -eq 1 ]; then
-  python3 - "$table" <<'PY'
-import sys
-path = "simulators/lattice/README.md"
-text = open(path).read()
-begin, end = "<!-- bench_lattice: begin -->", "<!-- bench_lattice: end -->"
-if begin not in text: sys.exit(path + " has no bench_lattice block")
-head, rest = text.split(begin, 1)
-_, tail = rest.split(end, 1)
-open(path, "w").write(head + begin + "\n" + sys.argv[1] + "\n" + end + tail)
-PY
-  echo "wrote the table into simulators/lattice/README.md"
-fi
+if [ $write -eq 1 ]; then scripts/write_table_block.py simulators/lattice/README.md bench_lattice "$table"; fi
