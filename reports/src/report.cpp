@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -112,6 +113,14 @@ std::string main_effects(PlotScript& plot, const std::string& name, const std::v
   return path;
 }
 
+// A confirmation run's departure from the regression's prediction, in percent of it (none where
+// there is no prediction, or it is 0).
+std::optional<double> percent_deviation(const Confirmation& c, const std::string& response, double simulated) {
+  const auto p = c.predicted.find(response);
+  if (p == c.predicted.end() || p->second == 0.0) return std::nullopt;
+  return 100.0 * (simulated - p->second) / p->second;
+}
+
 // A response table: the mean of each level of each factor, with Delta and Rank.
 void level_table(Document& doc, const std::vector<stats::LevelTable>& tables) {
   std::vector<std::string> header = {"Level"};
@@ -188,7 +197,7 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
         if (!w.optimum.available) continue;
         std::vector<std::string> levels;
         for (std::size_t f = 0; f < in.factor_names.size() && f < w.optimum.values.size(); ++f) {
-          levels.push_back(fmt::format("{} = {} {}", in.factor_names[f], num(w.optimum.values[f]), in.factor_units[f]));
+          levels.push_back(stats::with_unit(in.factor_names[f], w.optimum.values[f], in.factor_units[f]));
         }
         std::vector<std::string> weighted;
         for (std::size_t c = 0; c < w.criteria.size() && c < w.fit.weights.size(); ++c) weighted.push_back(fmt::format("{:.2f} ({})", w.fit.weights[c], w.criteria[c]));
@@ -201,10 +210,8 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
         std::string worst_what;
         for (const auto& c : input.confirmations) {
           for (const auto& [name, simulated] : c.simulated) {
-            const auto p = c.predicted.find(name);
-            if (p == c.predicted.end() || p->second == 0.0) continue;
-            const double deviation = 100.0 * (simulated - p->second) / p->second;
-            if (std::abs(deviation) > std::abs(worst)) worst = deviation, worst_what = c.label + ", " + name;
+            const auto deviation = percent_deviation(c, name, simulated);
+            if (deviation && std::abs(*deviation) > std::abs(worst)) worst = *deviation, worst_what = c.label + ", " + name;
           }
         }
         doc.paragraph(worst_what.empty()
@@ -287,7 +294,8 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
         row.push_back(name);
         row.push_back(p == c.predicted.end() ? "" : num(p->second));
         row.push_back(num(simulated));
-        row.push_back(p == c.predicted.end() || p->second == 0.0 ? "" : fmt::format("{:+.2f}%", 100.0 * (simulated - p->second) / p->second));
+        const auto deviation = percent_deviation(c, name, simulated);
+        row.push_back(deviation ? fmt::format("{:+.2f}%", *deviation) : "");
         rows.push_back(row);
       }
       if (c.simulated.empty()) {
