@@ -161,20 +161,14 @@ void write_string_array(hid_t object, const std::string& name, const std::vector
   if (!values.empty()) check(H5Awrite(attribute.get(), type.get(), buffer.data()), "write attribute " + name);
 }
 
-bool is_string_array(hid_t object, const std::string& name) {
-  const bool dataset = has_link(object, name);
-  Handle handle = dataset ? checked(H5Dopen2(object, name.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + name) : open_attribute(object, name);
-  Handle type = checked(dataset ? H5Dget_type(handle.get()) : H5Aget_type(handle.get()), H5Tclose, "read type of " + name);
-  Handle space = checked(dataset ? H5Dget_space(handle.get()) : H5Aget_space(handle.get()), H5Sclose, "read dataspace of " + name);
-  return H5Tget_class(type.get()) == H5T_STRING && H5Tis_variable_str(type.get()) == 0 && H5Sget_simple_extent_ndims(space.get()) == 1;
-}
-
 std::vector<std::string> read_string_array(hid_t object, const std::string& name) {
-  if (!is_string_array(object, name)) throw Error("'" + name + "' is not an array of fixed-length strings");
   const bool dataset = has_link(object, name);
   Handle handle = dataset ? checked(H5Dopen2(object, name.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + name) : open_attribute(object, name);
   Handle type = checked(dataset ? H5Dget_type(handle.get()) : H5Aget_type(handle.get()), H5Tclose, "read type of " + name);
   Handle space = checked(dataset ? H5Dget_space(handle.get()) : H5Aget_space(handle.get()), H5Sclose, "read dataspace of " + name);
+  if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) != 0 || H5Sget_simple_extent_ndims(space.get()) != 1) {
+    throw Error("'" + name + "' is not an array of fixed-length strings");
+  }
   hsize_t count = 0;
   H5Sget_simple_extent_dims(space.get(), &count, nullptr);
   const std::size_t size = H5Tget_size(type.get());

@@ -66,12 +66,11 @@ void write_text(hid_t object, const std::string& name, const std::string& value)
 // Reads what write_text wrote (and a plain string attribute).
 std::string read_text(hid_t object, const std::string& name);
 // A one-dimensional attribute of fixed-length UTF-8 strings, null-padded to the longest (h5py
-// reads it as an array of bytes, `.astype(str)` makes them text; hdf5r as a character vector), and
-// its reader, which refuses anything else.
+// reads it as an array of bytes, `.astype(str)` makes them text; hdf5r as a character vector); a
+// list over 16 KiB becomes a dataset of the same strings. The reader takes either and refuses
+// anything else.
 void write_string_array(hid_t object, const std::string& name, const std::vector<std::string>& values);
 std::vector<std::string> read_string_array(hid_t object, const std::string& name);
-// Whether an attribute is a one-dimensional array of strings (a newer store) rather than one string.
-bool is_string_array(hid_t object, const std::string& name);
 std::vector<std::string> attribute_names(hid_t object);
 std::vector<std::string> link_names(hid_t group);  // the members of a group, by name
 Handle open_attribute(hid_t object, const std::string& name);
