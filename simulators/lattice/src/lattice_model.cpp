@@ -295,8 +295,7 @@ StageReport LatticeModel::stage(const Eigen::VectorXd& prescribed_increment, dou
   report.shear_strain = shear_strain;
   // The load increment: what the current bar forces leave unbalanced of the external loads (zero
   // but for the geometry's update and round-off after the first stage).
-  const Eigen::VectorXd unbalanced = external_ + truss_.bar_forces_on_nodes();
-  apply(truss_.solve(unbalanced, prescribed_increment));
+  solve_unbalanced(prescribed_increment);
   evaluate_contacts();
   unresolved_.assign(contacts_.size(), 0);
   passes_at_.assign(contacts_.size(), 0);
@@ -392,6 +391,12 @@ double LatticeModel::wall_stress_ratio() const {
   return walls > 0 && bottoms > 0 && bottom != 0.0 ? (wall / walls) / (bottom / bottoms) : 0.0;
 }
 
+// What the current bar forces leave unbalanced of the external loads, solved with the prescribed
+// increments at the last factorisation, and applied.
+void LatticeModel::solve_unbalanced(const Eigen::VectorXd& prescribed_increment) {
+  apply(truss_.solve(external_ + truss_.bar_forces_on_nodes(), prescribed_increment));
+}
+
 void LatticeModel::apply(const Eigen::VectorXd& du) {
   truss_.add_elastic_forces(du);
   displacement_ += du;
@@ -426,7 +431,7 @@ bool LatticeModel::change_worst_contact(bool opening, StageReport& report) {
     return true;
   }
   // What the change left unbalanced at the free nodes, solved at the new stiffness.
-  apply(truss_.solve(external_ + truss_.bar_forces_on_nodes(), Eigen::VectorXd::Zero(external_.size())));
+  solve_unbalanced(Eigen::VectorXd::Zero(external_.size()));
   evaluate_contacts();
   return true;
 }

@@ -162,6 +162,7 @@ class LatticeModel {
   void close_contact(std::size_t i);
   void join_sides(std::size_t i);
   void apply(const Eigen::VectorXd& du);
+  void solve_unbalanced(const Eigen::VectorXd& prescribed_increment);
   Vec2 displacement_of(std::size_t node) const;
   void update_areas();
   std::size_t add_main_bar(std::size_t grain, std::size_t node);
