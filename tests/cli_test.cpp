@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <tuple>
@@ -235,6 +236,58 @@ TEST_F(Cli, LatticeBenchmarkScriptPrintsItsTable) {
   EXPECT_NE(table.find("| 8 x 8 (the seed's) | 208 | 384 |"), std::string::npos) << table;
   EXPECT_NE(table.find("| 16 x 16 | 800 | 1 536 |"), std::string::npos) << table;
   EXPECT_NE(table.find("by `scripts/bench_lattice.sh`"), std::string::npos) << table;
+}
+
+// The script behind compaction.mc's tables runs (--quick: a few thousand walks) and prints every
+// row. The stable scheme's conservation error is 0 in its table: every quantum reaches a boundary
+// with its whole weight, so the sums agree to the last bit (a table that mixed up its columns, or a
+// scheme that leaked, would show a non-zero figure there).
+TEST_F(Cli, McBenchmarkScriptPrintsItsTables) {
+  const fs::path output = dir_ / "bench_mc.txt";
+  const std::string command = "'" + source("scripts/bench_mc.sh") + "' --quick > '" + output.string() + "' 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(output);
+  const std::string table = read_text(output);
+  EXPECT_NE(table.find("by `scripts/bench_mc.sh`"), std::string::npos) << table;
+  for (const std::string row : {"| drawn at every particle | reflects (default) |", "| drawn at every particle | absorbs (the thesis walk) |",
+                                "| pool of 2^20 (default) | reflects (default) |", "| pool of 2^20 (default) | absorbs (the thesis walk) |",
+                                "| top reflects (default) | ", "| top absorbs (the thesis walk) | "}) {
+    EXPECT_NE(table.find(row), std::string::npos) << row << "\n" << table;
+  }
+  for (const std::string stable : {"| 0.4 | 0 | 0 |", "| 2 | 0 | 0 |", "| 5 | 0 | 0 |", "| 20 | 0 | 0 |"}) {
+    EXPECT_NE(table.find(stable), std::string::npos) << stable << "\n" << table;
+  }
+}
+
+// The script behind the spreading page's tables takes its section's table from the benchmark's
+// report: here the noise study on one heap of a strip small enough for seconds.
+TEST_F(Cli, SpreadingBenchmarkScriptPrintsItsSection) {
+  const fs::path output = dir_ / "bench_spreading.txt";
+  const std::string command = "'" + source("scripts/bench_spreading.sh") +
+                              "' noise --noise 1 --candidate 'tiny=sample: {length: 0.15 mm, width: 0.16 mm}' > '" + output.string() +
+                              "' 2>/dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(output);
+  const std::string table = read_text(output);
+  EXPECT_NE(table.find("by `scripts/bench_spreading.sh noise --noise 1"), std::string::npos) << table;
+  EXPECT_NE(table.find("| candidate | response | particles in the layer |"), std::string::npos) << table;
+  for (const std::string row : {"| tiny | absLTD \\[um\\] |", "| tiny | SCR \\[%\\] |", "| tiny | Sq \\[um\\] |"}) {
+    EXPECT_NE(table.find(row), std::string::npos) << row << "\n" << table;
+  }
+  const std::string unknown = "'" + source("scripts/bench_spreading.sh") + "' nonsense > /dev/null 2>&1";
+  EXPECT_NE(std::system(unknown.c_str()), 0);
+}
+
+// The script behind the DEM page's speed table, on a few steps (LIGGGHTS is not installed by the
+// set-up: the test runs where it is).
+TEST_F(Cli, DemBenchmarkScriptPrintsItsTable) {
+  if (std::system("command -v liggghts > /dev/null 2>&1") != 0) GTEST_SKIP() << "LIGGGHTS is not installed";
+  const fs::path output = dir_ / "bench_dem.txt";
+  const std::string command = "'" + source("scripts/bench_dem.sh") + "' 20 1 > '" + output.string() + "' 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(output);
+  const std::string table = read_text(output);
+  EXPECT_NE(table.find("by `scripts/bench_dem.sh 20 1`"), std::string::npos) << table;
+  EXPECT_NE(table.find("| without cohesion | epsd2 | 1 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| cohesive (simplified JKR in both) | epsd2 | 1 |"), std::string::npos) << table;
+  EXPECT_GE(std::count(table.begin(), table.end(), '|'), 8 * 7) << table;  // the eight rows of the table
 }
 
 // Every relative link of the README, the changelog and the other pages leads to a file of the repository.

@@ -11,4 +11,4 @@ ptdoe_add_test(compaction_mc_tests SOURCES tests/contact_statistics_test.cpp tes
 
 # Benchmark (not a test): walks per second, run time against error, the seed case's curves.
 add_executable(compaction_mc_bench bench/mc_bench.cpp)
-target_link_libraries(compaction_mc_bench PRIVATE ptdoe::compaction_mc ptdoe::janssen ptdoe::reports fmt::fmt)
+target_link_libraries(compaction_mc_bench PRIVATE ptdoe::compaction_mc ptdoe::janssen ptdoe::reports fmt::fmt nlohmann_json::nlohmann_json)

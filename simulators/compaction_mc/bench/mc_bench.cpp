@@ -5,6 +5,8 @@
 //  3. run time against the statistical error of the bottom fraction for growing walk counts;
 //  4. the seed case's three curves (side-wall pressure, transmitted pressure, friction loss) with
 //     the Janssen/Unckel closed form beside them.
+// Besides the report it writes OUT_DIR/figures.json, the raw figures, from which
+// scripts/bench_mc.sh writes the tables of simulators/compaction_mc/README.md.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +16,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "ptdoe/compaction_mc/engine.hpp"
 #include "ptdoe/janssen/janssen.hpp"
@@ -79,6 +82,7 @@ int main(int argc, char** argv) {
     if (a == "--max-walks" && i + 1 < argc) max_absorb = std::atol(argv[++i]);
   }
   fs::create_directories(dir);
+  nlohmann::json figures = {{"quick", quick}};
   ptdoe::reports::Document doc;
   doc.heading(1, "compaction.mc: speed, numerical stability and the seed case");
   doc.paragraph("Iron powder 200-300 um (uniform by number; filament curve from the chord law of spheres), "
@@ -97,6 +101,9 @@ int main(int argc, char** argv) {
         const RunResult t = run(s, walks, threads, 1, pooled);
         const double rate = static_cast<double>(t.tally.walks) / t.seconds;  // pool drawing included
         if (threads == 1) one_thread = rate;
+        figures["speed"].push_back({{"pooled", pooled}, {"top_reflects", reflect}, {"threads", threads}, {"walks", walks},
+                                    {"particles_per_walk", t.summary.mean_steps}, {"walks_per_second", rate},
+                                    {"pool_seconds", pooled ? t.pool_seconds : 0.0}});
         speed_rows.push_back({pooled ? "pool of 2^20" : "every particle", reflect ? "reflect" : "absorb (thesis)",
                               std::to_string(threads), std::to_string(walks), g(t.summary.mean_steps), g(rate),
                               g(rate * 60.0 / 1e6, 3), pooled ? g(t.pool_seconds, 3) : "",
@@ -120,6 +127,15 @@ int main(int argc, char** argv) {
     const long walks = quick ? 300 : 20000;
     const RunResult stable = run(seed_case(hd, 0.53, Mode::Stable), walks, 2);
     const RunResult faithful = run(seed_case(hd, 0.53, Mode::Faithful), walks, 2);
+    figures["stability"].push_back({{"height_to_diameter", hd}, {"walks", walks},
+                                    {"stable_conservation_error", stable.summary.conservation_error},
+                                    {"stable_subsystem_balance_error", stable.summary.subsystem_balance_error},
+                                    {"faithful_conservation_error", faithful.summary.conservation_error},
+                                    {"faithful_underflow_fraction", faithful.summary.underflow_fraction},
+                                    {"faithful_underflow_depth", std::isfinite(faithful.summary.underflow_depth)
+                                                                     ? nlohmann::json(faithful.summary.underflow_depth)
+                                                                     : nlohmann::json(nullptr)},
+                                    {"faithful_underflow_steps", faithful.summary.underflow_steps}});
     stability_rows.push_back({g(hd, 3), g(stable.summary.conservation_error, 3), g(stable.summary.subsystem_balance_error, 3),
                               g(stable.summary.bottom_fraction), g(faithful.summary.conservation_error, 3),
                               g(100.0 * faithful.summary.underflow_fraction, 3),
@@ -150,6 +166,9 @@ int main(int argc, char** argv) {
       error_rows.push_back({reflect ? "reflect" : "absorb", std::to_string(walks), g(t.seconds, 3), g(t.summary.bottom_fraction),
                             g(t.summary.bottom_fraction_error, 3), g(t.summary.friction_loss_error, 3)});
       points.emplace_back(t.seconds, t.summary.bottom_fraction_error);
+      figures["time_against_error"].push_back({{"top_reflects", reflect}, {"walks", walks}, {"threads", 2},
+                                               {"seconds", t.seconds}, {"bottom_fraction", t.summary.bottom_fraction},
+                                               {"bottom_fraction_error", t.summary.bottom_fraction_error}});
       std::cout << fmt::format("top {}: {} walks: {:.2f} s, bottom {:.4f} +- {:.4f}\n", reflect ? "reflect" : "absorb", walks,
                                t.seconds, t.summary.bottom_fraction, t.summary.bottom_fraction_error);
     }
@@ -176,6 +195,11 @@ int main(int argc, char** argv) {
       wall.emplace_back((k + 0.5) * s.settings.height / slices / kInch, p0 * t.summary.profile.wall_pressure[k] / 1e6);
     }
     wall_series.push_back({fmt::format("{} tons", load.tons), wall});
+    figures["seed_case"].push_back({{"tons", load.tons}, {"voidage", load.voidage}, {"walks", walks},
+                                    {"bottom_fraction", t.summary.bottom_fraction},
+                                    {"wall_pressure_mid_height", p0 * wall_pressure_at(t.summary, s.settings, 0.5 * s.settings.height)},
+                                    {"janssen_wall_pressure_mid_height", beta * p0 * std::exp(-4.0 * 0.15 * beta * 0.2)},
+                                    {"lateral_spread_diameters", t.summary.lateral_spread / 250e-6}});
     seed_rows.push_back({g(load.tons, 3), g(load.voidage, 3), g(p0 / 1e6), g(t.summary.bottom_fraction),
                          g(t.summary.friction_loss_fraction), g(p0 * wall_pressure_at(t.summary, s.settings, 0.5 * s.settings.height) / 1e6),
                          g(beta * p0 * std::exp(-4.0 * 0.15 * beta * 0.2) / 1e6), g(t.summary.lateral_spread / 250e-6, 3)});
@@ -228,6 +252,7 @@ int main(int argc, char** argv) {
     doc.table(header, rows);
   }
 
+  std::ofstream(dir / "figures.json") << figures.dump(1) << "\n";
   std::ofstream(dir / "report.md") << doc.markdown();
   std::ofstream(dir / "report.html") << doc.html("compaction.mc benchmark", dir);
   std::cout << "wrote " << (dir / "report.md").string() << " and report.html\n";
