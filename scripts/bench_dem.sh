@@ -43,8 +43,8 @@ gains = []
 for bed, label in (("plain", "without cohesion"), ("cohesive", "cohesive (simplified JKR in both)")):
     for rolling in ("epsd2", "cdt"):
         (l1, o1, r1, l2, o2, r2), lg, og = medians(f"{bed}-{rolling}")
-        first = label if rolling == "epsd2" else ""
-        print(f"| {first} | {rolling} | 1 | {l1:.2f} | {o1:.2f} | {r1:.2f} |")
+        first = f"| {label} |" if rolling == "epsd2" else "| |"
+        print(f"{first} {rolling} | 1 | {l1:.2f} | {o1:.2f} | {r1:.2f} |")
         print(f"| | | 2 | {l2:.2f} | {o2:.2f} | {r2:.2f} |")
         gains.append((lg, og))
 print()
