@@ -645,6 +645,54 @@ TEST_F(Analysis, LatticeEngineReportsTheSeedsOnset) {
   EXPECT_NEAR(at["k0"].get<double>(), std::cbrt(0.1 / (std::sqrt(2.0) + 0.1)), 1e-9);
 }
 
+// A deposited random packing through the engine (the seed's lattice: contacts carry tension). Each
+// disc off the bottom came to rest on two supports, a disc's (a contact it shares) or a wall's, and
+// a disc on the bottom on one, so the contacts per grain are at least 4 - (3 B + W) / N for B discs
+// on the bottom and W wall supports: with at most 20 (16 mean diameters of discs 0.8-1.2 of the
+// mean) and 40 (a column of the smallest discs up each wall of a bed about 16 mean diameters high),
+// 3.61 here; every stage balances its nodes to round-off;
+// the packing's grains are stored; the same seed gives the same packing and numbers, another seed
+// another packing; more friction leaves fewer contacts sliding under the same load on the same
+// packing (a contact slides where tau / sigma reaches mu); and with contacts that open the
+// deposited packing becomes a mechanism, which the trial says, naming the way out.
+TEST_F(Analysis, LatticeRunsOnADepositedPacking) {
+  auto sim = [&](const std::string& name, const std::string& extra, nlohmann::json* whole = nullptr, int seed = 5) {
+    const std::string scene = write(name + ".yaml", "simulator: lattice.shear\nscene:\n  grains: {packing: deposited, columns: 16, rows: 16, seed: " +
+                                                        std::to_string(seed) + "}\n  shear: {max_strain: 0.001}\n" + extra);
+    const std::string json = (dir_ / (name + ".json")).string();
+    const Result r = doe("sim " + scene + " --json " + json);
+    if (r.status != 0) return nlohmann::json{{"failed", r.output}};
+    const nlohmann::json j = nlohmann::json::parse(read(json));
+    if (whole != nullptr) *whole = j;
+    return j;
+  };
+  nlohmann::json whole;
+  const nlohmann::json base = sim("packing", "  contacts_open: false\n", &whole);
+  ASSERT_FALSE(base.contains("failed")) << base["failed"];
+  const auto& d = base["diagnostics"];
+  EXPECT_EQ(d["grains"].get<double>() + d["grains_removed"].get<double>(), 256.0);
+  EXPECT_LT(d["equilibrium_residual_max"].get<double>(), 1e-12);
+  EXPECT_GE(base["responses"]["coordination"].get<double>(), 4.0 - (3.0 * 20.0 + 40.0) / 256.0) << base["responses"];
+  EXPECT_GT(base["responses"]["k0"].get<double>(), 0.0);
+  bool stored = false;
+  for (const auto& a : whole["artifacts"]) {
+    if (a["name"] == "grains") stored = a["shape"] == nlohmann::json({d["grains"].get<int>(), 3});
+  }
+  EXPECT_TRUE(stored) << whole["artifacts"];
+  const nlohmann::json again = sim("again", "  contacts_open: false\n");
+  EXPECT_EQ(again["responses"], base["responses"]);
+  const nlohmann::json other = sim("other", "  contacts_open: false\n", nullptr, 6);
+  ASSERT_FALSE(other.contains("failed")) << other["failed"];
+  EXPECT_NE(other["responses"]["k0"], base["responses"]["k0"]);
+  const nlohmann::json rough = sim("rough", "  contacts_open: false\n  friction: 0.9\n"),
+                       smooth = sim("smooth", "  contacts_open: false\n  friction: 0.3\n");
+  ASSERT_FALSE(rough.contains("failed") || smooth.contains("failed"));
+  EXPECT_LT(rough["responses"]["load_sliding_fraction"].get<double>(), smooth["responses"]["load_sliding_fraction"].get<double>());
+  const nlohmann::json opening = sim("opening", "");
+  ASSERT_TRUE(opening.contains("failed"));
+  EXPECT_NE(opening["failed"].get<std::string>().find("contacts_open: false"), std::string::npos) << opening["failed"];
+}
+
 // A lattice too large to factorise here is refused before it is built, at the scene's line, not
 // left to exhaust the memory.
 TEST_F(Analysis, LatticeTooLargeIsRefusedAtItsLine) {

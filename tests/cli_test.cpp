@@ -129,6 +129,19 @@ TEST_F(Cli, PlanTableShowsColumnsAndInteractions) {
   EXPECT_NE(plan.output.find("Interaction u_tr x f_vib -> columns 3, 4"), std::string::npos);
 }
 
+// Every ready plan the repository ships expands into trials (its keys, levels, array and scene are
+// valid for its engine), so that no plan the pages point to fails at its first command.
+TEST_F(Cli, EveryShippedPlanIsValid) {
+  int plans = 0;
+  for (const auto& entry : fs::directory_iterator(source("plans"))) {
+    if (entry.path().extension() != ".yaml") continue;
+    const Result plan = doe("plan " + entry.path().string());
+    EXPECT_EQ(plan.status, 0) << entry.path() << "\n" << plan.output;
+    ++plans;
+  }
+  EXPECT_GE(plans, 5);
+}
+
 TEST_F(Cli, BadPlanFailsWithFileLineAndKey) {
   const fs::path bad = write("bad.yaml", "simulator: compaction.janssen\nfactors:\n  - name: height\n    unit: mm\n    levels: [5, 10, 10]\n");
   const Result result = doe("plan " + bad.string());

@@ -95,11 +95,6 @@ Wall blade_wall(const Geometry& g, double flat, double relief, double amplitude)
 
 }  // namespace
 
-std::uint64_t heap_seed(long setting, const sim::TrialContext& context) {
-  if (setting > 0) return static_cast<std::uint64_t>(setting);
-  return setting == 0 ? context.common_seed() : context.seed;
-}
-
 Wall trial_blade(const sim::ParameterSet& p, double start) {
   Wall blade = blade_wall(geometry_of(p), p.number("blade.flat"), p.number("theta_rel"), p.number("A_vib"));
   blade.motion().velocity = {p.number("u_tr"), 0.0, 0.0};
@@ -248,7 +243,7 @@ class SpreadingScene final : public sim::Simulator {
   sim::TrialOutcome run(const sim::ParameterSet& p, const sim::TrialContext& context) override {
     const auto start = std::chrono::steady_clock::now();
     const Geometry g = geometry_of(p);
-    const std::uint64_t heap_seed = dem_spreading::heap_seed(p.integer("heap.seed"), context);
+    const std::uint64_t heap_seed = context.seed_from_setting(p.integer("heap.seed"));
     bool reused = false;
     std::shared_ptr<const Heap> heap;
     // Trials of one run that share the powder, the heap seed and the geometry spread copies of one

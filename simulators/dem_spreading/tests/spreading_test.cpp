@@ -258,17 +258,18 @@ TEST(SpreadingScene, CostFollowsTravelTimeAndPowder) {
   EXPECT_TRUE(info.cost);
 }
 
-// Which seed builds the heap: a fixed one, the replicate's (the default), or the trial's own.
+// Which seed builds the heap (`heap.seed`, read by TrialContext::seed_from_setting): a fixed one,
+// the replicate's (the default), or the trial's own.
 TEST(SpreadingScene, HeapSeedFollowsTheReplicateUnlessFixed) {
   sim::TrialContext in_plan;
   in_plan.seed = 11;
   in_plan.shared_seed = 29;
-  EXPECT_EQ(heap_seed(0, in_plan), 29u);
-  EXPECT_EQ(heap_seed(-1, in_plan), 11u);
-  EXPECT_EQ(heap_seed(5, in_plan), 5u);
+  EXPECT_EQ(in_plan.seed_from_setting(0), 29u);
+  EXPECT_EQ(in_plan.seed_from_setting(-1), 11u);
+  EXPECT_EQ(in_plan.seed_from_setting(5), 5u);
   sim::TrialContext alone;  // doe sim, a test: no replicate, the scene's seed
   alone.seed = 3;
-  EXPECT_EQ(heap_seed(0, alone), 3u);
+  EXPECT_EQ(alone.seed_from_setting(0), 3u);
   // The plan's seeds: every replicate its own, none a trial's, none 0.
   std::set<std::uint64_t> seen;
   for (std::uint64_t plan = 1; plan <= 50; ++plan) {

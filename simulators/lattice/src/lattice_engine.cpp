@@ -1,4 +1,5 @@
-// The engine `lattice.shear`: seed 001's lattice model of a regular array of spheres, loaded
+// The engine `lattice.shear`: seed 001's lattice model of a regular array of spheres, or of a
+// random polydisperse packing deposited between the walls (the seed's next step), loaded
 // vertically and then sheared (simple shear) or held between rigid walls (confined compression,
 // the K0 test of its section 4.2.4), with the responses a study of it needs.
 
@@ -37,6 +38,18 @@ void check_parameters(const sim::ParameterSet& p) {
     throw sim::InvalidParameters(fmt::format("shear.max_strain = {:.6g} lies below shear.initial_strain = {:.6g}", end, start));
   }
   const double grains = static_cast<double>(p.integer("grains.columns")) * static_cast<double>(p.integer("grains.rows"));
+  if (p.text("grains.packing") == "deposited") {
+    // Deposition tests every drop against every disc so far: quadratic in the count.
+    if (grains > 20000) {
+      throw sim::InvalidParameters(fmt::format("a deposited packing of grains.columns x grains.rows = {:.0f} discs: over the 20 000 its "
+                                               "deposition (quadratic in the count) takes in reasonable time",
+                                               grains));
+    }
+    if (!(p.number("grains.radius_spread") > 0.0)) {
+      throw sim::InvalidParameters("a deposited packing needs grains.radius_spread > 0: equal discs stack in degenerate three-way touches");
+    }
+    if (p.integer("grains.columns") < 2) throw sim::InvalidParameters("a deposited packing needs grains.columns >= 2 (the box's width in mean diameters)");
+  }
   if (grains > 1e6) {
     throw sim::InvalidParameters(fmt::format("grains.columns x grains.rows = {:.0f} grains: over the million (about three million nodes, "
                                              "tens of GB to factorise) this engine takes",
@@ -84,6 +97,23 @@ double sliding_fraction(const LatticeModel& m, double friction) {
   return all > 0 ? static_cast<double>(sliding) / all : 0.0;
 }
 
+// Contacts per grain, walls and the bottom included (each grain contact counted at both grains).
+double coordination(const LatticeModel& m) {
+  double ends = 0.0;
+  for (const auto& c : m.contacts()) {
+    if (c.boundary == Boundary::top) continue;
+    ends += c.boundary == Boundary::none ? 2.0 : 1.0;
+  }
+  return m.grains().empty() ? 0.0 : ends / static_cast<double>(m.grains().size());
+}
+
+// The packing the lattice was built on: every grain's centre and radius.
+sim::Artifact grain_table(const LatticeModel& m, const std::string& name) {
+  sim::Artifact a{name, {m.grains().size(), 3}, {}, "SI (m)", 0.0, {"x", "y", "radius"}, {"m", "m", "m"}};
+  for (const auto& g : m.grains()) a.values.insert(a.values.end(), {g.centre.x, g.centre.y, g.radius});
+  return a;
+}
+
 class LatticeSimulator final : public sim::Simulator {
  public:
   sim::TrialOutcome run(const sim::ParameterSet& p, const sim::TrialContext& context) override {
@@ -91,17 +121,39 @@ class LatticeSimulator final : public sim::Simulator {
     const LatticeSettings settings = settings_of(p);
     const auto started = std::chrono::steady_clock::now();
     sim::TrialOutcome out;
-    LatticeModel m = build(p, settings);
+    const bool deposited = p.text("grains.packing") == "deposited";
+    std::size_t removed = 0;
+    LatticeModel m = build(p, settings, context, removed);
+    if (deposited) {
+      out.diagnostics["grains"] = static_cast<double>(m.grains().size());
+      out.diagnostics["grains_removed"] = static_cast<double>(removed);
+      out.artifacts.push_back(grain_table(m, "grains"));
+    }
+    out.responses["coordination"] = coordination(m);
     out.diagnostics["nodes"] = static_cast<double>(m.truss().nodes());
     out.diagnostics["bars"] = static_cast<double>(m.truss().bars().size());
     out.diagnostics["free_dofs"] = static_cast<double>(m.truss().free_dofs());
     Totals totals;
-    totals.add(m.load(p.number("load_per_node")));
-    out.diagnostics["condition_after_load"] = m.truss().condition_estimate();
-    out.responses["k0"] = m.wall_stress_ratio();
-    // Plane strain: K0 = nu / (1 - nu).
-    out.responses["poisson_ratio"] = out.responses["k0"] / (1.0 + out.responses["k0"]);
-    if (p.text("test") == "simple_shear") shear(p, settings, m, context, totals, out);
+    try {
+      const StageReport loaded = m.load(p.number("load_per_node"));
+      totals.add(loaded);
+      out.responses["load_sliding_fraction"] = sliding_fraction(m, settings.material.friction);
+      // In a random packing the load alone brings contacts to the friction coefficient.
+      if (loaded.max_vertical_ratio >= settings.material.friction * (1.0 - 1e-9)) out.responses["first_critical_strain"] = 0.0;
+      out.diagnostics["condition_after_load"] = m.truss().condition_estimate();
+      out.responses["k0"] = m.wall_stress_ratio();
+      // Plane strain: K0 = nu / (1 - nu).
+      out.responses["poisson_ratio"] = out.responses["k0"] / (1.0 + out.responses["k0"]);
+      if (p.text("test") == "simple_shear") shear(p, settings, m, context, totals, deposited, out);
+    } catch (const Mechanism& e) {
+      // Contacts that opened left a group of grains free to move together (a linkage the check
+      // at each opening, one grain at a time, does not see).
+      throw std::runtime_error(fmt::format("the lattice became a mechanism at shear strain {:.6g} after {:.0f} contact change(s): {}{}",
+                                           totals.stages > 0 ? totals.last_strain : 0.0, totals.changes, e.what(),
+                                           settings.contacts_open ? "; set contacts_open: false (the seed's lattice, whose contacts carry "
+                                                                    "tension) for this packing"
+                                                                  : ""));
+    }
     out.diagnostics["condition_final"] = m.truss().condition_estimate();
     out.diagnostics["stages"] = totals.stages;
     out.diagnostics["redistribution_passes"] = totals.passes;
@@ -138,9 +190,11 @@ class LatticeSimulator final : public sim::Simulator {
  private:
   struct Totals {
     double stages = 0, passes = 0, max_passes = 0, pivot_ratio = 0, residual = 0, tensile = 0, changes = 0, open = 0, unresolved = 0, unresolved_ratio = 0, overlap = 0;
+    double last_strain = 0.0;
     bool converged = true;
     void add(const StageReport& r) {
       ++stages;
+      last_strain = r.shear_strain;
       passes += r.passes;
       max_passes = std::max(max_passes, static_cast<double>(r.passes));
       pivot_ratio = std::max(pivot_ratio, r.pivot_ratio);
@@ -155,20 +209,31 @@ class LatticeSimulator final : public sim::Simulator {
     }
   };
 
-  static LatticeModel build(const sim::ParameterSet& p, const LatticeSettings& settings) {
+  static LatticeModel build(const sim::ParameterSet& p, const LatticeSettings& settings, const sim::TrialContext& context,
+                            std::size_t& removed) {
+    const int columns = static_cast<int>(p.integer("grains.columns")), rows = static_cast<int>(p.integer("grains.rows"));
+    const double radius = p.number("grains.radius");
     try {
-      return LatticeModel::regular_array(static_cast<int>(p.integer("grains.columns")), static_cast<int>(p.integer("grains.rows")),
-                                         p.number("grains.radius"), settings);
+      if (p.text("grains.packing") == "regular") return LatticeModel::regular_array(columns, rows, radius, settings);
+      // columns x rows discs in a box `columns` mean diameters wide, as many as the regular array holds.
+      const double width = 2.0 * radius * columns;
+      const auto discs = deposit_discs(columns * rows, width, radius, p.number("grains.radius_spread"),
+                                       context.seed_from_setting(p.integer("grains.seed")));
+      std::vector<std::size_t> out;
+      LatticeModel m = LatticeModel::from_packing(discs, width, settings, out);
+      removed = out.size();
+      return m;
     } catch (const Mechanism& e) {
       throw std::runtime_error(fmt::format("the lattice cannot carry load: {}", e.what()));
     }
   }
 
   static void shear(const sim::ParameterSet& p, const LatticeSettings& settings, LatticeModel& m, const sim::TrialContext& context,
-                    Totals& totals, sim::TrialOutcome& out) {
+                    Totals& totals, bool deposited, sim::TrialOutcome& out) {
     const double mu = settings.material.friction, report_at = p.number("report_strain");
     const double start = p.number("shear.initial_strain"), step = p.number("shear.strain_step"), end = p.number("shear.max_strain");
-    double gamma = 0.0, first_critical = std::numeric_limits<double>::quiet_NaN(), slip_plane = first_critical;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    double gamma = 0.0, first_critical = out.responses.count("first_critical_strain") ? 0.0 : nan, slip_plane = nan;
     bool reported = false;
     // The stage strains: the initial strain at once, then equal steps (counted, so that round-off
     // does not add a stage).
@@ -197,7 +262,8 @@ class LatticeSimulator final : public sim::Simulator {
     if (!std::isnan(first_critical)) out.responses["first_critical_strain"] = first_critical;
     else out.notes["first_critical_strain"] = fmt::format("no contact reached the friction coefficient up to shear.max_strain = {:.6g}", end);
     if (!reported) out.notes["peak_stress_ratio"] = fmt::format("report_strain = {:.6g} lies beyond the shear reached ({:.6g})", report_at, gamma);
-    if (std::isnan(slip_plane)) out.notes["slip_plane"] = fmt::format("no vertical plane wholly at the friction coefficient up to {:.6g}", gamma);
+    if (deposited) out.notes["slip_plane"] = "a deposited packing has no columns: slip planes are looked for in the regular array only";
+    else if (std::isnan(slip_plane)) out.notes["slip_plane"] = fmt::format("no vertical plane wholly at the friction coefficient up to {:.6g}", gamma);
     out.responses["sliding_fraction"] = sliding_fraction(m, mu);
     out.diagnostics["final_strain"] = gamma;
   }
@@ -209,8 +275,8 @@ sim::EngineInfo engine_info() {
   sim::EngineInfo info;
   info.kind = "lattice.shear";
   info.summary =
-      "Seed 001's lattice (truss) model of a regular array of elastic spheres: Hertz-area main bars, diagonal bars for the Poisson "
-      "effect, shear beyond friction redistributed; simple shear or confined compression";
+      "Seed 001's lattice (truss) model of a regular array of elastic spheres or a deposited random packing of discs: Hertz-area main "
+      "bars, diagonal bars for the Poisson effect, shear beyond friction redistributed; simple shear or confined compression";
   info.scene = sim::object_field("scene", {
       sim::choice_field("test", {"simple_shear", "confined_compression"},
                         "simple_shear: the vertical load, then the walls moved by gamma times their height; confined_compression: the "
@@ -219,8 +285,18 @@ sim::EngineInfo engine_info() {
       sim::object_field("grains", {
           sim::integer_field("columns", "grains per row").at_least(1).at_most(100000).def(8.0),
           sim::integer_field("rows", "rows of grains").at_least(1).at_most(100000).def(8.0),
-          sim::quantity_field("radius", Dimension::Length, "mm", "grain radius (seed 001: 1 inch quartz spheres)").above(0.0).def(0.0254),
-      }, "the regular square array"),
+          sim::quantity_field("radius", Dimension::Length, "mm", "grain radius (seed 001: 1 inch quartz spheres); a deposited packing's mean")
+              .above(0.0).def(0.0254),
+          sim::choice_field("packing", {"regular", "deposited"},
+                            "regular: seed 001's square array, columns x rows; deposited: columns x rows discs dropped one by one into a box "
+                            "columns mean diameters wide, each rolling until it rests on two supports (rattlers taken out)")
+              .def(std::string("regular")),
+          sim::real_field("radius_spread", "deposited: radii uniform in radius x (1 +- this)").at_least(0.0).below(1.0).def(0.2),
+          sim::integer_field("seed", "deposited: random seed of the packing: 0 the run's (the trials of a replicate share one packing, "
+                                     "replicates deposit independent ones), -1 a new packing every trial, N > 0 this packing in every run")
+              .at_least(-1)
+              .def(0.0),
+      }, "the grains: the regular square array or a deposited packing"),
       sim::object_field("material", {
           sim::quantity_field("youngs_modulus", Dimension::Pressure, "MPa", "grains' Young's modulus E (quartz: 6895 MPa, seed 001)")
               .above(0.0).def(6895e6),
@@ -250,6 +326,9 @@ sim::EngineInfo engine_info() {
       {"peak_stress_ratio", Dimension::Dimensionless, "largest shear stress ratio on vertical planes at report_strain"},
       {"first_critical_strain", Dimension::Dimensionless, "shear strain at which the first contact reaches the friction coefficient"},
       {"sliding_fraction", Dimension::Dimensionless, "fraction of grain contacts at the friction coefficient (within 1 %) at the end", 0.0, 1.0},
+      {"load_sliding_fraction", Dimension::Dimensionless, "fraction of grain contacts at the friction coefficient (within 1 %) after the load",
+       0.0, 1.0},
+      {"coordination", Dimension::Dimensionless, "contacts per grain, walls and the bottom included (4 in the regular array but at its edges)", 0.0},
       {"k0", Dimension::Dimensionless, "lateral stress ratio after the vertical load: mean wall over mean bottom contact stress", 0.0},
       {"poisson_ratio", Dimension::Dimensionless, "apparent Poisson's ratio K0 / (1 + K0) (plane strain)", 0.0, 0.5},
   };

@@ -58,6 +58,12 @@ struct TrialContext {
   // in a plan; empty, the current directory (`doe sim`).
   std::filesystem::path output_dir;
   std::uint64_t common_seed() const { return shared_seed != 0 ? shared_seed : seed; }
+  // A scene's `seed` key as the scenes read it: N > 0 that seed in every run, 0 the run's (the
+  // trials of a replicate share it: common random numbers), -1 the trial's own.
+  std::uint64_t seed_from_setting(long setting) const {
+    if (setting > 0) return static_cast<std::uint64_t>(setting);
+    return setting == 0 ? common_seed() : seed;
+  }
   bool cancelled() const { return cancel != nullptr && cancel->load(std::memory_order_relaxed); }
   void throw_if_cancelled() const {
     if (cancelled()) throw Cancelled();

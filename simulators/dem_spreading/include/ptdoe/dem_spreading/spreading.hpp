@@ -22,11 +22,6 @@ std::vector<std::pair<double, double>> blade_profile(double length, double heigh
 // h_th + A_vib (A_vib peak to peak) at f_vib, starting at h_th.
 dem::Wall trial_blade(const sim::ParameterSet& p, double start);
 
-// The seed the trial's heap is built from, by the scene's `heap.seed`: N > 0 that heap whatever the
-// run; 0 the seed the trials of a replicate share (the plan's, so one heap per replicate, or the
-// trial's seed outside a plan); -1 the trial's own seed (a new heap every trial).
-std::uint64_t heap_seed(long setting, const sim::TrialContext& context);
-
 // A trial's cost, for scheduling and estimates: the particle-steps of its blade phase, the particles
 // (`powder.count`, or the dose over the sample divided by the distribution's mean particle volume)
 // times the steps ((sample + blade length) / u_tr + relax_time, over the time step).
