@@ -146,10 +146,10 @@ class LatticeSimulator final : public sim::Simulator {
       out.responses["poisson_ratio"] = out.responses["k0"] / (1.0 + out.responses["k0"]);
       if (p.text("test") == "simple_shear") shear(p, settings, m, context, totals, deposited, out);
     } catch (const Mechanism& e) {
-      // Contacts that opened left a group of grains free to move together (a linkage the check
-      // at each opening, one grain at a time, does not see).
-      throw std::runtime_error(fmt::format("the lattice became a mechanism at shear strain {:.6g} after {:.0f} contact change(s): {}{}",
-                                           totals.stages > 0 ? totals.last_strain : 0.0, totals.changes, e.what(),
+      // Contacts that opened left a group of grains nearly free (the check at each opening passed)
+      // and a later factorisation, at the stage's new areas, found them free.
+      const std::string when = totals.stages > 0 ? fmt::format("in the stage after shear strain {:.6g}", totals.last_strain) : "under the load";
+      throw std::runtime_error(fmt::format("the lattice became a mechanism {} ({:.0f} contact change(s) before it): {}{}", when, totals.changes, e.what(),
                                            settings.contacts_open ? "; set contacts_open: false (the seed's lattice, whose contacts carry "
                                                                     "tension) for this packing"
                                                                   : ""));
@@ -283,8 +283,8 @@ sim::EngineInfo engine_info() {
                         "vertical load between fixed walls (K0)")
           .def(std::string("simple_shear")),
       sim::object_field("grains", {
-          sim::integer_field("columns", "grains per row").at_least(1).at_most(100000).def(8.0),
-          sim::integer_field("rows", "rows of grains").at_least(1).at_most(100000).def(8.0),
+          sim::integer_field("columns", "grains per row (deposited: the box's width in mean diameters)").at_least(1).at_most(100000).def(8.0),
+          sim::integer_field("rows", "rows of grains (deposited: columns x rows discs in all)").at_least(1).at_most(100000).def(8.0),
           sim::quantity_field("radius", Dimension::Length, "mm", "grain radius (seed 001: 1 inch quartz spheres); a deposited packing's mean")
               .above(0.0).def(0.0254),
           sim::choice_field("packing", {"regular", "deposited"},
