@@ -83,6 +83,15 @@ class Cli : public ::testing::Test {
     std::ofstream(dir_ / name) << text;
     return dir_ / name;
   }
+  // What scripts/SCRIPT printed run with ARGUMENTS (shell words; its errors too unless
+  // `keep_errors` is false); a non-zero exit fails the test.
+  std::string run_script(const std::string& script, const std::string& arguments, bool keep_errors = true) {
+    const fs::path output = dir_ / (script + ".txt");
+    const std::string command =
+        "'" + source("scripts/" + script) + "' " + arguments + " > '" + output.string() + "' " + (keep_errors ? "2>&1" : "2>/dev/null");
+    EXPECT_EQ(std::system(command.c_str()), 0) << command << "\n" << read_text(output);
+    return read_text(output);
+  }
   const ptdoe::testing::TempDir temp_{"ptdoe_cli"};
   const fs::path dir_ = temp_.path();
 };
@@ -242,10 +251,7 @@ TEST_F(Cli, StoreReadsInPythonAndR) {
 // The script that regenerates the lattice page's cost table runs and prints the table's rows
 // (here for the two smallest arrays: the nodes and unknowns are the lattice's, not timings).
 TEST_F(Cli, LatticeBenchmarkScriptPrintsItsTable) {
-  const fs::path output = dir_ / "bench.txt";
-  const std::string command = "'" + source("scripts/bench_lattice.sh") + "' 16 2000 > '" + output.string() + "' 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(output);
-  const std::string table = read_text(output);
+  const std::string table = run_script("bench_lattice.sh", "16 2000");
   EXPECT_NE(table.find("| 8 x 8 (the seed's) | 208 | 384 |"), std::string::npos) << table;
   EXPECT_NE(table.find("| 16 x 16 | 800 | 1 536 |"), std::string::npos) << table;
   EXPECT_NE(table.find("by `scripts/bench_lattice.sh`"), std::string::npos) << table;
@@ -256,10 +262,7 @@ TEST_F(Cli, LatticeBenchmarkScriptPrintsItsTable) {
 // with its whole weight, so the sums agree to the last bit (a table that mixed up its columns, or a
 // scheme that leaked, would show a non-zero figure there).
 TEST_F(Cli, McBenchmarkScriptPrintsItsTables) {
-  const fs::path output = dir_ / "bench_mc.txt";
-  const std::string command = "'" + source("scripts/bench_mc.sh") + "' --quick > '" + output.string() + "' 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(output);
-  const std::string table = read_text(output);
+  const std::string table = run_script("bench_mc.sh", "--quick");
   EXPECT_NE(table.find("by `scripts/bench_mc.sh`"), std::string::npos) << table;
   for (const std::string row : {"| drawn at every particle | reflects (default) |", "| drawn at every particle | absorbs (the thesis walk) |",
                                 "| pool of 2^20 (default) | reflects (default) |", "| pool of 2^20 (default) | absorbs (the thesis walk) |",
@@ -274,12 +277,7 @@ TEST_F(Cli, McBenchmarkScriptPrintsItsTables) {
 // The script behind the spreading page's tables takes its section's table from the benchmark's
 // report: here the noise study on one heap of a strip small enough for seconds.
 TEST_F(Cli, SpreadingBenchmarkScriptPrintsItsSection) {
-  const fs::path output = dir_ / "bench_spreading.txt";
-  const std::string command = "'" + source("scripts/bench_spreading.sh") +
-                              "' noise --noise 1 --candidate 'tiny=sample: {length: 0.15 mm, width: 0.16 mm}' > '" + output.string() +
-                              "' 2>/dev/null";
-  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(output);
-  const std::string table = read_text(output);
+  const std::string table = run_script("bench_spreading.sh", "noise --noise 1 --candidate 'tiny=sample: {length: 0.15 mm, width: 0.16 mm}'", false);
   EXPECT_NE(table.find("by `scripts/bench_spreading.sh noise --noise 1"), std::string::npos) << table;
   EXPECT_NE(table.find("| candidate | response | particles in the layer |"), std::string::npos) << table;
   for (const std::string row : {"| tiny | absLTD \\[um\\] |", "| tiny | SCR \\[%\\] |", "| tiny | Sq \\[um\\] |"}) {
@@ -293,10 +291,7 @@ TEST_F(Cli, SpreadingBenchmarkScriptPrintsItsSection) {
 // set-up: the test runs where it is).
 TEST_F(Cli, DemBenchmarkScriptPrintsItsTable) {
   if (std::system("command -v liggghts > /dev/null 2>&1") != 0) GTEST_SKIP() << "LIGGGHTS is not installed";
-  const fs::path output = dir_ / "bench_dem.txt";
-  const std::string command = "'" + source("scripts/bench_dem.sh") + "' 20 1 > '" + output.string() + "' 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(output);
-  const std::string table = read_text(output);
+  const std::string table = run_script("bench_dem.sh", "20 1");
   EXPECT_NE(table.find("by `scripts/bench_dem.sh 20 1`"), std::string::npos) << table;
   EXPECT_NE(table.find("| without cohesion | epsd2 | 1 |"), std::string::npos) << table;
   EXPECT_NE(table.find("| cohesive (simplified JKR in both) | epsd2 | 1 |"), std::string::npos) << table;
