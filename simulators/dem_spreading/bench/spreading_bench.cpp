@@ -127,7 +127,11 @@ std::vector<Run> run_queue(const std::vector<std::tuple<std::string, std::string
   auto worker = [&] {
     for (std::size_t k = next++; k < jobs.size(); k = next++) {
       const auto& [preset, extra, seed] = jobs[k];
-      out[k] = run_one(preset, geometry, extra, seed);
+      try {
+        out[k] = run_one(preset, geometry, extra, seed);
+      } catch (const std::exception& error) {  // a scene the engine refuses (a candidate's key, say): a failed run, reported
+        out[k].error = error.what();
+      }
     }
   };
   std::thread a(worker), b(worker);
