@@ -8,10 +8,7 @@
 # 2. Longest first against plan order: the trial times of a finished run (RUN_DIR, default the main
 #    job's runs/spreading_l27_quick, made from PLAN at FIDELITY) dealt to W workers by the dispatcher's rule (each free worker
 #    takes the next trial) in the plan's order and most costly first (doe plan --estimate's costs).
-set -euo pipefail
-cd "$(dirname "$0")/.."
-write=0
-if [ "${1:-}" = "--write" ]; then write=1; shift; fi
+source "$(dirname "$0")/bench_common.sh"
 run_dir=${1:-runs/spreading_l27_quick}
 run_plan=${2:-plans/spreading_l27.yaml}
 run_fidelity=${3:-quick}
@@ -44,12 +41,12 @@ done
 
 "$doe" export "$run_dir" > "$work/times.csv"
 "$doe" plan "$run_plan" --fidelity "$run_fidelity" --estimate --csv > "$work/costs.csv"
-table=$(python3 - "$work/times.csv" "$work/costs.csv" "$run_dir" "${figures[@]}" <<'PY'
-import csv, sys, platform, datetime, os
+table=$(python3 - "$work/times.csv" "$work/costs.csv" "$run_dir" "$machine" "${figures[@]}" <<'PY'
+import csv, sys
 times = {int(r["trial"]): float(r["wall_time_s"]) for r in csv.DictReader(open(sys.argv[1])) if r["status"] == "done"}
 costs = {int(r["trial"]): float(r["cost"]) for r in csv.DictReader(open(sys.argv[2]))}
-run_dir = sys.argv[3]
-small, large = list(map(float, sys.argv[4:8])), list(map(float, sys.argv[8:12]))
+run_dir, machine = sys.argv[3], sys.argv[4]
+small, large = list(map(float, sys.argv[5:9])), list(map(float, sys.argv[9:13]))
 def makespan(order, workers):
     free = [0.0] * workers
     for t in order:
@@ -60,8 +57,7 @@ plain = sorted(times)
 reverse = sorted(times, reverse=True)
 longest = sorted(times, key=lambda t: (-costs[t], t))
 total = sum(times.values())
-cpu = next(line.split(":", 1)[1].strip() for line in open("/proc/cpuinfo") if line.startswith("model name"))
-print(f"Measured {datetime.date.today()} on {os.cpu_count()} cores ({cpu}), by `scripts/bench_backends.sh`.")
+print(f"Measured {machine}, by `scripts/bench_backends.sh`.")
 print()
 print("| closed-form trials (driver overhead) | 9 trials | 999 trials | per trial beyond the 9 | against threads |")
 print("| --- | ---: | ---: | ---: | ---: |")
@@ -82,5 +78,4 @@ print()
 print("(wall time of the schedule from the trials' measured times, and in brackets the efficiency: trial time over workers x wall)")
 PY
 )
-echo "$table"
-if [ $write -eq 1 ]; then scripts/write_table_block.py doe/README.md bench_backends "$table"; fi
+publish doe/README.md bench_backends "$table"

@@ -7,10 +7,7 @@
 # both of this engine's rolling models (epsd2, LIGGGHTS's, and cdt), STEPS steps (default 2000) and
 # ROUNDS interleaved rounds (default 3) each: about 3 min a round on 2 cores. Other work on the
 # machine slows both programs: run it on a quiet machine.
-set -euo pipefail
-cd "$(dirname "$0")/.."
-write=0
-if [ "${1:-}" = "--write" ]; then write=1; shift; fi
+source "$(dirname "$0")/bench_common.sh"
 steps=${1:-2000}
 rounds=${2:-3}
 work=$(mktemp -d)
@@ -23,17 +20,16 @@ for bed in plain cohesive; do
       > "$work/$bed-$rolling.txt"
   done
 done
-table=$(python3 - "$work" "$steps" "$rounds" <<'PY'
-import datetime, os, sys
-work, steps, rounds = sys.argv[1], sys.argv[2], sys.argv[3]
+table=$(python3 - "$work" "$steps" "$rounds" "$machine" <<'PY'
+import os, sys
+work, steps, rounds, machine = sys.argv[1:5]
 def medians(name):  # the compare script's median row and its second-core line
     lines = open(os.path.join(work, name + ".txt")).read().splitlines()
     row = next(line.split() for line in lines if line.startswith("median"))
     gain = next(line for line in lines if line.startswith("second core"))
     liggghts_gain, ours_gain = [float(w.strip("x,")) for w in gain.split() if w.startswith("x")][:2]
     return [float(x) for x in row[1:7]], liggghts_gain, ours_gain
-cpu = next(line.split(":", 1)[1].strip() for line in open("/proc/cpuinfo") if line.startswith("model name"))
-print(f"Measured {datetime.date.today()} on {os.cpu_count()} cores ({cpu}), by `scripts/bench_dem.sh {steps} {rounds}` "
+print(f"Measured {machine}, by `scripts/bench_dem.sh {steps} {rounds}` "
       f"(`compare_liggghts.sh`, {rounds} interleaved rounds of {steps} steps, medians; million particle-steps per second; "
       "LIGGGHTS rolls by its epsd2 in every row):")
 print()
@@ -52,5 +48,4 @@ print(f"The second core gave LIGGGHTS x{min(g[0] for g in gains):.2f}-{max(g[0] 
       f"x{min(g[1] for g in gains):.2f}-{max(g[1] for g in gains):.2f} (medians of the rounds, over the four rows).")
 PY
 )
-echo "$table"
-if [ $write -eq 1 ]; then scripts/write_table_block.py simulators/dem/README.md bench_dem "$table"; fi
+publish simulators/dem/README.md bench_dem "$table"

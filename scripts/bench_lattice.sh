@@ -6,10 +6,7 @@
 # one core, by build/simulators/lattice/lattice_bench; the dense LDL^T only up to DENSE_LIMIT free
 # unknowns (default 6200). Its peak memory is the largest lattice's. Other work on the machine
 # slows the figures: run it on a quiet machine.
-set -euo pipefail
-cd "$(dirname "$0")/.."
-write=0
-if [ "${1:-}" = "--write" ]; then write=1; shift; fi
+source "$(dirname "$0")/bench_common.sh"
 largest=${1:-578}
 dense=${2:-6200}
 bench=build/simulators/lattice/lattice_bench
@@ -24,9 +21,9 @@ with open(sys.argv[4], "w") as out:
 open(sys.argv[5], "w").write(str(resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss))
 PY
 
-table=$(python3 - "$work/out.txt" "$work/peak.txt" "$largest" "$dense" <<'PY'
-import sys, datetime, os, re
-out, peak_kib, largest, dense = open(sys.argv[1]).read().splitlines(), int(open(sys.argv[2]).read()), sys.argv[3], sys.argv[4]
+table=$(python3 - "$work/out.txt" "$work/peak.txt" "$largest" "$dense" "$today on one core of $cores ($cpu)" <<'PY'
+import sys, re
+out, peak_kib, largest, dense, machine = open(sys.argv[1]).read().splitlines(), int(open(sys.argv[2]).read()), sys.argv[3], sys.argv[4], sys.argv[5]
 def figure(x):  # two or three significant digits, never an exponent
     return f"{x:.0f}" if x >= 100 else f"{x:.1f}" if x >= 10 else f"{x:.2f}" if x >= 1 else f"{x:.2g}"
 def duration(s):
@@ -49,8 +46,7 @@ for line in out:
         m = re.findall(r"([0-9.]+)", line.split(":", 1)[1])
         exponents = f"From 10^4 nodes up the factorisation grows as nodes^{m[0]} and a solve as nodes^{m[1]} (least squares on the logs)."
 peak = peak_kib / 1024 / 1024
-cpu = next(line.split(":", 1)[1].strip() for line in open("/proc/cpuinfo") if line.startswith("model name"))
-print(f"Measured {datetime.date.today()} on one core of {os.cpu_count()} ({cpu}), by `scripts/bench_lattice.sh` "
+print(f"Measured {machine}, by `scripts/bench_lattice.sh` "
       f"(`lattice_bench {largest} {dense}`):")
 print()
 print("| array | nodes | free dofs | factorise | one solve (a redistribution pass) | an elastic stage | dense LDL^T |")
@@ -61,5 +57,4 @@ memory = f"{peak:.1f} GB" if peak >= 1 else f"{peak * 1024:.0f} MB"
 print(f"{exponents}{ratio} The largest lattice peaked at {memory}.".strip())
 PY
 )
-echo "$table"
-if [ $write -eq 1 ]; then scripts/write_table_block.py simulators/lattice/README.md bench_lattice "$table"; fi
+publish simulators/lattice/README.md bench_lattice "$table"

@@ -6,9 +6,8 @@
 # Runs build/simulators/compaction_mc/compaction_mc_bench (about 4 min on 2 cores; --quick: seconds,
 # too few walks for figures worth keeping) into a temporary folder and formats its figures.json.
 # Other work on the machine slows the rates: run it on a quiet machine.
-set -euo pipefail
-cd "$(dirname "$0")/.."
-write=0; quick=()
+source "$(dirname "$0")/bench_common.sh"
+quick=()
 for arg in "$@"; do
   case $arg in
     --write) write=1 ;;
@@ -21,15 +20,14 @@ bench=build/simulators/compaction_mc/compaction_mc_bench
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$bench" "$work" "${quick[@]+"${quick[@]}"}" > "$work/log.txt"
-table=$(python3 - "$work/figures.json" <<'PY'
-import datetime, json, os, sys
-f = json.load(open(sys.argv[1]))
+table=$(python3 - "$work/figures.json" "$machine" <<'PY'
+import json, sys
+f, machine = json.load(open(sys.argv[1])), sys.argv[2]
 def figure(x):  # two to four significant digits, never an exponent
     return f"{x:,.0f}".replace(",", " ") if x >= 100 else f"{x:.1f}" if x >= 10 else f"{x:.2f}" if x >= 1 else f"{x:.2g}"
 def seconds(s): return f"{figure(s)} s"
-cpu = next(line.split(":", 1)[1].strip() for line in open("/proc/cpuinfo") if line.startswith("model name"))
 quick = " (`--quick`: too few walks to keep)" if f["quick"] else ""
-print(f"Measured {datetime.date.today()} on {os.cpu_count()} cores ({cpu}), by `scripts/bench_mc.sh`{quick}: "
+print(f"Measured {machine}, by `scripts/bench_mc.sh`{quick}: "
       "iron 200-300 um, 1 inch die, 0.4 inch compact, mu = 0.15, irregular model; rates include drawing the pool.")
 print()
 print("| particle responses | top punch | particles/walk | walks/s, 1 thread | walks/s, 2 threads | a particle, 1 thread |")
@@ -82,5 +80,4 @@ print(f"The seed case ({each('tons', form='{:g}')} tons with Table 5.1's voidage
       f"{seed[0]['lateral_spread_diameters']:.0f} particle diameters sideways.")
 PY
 )
-echo "$table"
-if [ $write -eq 1 ]; then scripts/write_table_block.py simulators/compaction_mc/README.md bench_mc "$table"; fi
+publish simulators/compaction_mc/README.md bench_mc "$table"

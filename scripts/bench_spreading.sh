@@ -11,10 +11,7 @@
 # Runs spreading_bench into a temporary folder (two runs at a time, one a core) and takes the
 # section's table from its report.md; `noise` also prints the study's noise.yaml (the reference the
 # noise test reads is plans/reference-runs/spreading_noise.yaml). Run it on a quiet machine.
-set -euo pipefail
-cd "$(dirname "$0")/.."
-write=0
-if [ "${1:-}" = "--write" ]; then write=1; shift; fi
+source "$(dirname "$0")/bench_common.sh"
 section=${1:-}
 shift || true
 case $section in
@@ -32,9 +29,9 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$bench" "$work" "${options[@]}" > "$work/log.txt"
 [ "$section" = noise ] && cat "$work/noise.yaml" >&2
-table=$(python3 - "$work/report.md" "$heading" "$section" "${options[*]}" <<'PY'
-import datetime, os, sys
-report, heading, section, options = sys.argv[1:5]
+table=$(python3 - "$work/report.md" "$heading" "$section" "${options[*]}" "$machine" <<'PY'
+import sys
+report, heading, section, options, machine = sys.argv[1:6]
 lines = open(report).read().splitlines()
 start = lines.index("## " + heading)
 rows = []
@@ -43,11 +40,9 @@ for line in lines[start + 1:]:
     if line.startswith("|"): rows.append(line)
     elif rows: break
 if not rows: sys.exit(f"bench_spreading: no table under '{heading}' in the benchmark's report")
-cpu = next(line.split(":", 1)[1].strip() for line in open("/proc/cpuinfo") if line.startswith("model name"))
-print(f"Measured {datetime.date.today()} on {os.cpu_count()} cores ({cpu}), by `scripts/bench_spreading.sh {section} {options}`:")
+print(f"Measured {machine}, by `scripts/bench_spreading.sh {section} {options}`:")
 print()
 print("\n".join(rows))
 PY
 )
-echo "$table"
-if [ $write -eq 1 ]; then scripts/write_table_block.py simulators/dem_spreading/README.md "bench_spreading_$section" "$table"; fi
+publish simulators/dem_spreading/README.md "bench_spreading_$section" "$table"
