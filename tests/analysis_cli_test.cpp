@@ -674,6 +674,9 @@ TEST_F(Analysis, LatticeRunsOnADepositedPacking) {
   EXPECT_LT(d["equilibrium_residual_max"].get<double>(), 1e-12);
   EXPECT_GE(base["responses"]["coordination"].get<double>(), 4.0 - (3.0 * 20.0 + 40.0) / 256.0) << base["responses"];
   EXPECT_GT(base["responses"]["k0"].get<double>(), 0.0);
+  // Contacts at mu under the load alone: the first critical strain is the load's, 0.
+  EXPECT_GT(base["responses"]["load_sliding_fraction"].get<double>(), 0.0);
+  EXPECT_EQ(base["responses"]["first_critical_strain"].get<double>(), 0.0);
   bool stored = false;
   for (const auto& a : whole["artifacts"]) {
     if (a["name"] == "grains") stored = a["shape"] == nlohmann::json({d["grains"].get<int>(), 3});
