@@ -696,6 +696,50 @@ TEST_F(Analysis, LatticeRunsOnADepositedPacking) {
   EXPECT_NE(opening["failed"].get<std::string>().find("contacts_open: false"), std::string::npos) << opening["failed"];
 }
 
+// A bed settled by the DEM engine, with contacts that open (the default): on packing 6 the lattice
+// holds through the load and 0.3 % of shear, contacts open (and some are held in tension where
+// opening would free a grain), every stage balances to round-off, and the packing is stored; its
+// grains touch by their overlaps, so it has more contacts a grain than the deposited packings'
+// bound above. Packing 5 at its own weight is one where opened contacts leave a group of grains
+// nearly free and the solve loses equilibrium under the load: the trial stops and says so, naming
+// the ways out, and gives no numbers.
+TEST_F(Analysis, LatticeRunsOnASettledPackingWithContactsThatOpen) {
+  auto sim = [&](const std::string& name, int seed, nlohmann::json& j, const std::string& compaction = "1") {
+    const std::string scene = write(name + ".yaml", "simulator: lattice.shear\nscene:\n  grains: {packing: settled, columns: 16, rows: 16, seed: " +
+                                                        std::to_string(seed) + ", compaction: " + compaction + "}\n  shear: {max_strain: 0.003}\n");
+    const std::string json = (dir_ / (name + ".json")).string();
+    const Result r = doe("sim " + scene + " --json " + json);
+    if (r.status == 0) j = nlohmann::json::parse(read(json));
+    return r;
+  };
+  nlohmann::json j;
+  const Result held = sim("settled", 6, j);
+  ASSERT_EQ(held.status, 0) << held.output;
+  const auto& d = j["diagnostics"];
+  EXPECT_LT(d["equilibrium_residual_max"].get<double>(), 1e-12);
+  EXPECT_GT(d["open_contacts_max"].get<double>(), 0.0);
+  EXPECT_EQ(d["final_strain"].get<double>(), 0.003);
+  EXPECT_LT(d["settle_kinetic_energy_ratio"].get<double>(), 1e-6);
+  EXPECT_GT(j["responses"]["coordination"].get<double>(), 4.0 - (3.0 * 20.0 + 40.0) / 256.0);
+  EXPECT_GT(j["responses"]["k0"].get<double>(), 0.0);
+  bool stored = false;
+  for (const auto& a : j["artifacts"]) stored = stored || a["name"] == "grains";
+  EXPECT_TRUE(stored);
+  // Compacted 300 times its weight, packing 5 holds: at one stage's end the new areas made the truss
+  // a mechanism, and the open contact nearest its free node was closed again and held, after which
+  // the stage still balanced to round-off.
+  const Result compacted = sim("compacted", 5, j, "300");
+  ASSERT_EQ(compacted.status, 0) << compacted.output;
+  EXPECT_GE(j["diagnostics"]["contacts_held_at_stage_end"].get<double>(), 1.0);
+  EXPECT_LT(j["diagnostics"]["equilibrium_residual_max"].get<double>(), 1e-12);
+  EXPECT_GT(j["diagnostics"]["settle_max_overlap_ratio"].get<double>(), 0.01);
+  const Result lost = sim("nearly_free", 5, j);
+  EXPECT_EQ(lost.status, 1) << lost.output;
+  EXPECT_NE(lost.output.find("lost equilibrium under the load"), std::string::npos) << lost.output;
+  EXPECT_NE(lost.output.find("contacts_open: false"), std::string::npos) << lost.output;
+  EXPECT_NE(lost.output.find("grains.compaction"), std::string::npos) << lost.output;
+}
+
 // A lattice too large to factorise here is refused before it is built, at the scene's line, not
 // left to exhaust the memory.
 TEST_F(Analysis, LatticeTooLargeIsRefusedAtItsLine) {

@@ -1,16 +1,19 @@
 // The engine `lattice.shear`: seed 001's lattice model of a regular array of spheres, or of a
-// random polydisperse packing deposited between the walls (the seed's next step), loaded
-// vertically and then sheared (simple shear) or held between rigid walls (confined compression,
-// the K0 test of its section 4.2.4), with the responses a study of it needs.
+// random polydisperse packing between the walls (deposited disc by disc, or settled by the DEM
+// engine: the seed's next step), loaded vertically and then sheared (simple shear) or held between
+// rigid walls (confined compression, the K0 test of its section 4.2.4), with the responses a study
+// of it needs.
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 
 #include <fmt/format.h>
 
 #include "ptdoe/lattice/lattice_model.hpp"
+#include "ptdoe/lattice/packing.hpp"
 #include "ptdoe/sim/simulator.hpp"
 
 namespace ptdoe::lattice {
@@ -38,17 +41,25 @@ void check_parameters(const sim::ParameterSet& p) {
     throw sim::InvalidParameters(fmt::format("shear.max_strain = {:.6g} lies below shear.initial_strain = {:.6g}", end, start));
   }
   const double grains = static_cast<double>(p.integer("grains.columns")) * static_cast<double>(p.integer("grains.rows"));
-  if (p.text("grains.packing") == "deposited") {
+  if (p.text("grains.packing") == "settled" && grains > 5000) {
+    throw sim::InvalidParameters(fmt::format("a settled packing of grains.columns x grains.rows = {:.0f} discs: over the 5 000 its DEM "
+                                             "settling takes in reasonable time (about 10 s for 256)",
+                                             grains));
+  }
+  if (p.text("grains.packing") != "regular") {
     // Deposition tests every drop against every disc so far: quadratic in the count.
     if (grains > 20000) {
-      throw sim::InvalidParameters(fmt::format("a deposited packing of grains.columns x grains.rows = {:.0f} discs: over the 20 000 its "
+      throw sim::InvalidParameters(fmt::format("a random packing of grains.columns x grains.rows = {:.0f} discs: over the 20 000 its "
                                                "deposition (quadratic in the count) takes in reasonable time",
                                                grains));
     }
     if (!(p.number("grains.radius_spread") > 0.0)) {
-      throw sim::InvalidParameters("a deposited packing needs grains.radius_spread > 0: equal discs stack in degenerate three-way touches");
+      throw sim::InvalidParameters(fmt::format("a {} packing needs grains.radius_spread > 0: equal discs stack in degenerate three-way touches",
+                                               p.text("grains.packing")));
     }
-    if (p.integer("grains.columns") < 2) throw sim::InvalidParameters("a deposited packing needs grains.columns >= 2 (the box's width in mean diameters)");
+    if (p.integer("grains.columns") < 2) {
+      throw sim::InvalidParameters(fmt::format("a {} packing needs grains.columns >= 2 (the box's width in mean diameters)", p.text("grains.packing")));
+    }
   }
   if (grains > 1e6) {
     throw sim::InvalidParameters(fmt::format("grains.columns x grains.rows = {:.0f} grains: over the million (about three million nodes, "
@@ -121,10 +132,10 @@ class LatticeSimulator final : public sim::Simulator {
     const LatticeSettings settings = settings_of(p);
     const auto started = std::chrono::steady_clock::now();
     sim::TrialOutcome out;
-    const bool deposited = p.text("grains.packing") == "deposited";
+    const bool random_packing = p.text("grains.packing") != "regular";  // deposited or settled
     std::size_t removed = 0;
-    LatticeModel m = build(p, settings, context, removed);
-    if (deposited) {
+    LatticeModel m = build(p, settings, context, removed, out);
+    if (random_packing) {
       out.diagnostics["grains"] = static_cast<double>(m.grains().size());
       out.diagnostics["grains_removed"] = static_cast<double>(removed);
       out.artifacts.push_back(grain_table(m, "grains"));
@@ -137,6 +148,7 @@ class LatticeSimulator final : public sim::Simulator {
     try {
       const StageReport loaded = m.load(p.number("load_per_node"));
       totals.add(loaded);
+      check_balanced(loaded, totals, settings, p.text("grains.packing"));
       out.responses["load_sliding_fraction"] = sliding_fraction(m, settings.material.friction);
       // In a random packing the load alone brings contacts to the friction coefficient.
       if (loaded.max_vertical_ratio >= settings.material.friction * (1.0 - 1e-9)) out.responses["first_critical_strain"] = 0.0;
@@ -144,15 +156,13 @@ class LatticeSimulator final : public sim::Simulator {
       out.responses["k0"] = m.wall_stress_ratio();
       // Plane strain: K0 = nu / (1 - nu).
       out.responses["poisson_ratio"] = out.responses["k0"] / (1.0 + out.responses["k0"]);
-      if (p.text("test") == "simple_shear") shear(p, settings, m, context, totals, deposited, out);
+      if (p.text("test") == "simple_shear") shear(p, settings, m, context, totals, random_packing, out);
     } catch (const Mechanism& e) {
       // Contacts that opened left a group of grains nearly free (the check at each opening passed)
       // and a later factorisation, at the stage's new areas, found them free.
       const std::string when = totals.stages > 0 ? fmt::format("in the stage after shear strain {:.6g}", totals.last_strain) : "under the load";
       throw std::runtime_error(fmt::format("the lattice became a mechanism {} ({:.0f} contact change(s) before it): {}{}", when, totals.changes, e.what(),
-                                           settings.contacts_open ? "; set contacts_open: false (the seed's lattice, whose contacts carry "
-                                                                    "tension) for this packing"
-                                                                  : ""));
+                                           way_out(settings, p.text("grains.packing"))));
     }
     out.diagnostics["condition_final"] = m.truss().condition_estimate();
     out.diagnostics["stages"] = totals.stages;
@@ -167,6 +177,7 @@ class LatticeSimulator final : public sim::Simulator {
     out.diagnostics["unresolved_contacts_max"] = totals.unresolved;
     out.diagnostics["unresolved_ratio_max"] = totals.unresolved_ratio;
     out.diagnostics["open_contact_overlap_max"] = totals.overlap;  // over the grain's radius, at a stage's end
+    out.diagnostics["contacts_held_at_stage_end"] = totals.held;
     if (totals.tensile > 0) {
       out.notes["tensile_contacts"] =
           settings.contacts_open
@@ -190,6 +201,7 @@ class LatticeSimulator final : public sim::Simulator {
  private:
   struct Totals {
     double stages = 0, passes = 0, max_passes = 0, pivot_ratio = 0, residual = 0, tensile = 0, changes = 0, open = 0, unresolved = 0, unresolved_ratio = 0, overlap = 0;
+    double held = 0;
     double last_strain = 0.0;
     bool converged = true;
     void add(const StageReport& r) {
@@ -206,19 +218,53 @@ class LatticeSimulator final : public sim::Simulator {
       unresolved = std::max(unresolved, static_cast<double>(r.unresolved_contacts));
       unresolved_ratio = std::max(unresolved_ratio, r.max_unresolved_ratio);
       overlap = std::max(overlap, r.max_overlap);
+      held += r.held_at_stage_end;
     }
   };
 
+  // What to change where contacts that open leave the lattice nearly or wholly a mechanism.
+  static std::string way_out(const LatticeSettings& settings, const std::string& packing) {
+    if (!settings.contacts_open) return "";
+    return std::string("; set contacts_open: false (the seed's lattice, whose contacts carry tension) for this packing") +
+           (packing == "settled" ? ", or compact it more (grains.compaction)" : packing == "deposited" ? ", or settle it (grains.packing: settled)" : "");
+  }
+
+  // A stage that ends out of balance (a group of grains nearly free, its forces lost in round-off)
+  // or with forces that are not numbers stops the trial: no response is taken from it.
+  static void check_balanced(const StageReport& r, const Totals& totals, const LatticeSettings& settings, const std::string& packing) {
+    constexpr double most = 1e-6;  // of the largest load; balanced stages reach 1e-13 or better
+    if (r.equilibrium_residual <= most) return;
+    throw std::runtime_error(fmt::format("the lattice lost equilibrium {} (nodal imbalance {:.3g} of the load, pivot ratio {:.3g}, {} contact(s) "
+                                         "held in tension): the grains are nearly a mechanism{}",
+                                         totals.stages > 1 ? fmt::format("at shear strain {:.6g}", r.shear_strain) : std::string("under the load"),
+                                         r.equilibrium_residual, r.pivot_ratio, r.tensile_contacts, way_out(settings, packing)));
+  }
+
   static LatticeModel build(const sim::ParameterSet& p, const LatticeSettings& settings, const sim::TrialContext& context,
-                            std::size_t& removed) {
+                            std::size_t& removed, sim::TrialOutcome& outcome) {
     const int columns = static_cast<int>(p.integer("grains.columns")), rows = static_cast<int>(p.integer("grains.rows"));
     const double radius = p.number("grains.radius");
     try {
       if (p.text("grains.packing") == "regular") return LatticeModel::regular_array(columns, rows, radius, settings);
       // columns x rows discs in a box `columns` mean diameters wide, as many as the regular array holds.
       const double width = 2.0 * radius * columns;
-      const auto discs = deposit_discs(columns * rows, width, radius, p.number("grains.radius_spread"),
-                                       context.seed_from_setting(p.integer("grains.seed")));
+      const double spread = p.number("grains.radius_spread");
+      const std::uint64_t seed = context.seed_from_setting(p.integer("grains.seed"));
+      std::vector<Disc> discs;
+      if (p.text("grains.packing") == "settled") {
+        SettleSettings settle;
+        settle.density = p.number("grains.density");
+        settle.youngs_modulus = settings.material.youngs_modulus;
+        settle.poisson_ratio = settings.material.poisson_ratio;
+        settle.compaction = p.number("grains.compaction");
+        SettledBed bed = settle_discs(columns * rows, width, radius, spread, seed, settle);
+        outcome.diagnostics["settle_steps"] = static_cast<double>(bed.steps);
+        outcome.diagnostics["settle_kinetic_energy_ratio"] = bed.kinetic_energy_ratio;
+        outcome.diagnostics["settle_max_overlap_ratio"] = bed.max_overlap_ratio;
+        discs = std::move(bed.discs);
+      } else {
+        discs = deposit_discs(columns * rows, width, radius, spread, seed);
+      }
       std::vector<std::size_t> out;
       LatticeModel m = LatticeModel::from_packing(discs, width, settings, out);
       removed = out.size();
@@ -229,7 +275,7 @@ class LatticeSimulator final : public sim::Simulator {
   }
 
   static void shear(const sim::ParameterSet& p, const LatticeSettings& settings, LatticeModel& m, const sim::TrialContext& context,
-                    Totals& totals, bool deposited, sim::TrialOutcome& out) {
+                    Totals& totals, bool random_packing, sim::TrialOutcome& out) {
     const double mu = settings.material.friction, report_at = p.number("report_strain");
     const double start = p.number("shear.initial_strain"), step = p.number("shear.strain_step"), end = p.number("shear.max_strain");
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -244,6 +290,7 @@ class LatticeSimulator final : public sim::Simulator {
       const StageReport r = m.shear(next - gamma);
       gamma = next;
       totals.add(r);
+      check_balanced(r, totals, settings, p.text("grains.packing"));
       if (std::isnan(first_critical) && r.max_vertical_ratio >= mu * (1.0 - 1e-9)) first_critical = gamma;
       if (!reported && gamma >= report_at * (1.0 - 1e-12)) {
         out.responses["peak_stress_ratio"] = r.max_vertical_ratio;
@@ -262,7 +309,7 @@ class LatticeSimulator final : public sim::Simulator {
     if (!std::isnan(first_critical)) out.responses["first_critical_strain"] = first_critical;
     else out.notes["first_critical_strain"] = fmt::format("no contact reached the friction coefficient up to shear.max_strain = {:.6g}", end);
     if (!reported) out.notes["peak_stress_ratio"] = fmt::format("report_strain = {:.6g} lies beyond the shear reached ({:.6g})", report_at, gamma);
-    if (deposited) out.notes["slip_plane"] = "a deposited packing has no columns: slip planes are looked for in the regular array only";
+    if (random_packing) out.notes["slip_plane"] = "a random packing has no columns: slip planes are looked for in the regular array only";
     else if (std::isnan(slip_plane)) out.notes["slip_plane"] = fmt::format("no vertical plane wholly at the friction coefficient up to {:.6g}", gamma);
     out.responses["sliding_fraction"] = sliding_fraction(m, mu);
     out.diagnostics["final_strain"] = gamma;
@@ -275,7 +322,7 @@ sim::EngineInfo engine_info() {
   sim::EngineInfo info;
   info.kind = "lattice.shear";
   info.summary =
-      "Seed 001's lattice (truss) model of a regular array of elastic spheres or a deposited random packing of discs: Hertz-area main "
+      "Seed 001's lattice (truss) model of a regular array of elastic spheres or a random packing of discs (deposited or DEM-settled): Hertz-area main "
       "bars, diagonal bars for the Poisson effect, shear beyond friction redistributed; simple shear or confined compression";
   info.scene = sim::object_field("scene", {
       sim::choice_field("test", {"simple_shear", "confined_compression"},
@@ -283,20 +330,27 @@ sim::EngineInfo engine_info() {
                         "vertical load between fixed walls (K0)")
           .def(std::string("simple_shear")),
       sim::object_field("grains", {
-          sim::integer_field("columns", "grains per row (deposited: the box's width in mean diameters)").at_least(1).at_most(100000).def(8.0),
-          sim::integer_field("rows", "rows of grains (deposited: columns x rows discs in all)").at_least(1).at_most(100000).def(8.0),
-          sim::quantity_field("radius", Dimension::Length, "mm", "grain radius (seed 001: 1 inch quartz spheres); a deposited packing's mean")
+          sim::integer_field("columns", "grains per row (a random packing: the box's width in mean diameters)").at_least(1).at_most(100000).def(8.0),
+          sim::integer_field("rows", "rows of grains (a random packing: columns x rows discs in all)").at_least(1).at_most(100000).def(8.0),
+          sim::quantity_field("radius", Dimension::Length, "mm", "grain radius (seed 001: 1 inch quartz spheres); a random packing's mean")
               .above(0.0).def(0.0254),
-          sim::choice_field("packing", {"regular", "deposited"},
+          sim::choice_field("packing", {"regular", "deposited", "settled"},
                             "regular: seed 001's square array, columns x rows; deposited: columns x rows discs dropped one by one into a box "
-                            "columns mean diameters wide, each rolling until it rests on two supports (rattlers taken out)")
+                            "columns mean diameters wide, each rolling until it rests on two supports; settled: as many spheres in one plane "
+                            "poured into that box by the DEM engine, frictionless, settled under gravity and then under compaction times "
+                            "gravity (rattlers taken out of both)")
               .def(std::string("regular")),
-          sim::real_field("radius_spread", "deposited: radii uniform in radius x (1 +- this)").at_least(0.0).below(1.0).def(0.2),
-          sim::integer_field("seed", "deposited: random seed of the packing: 0 the run's (the trials of a replicate share one packing, "
-                                     "replicates deposit independent ones), -1 a new packing every trial, N > 0 this packing in every run")
+          sim::real_field("radius_spread", "deposited, settled: radii uniform in radius x (1 +- this)").at_least(0.0).below(1.0).def(0.2),
+          sim::integer_field("seed", "deposited, settled: random seed of the packing: 0 the run's (the trials of a replicate share one packing, "
+                                     "replicates make independent ones), -1 a new packing every trial, N > 0 this packing in every run")
               .at_least(-1)
               .def(0.0),
-      }, "the grains: the regular square array or a deposited packing"),
+          sim::real_field("compaction", "settled: the second settling's gravity over the first's (1: the bed's weight alone); more presses "
+                                        "the spheres into more contacts")
+              .at_least(1.0).at_most(1e4).def(1.0),
+          sim::quantity_field("density", Dimension::Density, "kg/m3", "settled: the grains' density (quartz: 2650 kg/m3), for their weight")
+              .above(0.0).def(2650.0),
+      }, "the grains: the regular square array or a random packing"),
       sim::object_field("material", {
           sim::quantity_field("youngs_modulus", Dimension::Pressure, "MPa", "grains' Young's modulus E (quartz: 6895 MPa, seed 001)")
               .above(0.0).def(6895e6),

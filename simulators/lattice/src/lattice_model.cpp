@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -55,13 +57,28 @@ LatticeModel LatticeModel::regular_array(int columns, int rows, double radius, c
 
 namespace {
 
-// What touches what in a packing: pairs of discs within 1e-9 of a radius of touching, discs on the
-// walls and the bottom, and a load node on every disc that no other disc covers from above.
+// What touches what in a packing: pairs of discs touching or overlapping (within 1e-9 of a radius
+// of touching: a packing settled by DEM overlaps a little), discs on or into the walls and the
+// bottom, and a load node on every disc that no other disc covers from above. `reach` is how far
+// the contact node lies from grain a's centre: its radius where the discs just touch, the middle
+// of the overlap where they overlap, the boundary's face for a wall or the bottom.
 struct Touch {
   std::size_t a, b;
   Boundary boundary;
   Vec2 normal;
+  double reach;
 };
+
+// The deepest overlap a packing may have, over the smaller radius: a DEM bed's are a few per cent
+// at most; deeper ones are not a packing (a table in other units, discs placed by mistake).
+constexpr double kMaxPackingOverlap = 0.1;
+
+void check_overlap(double overlap, double radius, const std::string& what) {
+  if (overlap > kMaxPackingOverlap * radius) {
+    throw std::invalid_argument(fmt::format("{} overlap by {:.3g} of the smaller radius (a packing may overlap {:.2g} at most)", what,
+                                            overlap / radius, kMaxPackingOverlap));
+  }
+}
 
 std::vector<Touch> touches_of(const std::vector<Disc>& discs, double width) {
   std::vector<Touch> touches;
@@ -82,19 +99,28 @@ std::vector<Touch> touches_of(const std::vector<Disc>& discs, double width) {
         (dj.centre.y > di.centre.y ? covered[i] : covered[j]) = 1;
       }
       const Vec2 gap = dj.centre - di.centre;
-      if (std::abs(length(gap) - di.radius - dj.radius) <= 1e-9 * std::min(di.radius, dj.radius)) {
+      const double separation = length(gap) - di.radius - dj.radius, smaller = std::min(di.radius, dj.radius);
+      if (separation <= 1e-9 * smaller) {
+        check_overlap(-separation, smaller, fmt::format("discs {} and {}", i, j));
         const std::size_t a = std::min(i, j), b = std::max(i, j);
-        touches.push_back({a, b, Boundary::none, (a == i ? 1.0 : -1.0) * ((1.0 / length(gap)) * gap)});
+        const double reach = discs[a].radius + (std::abs(separation) <= 1e-9 * smaller ? 0.0 : 0.5 * separation);
+        touches.push_back({a, b, Boundary::none, (a == i ? 1.0 : -1.0) * ((1.0 / length(gap)) * gap), reach});
       }
     }
   }
   for (std::size_t i = 0; i < discs.size(); ++i) {
     const Disc& d = discs[i];
     const double tolerance = 1e-9 * d.radius;
-    if (d.centre.x - d.radius <= tolerance) touches.push_back({i, i, Boundary::left_wall, {-1.0, 0.0}});
-    if (width - d.centre.x - d.radius <= tolerance) touches.push_back({i, i, Boundary::right_wall, {1.0, 0.0}});
-    if (d.centre.y - d.radius <= tolerance) touches.push_back({i, i, Boundary::bottom, {0.0, -1.0}});
-    if (!covered[i]) touches.push_back({i, i, Boundary::top, {0.0, 1.0}});
+    // On a boundary the node lies on its face (the radius where the disc just touches it).
+    auto face = [&](double distance, Boundary boundary, Vec2 normal) {
+      if (distance - d.radius > tolerance) return;
+      check_overlap(d.radius - distance, d.radius, fmt::format("disc {} and the {}", i, boundary == Boundary::bottom ? "bottom" : "wall"));
+      touches.push_back({i, i, boundary, normal, d.radius - distance <= tolerance ? d.radius : distance});
+    };
+    face(d.centre.x, Boundary::left_wall, {-1.0, 0.0});
+    face(width - d.centre.x, Boundary::right_wall, {1.0, 0.0});
+    face(d.centre.y, Boundary::bottom, {0.0, -1.0});
+    if (!covered[i]) touches.push_back({i, i, Boundary::top, {0.0, 1.0}, d.radius});
   }
   std::sort(touches.begin(), touches.end(), [](const Touch& p, const Touch& q) {
     return p.a != q.a ? p.a < q.a : p.b != q.b ? p.b < q.b : static_cast<int>(p.boundary) < static_cast<int>(q.boundary);
@@ -122,7 +148,7 @@ LatticeModel LatticeModel::from_discs(const std::vector<Disc>& discs, double wid
     c.grain_b = t.b;
     c.boundary = t.boundary;
     c.normal = t.normal;
-    c.node = m.truss_.add_node(m.grains_[t.a].centre + m.grains_[t.a].radius * t.normal);
+    c.node = m.truss_.add_node(m.grains_[t.a].centre + t.reach * t.normal);
     m.contacts_.push_back(c);
     m.grains_[t.a].contacts.push_back(m.contacts_.size() - 1);
     if (t.b != t.a) m.grains_[t.b].contacts.push_back(m.contacts_.size() - 1);
@@ -226,6 +252,9 @@ static void resolve_at_node(const Truss& truss, const std::vector<std::size_t>& 
   }
 }
 
+// A force this small a part of the load is round-off of the solve.
+constexpr double kRoundOffOfLoad = 1e-12;
+
 // The grain-grain contact with the largest ratio above mu: its excess shear (sr - mu) N (eq. 3.9)
 // taken off as internal forces in both grains' bars there, and the lattice solved for them at the
 // same factorisation. False when no ratio exceeds mu.
@@ -236,7 +265,7 @@ bool LatticeModel::redistribute_worst(StageReport& report) {
   // A contact whose excess shear is round-off of the load is left alone: where a contact carries
   // next to nothing (beside one that opened, say) its ratio is a ratio of round-off errors, which
   // no redistribution can bring down.
-  const double round_off = 1e-12 * settings_.reference_load;
+  const double round_off = kRoundOffOfLoad * settings_.reference_load;
   for (std::size_t i = 0; i < contacts_.size(); ++i) {
     if (contacts_[i].boundary != Boundary::none || unresolved_[i]) continue;
     if (std::abs(contacts_[i].shear_force) - mu * contacts_[i].normal_force <= round_off) continue;
@@ -308,9 +337,19 @@ StageReport LatticeModel::stage(const Eigen::VectorXd& prescribed_increment, dou
     }
   }
   for (;;) {
-    if (settings_.contacts_open && report.contact_changes < settings_.max_contact_changes && change_worst_contact(true, report)) continue;
-    if (report.passes < settings_.max_redistribution_passes && redistribute_worst(report)) continue;
-    break;
+    for (;;) {
+      if (settings_.contacts_open && report.contact_changes < settings_.max_contact_changes && change_worst_contact(true, report)) continue;
+      if (report.passes < settings_.max_redistribution_passes && redistribute_worst(report)) continue;
+      break;
+    }
+    // The next stage's areas from this one's forces (the forces themselves stay as solved), and the
+    // truss factorised at them. Where that finds a mechanism, contacts are held closed until it
+    // holds; what closing them left unbalanced is solved, and the stage goes on from there (held
+    // contacts never open again, so this ends).
+    if (settings_.update_areas) update_areas();
+    if (!factorise_holding(report)) break;
+    solve_unbalanced(Eigen::VectorXd::Zero(external_.size()));
+    evaluate_contacts();
   }
   report.converged = report.passes < settings_.max_redistribution_passes && report.contact_changes < settings_.max_contact_changes;
   evaluate_contacts();
@@ -321,7 +360,10 @@ StageReport LatticeModel::stage(const Eigen::VectorXd& prescribed_increment, dou
       report.max_unresolved_ratio = std::max(report.max_unresolved_ratio, c.ratio());
       continue;
     }
-    if (c.vertical_plane()) report.max_vertical_ratio = std::max(report.max_vertical_ratio, c.ratio());
+    // A contact whose shear exceeds mu N by round-off of the load (one that carries next to nothing,
+    // beside one that opened) is at mu, as the redistribution leaves it: its ratio is one of round-off errors.
+    const bool round_off = std::abs(c.shear_force) - settings_.material.friction * c.normal_force <= kRoundOffOfLoad * settings_.reference_load;
+    if (c.vertical_plane()) report.max_vertical_ratio = std::max(report.max_vertical_ratio, round_off ? std::min(c.ratio(), settings_.material.friction) : c.ratio());
     if (c.boundary != Boundary::top && !c.open && c.normal_force < 0.0) ++report.tensile_contacts;
     if (c.open) {
       ++report.open_contacts;
@@ -337,8 +379,6 @@ StageReport LatticeModel::stage(const Eigen::VectorXd& prescribed_increment, dou
     }
   }
   report.equilibrium_residual = worst / scale;
-  if (settings_.update_areas) update_areas();
-  truss_.factorise();
   report.pivot_ratio = truss_.pivot_ratio();
   shear_strain_ = shear_strain;
   return report;
@@ -400,6 +440,49 @@ void LatticeModel::solve_unbalanced(const Eigen::VectorXd& prescribed_increment)
 void LatticeModel::apply(const Eigen::VectorXd& du) {
   truss_.add_elastic_forces(du);
   displacement_ += du;
+}
+
+bool LatticeModel::factorise_holding(StageReport& report) {
+  bool held = false;
+  for (;;) {
+    try {
+      truss_.factorise();
+      return held;
+    } catch (const Mechanism& mechanism) {
+      const std::size_t nearest = open_contact_near(mechanism.node());
+      if (nearest == kNone) throw;
+      close_contact(nearest);  // its gap taken up, as at a stage's start
+      contacts_[nearest].held_in_tension = true;
+      ++report.contact_changes;
+      ++report.held_at_stage_end;
+      held = true;
+    }
+  }
+}
+
+std::size_t LatticeModel::open_contact_near(std::size_t node) const {
+  const std::size_t start = grain_of_node(node);
+  if (start == kNone) return kNone;
+  // Breadth first over the grains by their contacts (open ones too: they still name both grains),
+  // three rings out at most; in the first ring that has an open contact, the one with the smallest gap.
+  std::vector<char> seen(grains_.size(), 0);
+  std::vector<std::size_t> ring{start};
+  seen[start] = 1;
+  for (int depth = 0; depth < 4 && !ring.empty(); ++depth) {
+    std::size_t best = kNone;
+    std::vector<std::size_t> next;
+    for (const std::size_t g : ring) {
+      for (const std::size_t i : grains_[g].contacts) {
+        const Contact& c = contacts_[i];
+        if (c.open && (best == kNone || c.gap < contacts_[best].gap)) best = i;
+        const std::size_t other = c.grain_a == g ? c.grain_b : c.grain_a;
+        if (c.boundary == Boundary::none && !seen[other]) seen[other] = 1, next.push_back(other);
+      }
+    }
+    if (best != kNone) return best;
+    ring = std::move(next);
+  }
+  return kNone;
 }
 
 // The closed contact in the most tension beyond the tolerance opens (`opening`), or the open one

@@ -96,6 +96,78 @@ TEST(Packing, LooseGrainIsTakenOut) {
   EXPECT_LT(m.load(4.5).equilibrium_residual, 1e-12);
 }
 
+// A packing whose discs overlap (as a DEM bed's do): two discs pressed into the bottom and into each
+// other, the first against the left wall, a third pressed into their pocket. Each pair's contact node
+// lies in the middle of its overlap (grain a's centre plus r - delta / 2 along the normal), a
+// bottom's on the bottom's face; the lattice balances the load on the top disc and the bottom
+// carries all of it. An overlap of a fifth of a radius is no packing and is refused.
+TEST(Packing, OverlappingDiscsTouchAtTheOverlapsMiddle) {
+  const double r = kRadius, delta = 0.01 * r, sink = 0.004 * r, width = 10 * r;
+  const Vec2 a{r, r - sink}, b{a.x + 2 * r - delta, r - sink};
+  const double half = 0.5 * (b.x - a.x), reach = 2 * r - delta;
+  const Vec2 c{a.x + half, a.y + std::sqrt(reach * reach - half * half)};
+  const std::vector<Disc> discs = {{a, r}, {b, r}, {c, r}};
+  LatticeModel m = LatticeModel::from_discs(discs, width, LatticeSettings{});
+  int pairs = 0, bottoms = 0;
+  for (const auto& contact : m.contacts()) {
+    const Vec2 node = m.truss().position(contact.node);
+    if (contact.boundary == Boundary::none) {
+      const Vec2 expected = discs[contact.grain_a].centre + (r - 0.5 * delta) * contact.normal;
+      EXPECT_NEAR(node.x, expected.x, 1e-12 * r);
+      EXPECT_NEAR(node.y, expected.y, 1e-12 * r);
+      ++pairs;
+    }
+    if (contact.boundary == Boundary::bottom) {
+      EXPECT_NEAR(node.y, 0.0, 1e-12 * r);
+      ++bottoms;
+    }
+  }
+  EXPECT_EQ(pairs, 3);
+  EXPECT_EQ(bottoms, 2);
+  const StageReport loaded = m.load(4.5);
+  EXPECT_LT(loaded.equilibrium_residual, 1e-12);
+  double bottom = 0.0;
+  for (const auto& contact : m.contacts()) bottom += contact.boundary == Boundary::bottom ? contact.normal_force : 0.0;
+  EXPECT_NEAR(bottom, 4.5, 1e-9 * 4.5);
+  const std::vector<Disc> crushed = {{a, r}, {{a.x + 1.8 * r, a.y}, r}};
+  EXPECT_THROW(LatticeModel::from_discs(crushed, width, LatticeSettings{}), std::invalid_argument);
+}
+
+// A bed settled by the DEM engine (frictionless spheres of quartz in one plane): every sphere inside
+// its box, the bed at rest, and in equilibrium by a closed form: with frictionless walls the bottom
+// carries the whole weight (times the compaction), and each bottom contact's force is Hertz's
+// 4/3 E* sqrt(R) delta^1.5 of its overlap (E* = E / (2 (1 - nu^2)) for quartz on quartz), so the
+// bottom overlaps' Hertz forces add up to N m g times the compaction (to 0.5 %, for the bed's
+// leftover motion; 0.08 % and 0.008 % here). The same seed gives the same bed, another seed another.
+TEST(Packing, SettledBedIsAtRestInItsBoxAndCarriesItsWeightOnTheBottom) {
+  const double width = 8 * 2 * kRadius;
+  for (const double compaction : {1.0, 30.0}) {
+    SCOPED_TRACE(compaction);
+    SettleSettings settings;
+    settings.compaction = compaction;
+    const SettledBed bed = settle_discs(64, width, kRadius, 0.2, 3, settings);
+    ASSERT_EQ(bed.discs.size(), 64u);
+    EXPECT_LT(bed.kinetic_energy_ratio, 1e-6);
+    EXPECT_GT(bed.max_overlap_ratio, 0.0);
+    EXPECT_LT(bed.max_overlap_ratio, 0.05);
+    const double e_star = settings.youngs_modulus / (2.0 * (1.0 - settings.poisson_ratio * settings.poisson_ratio));
+    double weight = 0.0, carried = 0.0;
+    for (const Disc& d : bed.discs) {
+      EXPECT_GT(d.centre.x - d.radius, -0.05 * d.radius);
+      EXPECT_LT(d.centre.x + d.radius, width + 0.05 * d.radius);
+      weight += settings.density * 4.0 / 3.0 * std::numbers::pi * std::pow(d.radius, 3) * 9.81 * compaction;
+      const double overlap = d.radius - d.centre.y;
+      if (overlap > 0.0) carried += 4.0 / 3.0 * e_star * std::sqrt(d.radius) * std::pow(overlap, 1.5);
+    }
+    EXPECT_NEAR(carried, weight, 0.005 * weight);
+  }
+  const SettledBed once = settle_discs(32, width, kRadius, 0.2, 4, SettleSettings{}), again = settle_discs(32, width, kRadius, 0.2, 4, SettleSettings{}),
+                   other = settle_discs(32, width, kRadius, 0.2, 5, SettleSettings{});
+  EXPECT_EQ(once.discs.back().centre.x, again.discs.back().centre.x);
+  EXPECT_EQ(once.discs.back().centre.y, again.discs.back().centre.y);
+  EXPECT_NE(once.discs.back().centre.x, other.discs.back().centre.x);
+}
+
 }  // namespace
 
 namespace {

@@ -116,6 +116,7 @@ struct StageReport {
   int contact_changes = 0;            // contacts opened or closed
   int open_contacts = 0;              // open at the end of the stage (boundaries included)
   double max_overlap = 0.0;           // the largest overlap of an open contact at the end, over its grain's radius
+  int held_at_stage_end = 0;          // open contacts closed and held at the end, where the new areas found a mechanism
 };
 
 class LatticeModel {
@@ -158,6 +159,13 @@ class LatticeModel {
   void evaluate_contacts();
   bool redistribute_worst(StageReport& report);
   bool change_worst_contact(bool opening, StageReport& report);
+  // Factorises the truss at its current areas. Where it is a mechanism (contacts opened during the
+  // stage left a group of grains nearly free, and the stage's new areas made it exact), the open
+  // contact nearest the free node closes again and is held, in tension if need be, as at an opening
+  // that would free a grain, until the truss holds. True when it closed any; throws Mechanism when
+  // no open contact lies within three grains of the free node.
+  bool factorise_holding(StageReport& report);
+  std::size_t open_contact_near(std::size_t node) const;
   void open_contact(std::size_t i);
   void close_contact(std::size_t i);
   void join_sides(std::size_t i);

@@ -23,4 +23,30 @@ struct Disc {
 // std::invalid_argument for a disc wider than the box.
 std::vector<Disc> deposit_discs(int count, double width, double mean_radius, double spread, std::uint64_t seed);
 
+// A bed settled by the DEM engine (ptdoe::dem): `count` spheres of the grains' material, radii
+// uniform in [mean (1 - spread), mean (1 + spread)], their centres in one vertical plane (no force
+// leaves it, so the bed is exactly two-dimensional), dropped from a loose grid between frictionless
+// walls at x = 0 and x = width onto a frictionless bottom at y = 0, settled under gravity, then
+// pressed by `compaction` times gravity and settled again (a denser, better connected bed; 1: its
+// weight alone). Friction is left out so that the bed is as dense as a pour makes it: held by
+// friction a bed is looser and its network weaker. The discs overlap as the spheres did at the end
+// (Hertz, a few per cent of a radius where the compaction is large); touches are overlaps.
+struct SettleSettings {
+  double density = 2650.0;          // quartz [kg/m3]
+  double youngs_modulus = 6895e6;   // [Pa]
+  double poisson_ratio = 0.25;
+  double compaction = 1.0;          // the second settling's gravity over the first's
+  double restitution = 0.3;         // the collisions' damping: enough to come to rest soon
+  double phase_duration = 2.5;      // [s] of simulated time at most for each settling
+};
+struct SettledBed {
+  std::vector<Disc> discs;
+  double kinetic_energy_ratio = 0.0;  // at the end: kinetic energy over count m g R (the rest reached)
+  double max_overlap_ratio = 0.0;     // deepest overlap over the smaller radius
+  long steps = 0;
+};
+// Throws std::invalid_argument for a disc wider than the box, and std::runtime_error where the
+// engine stops the run (a sphere pressed through another, say).
+SettledBed settle_discs(int count, double width, double mean_radius, double spread, std::uint64_t seed, const SettleSettings& settings);
+
 }  // namespace ptdoe::lattice
