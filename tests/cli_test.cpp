@@ -15,6 +15,7 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <vector>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -255,6 +256,24 @@ TEST_F(Cli, LatticeBenchmarkScriptPrintsItsTable) {
   EXPECT_NE(table.find("| 8 x 8 (the seed's) | 208 | 384 |"), std::string::npos) << table;
   EXPECT_NE(table.find("| 16 x 16 | 800 | 1 536 |"), std::string::npos) << table;
   EXPECT_NE(table.find("by `scripts/bench_lattice.sh`"), std::string::npos) << table;
+}
+
+// The script behind the lattice page's table of random packings runs (one packing of each kind, 6 x
+// 6 discs: seconds) and prints a row for each kind, counting the one packing as held or refused.
+TEST_F(Cli, LatticePackingsScriptPrintsItsTable) {
+  const std::string table = run_script("bench_lattice_packings.sh", "1 6");
+  EXPECT_NE(table.find("by `scripts/bench_lattice_packings.sh 1 6`"), std::string::npos) << table;
+  for (const std::string kind : {"deposited", "settled, compaction 1", "settled, compaction 30", "settled, compaction 300"}) {
+    const auto row = table.find("| " + kind + " | ");
+    ASSERT_NE(row, std::string::npos) << kind << "\n" << table;
+    const std::string line = table.substr(row, table.find('\n', row) - row);
+    // Held, or refused for one of the three reasons: the counts add up to the one packing.
+    std::vector<int> counts;
+    std::istringstream cells(line.substr(line.find(" of 1 |") + 7));
+    for (std::string cell; counts.size() < 3 && std::getline(cells, cell, '|');) counts.push_back(std::stoi(cell));
+    const int held = line.find("| 1 of 1 |") != std::string::npos ? 1 : 0;
+    EXPECT_EQ(held + counts[0] + counts[1] + counts[2], 1) << line;
+  }
 }
 
 // The script behind compaction.mc's tables runs (--quick: a few thousand walks) and prints every

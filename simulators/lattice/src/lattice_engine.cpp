@@ -148,7 +148,7 @@ class LatticeSimulator final : public sim::Simulator {
     try {
       const StageReport loaded = m.load(p.number("load_per_node"));
       totals.add(loaded);
-      check_balanced(loaded, totals, settings, p.text("grains.packing"));
+      check_trustworthy(loaded, totals, m, settings, p.text("grains.packing"));
       out.responses["load_sliding_fraction"] = sliding_fraction(m, settings.material.friction);
       // In a random packing the load alone brings contacts to the friction coefficient.
       if (loaded.max_vertical_ratio >= settings.material.friction * (1.0 - 1e-9)) out.responses["first_critical_strain"] = 0.0;
@@ -229,15 +229,29 @@ class LatticeSimulator final : public sim::Simulator {
            (packing == "settled" ? ", or compact it more (grains.compaction)" : packing == "deposited" ? ", or settle it (grains.packing: settled)" : "");
   }
 
-  // A stage that ends out of balance (a group of grains nearly free, its forces lost in round-off)
-  // or with forces that are not numbers stops the trial: no response is taken from it.
-  static void check_balanced(const StageReport& r, const Totals& totals, const LatticeSettings& settings, const std::string& packing) {
-    constexpr double most = 1e-6;  // of the largest load; balanced stages reach 1e-13 or better
-    if (r.equilibrium_residual <= most) return;
-    throw std::runtime_error(fmt::format("the lattice lost equilibrium {} (nodal imbalance {:.3g} of the load, pivot ratio {:.3g}, {} contact(s) "
-                                         "held in tension): the grains are nearly a mechanism{}",
-                                         totals.stages > 1 ? fmt::format("at shear strain {:.6g}", r.shear_strain) : std::string("under the load"),
-                                         r.equilibrium_residual, r.pivot_ratio, r.tensile_contacts, way_out(settings, packing)));
+  // A stage that ends out of balance (a group of grains nearly free, its forces lost in round-off),
+  // with forces that are not numbers, or, with contacts that open, with more than a tenth of its
+  // contacts held in tension (opening them would free grains: the answer would be the held
+  // contacts', not the packing's; a packing the lattice can follow holds a few per cent) stops the
+  // trial: no response is taken from it.
+  static void check_trustworthy(const StageReport& r, const Totals& totals, const LatticeModel& m, const LatticeSettings& settings,
+                                const std::string& packing) {
+    constexpr double most_imbalance = 1e-6;  // of the largest load; balanced stages reach 1e-13 or better
+    constexpr double most_held = 0.1;
+    const std::string when = totals.stages > 1 ? fmt::format("at shear strain {:.6g}", r.shear_strain) : std::string("under the load");
+    if (!(r.equilibrium_residual <= most_imbalance)) {
+      throw std::runtime_error(fmt::format("the lattice lost equilibrium {} (nodal imbalance {:.3g} of the load, pivot ratio {:.3g}, {} contact(s) "
+                                           "held in tension): the grains are nearly a mechanism{}",
+                                           when, r.equilibrium_residual, r.pivot_ratio, r.tensile_contacts, way_out(settings, packing)));
+    }
+    std::size_t contacts = 0;
+    for (const auto& c : m.contacts()) contacts += c.boundary != Boundary::top;
+    if (settings.contacts_open && r.tensile_contacts > most_held * static_cast<double>(contacts)) {
+      throw std::runtime_error(fmt::format("{} of the lattice's {} contacts were held in tension {} (opening them would free grains): the "
+                                           "packing does not carry its load in compression, and the lattice cannot follow its grains as "
+                                           "they move{}",
+                                           r.tensile_contacts, contacts, when, way_out(settings, packing)));
+    }
   }
 
   static LatticeModel build(const sim::ParameterSet& p, const LatticeSettings& settings, const sim::TrialContext& context,
@@ -290,7 +304,7 @@ class LatticeSimulator final : public sim::Simulator {
       const StageReport r = m.shear(next - gamma);
       gamma = next;
       totals.add(r);
-      check_balanced(r, totals, settings, p.text("grains.packing"));
+      check_trustworthy(r, totals, m, settings, p.text("grains.packing"));
       if (std::isnan(first_critical) && r.max_vertical_ratio >= mu * (1.0 - 1e-9)) first_critical = gamma;
       if (!reported && gamma >= report_at * (1.0 - 1e-12)) {
         out.responses["peak_stress_ratio"] = r.max_vertical_ratio;
