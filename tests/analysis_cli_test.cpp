@@ -702,11 +702,13 @@ TEST_F(Analysis, LatticeRunsOnADepositedPacking) {
 // grains touch by their overlaps, so it has more contacts a grain than the deposited packings'
 // bound above. Packing 5 at its own weight is one where opened contacts leave a group of grains
 // nearly free and the solve loses equilibrium under the load: the trial stops and says so, naming
-// the ways out, and gives no numbers.
+// the ways out, and gives no numbers; so does one that would hold over a tenth of its contacts in
+// tension.
 TEST_F(Analysis, LatticeRunsOnASettledPackingWithContactsThatOpen) {
-  auto sim = [&](const std::string& name, int seed, nlohmann::json& j, const std::string& compaction = "1") {
-    const std::string scene = write(name + ".yaml", "simulator: lattice.shear\nscene:\n  grains: {packing: settled, columns: 16, rows: 16, seed: " +
-                                                        std::to_string(seed) + ", compaction: " + compaction + "}\n  shear: {max_strain: 0.003}\n");
+  auto sim = [&](const std::string& name, int seed, nlohmann::json& j, const std::string& compaction = "1", int side = 16) {
+    const std::string scene = write(name + ".yaml", "simulator: lattice.shear\nscene:\n  grains: {packing: settled, columns: " + std::to_string(side) +
+                                                        ", rows: " + std::to_string(side) + ", seed: " + std::to_string(seed) +
+                                                        ", compaction: " + compaction + "}\n  shear: {max_strain: 0.003}\n");
     const std::string json = (dir_ / (name + ".json")).string();
     const Result r = doe("sim " + scene + " --json " + json);
     if (r.status == 0) j = nlohmann::json::parse(read(json));
@@ -738,6 +740,11 @@ TEST_F(Analysis, LatticeRunsOnASettledPackingWithContactsThatOpen) {
   EXPECT_NE(lost.output.find("lost equilibrium under the load"), std::string::npos) << lost.output;
   EXPECT_NE(lost.output.find("contacts_open: false"), std::string::npos) << lost.output;
   EXPECT_NE(lost.output.find("grains.compaction"), std::string::npos) << lost.output;
+  // A 6 x 6 bed compacted 30 times: balanced, but 31 of its contacts would be held in tension (K0
+  // -15 were it let through): refused.
+  const Result tense = sim("tense", 1, j, "30", 6);
+  EXPECT_EQ(tense.status, 1) << tense.output;
+  EXPECT_NE(tense.output.find("were held in tension"), std::string::npos) << tense.output;
 }
 
 // A lattice too large to factorise here is refused before it is built, at the scene's line, not
