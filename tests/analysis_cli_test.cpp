@@ -645,6 +645,27 @@ TEST_F(Analysis, LatticeEngineReportsTheSeedsOnset) {
   EXPECT_NEAR(at["k0"].get<double>(), std::cbrt(0.1 / (std::sqrt(2.0) + 0.1)), 1e-9);
 }
 
+// The condition number is estimated at every stage (the seed's shear: 0.05 % to 0.1 %), so its
+// largest is at least the estimates after the load and at the end, and finite; switched off, only
+// those two are given.
+TEST_F(Analysis, LatticeEstimatesTheConditionAtEveryStage) {
+  auto sim = [&](const std::string& name, const std::string& extra) {
+    const std::string scene = write(name + ".yaml", "simulator: lattice.shear\nscene:\n  shear: {max_strain: 0.001}\n" + extra);
+    const std::string json = (dir_ / (name + ".json")).string();
+    const Result r = doe("sim " + scene + " --json " + json);
+    EXPECT_EQ(r.status, 0) << r.output;
+    return nlohmann::json::parse(read(json))["diagnostics"];
+  };
+  const nlohmann::json every = sim("every", ""), ends = sim("ends", "  condition_each_stage: false\n");
+  ASSERT_TRUE(every.contains("condition_max")) << every;
+  const double largest = every["condition_max"].get<double>();
+  EXPECT_TRUE(std::isfinite(largest));
+  EXPECT_GE(largest, every["condition_after_load"].get<double>());
+  EXPECT_GE(largest, every["condition_final"].get<double>());
+  EXPECT_FALSE(ends.contains("condition_max"));
+  EXPECT_EQ(ends["condition_final"], every["condition_final"]);
+}
+
 // A deposited random packing through the engine (the seed's lattice: contacts carry tension). Each
 // disc off the bottom came to rest on two supports, a disc's (a contact it shares) or a wall's, and
 // a disc on the bottom on one, so the contacts per grain are at least 4 - (3 B + W) / N for B discs

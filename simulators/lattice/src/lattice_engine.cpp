@@ -149,6 +149,7 @@ class LatticeSimulator final : public sim::Simulator {
       const StageReport loaded = m.load(p.number("load_per_node"));
       totals.add(loaded);
       check_trustworthy(loaded, totals, m, settings, p.text("grains.packing"));
+      if (p.flag("condition_each_stage")) totals.condition = std::max(totals.condition, m.truss().condition_estimate());
       out.responses["load_sliding_fraction"] = sliding_fraction(m, settings.material.friction);
       // In a random packing the load alone brings contacts to the friction coefficient.
       if (loaded.max_vertical_ratio >= settings.material.friction * (1.0 - 1e-9)) out.responses["first_critical_strain"] = 0.0;
@@ -178,6 +179,7 @@ class LatticeSimulator final : public sim::Simulator {
     out.diagnostics["unresolved_ratio_max"] = totals.unresolved_ratio;
     out.diagnostics["open_contact_overlap_max"] = totals.overlap;  // over the grain's radius, at a stage's end
     out.diagnostics["contacts_held_at_stage_end"] = totals.held;
+    if (p.flag("condition_each_stage")) out.diagnostics["condition_max"] = totals.condition;
     if (totals.tensile > 0) {
       out.notes["tensile_contacts"] =
           settings.contacts_open
@@ -202,6 +204,7 @@ class LatticeSimulator final : public sim::Simulator {
   struct Totals {
     double stages = 0, passes = 0, max_passes = 0, pivot_ratio = 0, residual = 0, tensile = 0, changes = 0, open = 0, unresolved = 0, unresolved_ratio = 0, overlap = 0;
     double held = 0;
+    double condition = 0;  // the largest condition estimate over the stages (condition_each_stage)
     double last_strain = 0.0;
     bool converged = true;
     void add(const StageReport& r) {
@@ -305,6 +308,7 @@ class LatticeSimulator final : public sim::Simulator {
       gamma = next;
       totals.add(r);
       check_trustworthy(r, totals, m, settings, p.text("grains.packing"));
+      if (p.flag("condition_each_stage")) totals.condition = std::max(totals.condition, m.truss().condition_estimate());
       if (std::isnan(first_critical) && r.max_vertical_ratio >= mu * (1.0 - 1e-9)) first_critical = gamma;
       if (!reported && gamma >= report_at * (1.0 - 1e-12)) {
         out.responses["peak_stress_ratio"] = r.max_vertical_ratio;
@@ -385,6 +389,11 @@ sim::EngineInfo engine_info() {
       sim::real_field("report_strain", "shear strain at which peak_stress_ratio is taken (seed 001's Fig 4.5a: 0.1 %)")
           .above(0.0).at_most(1.0).def(0.001),
       sim::integer_field("max_redistribution_passes", "most redistributions (one node each) in one stage").at_least(1).at_most(1e9).def(100000.0),
+      sim::boolean_field("condition_each_stage",
+                         "estimate the stiffness's condition number after every stage (condition_max; 60 power iterations each way, "
+                         "about 120 solves a stage: switch it off for lattices of hundreds of thousands of nodes); after the load and at "
+                         "the end it is always estimated")
+          .def(1.0),
       sim::boolean_field("contacts_open",
                          "a contact (grain, wall or bottom) that would carry tension parts, and closes again when its gap does; off: "
                          "every contact holds, as in seed 001's lattice (its array never pulls one)")
