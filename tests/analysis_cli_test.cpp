@@ -778,6 +778,19 @@ TEST_F(Analysis, LatticeTooLargeIsRefusedAtItsLine) {
   EXPECT_NE(r.output.find("25000000 grains"), std::string::npos) << r.output;
 }
 
+// A settling key given to a packing that does not settle is refused at its line, not ignored.
+TEST_F(Analysis, LatticeSettlingKeysOutsideASettledPackingAreRefused) {
+  const std::string scene = write("compacted_deposit.yaml", "simulator: lattice.shear\nscene:\n  grains: {packing: deposited, compaction: 30}\n");
+  const Result r = doe("sim " + scene);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("compacted_deposit.yaml:3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("grains.compaction = 30 is for packing: settled"), std::string::npos) << r.output;
+  const std::string heavy = write("heavy_array.yaml", "simulator: lattice.shear\nscene:\n  grains: {density: 7800}\n");
+  const Result h = doe("sim " + heavy);
+  EXPECT_EQ(h.status, 1) << h.output;
+  EXPECT_NE(h.output.find("grains.density = 7800 kg/m3 is for packing: settled"), std::string::npos) << h.output;
+}
+
 TEST_F(Analysis, LatticePlanKeepsItsClosedFormsThroughThePlan) {
   const fs::path out = dir_ / "lattice";
   const Result run = doe("run " + std::string(PTDOE_SOURCE_DIR) + "/plans/lattice_l9.yaml -o " + out.string() + " -q");

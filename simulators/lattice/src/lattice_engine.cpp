@@ -21,6 +21,8 @@ namespace {
 
 using sim::Dimension;
 
+constexpr double kQuartzDensity = 2650.0;  // [kg/m3], grains.density's default
+
 LatticeSettings settings_of(const sim::ParameterSet& p) {
   LatticeSettings s;
   s.material.youngs_modulus = p.number("material.youngs_modulus");
@@ -45,6 +47,17 @@ void check_parameters(const sim::ParameterSet& p) {
     throw sim::InvalidParameters(fmt::format("a settled packing of grains.columns x grains.rows = {:.0f} discs: over the 5 000 its DEM "
                                              "settling takes in reasonable time (about 10 s for 256)",
                                              grains));
+  }
+  // The settling's keys mean nothing to the other packings: set there, they would be ignored in silence.
+  if (p.text("grains.packing") != "settled") {
+    if (p.number("grains.compaction") != 1.0) {
+      throw sim::InvalidParameters(fmt::format("grains.compaction = {:.6g} is for packing: settled (the DEM bed's second settling); this packing "
+                                               "is {}", p.number("grains.compaction"), p.text("grains.packing")));
+    }
+    if (p.number("grains.density") != kQuartzDensity) {
+      throw sim::InvalidParameters(fmt::format("grains.density = {:.6g} kg/m3 is for packing: settled (the DEM bed's weight); this packing is {}",
+                                               p.number("grains.density"), p.text("grains.packing")));
+    }
   }
   if (p.text("grains.packing") != "regular") {
     // Deposition tests every drop against every disc so far: quadratic in the count.
@@ -367,7 +380,7 @@ sim::EngineInfo engine_info() {
                                         "the spheres into more contacts")
               .at_least(1.0).at_most(1e4).def(1.0),
           sim::quantity_field("density", Dimension::Density, "kg/m3", "settled: the grains' density (quartz: 2650 kg/m3), for their weight")
-              .above(0.0).def(2650.0),
+              .above(0.0).def(kQuartzDensity),
       }, "the grains: the regular square array or a random packing"),
       sim::object_field("material", {
           sim::quantity_field("youngs_modulus", Dimension::Pressure, "MPa", "grains' Young's modulus E (quartz: 6895 MPa, seed 001)")
