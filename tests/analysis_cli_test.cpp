@@ -778,6 +778,26 @@ TEST_F(Analysis, LatticeTooLargeIsRefusedAtItsLine) {
   EXPECT_NE(r.output.find("25000000 grains"), std::string::npos) << r.output;
 }
 
+// With contacts that carry tension, deposited packing 3's walls pull after the load (K0 < 0): the
+// trial says so beside K0, and counts them; the seed's array, whose walls push, has no such note.
+TEST_F(Analysis, LatticeSaysWhereItsWallsPull) {
+  auto sim = [&](const std::string& name, const std::string& grains) {
+    const std::string scene = write(name + ".yaml", "simulator: lattice.shear\nscene:\n  test: confined_compression\n  contacts_open: false\n" + grains);
+    const std::string json = (dir_ / (name + ".json")).string();
+    const Result r = doe("sim " + scene + " --json " + json);
+    EXPECT_EQ(r.status, 0) << r.output;
+    return nlohmann::json::parse(read(json));
+  };
+  const nlohmann::json pulled = sim("pulled", "  grains: {packing: deposited, columns: 16, rows: 16, seed: 3}\n");
+  EXPECT_LT(pulled["responses"]["k0"].get<double>(), 0.0);
+  EXPECT_GT(pulled["diagnostics"]["wall_contacts_in_tension"].get<double>(), 0.0);
+  ASSERT_TRUE(pulled["notes"].contains("k0")) << pulled["notes"];
+  EXPECT_NE(pulled["notes"]["k0"].get<std::string>().find("no lateral stress ratio"), std::string::npos);
+  const nlohmann::json array = sim("array", "");
+  EXPECT_EQ(array["diagnostics"]["wall_contacts_in_tension"].get<double>(), 0.0);
+  EXPECT_FALSE(array.contains("notes") && array["notes"].contains("k0"));
+}
+
 // A settling key given to a packing that does not settle is refused at its line, not ignored.
 TEST_F(Analysis, LatticeSettlingKeysOutsideASettledPackingAreRefused) {
   const std::string scene = write("compacted_deposit.yaml", "simulator: lattice.shear\nscene:\n  grains: {packing: deposited, compaction: 30}\n");

@@ -168,6 +168,7 @@ class LatticeSimulator final : public sim::Simulator {
       if (loaded.max_vertical_ratio >= settings.material.friction * (1.0 - 1e-9)) out.responses["first_critical_strain"] = 0.0;
       out.diagnostics["condition_after_load"] = m.truss().condition_estimate();
       out.responses["k0"] = m.wall_stress_ratio();
+      note_pulling_walls(m, out);
       // Plane strain: K0 = nu / (1 - nu).
       out.responses["poisson_ratio"] = out.responses["k0"] / (1.0 + out.responses["k0"]);
       if (p.text("test") == "simple_shear") shear(p, settings, m, context, totals, random_packing, out);
@@ -237,6 +238,23 @@ class LatticeSimulator final : public sim::Simulator {
       held += r.held_at_stage_end;
     }
   };
+
+  // Wall contacts that pull after the load (contacts that carry tension) make K0 an average of pulls
+  // and pushes: said in a note, with their count as a diagnostic, so the number is not read as a
+  // lateral stress ratio.
+  static void note_pulling_walls(const LatticeModel& m, sim::TrialOutcome& out) {
+    int walls = 0, pulling = 0;
+    for (const auto& c : m.contacts()) {
+      if (c.boundary != Boundary::left_wall && c.boundary != Boundary::right_wall) continue;
+      ++walls;
+      pulling += !c.open && c.normal_force < 0.0;
+    }
+    out.diagnostics["wall_contacts_in_tension"] = pulling;
+    if (pulling == 0) return;
+    out.notes["k0"] = fmt::format("{} of the {} wall contacts pull after the load (they carry tension): K0 = {:.4g} averages pulls with pushes "
+                                  "and is no lateral stress ratio here",
+                                  pulling, walls, out.responses["k0"]);
+  }
 
   // What to change where contacts that open leave the lattice nearly or wholly a mechanism.
   static std::string way_out(const LatticeSettings& settings, const std::string& packing) {
