@@ -1,7 +1,9 @@
 # Seed 001's lattice model on random packings, the step its conclusion names: 256 discs deposited
 # one by one into a box 16 mean diameters wide (each rolling until it rests on two supports), then
 # loaded on the top grains and sheared. How the friction coefficient, the diagonal bars' area, the
-# load and the discs' size spread decide the lateral stress ratio K0 and how many contacts slide.
+# load and the discs' size spread decide how many contacts slide. K0 is left out: with contacts that
+# carry tension the walls of some packings pull (K0 -0.88 to 0.99 over this plan's, four negative),
+# so it is no lateral stress ratio there (the trial's note says so).
 # Each replicate deposits its own packings (grains.seed 0: the trials of a replicate share one
 # packing for each size spread), so the analysis sees the packing-to-packing scatter as error.
 # See `doe schema lattice.shear` and simulators/lattice/README.md.
@@ -22,8 +24,6 @@ factors:
   - name: grains.radius_spread
     levels: [0.1, 0.2, 0.3]
 responses:
-  - name: k0
-    goal: none
   - name: load_sliding_fraction
     goal: smaller
   - name: sliding_fraction
