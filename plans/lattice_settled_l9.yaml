@@ -5,10 +5,9 @@
 # and how many contacts slide. Each replicate pours its own beds
 # (grains.seed 0: the trials of a replicate share the bed of each compaction), so the analysis sees
 # the bed-to-bed scatter as error. The seed's lattice (contacts carry tension): with contacts that
-# open about one bed in four is refused (simulators/lattice/README.md), which would leave holes in
+# open about three beds in ten are refused (simulators/lattice/README.md), which would leave holes in
 # the array. K0 is left out: with contacts that carry tension the walls of a random bed often pull
-# (K0 from -0.5 to 0.8 over this plan's beds), so it is no lateral stress ratio there. See
-# `doe schema lattice.shear`.
+# (K0 -0.71 to 0.45 on four of them), so it is no lateral stress ratio there. See `doe schema lattice.shear`.
 name: lattice_settled_l9
 description: DEM-settled beds of 256 discs in simple shear, four factors in L9(3^4), two replicates
 simulator: lattice.shear

@@ -11,8 +11,14 @@ seeds=${1:-8}
 side=${2:-16}
 doe=build/doe/doe
 [ -x "$doe" ] || { echo "bench_lattice_packings: build first ($doe is missing)" >&2; exit 1; }
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+# BENCH_WORK=DIR keeps every trial's scene, log and results there (else a temporary folder).
+if [ -n "${BENCH_WORK:-}" ]; then
+  work=$BENCH_WORK
+  mkdir -p "$work"
+else
+  work=$(mktemp -d)
+  trap 'rm -rf "$work"' EXIT
+fi
 kinds="deposited settled-1 settled-30 settled-300"
 for kind in $kinds; do
   case $kind in

@@ -721,7 +721,7 @@ TEST_F(Analysis, LatticeRunsOnADepositedPacking) {
 // holds through the load and 0.3 % of shear, contacts open (and some are held in tension where
 // opening would free a grain), every stage balances to round-off, and the packing is stored; its
 // grains touch by their overlaps, so it has more contacts a grain than the deposited packings'
-// bound above. Packing 5 at its own weight is one where opened contacts leave a group of grains
+// bound above. Packing 7 compacted 300 times is one where opened contacts leave a group of grains
 // nearly free and the solve loses equilibrium under the load: the trial stops and says so, naming
 // the ways out, and gives no numbers; so does one that would hold over a tenth of its contacts in
 // tension.
@@ -756,13 +756,13 @@ TEST_F(Analysis, LatticeRunsOnASettledPackingWithContactsThatOpen) {
   EXPECT_GE(j["diagnostics"]["contacts_held_at_stage_end"].get<double>(), 1.0);
   EXPECT_LT(j["diagnostics"]["equilibrium_residual_max"].get<double>(), 1e-12);
   EXPECT_GT(j["diagnostics"]["settle_max_overlap_ratio"].get<double>(), 0.01);
-  const Result lost = sim("nearly_free", 5, j);
+  const Result lost = sim("nearly_free", 7, j, "300");
   EXPECT_EQ(lost.status, 1) << lost.output;
   EXPECT_NE(lost.output.find("lost equilibrium under the load"), std::string::npos) << lost.output;
   EXPECT_NE(lost.output.find("contacts_open: false"), std::string::npos) << lost.output;
   EXPECT_NE(lost.output.find("grains.compaction"), std::string::npos) << lost.output;
-  // A 6 x 6 bed compacted 30 times: balanced, but 31 of its contacts would be held in tension (K0
-  // -15 were it let through): refused.
+  // A 6 x 6 bed compacted 30 times: balanced, but 19 of its 72 contacts would be held in tension:
+  // refused.
   const Result tense = sim("tense", 1, j, "30", 6);
   EXPECT_EQ(tense.status, 1) << tense.output;
   EXPECT_NE(tense.output.find("were held in tension"), std::string::npos) << tense.output;

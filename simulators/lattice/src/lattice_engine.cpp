@@ -45,7 +45,7 @@ void check_parameters(const sim::ParameterSet& p) {
   const double grains = static_cast<double>(p.integer("grains.columns")) * static_cast<double>(p.integer("grains.rows"));
   if (p.text("grains.packing") == "settled" && grains > 5000) {
     throw sim::InvalidParameters(fmt::format("a settled packing of grains.columns x grains.rows = {:.0f} discs: over the 5 000 its DEM "
-                                             "settling takes in reasonable time (about 10 s for 256)",
+                                             "settling takes in reasonable time (256 discs take 10-45 s, and the time grows faster than the count)",
                                              grains));
   }
   // The settling's keys mean nothing to the other packings: set there, they would be ignored in silence.
@@ -305,6 +305,7 @@ class LatticeSimulator final : public sim::Simulator {
         settle.youngs_modulus = settings.material.youngs_modulus;
         settle.poisson_ratio = settings.material.poisson_ratio;
         settle.compaction = p.number("grains.compaction");
+        settle.between_chunks = [&context] { context.throw_if_cancelled(); };
         SettledBed bed = settle_discs(columns * rows, width, radius, spread, seed, settle);
         outcome.diagnostics["settle_steps"] = static_cast<double>(bed.steps);
         outcome.diagnostics["settle_kinetic_energy_ratio"] = bed.kinetic_energy_ratio;

@@ -7,11 +7,16 @@
 #include <stdexcept>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "ptdoe/dem/contact.hpp"
 #include "ptdoe/dem/engine.hpp"
 #include "ptdoe/lattice/packing.hpp"
 
 namespace ptdoe::lattice {
+
+// The kinetic energy over N m g R above which a settled bed counts as still moving.
+constexpr double kMostKineticRatio = 1e-5;
 
 SettledBed settle_discs(int count, double width, double mean_radius, double spread, std::uint64_t seed, const SettleSettings& settings) {
   if (!(spread >= 0.0 && spread < 1.0) || !(mean_radius > 0.0)) throw std::invalid_argument("disc radii need a positive mean and a spread in [0, 1)");
@@ -55,13 +60,22 @@ SettledBed settle_discs(int count, double width, double mean_radius, double spre
   if (settings.compaction > 1.0) gravity_factors.push_back(settings.compaction);
   for (const double factor : gravity_factors) {
     engine.set_gravity({0.0, 0.0, -g * factor});
-    const double rest = 1e-8 * count * mass * g * factor * mean_radius, until = engine.time() + settings.phase_duration;
-    // The first settling gives the pour time to land before the rest can count.
+    const double rest = 1e-8 * count * mass * g * factor * mean_radius;
+    // The first settling gives the pour time to land before the rest can count, and its duration
+    // runs from there.
     const double earliest = engine.time() + (factor == 1.0 ? std::sqrt(2.0 * pitch * (count / per_row + 1) / g) : 0.1 * settings.phase_duration);
+    const double until = (factor == 1.0 ? earliest : engine.time()) + settings.phase_duration;
     do {
+      if (settings.between_chunks) settings.between_chunks();
       engine.run(chunk);
     } while (engine.time() < until && (engine.time() < earliest || engine.diagnostics().kinetic_energy > rest));
     bed.kinetic_energy_ratio = engine.diagnostics().kinetic_energy / (count * mass * g * factor * mean_radius);
+    // Still moving at the end: its overlaps are not those of a bed at rest.
+    if (!(bed.kinetic_energy_ratio <= kMostKineticRatio)) {
+      throw std::runtime_error(fmt::format("the bed did not come to rest in {:.3g} s under {:.6g} times gravity (kinetic energy {:.3g} of N m g R, "
+                                           "{:.0e} at most)",
+                                           settings.phase_duration, factor, bed.kinetic_energy_ratio, kMostKineticRatio));
+    }
   }
   const dem::Diagnostics d = engine.diagnostics();
   bed.max_overlap_ratio = d.max_overlap_ratio;

@@ -138,7 +138,8 @@ TEST(Packing, OverlappingDiscsTouchAtTheOverlapsMiddle) {
 // carries the whole weight (times the compaction), and each bottom contact's force is Hertz's
 // 4/3 E* sqrt(R) delta^1.5 of its overlap (E* = E / (2 (1 - nu^2)) for quartz on quartz), so the
 // bottom overlaps' Hertz forces add up to N m g times the compaction (to 0.5 %, for the bed's
-// leftover motion; 0.08 % and 0.008 % here). The same seed gives the same bed, another seed another.
+// leftover motion; 0.08 % and 0.008 % here). The same seed gives the same bed, another seed another;
+// a bed given too little time to come to rest is refused.
 TEST(Packing, SettledBedIsAtRestInItsBoxAndCarriesItsWeightOnTheBottom) {
   const double width = 8 * 2 * kRadius;
   for (const double compaction : {1.0, 30.0}) {
@@ -166,6 +167,10 @@ TEST(Packing, SettledBedIsAtRestInItsBoxAndCarriesItsWeightOnTheBottom) {
   EXPECT_EQ(once.discs.back().centre.x, again.discs.back().centre.x);
   EXPECT_EQ(once.discs.back().centre.y, again.discs.back().centre.y);
   EXPECT_NE(once.discs.back().centre.x, other.discs.back().centre.x);
+  // Given a hundredth of a second to settle after landing, the bed is still moving: refused.
+  SettleSettings hurried;
+  hurried.phase_duration = 0.01;
+  EXPECT_THROW(settle_discs(32, width, kRadius, 0.2, 4, hurried), std::runtime_error);
 }
 
 }  // namespace

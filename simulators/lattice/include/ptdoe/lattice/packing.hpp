@@ -7,6 +7,7 @@
 // round-off), and every disc is held against gravity.
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "ptdoe/lattice/truss.hpp"
@@ -37,7 +38,8 @@ struct SettleSettings {
   double poisson_ratio = 0.25;
   double compaction = 1.0;          // the second settling's gravity over the first's
   double restitution = 0.3;         // the collisions' damping: enough to come to rest soon
-  double phase_duration = 2.5;      // [s] of simulated time at most for each settling
+  double phase_duration = 2.5;      // [s] of simulated time at most for each settling (the first after the pour has landed)
+  std::function<void()> between_chunks;  // called every few hundred steps (a trial's cancellation check)
 };
 struct SettledBed {
   std::vector<Disc> discs;
@@ -46,7 +48,8 @@ struct SettledBed {
   long steps = 0;
 };
 // Throws std::invalid_argument for a disc wider than the box, and std::runtime_error where the
-// engine stops the run (a sphere pressed through another, say).
+// engine stops the run (a sphere pressed through another, say) or the bed is still moving at the
+// end of a settling (kinetic energy over 1e-5 of N m g R).
 SettledBed settle_discs(int count, double width, double mean_radius, double spread, std::uint64_t seed, const SettleSettings& settings);
 
 }  // namespace ptdoe::lattice
