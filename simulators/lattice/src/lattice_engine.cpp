@@ -45,7 +45,7 @@ void check_parameters(const sim::ParameterSet& p) {
   const double grains = static_cast<double>(p.integer("grains.columns")) * static_cast<double>(p.integer("grains.rows"));
   if (p.text("grains.packing") == "settled" && grains > 5000) {
     throw sim::InvalidParameters(fmt::format("a settled packing of grains.columns x grains.rows = {:.0f} discs: over the 5 000 its DEM "
-                                             "settling takes in reasonable time (256 discs take 10-45 s, and the time grows faster than the count)",
+                                             "settling takes in reasonable time (256 discs take 10-45 s a trial, 2 025 about 100 s, 4 900 about 8 min)",
                                              grains));
   }
   // The settling's keys mean nothing to the other packings: set there, they would be ignored in silence.
