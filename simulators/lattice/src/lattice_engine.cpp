@@ -160,9 +160,7 @@ class LatticeSimulator final : public sim::Simulator {
     Totals totals;
     try {
       const StageReport loaded = m.load(p.number("load_per_node"));
-      totals.add(loaded);
-      check_trustworthy(loaded, totals, m, settings, p.text("grains.packing"));
-      if (p.flag("condition_each_stage")) totals.condition = std::max(totals.condition, m.truss().condition_estimate());
+      record_stage(loaded, p, settings, m, totals);
       out.responses["load_sliding_fraction"] = sliding_fraction(m, settings.material.friction);
       // In a random packing the load alone brings contacts to the friction coefficient.
       if (loaded.max_vertical_ratio >= settings.material.friction * (1.0 - 1e-9)) out.responses["first_critical_strain"] = 0.0;
@@ -288,6 +286,14 @@ class LatticeSimulator final : public sim::Simulator {
     }
   }
 
+  // A stage done: added to the totals, checked (the trial stops where it cannot be trusted), and
+  // its condition estimated where the scene asks.
+  static void record_stage(const StageReport& r, const sim::ParameterSet& p, const LatticeSettings& settings, const LatticeModel& m, Totals& totals) {
+    totals.add(r);
+    check_trustworthy(r, totals, m, settings, p.text("grains.packing"));
+    if (p.flag("condition_each_stage")) totals.condition = std::max(totals.condition, m.truss().condition_estimate());
+  }
+
   static LatticeModel build(const sim::ParameterSet& p, const LatticeSettings& settings, const sim::TrialContext& context,
                             std::size_t& removed, sim::TrialOutcome& outcome) {
     const int columns = static_cast<int>(p.integer("grains.columns")), rows = static_cast<int>(p.integer("grains.rows"));
@@ -338,9 +344,7 @@ class LatticeSimulator final : public sim::Simulator {
       const double next = k == 0 ? start : start + k * step;
       const StageReport r = m.shear(next - gamma);
       gamma = next;
-      totals.add(r);
-      check_trustworthy(r, totals, m, settings, p.text("grains.packing"));
-      if (p.flag("condition_each_stage")) totals.condition = std::max(totals.condition, m.truss().condition_estimate());
+      record_stage(r, p, settings, m, totals);
       if (std::isnan(first_critical) && r.max_vertical_ratio >= mu * (1.0 - 1e-9)) first_critical = gamma;
       if (!reported && gamma >= report_at * (1.0 - 1e-12)) {
         out.responses["peak_stress_ratio"] = r.max_vertical_ratio;

@@ -253,7 +253,13 @@ static void resolve_at_node(const Truss& truss, const std::vector<std::size_t>& 
 }
 
 // A force this small a part of the load is round-off of the solve.
-constexpr double kRoundOffOfLoad = 1e-12;
+static constexpr double kRoundOffOfLoad = 1e-12;
+
+// Whether a contact's shear exceeds mu N by round-off of the load at most (one that carries next to
+// nothing, beside one that opened, say: its ratio is a ratio of round-off errors).
+static bool shear_excess_is_round_off(const Contact& c, double mu, double reference_load) {
+  return std::abs(c.shear_force) - mu * c.normal_force <= kRoundOffOfLoad * reference_load;
+}
 
 // The grain-grain contact with the largest ratio above mu: its excess shear (sr - mu) N (eq. 3.9)
 // taken off as internal forces in both grains' bars there, and the lattice solved for them at the
@@ -262,13 +268,11 @@ bool LatticeModel::redistribute_worst(StageReport& report) {
   const double mu = settings_.material.friction;
   std::size_t worst = kNone;
   double worst_ratio = mu * (1.0 + settings_.ratio_tolerance);
-  // A contact whose excess shear is round-off of the load is left alone: where a contact carries
-  // next to nothing (beside one that opened, say) its ratio is a ratio of round-off errors, which
-  // no redistribution can bring down.
-  const double round_off = kRoundOffOfLoad * settings_.reference_load;
+  // A contact whose excess shear is round-off of the load is left alone: no redistribution can
+  // bring a ratio of round-off errors down.
   for (std::size_t i = 0; i < contacts_.size(); ++i) {
     if (contacts_[i].boundary != Boundary::none || unresolved_[i]) continue;
-    if (std::abs(contacts_[i].shear_force) - mu * contacts_[i].normal_force <= round_off) continue;
+    if (shear_excess_is_round_off(contacts_[i], mu, settings_.reference_load)) continue;
     if (contacts_[i].ratio() > worst_ratio) {
       worst_ratio = contacts_[i].ratio();
       worst = i;
@@ -360,10 +364,10 @@ StageReport LatticeModel::stage(const Eigen::VectorXd& prescribed_increment, dou
       report.max_unresolved_ratio = std::max(report.max_unresolved_ratio, c.ratio());
       continue;
     }
-    // A contact whose shear exceeds mu N by round-off of the load (one that carries next to nothing,
-    // beside one that opened) is at mu, as the redistribution leaves it: its ratio is one of round-off errors.
-    const bool round_off = std::abs(c.shear_force) - settings_.material.friction * c.normal_force <= kRoundOffOfLoad * settings_.reference_load;
-    if (c.vertical_plane()) report.max_vertical_ratio = std::max(report.max_vertical_ratio, round_off ? std::min(c.ratio(), settings_.material.friction) : c.ratio());
+    // A contact whose shear exceeds mu N by round-off counts at mu, as the redistribution leaves it.
+    const double mu = settings_.material.friction;
+    const bool round_off = shear_excess_is_round_off(c, mu, settings_.reference_load);
+    if (c.vertical_plane()) report.max_vertical_ratio = std::max(report.max_vertical_ratio, round_off ? std::min(c.ratio(), mu) : c.ratio());
     if (c.boundary != Boundary::top && !c.open && c.normal_force < 0.0) ++report.tensile_contacts;
     if (c.open) {
       ++report.open_contacts;

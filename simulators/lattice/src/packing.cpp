@@ -155,9 +155,13 @@ Vec2 settle(const std::vector<Disc>& discs, double x, double r, double width) {
 
 }  // namespace
 
-std::vector<Disc> deposit_discs(int count, double width, double mean_radius, double spread, std::uint64_t seed) {
+void check_disc_box(double width, double mean_radius, double spread) {
   if (!(spread >= 0.0 && spread < 1.0) || !(mean_radius > 0.0)) throw std::invalid_argument("disc radii need a positive mean and a spread in [0, 1)");
   if (2.0 * mean_radius * (1.0 + spread) > width) throw std::invalid_argument("the largest disc is wider than the box");
+}
+
+std::vector<Disc> deposit_discs(int count, double width, double mean_radius, double spread, std::uint64_t seed) {
+  check_disc_box(width, mean_radius, spread);
   std::mt19937_64 random(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<Disc> discs;

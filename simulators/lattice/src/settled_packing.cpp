@@ -19,8 +19,7 @@ namespace ptdoe::lattice {
 constexpr double kMostKineticRatio = 1e-5;
 
 SettledBed settle_discs(int count, double width, double mean_radius, double spread, std::uint64_t seed, const SettleSettings& settings) {
-  if (!(spread >= 0.0 && spread < 1.0) || !(mean_radius > 0.0)) throw std::invalid_argument("disc radii need a positive mean and a spread in [0, 1)");
-  if (2.0 * mean_radius * (1.0 + spread) > width) throw std::invalid_argument("the largest disc is wider than the box");
+  check_disc_box(width, mean_radius, spread);
   if (!(settings.compaction >= 1.0)) throw std::invalid_argument("the compaction must be at least 1 (the bed's own weight)");
   const dem::Material grain{settings.density, settings.youngs_modulus, settings.poisson_ratio};
   const double largest = mean_radius * (1.0 + spread), smallest = mean_radius * (1.0 - spread);

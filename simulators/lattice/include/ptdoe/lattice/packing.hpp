@@ -19,6 +19,10 @@ struct Disc {
   double radius = 0.0;
 };
 
+// Throws std::invalid_argument unless the radii have a positive mean and a spread in [0, 1) and the
+// largest disc fits in a box `width` wide (what both packings below need).
+void check_disc_box(double width, double mean_radius, double spread);
+
 // `count` discs of radii uniform in [mean (1 - spread), mean (1 + spread)] deposited between walls
 // at x = 0 and x = width, the bottom at y = 0, their drop positions from `seed`. Throws
 // std::invalid_argument for a disc wider than the box.
