@@ -63,10 +63,10 @@ for kind in kinds:
         z.append(r["coordination"]); k0.append(r["k0"]); sliding.append(r["sliding_fraction"])
         opened.append(d["open_contacts_max"]); tension.append(d["tensile_contacts_max"])
         overlap.append(d.get("settle_max_overlap_ratio", 0.0))
-    most = lambda v: f"{max(v):.0f}" if v else ""
-    print(f"| {names.get(kind, kind)} | {held} of {seeds} | {lost} | {mechanism} | {tense} | {spread(z)} | {spread(k0)} | {spread(sliding, 3)} | {most(opened)} | "
-          f"{most(tension)} | {max(overlap):.3f} |" if overlap else f"| {names.get(kind, kind)} | {held} of {seeds} | {lost} | {mechanism} | {tense} | | | | | | |", end="")
-    print(f" {statistics.fmean(seconds):.1f} |")
+    most = lambda v, digits=0: f"{max(v):.{digits}f}" if v else ""  # empty where none held
+    cells = [names.get(kind, kind), f"{held} of {seeds}", lost, mechanism, tense, spread(z), spread(k0), spread(sliding, 3), most(opened),
+             most(tension), most(overlap, 3), f"{statistics.fmean(seconds):.1f}"]
+    print("| " + " | ".join(str(c) for c in cells) + " |")
 print()
 print("Means over the packings that held, standard deviations in brackets; coordination counts walls and the bottom.")
 PY
