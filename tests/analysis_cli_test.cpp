@@ -64,6 +64,19 @@ class Analysis : public ::testing::Test {
     text << in.rdbuf();
     return text.str();
   }
+  // `doe sim` of a lattice.shear scene whose keys under `scene:` are `body`, its JSON as NAME.json:
+  // the run, and the JSON it wrote (null where it failed).
+  struct SimRun {
+    Result result;
+    nlohmann::json json;
+  };
+  SimRun lattice_sim(const std::string& name, const std::string& body) {
+    const std::string scene = write(name + ".yaml", "simulator: lattice.shear\nscene:\n" + body);
+    const std::string json = (dir_ / (name + ".json")).string();
+    SimRun run{doe("sim " + scene + " --json " + json), nullptr};
+    if (run.result.status == 0) run.json = nlohmann::json::parse(read(json));
+    return run;
+  }
   const ptdoe::testing::TempDir temp_{"ptdoe_analysis"};
   const fs::path dir_ = temp_.path();
 };
@@ -629,12 +642,9 @@ TEST_F(Analysis, ReportSummarySaysWhatTheAnalysisSays) {
 
 TEST_F(Analysis, LatticeEngineReportsTheSeedsOnset) {
   auto sim = [&](const std::string& max_strain) {
-    const std::string scene = write("onset" + max_strain + ".yaml", "simulator: lattice.shear\nscene:\n  area_factor: 0.819\n  shear: {max_strain: " +
-                                                                         max_strain + "}\n");
-    const std::string json = (dir_ / ("onset" + max_strain + ".json")).string();
-    const Result r = doe("sim " + scene + " --json " + json);
-    EXPECT_EQ(r.status, 0) << r.output;
-    return nlohmann::json::parse(read(json))["responses"];
+    SimRun run = lattice_sim("onset" + max_strain, "  area_factor: 0.819\n  shear: {max_strain: " + max_strain + "}\n");
+    EXPECT_EQ(run.result.status, 0) << run.result.output;
+    return run.json["responses"];
   };
   const nlohmann::json before = sim("0.0024"), at = sim("0.00245");
   EXPECT_FALSE(before.contains("first_critical_strain"));
@@ -650,11 +660,9 @@ TEST_F(Analysis, LatticeEngineReportsTheSeedsOnset) {
 // those two are given.
 TEST_F(Analysis, LatticeEstimatesTheConditionAtEveryStage) {
   auto sim = [&](const std::string& name, const std::string& extra) {
-    const std::string scene = write(name + ".yaml", "simulator: lattice.shear\nscene:\n  shear: {max_strain: 0.001}\n" + extra);
-    const std::string json = (dir_ / (name + ".json")).string();
-    const Result r = doe("sim " + scene + " --json " + json);
-    EXPECT_EQ(r.status, 0) << r.output;
-    return nlohmann::json::parse(read(json))["diagnostics"];
+    SimRun run = lattice_sim(name, "  shear: {max_strain: 0.001}\n" + extra);
+    EXPECT_EQ(run.result.status, 0) << run.result.output;
+    return run.json["diagnostics"];
   };
   const nlohmann::json every = sim("every", ""), ends = sim("ends", "  condition_each_stage: false\n");
   ASSERT_TRUE(every.contains("condition_max")) << every;
@@ -678,14 +686,11 @@ TEST_F(Analysis, LatticeEstimatesTheConditionAtEveryStage) {
 // deposited packing becomes a mechanism, which the trial says, naming the way out.
 TEST_F(Analysis, LatticeRunsOnADepositedPacking) {
   auto sim = [&](const std::string& name, const std::string& extra, nlohmann::json* whole = nullptr, int seed = 5) {
-    const std::string scene = write(name + ".yaml", "simulator: lattice.shear\nscene:\n  grains: {packing: deposited, columns: 16, rows: 16, seed: " +
-                                                        std::to_string(seed) + "}\n  shear: {max_strain: 0.001}\n" + extra);
-    const std::string json = (dir_ / (name + ".json")).string();
-    const Result r = doe("sim " + scene + " --json " + json);
-    if (r.status != 0) return nlohmann::json{{"failed", r.output}};
-    const nlohmann::json j = nlohmann::json::parse(read(json));
-    if (whole != nullptr) *whole = j;
-    return j;
+    const SimRun run = lattice_sim(name, "  grains: {packing: deposited, columns: 16, rows: 16, seed: " + std::to_string(seed) +
+                                             "}\n  shear: {max_strain: 0.001}\n" + extra);
+    if (run.result.status != 0) return nlohmann::json{{"failed", run.result.output}};
+    if (whole != nullptr) *whole = run.json;
+    return run.json;
   };
   nlohmann::json whole;
   const nlohmann::json base = sim("packing", "  contacts_open: false\n", &whole);
@@ -727,13 +732,10 @@ TEST_F(Analysis, LatticeRunsOnADepositedPacking) {
 // tension.
 TEST_F(Analysis, LatticeRunsOnASettledPackingWithContactsThatOpen) {
   auto sim = [&](const std::string& name, int seed, nlohmann::json& j, const std::string& compaction = "1", int side = 16) {
-    const std::string scene = write(name + ".yaml", "simulator: lattice.shear\nscene:\n  grains: {packing: settled, columns: " + std::to_string(side) +
-                                                        ", rows: " + std::to_string(side) + ", seed: " + std::to_string(seed) +
-                                                        ", compaction: " + compaction + "}\n  shear: {max_strain: 0.003}\n");
-    const std::string json = (dir_ / (name + ".json")).string();
-    const Result r = doe("sim " + scene + " --json " + json);
-    if (r.status == 0) j = nlohmann::json::parse(read(json));
-    return r;
+    const SimRun run = lattice_sim(name, "  grains: {packing: settled, columns: " + std::to_string(side) + ", rows: " + std::to_string(side) +
+                                             ", seed: " + std::to_string(seed) + ", compaction: " + compaction + "}\n  shear: {max_strain: 0.003}\n");
+    if (run.result.status == 0) j = run.json;
+    return run.result;
   };
   nlohmann::json j;
   const Result held = sim("settled", 6, j);
@@ -782,11 +784,9 @@ TEST_F(Analysis, LatticeTooLargeIsRefusedAtItsLine) {
 // trial says so beside K0, and counts them; the seed's array, whose walls push, has no such note.
 TEST_F(Analysis, LatticeSaysWhereItsWallsPull) {
   auto sim = [&](const std::string& name, const std::string& grains) {
-    const std::string scene = write(name + ".yaml", "simulator: lattice.shear\nscene:\n  test: confined_compression\n  contacts_open: false\n" + grains);
-    const std::string json = (dir_ / (name + ".json")).string();
-    const Result r = doe("sim " + scene + " --json " + json);
-    EXPECT_EQ(r.status, 0) << r.output;
-    return nlohmann::json::parse(read(json));
+    const SimRun run = lattice_sim(name, "  test: confined_compression\n  contacts_open: false\n" + grains);
+    EXPECT_EQ(run.result.status, 0) << run.result.output;
+    return run.json;
   };
   const nlohmann::json pulled = sim("pulled", "  grains: {packing: deposited, columns: 16, rows: 16, seed: 3}\n");
   EXPECT_LT(pulled["responses"]["k0"].get<double>(), 0.0);
