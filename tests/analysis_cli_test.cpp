@@ -747,6 +747,9 @@ TEST_F(Analysis, LatticeRunsOnASettledPackingWithContactsThatOpen) {
   EXPECT_LT(d["settle_kinetic_energy_ratio"].get<double>(), 1e-6);
   EXPECT_GT(j["responses"]["coordination"].get<double>(), 4.0 - (3.0 * 20.0 + 40.0) / 256.0);
   EXPECT_GT(j["responses"]["k0"].get<double>(), 0.0);
+  // No ratio above mu (0.5, to the redistribution's 1e-9) at the report strain: contacts beside open
+  // ones that carry next to nothing would show 1.58 there, a ratio of round-off errors.
+  EXPECT_LE(j["responses"]["peak_stress_ratio"].get<double>(), 0.5 * (1.0 + 1e-9));
   bool stored = false;
   for (const auto& a : j["artifacts"]) stored = stored || a["name"] == "grains";
   EXPECT_TRUE(stored);
@@ -798,7 +801,8 @@ TEST_F(Analysis, LatticeSaysWhereItsWallsPull) {
   EXPECT_FALSE(array.contains("notes") && array["notes"].contains("k0"));
 }
 
-// A settling key given to a packing that does not settle is refused at its line, not ignored.
+// A settling key given to a packing that does not settle is refused at its line, not ignored; so is
+// a settled bed too large to pour in reasonable time.
 TEST_F(Analysis, LatticeSettlingKeysOutsideASettledPackingAreRefused) {
   const std::string scene = write("compacted_deposit.yaml", "simulator: lattice.shear\nscene:\n  grains: {packing: deposited, compaction: 30}\n");
   const Result r = doe("sim " + scene);
@@ -809,6 +813,11 @@ TEST_F(Analysis, LatticeSettlingKeysOutsideASettledPackingAreRefused) {
   const Result h = doe("sim " + heavy);
   EXPECT_EQ(h.status, 1) << h.output;
   EXPECT_NE(h.output.find("grains.density = 7800 kg/m3 is for packing: settled"), std::string::npos) << h.output;
+  // A settled bed over 5 000 discs is refused before it is poured (4 900 take about 8 min).
+  const std::string tall = write("tall_bed.yaml", "simulator: lattice.shear\nscene:\n  grains: {packing: settled, columns: 100, rows: 51}\n");
+  const Result t = doe("sim " + tall);
+  EXPECT_EQ(t.status, 1) << t.output;
+  EXPECT_NE(t.output.find("= 5100 discs: over the 5 000"), std::string::npos) << t.output;
 }
 
 TEST_F(Analysis, LatticePlanKeepsItsClosedFormsThroughThePlan) {
