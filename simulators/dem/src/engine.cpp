@@ -152,17 +152,18 @@ void Engine::remove_outside() {
     if (k < kept && survivors_[i]) new_index[i] = static_cast<std::int64_t>(k++);
   }
   std::vector<Contact> renumbered;
-  std::vector<RollingSpring> renumbered_springs;
-  for (const auto& c : pairs_) {
+  std::vector<PairHistory> renumbered_histories;
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    const Contact& c = pairs_[k];
     if (new_index[c.i] < 0 || new_index[c.j] < 0) continue;
     Contact moved = c;
     moved.i = static_cast<std::uint32_t>(new_index[c.i]);
     moved.j = static_cast<std::uint32_t>(new_index[c.j]);
     renumbered.push_back(moved);
-    if (!rolling_springs_.empty()) renumbered_springs.push_back(rolling_springs_[static_cast<std::size_t>(&c - pairs_.data())]);
+    renumbered_histories.push_back(histories_[k]);
   }
   pairs_.swap(renumbered);
-  rolling_springs_.swap(renumbered_springs);
+  histories_.swap(renumbered_histories);
   pair_cut_.clear();
   crushed_.clear();
 }

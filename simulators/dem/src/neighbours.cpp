@@ -120,38 +120,33 @@ void Engine::sort_spatially(double cell, double reach) {
   for (auto& states : wall_states_) permute(states);
   // Pairs keep i < j: a swapped pair's springs, of the slip and the rotation of i relative to j,
   // turn round.
-  const bool springs = !rolling_springs_.empty();
+  const bool springs = spring_rolling_any_;
   for (std::size_t k = 0; k < pairs_.size(); ++k) {
     Contact& c = pairs_[k];
     c.i = where[c.i];
     c.j = where[c.j];
     if (c.i > c.j) {
       std::swap(c.i, c.j);
-      c.sx = -c.sx; c.sy = -c.sy; c.sz = -c.sz;
-      if (springs) {
-        RollingSpring& m = rolling_springs_[k];
-        m.mx = -m.mx; m.my = -m.my; m.mz = -m.mz;
-      }
+      PairHistory& h = histories_[k];
+      h.sx = -h.sx; h.sy = -h.sy; h.sz = -h.sz;
+      if (springs) { h.mx = -h.mx; h.my = -h.my; h.mz = -h.mz; }
     }
   }
-  auto by_ends = [](const Contact& a, const Contact& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; };
-  if (!springs) {
-    std::sort(pairs_.begin(), pairs_.end(), by_ends);
-    return;
-  }
-  // With the springs beside the list, both in the list's new order (the ends are unique, so any
-  // sort gives the same order).
+  // The list and its histories in the list's new order (the ends are unique, so any sort gives
+  // the same order).
   std::vector<std::uint32_t> order(pairs_.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<std::uint32_t>(k);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return by_ends(pairs_[a], pairs_[b]); });
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return pairs_[a].i != pairs_[b].i ? pairs_[a].i < pairs_[b].i : pairs_[a].j < pairs_[b].j;
+  });
   std::vector<Contact> sorted(pairs_.size());
-  std::vector<RollingSpring> sorted_springs(pairs_.size());
+  std::vector<PairHistory> sorted_histories(pairs_.size());
   for (std::size_t k = 0; k < order.size(); ++k) {
     sorted[k] = pairs_[order[k]];
-    sorted_springs[k] = rolling_springs_[order[k]];
+    sorted_histories[k] = histories_[order[k]];
   }
   pairs_.swap(sorted);
-  rolling_springs_.swap(sorted_springs);
+  histories_.swap(sorted_histories);
 }
 
 namespace {
@@ -315,8 +310,7 @@ void Engine::build_neighbours() {
   for (std::size_t u = 0; u <= parts; ++u) range_start[u] = n * u / parts;
   std::vector<std::vector<std::size_t>> first_of(parts);  // per range: where each i's pairs start
   std::vector<Contact> found;
-  std::vector<RollingSpring> found_springs;  // with epsd2: the springs carried over beside them
-  const bool springs = spring_rolling_any_;
+  std::vector<PairHistory> found_histories;  // the histories carried over beside them
   const std::vector<Contact>& old = pairs_;
   const long count = static_cast<long>(n);
 #pragma omp parallel num_threads(threads) if (threads > 1)
@@ -355,7 +349,7 @@ void Engine::build_neighbours() {
   {
     for (std::size_t v = 0; v < parts; ++v) range_pairs[v + 1] += range_pairs[v];
     found.resize(range_pairs[parts]);
-    if (springs) found_springs.assign(range_pairs[parts], RollingSpring{});
+    found_histories.resize(range_pairs[parts]);
   }
   for (const std::size_t u : ThreadParts(threads)) {
     const std::size_t begin = range_start[u];
@@ -374,20 +368,22 @@ void Engine::build_neighbours() {
       std::sort(out + a, out + b, [](const Contact& x, const Contact& y) { return x.j < y.j; });
     }
     const std::span<Contact> range(out, size);
-    cache_tear_off(range);
+    PairHistory* out_histories = found_histories.data() + range_pairs[u];
+    cache_tear_off(range, std::span<PairHistory>(out_histories, size));
     // Carry every surviving pair's history over (both lists are sorted).
     std::size_t k = static_cast<std::size_t>(std::lower_bound(old.begin(), old.end(), begin, [](const Contact& c, std::size_t i) { return c.i < i; }) - old.begin());
-    for (Contact& c : range) {
+    for (std::size_t e = 0; e < size; ++e) {
+      const Contact& c = range[e];
       while (k < old.size() && (old[k].i < c.i || (old[k].i == c.i && old[k].j < c.j))) ++k;
       if (k < old.size() && old[k].i == c.i && old[k].j == c.j) {
-        c = old[k];
-        if (springs) found_springs[static_cast<std::size_t>(&c - found.data())] = rolling_springs_[k];
+        range[e] = old[k];
+        out_histories[e] = histories_[k];
       }
     }
   }
   }
   pairs_.swap(found);
-  rolling_springs_.swap(found_springs);
+  histories_.swap(found_histories);
   pair_cut_.clear();
   built_x_ = p_.x;
   built_y_ = p_.y;
@@ -397,11 +393,12 @@ void Engine::build_neighbours() {
   build_wall_candidates();
 }
 
-void Engine::cache_tear_off(std::span<Contact> pairs) const {
+void Engine::cache_tear_off(std::span<const Contact> pairs, std::span<PairHistory> histories) const {
   // The tear-off distance of each cohesive pair, once per build rather than every step.
-  for (auto& c : pairs) {
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const Contact& c = pairs[k];
     const PairModel& m = model(p_.material[c.i], p_.material[c.j]);
-    if (m.cohesion == Cohesion::jkr) c.tear_off = static_cast<float>(m.tear_off_factor * std::cbrt(p_.radius[c.i] * p_.radius[c.j] / (p_.radius[c.i] + p_.radius[c.j])));
+    if (m.cohesion == Cohesion::jkr) histories[k].tear_off = static_cast<float>(m.tear_off_factor * std::cbrt(p_.radius[c.i] * p_.radius[c.j] / (p_.radius[c.i] + p_.radius[c.j])));
   }
 }
 

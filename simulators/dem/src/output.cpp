@@ -2,6 +2,8 @@
 // series of snapshots as particles with radius, velocity and force.
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <fstream>
 #include <optional>
 #include <stdexcept>
@@ -55,13 +57,18 @@ void write_slots(hid_t group, const std::vector<State>& states, const Slots& slo
     write_vector(group, slot.name, values);
   }
 }
+// A contact flag of each state, one dataset.
+template <class Flag>
+void write_flags(hid_t group, const Flag& flag_slot, const std::vector<long long>& flags) {
+  write_matrix(group, flag_slot.name, H5T_NATIVE_LLONG, flags.data(), flags.size(), 1);
+}
 template <class State, class Slots, class Flag>
 void write_history(hid_t group, const std::vector<State>& states, const Slots& slots, const Flag& flag_slot, bool State::*flag) {
   write_slots(group, states, slots);
   std::vector<long long> flags;
   flags.reserve(states.size());
   for (const State& s : states) flags.push_back(s.*flag);
-  write_matrix(group, flag_slot.name, H5T_NATIVE_LLONG, flags.data(), flags.size(), 1);
+  write_flags(group, flag_slot, flags);
 }
 
 // Format 1 named the histories' datasets by field, later formats by slot.
@@ -81,15 +88,19 @@ void read_slots(hid_t group, std::vector<State>& states, const Slots& slots, lon
     for (std::size_t k = 0; k < states.size(); ++k) states[k].*slot.field = values[k];
   }
 }
+// A contact flag of each state from a file of format `version`, as 0 or 1.
+template <class Flag>
+std::vector<long long> read_flags(hid_t group, const Flag& flag_slot, long long version) {
+  return read_integers(group, names_by_slot(version) ? flag_slot.name : flag_slot.first_format_name);
+}
 // Reads a history back into `states` from a file of format `version`: sized by the flag's dataset
 // when `sized_by_flag`, else every dataset must hold states.size() values.
 template <class State, class Slots, class Flag>
 void read_history(hid_t group, std::vector<State>& states, const Slots& slots, const Flag& flag_slot, bool State::*flag, long long version,
                   bool sized_by_flag, const fs::path& file, const std::string& what) {
-  const char* flag_name = names_by_slot(version) ? flag_slot.name : flag_slot.first_format_name;
-  const auto flags = read_integers(group, flag_name);
+  const auto flags = read_flags(group, flag_slot, version);
   if (sized_by_flag) states.assign(flags.size(), State{});
-  check_history_size(flags.size(), states.size(), flag_name, file, what);
+  check_history_size(flags.size(), states.size(), names_by_slot(version) ? flag_slot.name : flag_slot.first_format_name, file, what);
   for (std::size_t k = 0; k < states.size(); ++k) states[k].*flag = flags[k] != 0;
   read_slots(group, states, slots, version, file, what);
 }
@@ -110,21 +121,15 @@ void Engine::write_snapshot(const fs::path& file) const {
   write_matrix(h.get(), "id", H5T_NATIVE_LLONG, ids.data(), n, 1);
 }
 
-std::span<const Engine::HistorySlot<Engine::Contact>> Engine::pair_history_slots() {
-  static constexpr HistorySlot<Contact> slots[] = {
-      {"tangential.spring_x", "pair_sx", &Contact::sx},
-      {"tangential.spring_y", "pair_sy", &Contact::sy},
-      {"tangential.spring_z", "pair_sz", &Contact::sz},
-      {"jkr.contact_radius", "pair_radius", &Contact::radius},
-  };
-  return slots;
-}
-
-std::span<const Engine::HistorySlot<Engine::RollingSpring>> Engine::pair_spring_slots() {
-  static constexpr HistorySlot<RollingSpring> slots[] = {
-      {"rolling.spring_torque_x", nullptr, &RollingSpring::mx, 3},
-      {"rolling.spring_torque_y", nullptr, &RollingSpring::my, 3},
-      {"rolling.spring_torque_z", nullptr, &RollingSpring::mz, 3},
+std::span<const Engine::HistorySlot<Engine::PairHistory>> Engine::pair_history_slots() {
+  static constexpr HistorySlot<PairHistory> slots[] = {
+      {"tangential.spring_x", "pair_sx", &PairHistory::sx},
+      {"tangential.spring_y", "pair_sy", &PairHistory::sy},
+      {"tangential.spring_z", "pair_sz", &PairHistory::sz},
+      {"jkr.contact_radius", "pair_radius", &PairHistory::radius},
+      {"rolling.spring_torque_x", nullptr, &PairHistory::mx, 3},
+      {"rolling.spring_torque_y", nullptr, &PairHistory::my, 3},
+      {"rolling.spring_torque_z", nullptr, &PairHistory::mz, 3},
   };
   return slots;
 }
@@ -175,9 +180,13 @@ void Engine::save_restart(const fs::path& file) const {
   write_matrix(f, "pair_j", H5T_NATIVE_LLONG, pj.data(), pj.size(), 1);
   // The contact histories by slot name (format 2), a dataset per slot's quantity.
   Handle pair_history = create_group(f, "pair_history");
-  write_history(pair_history.get(), pairs_, pair_history_slots(), kPairAttached, &Contact::attached);
-  // The springs are written whatever the models (zero without epsd2), so that a file's layout is its format's.
-  write_slots(pair_history.get(), rolling_springs_.empty() ? std::vector<RollingSpring>(pairs_.size()) : rolling_springs_, pair_spring_slots());
+  // Every slot is written whatever the models (zero where a model is not used), so that a file's
+  // layout is its format's.
+  write_slots(pair_history.get(), histories_, pair_history_slots());
+  std::vector<long long> attached;
+  attached.reserve(pairs_.size());
+  for (const Contact& c : pairs_) attached.push_back(c.attached);
+  write_flags(pair_history.get(), kPairAttached, attached);
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     Handle g = create_group(f, fmt::format("wall_{}", w));
     Handle history = create_group(g.get(), "history");
@@ -239,17 +248,21 @@ void Engine::load_restart(const fs::path& file) {
   {
     std::optional<Handle> group;
     if (by_slot) group.emplace(open_group(f, "pair_history"));
-    read_history(by_slot ? group->get() : f, pairs_, pair_history_slots(), kPairAttached, &Contact::attached, version, false, file, "pairs");
-    std::vector<RollingSpring> springs(pairs_.size());
-    read_slots(by_slot ? group->get() : f, springs, pair_spring_slots(), version, file, "pairs");
-    if (spring_rolling_any_) rolling_springs_.swap(springs);
-    else rolling_springs_.clear();
-    for (std::size_t k = 0; k < rolling_springs_.size(); ++k) {
-      const RollingSpring& m = rolling_springs_[k];
-      pairs_[k].spring_loaded = m.mx != 0.0 || m.my != 0.0 || m.mz != 0.0;
+    const hid_t where = by_slot ? group->get() : f;
+    const auto attached = read_flags(where, kPairAttached, version);
+    check_history_size(attached.size(), pairs_.size(), by_slot ? kPairAttached.name : kPairAttached.first_format_name, file, "pairs");
+    histories_.assign(pairs_.size(), PairHistory{});
+    read_slots(where, histories_, pair_history_slots(), version, file, "pairs");
+    auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v) << 1; };  // -0 counts as zero, as the pair loop does
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+      PairHistory& h = histories_[k];
+      if (!spring_rolling_any_) h.mx = h.my = h.mz = 0.0;  // an epsd2 run's springs, unused here
+      pairs_[k].attached = attached[k] != 0;
+      pairs_[k].tangential_loaded = (bits(h.sx) | bits(h.sy) | bits(h.sz)) != 0;
+      pairs_[k].spring_loaded = h.mx != 0.0 || h.my != 0.0 || h.mz != 0.0;
     }
   }
-  cache_tear_off(pairs_);
+  cache_tear_off(pairs_, histories_);
   pair_cut_.clear();
   wall_states_.assign(walls_.size(), {});
   wall_candidates_.assign(walls_.size(), {});

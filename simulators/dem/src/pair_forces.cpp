@@ -228,7 +228,7 @@ void Engine::pair_forces_team() {
 int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain) {
   // Settings in locals: the stores might alias them, which would reload them for every pair.
   const bool periodic = settings_.periodic_y, spring = spring_rolling_any_;
-  RollingSpring* springs = rolling_springs_.data();
+  PairHistory* histories = histories_.data();
   const double period = settings_.period_high_y - settings_.period_low_y, half_period = 0.5 * period;
   const unsigned char* frozen = p_.frozen.data();
   const double *px = p_.x.data(), *py = p_.y.data(), *pz = p_.z.data(), *radius = p_.radius.data();
@@ -250,22 +250,26 @@ int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain) {
     if (plain) {  // what the plain second pass reads (the other reads the pair again)
       b.i[count] = c.i; b.j[count] = c.j;
       b.ri[count] = radius[i]; b.rj[count] = radius[j];
-      b.sx[count] = c.sx; b.sy[count] = c.sy; b.sz[count] = c.sz;
-      if (spring) { b.mx[count] = springs[k].mx; b.my[count] = springs[k].my; b.mz[count] = springs[k].mz; }
     }
     count += moves & near;
-    // Apart: forget the springs, tangential and rolling (written only when there is one, to spare
-    // the memory traffic of the many listed pairs that never touch). Tested on the bits, so that
-    // the compiler makes one rarely taken branch of it instead of one that follows whether the pair
-    // touches (the sign bit is shifted out: -0 counts as no spring, as it would for c.sx != 0.0).
-    auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
-    const bool tangential = ((bits(c.sx) | bits(c.sy) | bits(c.sz)) << 1) != 0;
-    if (__builtin_expect(moves & !near & tangential, 0)) c.sx = c.sy = c.sz = 0.0;
-    // (The rolling spring's own flag sits in the contact, so that the springs beside the list are
-    // read only for the pairs that touched.)
+    // Apart: forget the springs, tangential and rolling, where their flags say they may be loaded
+    // (the histories of the many listed pairs that never touch are neither read nor written).
+    if (__builtin_expect(moves & !near & c.tangential_loaded, 0)) {
+      PairHistory& h = histories[k];
+      h.sx = h.sy = h.sz = 0.0;
+      c.tangential_loaded = false;
+    }
     if (__builtin_expect(spring & moves & !near & c.spring_loaded, 0)) {
-      springs[k] = RollingSpring{};
+      PairHistory& h = histories[k];
+      h.mx = h.my = h.mz = 0.0;
       c.spring_loaded = false;
+    }
+  }
+  if (plain) {  // the springs of the touching pairs only
+    for (int q = 0; q < count; ++q) {
+      const PairHistory& h = histories[b.pair[q]];
+      b.sx[q] = h.sx; b.sy[q] = h.sy; b.sz[q] = h.sz;
+      if (spring) { b.mx[q] = h.mx; b.my[q] = h.my; b.mz[q] = h.mz; }
     }
   }
   return count;
@@ -345,6 +349,7 @@ int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_
   for (int q = 0; q < count; ++q) {
     const std::size_t k = b.pair[q];
     Contact& c = pairs_[k];
+    PairHistory& h = histories_[k];
     const std::size_t i = c.i, j = c.j;
     const double ri = radius[i], rj = radius[j];
     const double sum = ri + rj, dist2 = b.dist[q];
@@ -364,11 +369,12 @@ int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_
     const double overlap = sum - dist;
     const double r_star = ri * rj / sum;
     const bool jkr = m.cohesion == Cohesion::jkr;
-    if (jkr && !jkr_holds(overlap, static_cast<double>(c.tear_off), c.attached)) {
-      c.sx = c.sy = c.sz = 0.0;
-      if (spring) rolling_springs_[k] = RollingSpring{};
+    if (jkr && !jkr_holds(overlap, static_cast<double>(h.tear_off), c.attached)) {
+      h.sx = h.sy = h.sz = 0.0;
+      c.tangential_loaded = false;
+      if (spring) h.mx = h.my = h.mz = 0.0;
       c.spring_loaded = false;
-      c.radius = 0.0;
+      h.radius = 0.0;
       continue;
     }
     // Overlap relative to the smaller radius, divided out only for a new worst.
@@ -379,7 +385,7 @@ int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_
       jb.slot[n] = crushed ? -1 : kept;
       jb.model[n] = static_cast<int>(pair_model);
       jb.pair[n] = static_cast<std::uint32_t>(k);
-      jb.overlap[n] = overlap; jb.r_star[n] = r_star; jb.guess[n] = c.radius;
+      jb.overlap[n] = overlap; jb.r_star[n] = r_star; jb.guess[n] = h.radius;
       jb.e_star[n] = m.jkr.e_star; jb.c[n] = m.jkr.c;
     }
     if (crushed) {
@@ -398,8 +404,8 @@ int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_
     b.tangential_damping[kept] = m.tangential_damping_factor;
     b.rolls[kept] = m.rolling > 0.0 ? 1.0 : 0.0;
     b.rolling_rule[kept] = rolling_rule_of(m.rolling_model);
-    b.sx[kept] = c.sx; b.sy[kept] = c.sy; b.sz[kept] = c.sz;
-    if (spring) { b.mx[kept] = rolling_springs_[k].mx; b.my[kept] = rolling_springs_[k].my; b.mz[kept] = rolling_springs_[k].mz; }
+    b.sx[kept] = h.sx; b.sy[kept] = h.sy; b.sz[kept] = h.sz;
+    if (spring) { b.mx[kept] = h.mx; b.my[kept] = h.my; b.mz[kept] = h.mz; }
     if (!jkr) {
       NormalForce normal = hertz_normal(m.e_star, r_star, overlap);
       if (m.cohesion == Cohesion::sjkr) add_sjkr_attraction(normal, m.sjkr, sjkr_contact_area(overlap, dist, ri, rj));
@@ -414,7 +420,7 @@ int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_
       const PairModel& m = models_[static_cast<std::size_t>(jb.model[n])];
       const JkrContact solved = jb.state[n] > 0 ? jkr_contact_of_root(jb.root[n], jb.inverse_r[n], jb.e_star[n], jb.c[n])
                                                 : jkr_contact_robust(jb.overlap[n], jb.r_star[n], m.jkr);
-      pairs_[jb.pair[n]].radius = solved.radius;
+      histories_[jb.pair[n]].radius = solved.radius;
       if (jb.slot[n] < 0) continue;
       store_normal(b, jb.slot[n], m, jb.r_star[n], jkr_normal_of(solved, jkr_pull_off_force(jb.r_star[n], m.gamma), m.jkr_repulsive_load));
     }
@@ -541,11 +547,14 @@ void Engine::add_batch(const PairBatch& b, int kept, std::size_t thread) {
   const std::uint32_t owned_end = static_cast<std::uint32_t>(owner_cut_[thread + 1]);
   const double *rjx = edem_rolling_any_ ? b.qx : b.rx, *rjy = edem_rolling_any_ ? b.qy : b.ry, *rjz = edem_rolling_any_ ? b.qz : b.rz;
   const bool spring = spring_rolling_any_;
+  auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v) << 1; };  // the sign shifted out: -0 is no spring
   for (int q = 0; q < kept; ++q) {
     Contact& c = pairs_[b.pair[q]];
-    c.sx = b.sx[q]; c.sy = b.sy[q]; c.sz = b.sz[q];
+    PairHistory& h = histories_[b.pair[q]];
+    h.sx = b.sx[q]; h.sy = b.sy[q]; h.sz = b.sz[q];
+    c.tangential_loaded = (bits(b.sx[q]) | bits(b.sy[q]) | bits(b.sz[q])) != 0;
     if (spring) {
-      rolling_springs_[b.pair[q]] = {b.mx[q], b.my[q], b.mz[q]};
+      h.mx = b.mx[q]; h.my = b.my[q]; h.mz = b.mz[q];
       c.spring_loaded = true;
     }
     const std::size_t i = b.i[q], j = b.j[q];

@@ -10,10 +10,11 @@
 // line here, and its case where Engine dispatches on the slot (the pair model built in Engine's
 // constructor, engine.cpp, and the passes, pair_forces.cpp and wall_forces.cpp); a new parameter
 // key also needs its field in interaction_fields (scene_parts.cpp). A model with history (epsd2's
-// spring) adds its fields to Engine::WallState and, for pairs, beside the list (as
-// Engine::RollingSpring: Engine::Contact stays at 48 bytes), their slots to the slot tables
-// (output.cpp) with the restart format that first writes them, and resets them where the contact
-// ends (gather_touching, the JKR tear-off, the wall pass).
+// spring) adds its fields to Engine::WallState and Engine::PairHistory (one 64-byte cache line,
+// 4 bytes of it free: more costs every scene a second line per touching pair), its "may be loaded"
+// flag to Engine::Contact (the 12 bytes the pair loop reads of every listed pair), its slots to the
+// slot tables (output.cpp) with the restart format that first writes them, and resets them where
+// the contact ends (gather_touching, the JKR tear-off, the wall pass).
 //
 // PTDOE_COHESION_MODEL(id, name, doc, parameter)
 PTDOE_COHESION_MODEL(none, "none", "Hertz alone", "")

@@ -181,23 +181,26 @@ class Engine {
     Rolling rolling_model = Rolling::cdt;  // the rolling slot's model (none: rolling is 0)
     bool jkr_repulsive_load = false;     // JKR's limits on max(F, 0) (EDEM's) instead of |F + 2 F_po|
   };
+  // A listed pair as the first pass of the pair loop reads it every step: its ends and what it
+  // must know before it knows whether the pair touches (12 bytes). What the pair remembers
+  // (PairHistory) sits beside the list, read only for the pairs that touch: the list streams past
+  // about twice as many pairs as touch (a 2 um skin on the LIGGGHTS bed: 52 000 listed, 22 000
+  // touching).
   struct Contact {
     std::uint32_t i, j;
+    bool attached = false;           // JKR: touching once, held until tear-off
+    bool tangential_loaded = false;  // its tangential spring may be non-zero (a -0 spring counts as none)
+    bool spring_loaded = false;      // epsd2: its rolling spring may be non-zero
+  };
+  static_assert(sizeof(Contact) <= 12);
+  // One line of cache a pair, aligned, so that a touching pair's history costs one line to read.
+  struct alignas(64) PairHistory {
     double sx = 0.0, sy = 0.0, sz = 0.0;  // tangential spring
     double radius = 0.0;                  // JKR contact radius of the last step (Newton's start)
+    double mx = 0.0, my = 0.0, mz = 0.0;  // epsd2's rolling spring: the torque taken from i and given to j
     float tear_off = 0.0f;                // JKR: the separation at which the contact breaks (set at the build)
-    bool attached = false;                // JKR: touching once, held until tear-off
-    bool spring_loaded = false;           // epsd2: its rolling spring (rolling_springs_) may be non-zero
   };
-  // Every step streams the whole list through the pair loop: a contact grown past 48 bytes costs
-  // every scene (see RollingSpring).
-  static_assert(sizeof(Contact) <= 48);
-  // epsd2's rolling spring of a pair: the torque taken from i and given to j. Kept beside the list
-  // (rolling_springs_) rather than in Contact, whose 48 bytes every step streams through for every
-  // listed pair: half as many again cost the engines without epsd2 6-9 %.
-  struct RollingSpring {
-    double mx = 0.0, my = 0.0, mz = 0.0;
-  };
+  static_assert(sizeof(PairHistory) == 64);
   struct WallState {
     double sx = 0.0, sy = 0.0, sz = 0.0;
     bool active = false;
@@ -220,8 +223,7 @@ class Engine {
     const char* name;
     const char* first_format_name;
   };
-  static std::span<const HistorySlot<Contact>> pair_history_slots();
-  static std::span<const HistorySlot<RollingSpring>> pair_spring_slots();
+  static std::span<const HistorySlot<PairHistory>> pair_history_slots();
   static std::span<const HistorySlot<WallState>> wall_history_slots();
   static constexpr FlagSlot kPairAttached{"jkr.attached", "pair_attached"};
   static constexpr FlagSlot kWallActive{"contact.active", "active"};
@@ -232,7 +234,7 @@ class Engine {
   // reach of a typical pair), in Morton order of cells `cell` wide within each slab, carrying every
   // per-particle array and the pair histories along.
   void sort_spatially(double cell, double reach);
-  void cache_tear_off(std::span<Contact> pairs) const;
+  void cache_tear_off(std::span<const Contact> pairs, std::span<PairHistory> histories) const;
   void build_wall_candidates();
   // The JKR tear-off distance of the most cohesive pair model at radius r_max: how far beyond
   // touching a contact can still hold (0 without cohesion).
@@ -304,8 +306,7 @@ class Engine {
   std::vector<Wall> walls_;
   std::vector<std::vector<WallState>> wall_states_;
   std::vector<Contact> pairs_;
-  // One per listed pair where some pair model is epsd2 (spring_rolling_any_), else empty.
-  std::vector<RollingSpring> rolling_springs_;
+  std::vector<PairHistory> histories_;  // one per listed pair, in the list's order
   std::vector<std::vector<std::uint32_t>> wall_candidates_;  // particles within reach of each wall
   std::vector<Vec3> built_wall_offset_;                       // wall positions at the last build
   std::vector<double> built_x_, built_y_, built_z_;  // positions at the last neighbour build
