@@ -82,8 +82,6 @@ double hertz_contact_duration(double reduced_mass, double r_star, double e_star,
   return 2.868266 * std::pow(reduced_mass * reduced_mass / (r_star * e_star * e_star * speed), 0.2);
 }
 
-double jkr_pull_off_force(double r_star, double gamma) { return 1.5 * kPi * r_star * gamma; }
-
 double jkr_tear_off_distance(double r_star, double e_star, double gamma) {
   const double f = jkr_pull_off_force(r_star, gamma);
   return std::cbrt(3.0 * f * f / (16.0 * r_star * e_star * e_star));

@@ -45,7 +45,11 @@ struct PairBatch {
   // epsd2's spring, in and out (where a model has it). Last: arrays put before the others moved
   // their offsets and cost the engine without epsd2 2-3 % (interleaved runs on the bed).
   alignas(64) double mx[kPairBatch], my[kPairBatch], mz[kPairBatch];
+  // JKR's pass (jkr_normals): the pair's attached flag in and out, its tear-off distance, and what
+  // becomes of it (kKept, kTorn, kCrushed).
+  alignas(64) double attached[kPairBatch], tear_off[kPairBatch], fate[kPairBatch];
 };
+constexpr double kKept = 0.0, kTorn = 1.0, kCrushed = 2.0;  // PairBatch::fate
 namespace {
 
 double rolling_rule_of(Rolling model) { return model == Rolling::edem ? kEdemRolling : model == Rolling::epsd2 ? kSpringRolling : 0.0; }
@@ -94,6 +98,16 @@ void run_jkr_newton(JkrBatch& jb) {
     }
     running = moving != 0;
   }
+}
+
+// What the forces need of a kept pair's normal slot (Model: Engine's PairModel).
+template <class Model>
+void store_normal(PairBatch& b, int slot, const Model& m, double r_star, const NormalForce& normal) {
+  b.sn[slot] = mindlin_normal_stiffness(m.e_star, normal.contact_radius);
+  b.st[slot] = mindlin_tangential_stiffness(m.g_star, normal.contact_radius);
+  b.elastic[slot] = normal.elastic;
+  b.limit[slot] = coulomb_limit(m.friction, normal.load);
+  b.rolling_limit[slot] = rolling_torque_limit(m.rolling, r_star, normal.load);
 }
 
 }  // namespace
@@ -172,6 +186,12 @@ const Engine::PairModel* Engine::plain_pair_model() const {
   return m.cohesion == Cohesion::jkr || m.cohesion == Cohesion::dmt ? nullptr : &m;
 }
 
+const Engine::PairModel* Engine::uniform_jkr_model() const {
+  if (shared_material_ < 0) return nullptr;
+  const PairModel& m = model(shared_material_, shared_material_);
+  return m.cohesion == Cohesion::jkr ? &m : nullptr;
+}
+
 std::pair<long, long> Engine::owned_particles(int thread, int threads) const {
   const std::size_t n = p_.size(), t = static_cast<std::size_t>(thread);
   if (owner_cut_.size() == static_cast<std::size_t>(threads) + 1 && owner_cut_.back() == n) {
@@ -208,9 +228,12 @@ void Engine::pair_forces_team() {
     const long first = static_cast<long>(pair_cut_[thread]), last = static_cast<long>(pair_cut_[thread + 1]);
     PairBatch& b = pair_batch;
     const PairModel* plain = plain_pair_model();
+    const PairModel* jkr = plain ? nullptr : uniform_jkr_model();
     for (long next = first; next < last;) {
-      const int count = gather_touching(b, next, last, plain != nullptr);
-      const int kept = plain ? plain_normals(b, count, *plain, worst, worst_pair) : branching_normals(b, count, worst, worst_pair);
+      const int count = gather_touching(b, next, last, plain != nullptr || jkr != nullptr, jkr != nullptr);
+      const int kept = plain ? plain_normals(b, count, *plain, worst, worst_pair)
+                       : jkr ? jkr_normals(b, count, *jkr, worst, worst_pair)
+                             : branching_normals(b, count, worst, worst_pair);
       batch_forces(b, kept);
       if (edem_rolling_any_) edem_rolling_torques(b, kept);
       add_batch(b, kept, thread);
@@ -225,7 +248,7 @@ void Engine::pair_forces_team() {
 
 // Pass 1: the touching (or JKR-attached) pairs of the list from `next` (moved on) up to `last`, a
 // batch at most.
-int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain) {
+int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain, bool jkr) {
   // Settings in locals: the stores might alias them, which would reload them for every pair.
   const bool periodic = settings_.periodic_y, spring = spring_rolling_any_;
   PairHistory* histories = histories_.data();
@@ -265,11 +288,16 @@ int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain) {
       c.spring_loaded = false;
     }
   }
-  if (plain) {  // the springs of the touching pairs only
+  if (plain) {  // the histories of the touching pairs only
     for (int q = 0; q < count; ++q) {
       const PairHistory& h = histories[b.pair[q]];
       b.sx[q] = h.sx; b.sy[q] = h.sy; b.sz[q] = h.sz;
       if (spring) { b.mx[q] = h.mx; b.my[q] = h.my; b.mz[q] = h.mz; }
+      if (jkr) {
+        b.attached[q] = pairs_[b.pair[q]].attached ? 1.0 : 0.0;
+        b.tear_off[q] = static_cast<double>(h.tear_off);
+        jkr_batch.guess[q] = h.radius;
+      }
     }
   }
   return count;
@@ -335,14 +363,6 @@ int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_
   const double *ux = ux_.data(), *uy = uy_.data(), *uz = uz_.data();
   const int* material = p_.material.data();
   const std::size_t material_count = materials_.size();  // a local: the batch's stores might alias the member
-  // What the forces need of a kept pair's normal slot.
-  auto store_normal = [](PairBatch& b, int slot, const PairModel& m, double r_star, const NormalForce& normal) {
-    b.sn[slot] = mindlin_normal_stiffness(m.e_star, normal.contact_radius);
-    b.st[slot] = mindlin_tangential_stiffness(m.g_star, normal.contact_radius);
-    b.elastic[slot] = normal.elastic;
-    b.limit[slot] = coulomb_limit(m.friction, normal.load);
-    b.rolling_limit[slot] = rolling_torque_limit(m.rolling, r_star, normal.load);
-  };
   int kept = 0;
   JkrBatch& jb = jkr_batch;
   jb.count = 0;
@@ -414,17 +434,146 @@ int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_
     }
     ++kept;
   }
-  if (jb.count > 0) {
-    run_jkr_newton(jb);
-    for (int n = 0; n < jb.count; ++n) {
-      const PairModel& m = models_[static_cast<std::size_t>(jb.model[n])];
-      const JkrContact solved = jb.state[n] > 0 ? jkr_contact_of_root(jb.root[n], jb.inverse_r[n], jb.e_star[n], jb.c[n])
-                                                : jkr_contact_robust(jb.overlap[n], jb.r_star[n], m.jkr);
-      histories_[jb.pair[n]].radius = solved.radius;
-      if (jb.slot[n] < 0) continue;
-      store_normal(b, jb.slot[n], m, jb.r_star[n], jkr_normal_of(solved, jkr_pull_off_force(jb.r_star[n], m.gamma), m.jkr_repulsive_load));
-    }
+  solve_jkr_batch(b, nullptr);
+  return kept;
+}
+
+// JKR's contacts of a batch (jkr_batch, filled by the second pass) solved together: Newton's steps
+// in vector lanes, the robust solver for the lanes they leave; each radius kept for the next step,
+// the normal slot of each kept one stored (vectorised where `uniform`, the one pair model, serves
+// them all and none was crushed, so that each entry's slot is its place).
+void Engine::solve_jkr_batch(PairBatch& b, const PairModel* uniform) {
+  JkrBatch& jb = jkr_batch;
+  const int count = jb.count;
+  if (count == 0) return;
+  run_jkr_newton(jb);
+  // The contacts, in place of Newton's iterates: radius in s, force in root.
+#pragma omp simd
+  for (int n = 0; n < count; ++n) {
+    const JkrContact solved = jkr_contact_of_root(jb.root[n], jb.inverse_r[n], jb.e_star[n], jb.c[n]);
+    jb.s[n] = solved.radius;
+    jb.root[n] = solved.force;
   }
+  bool in_place = uniform != nullptr;
+  for (int n = 0; n < count; ++n) {
+    if (jb.state[n] <= 0) {
+      const JkrContact solved = jkr_contact_robust(jb.overlap[n], jb.r_star[n], models_[static_cast<std::size_t>(jb.model[n])].jkr);
+      jb.s[n] = solved.radius;
+      jb.root[n] = solved.force;
+    }
+    histories_[jb.pair[n]].radius = jb.s[n];
+    in_place &= jb.slot[n] == n;
+  }
+  if (in_place) {
+    const PairModel& m = *uniform;
+    const double gamma = m.gamma;
+    const bool repulsive = m.jkr_repulsive_load;
+#pragma omp simd
+    for (int n = 0; n < count; ++n) {
+      const double r_star = jb.r_star[n];
+      store_normal(b, n, m, r_star, jkr_normal_of(JkrContact{jb.s[n], jb.root[n]}, jkr_pull_off_force(r_star, gamma), repulsive));
+    }
+    return;
+  }
+  for (int n = 0; n < count; ++n) {
+    if (jb.slot[n] < 0) continue;
+    const PairModel& m = models_[static_cast<std::size_t>(jb.model[n])];
+    const double r_star = jb.r_star[n];
+    store_normal(b, jb.slot[n], m, r_star, jkr_normal_of(JkrContact{jb.s[n], jb.root[n]}, jkr_pull_off_force(r_star, m.gamma), m.jkr_repulsive_load));
+  }
+}
+
+// Pass 2 where one JKR pair model serves every pair (uniform_jkr_model): what decides each pair's
+// fate (its overlap, JKR's hysteresis, crushing) vectorised; then in pair order the flags written
+// back, the torn contacts' histories forgotten, the waking (where particles rest), the worst
+// overlap, the batch closed over the pairs dropped; the Newton solve as branching_normals's, so the
+// same bits. gather_touching left the pairs' ends, radii, springs, flags and last radii.
+int Engine::jkr_normals(PairBatch& b, int count, const PairModel& m, double& worst, std::size_t& worst_pair) {
+  const bool remove_crushed = settings_.remove_crushed, spring = spring_rolling_any_;
+  const double crush_ratio = settings_.crush_overlap_ratio, wake_speed = settings_.wake_speed;
+  const double wake_overlap_ratio = settings_.wake_overlap_ratio;
+  const double e_star = m.jkr.e_star, c = m.jkr.c;
+  JkrBatch& jb = jkr_batch;
+#pragma omp simd
+  for (int q = 0; q < count; ++q) {
+    const double ri = b.ri[q], rj = b.rj[q], sum = ri + rj;
+    const double dist = std::sqrt(b.dist[q]);
+    const double overlap = sum - dist;
+    // jkr_holds, without its branches.
+    const bool attached = overlap >= 0.0 || (b.attached[q] != 0.0 && !(overlap < -b.tear_off[q]));
+    const bool crushed = remove_crushed && overlap > crush_ratio * std::min(ri, rj);
+    b.attached[q] = attached ? 1.0 : 0.0;
+    b.fate[q] = !attached ? kTorn : crushed ? kCrushed : kKept;
+    b.dist[q] = dist;
+    jb.overlap[q] = overlap;
+    jb.r_star[q] = ri * rj / sum;
+    jb.e_star[q] = e_star;
+    jb.c[q] = c;
+  }
+  const unsigned char* frozen = p_.frozen.data();
+  const double *ux = ux_.data(), *uy = uy_.data(), *uz = uz_.data();
+  const int model_at = static_cast<int>(model_index(shared_material_, shared_material_, materials_.size()));
+  int kept = 0, solved = 0;
+  for (int q = 0; q < count; ++q) {
+    const std::size_t k = b.pair[q];
+    Contact& pair = pairs_[k];
+    const std::size_t i = pair.i, j = pair.j;
+    const double ri = b.ri[q], rj = b.rj[q], overlap = jb.overlap[q];
+    if (wake_speed > 0.0 && frozen[i] != frozen[j]) {  // as branching_normals
+      const std::size_t a = frozen[i] ? j : i;
+      const double v2 = ux[a] * ux[a] + uy[a] * uy[a] + uz[a] * uz[a];
+      if (v2 > wake_speed * wake_speed || overlap > wake_overlap_ratio * std::min(ri, rj)) {
+        std::atomic_ref<unsigned char>(wake_[a == i ? j : i]).store(1, std::memory_order_relaxed);
+      }
+    }
+    pair.attached = b.attached[q] != 0.0;
+    if (b.fate[q] == kTorn) {
+      PairHistory& h = histories_[k];
+      h.sx = h.sy = h.sz = 0.0;
+      pair.tangential_loaded = false;
+      if (spring) h.mx = h.my = h.mz = 0.0;
+      pair.spring_loaded = false;
+      h.radius = 0.0;
+      continue;
+    }
+    // Its place in the JKR batch (the same as in this one until a pair has been torn).
+    const int n = solved++;
+    const bool crushed = b.fate[q] == kCrushed;
+    jb.slot[n] = crushed ? -1 : kept;
+    jb.model[n] = model_at;
+    jb.pair[n] = static_cast<std::uint32_t>(k);
+    if (n != q) {
+      jb.overlap[n] = overlap; jb.r_star[n] = jb.r_star[q]; jb.guess[n] = jb.guess[q];
+    }
+    if (crushed) {
+      std::atomic_ref<unsigned char>(crushed_[ri < rj ? i : j]).store(1, std::memory_order_relaxed);
+      continue;
+    }
+    const double r_small = std::min(ri, rj);
+    if (overlap > worst * r_small) {
+      worst = overlap / r_small;
+      worst_pair = k;
+    }
+    if (kept != q) {
+      b.pair[kept] = b.pair[q]; b.i[kept] = b.i[q]; b.j[kept] = b.j[q];
+      b.dx[kept] = b.dx[q]; b.dy[kept] = b.dy[q]; b.dz[kept] = b.dz[q]; b.dist[kept] = b.dist[q];
+      b.ri[kept] = ri; b.rj[kept] = rj;
+      b.sx[kept] = b.sx[q]; b.sy[kept] = b.sy[q]; b.sz[kept] = b.sz[q];
+      if (spring) { b.mx[kept] = b.mx[q]; b.my[kept] = b.my[q]; b.mz[kept] = b.mz[q]; }
+    }
+    ++kept;
+  }
+  jb.count = solved;
+  const double zeta = m.zeta, tangential_damping = m.tangential_damping_factor, rolls = m.rolling > 0.0 ? 1.0 : 0.0;
+  const double rolling_rule = rolling_rule_of(m.rolling_model);
+#pragma omp simd
+  for (int q = 0; q < kept; ++q) {
+    b.zeta[q] = zeta;
+    b.tangential_damping[q] = tangential_damping;
+    b.rolls[q] = rolls;
+    b.rolling_rule[q] = rolling_rule;
+  }
+  solve_jkr_batch(b, &m);
   return kept;
 }
 

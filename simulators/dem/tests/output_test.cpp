@@ -311,6 +311,72 @@ TEST(PairLoop, VectorisedSecondPassGivesTheBranchingPassBits) {
   }
 }
 
+// One JKR pair model for every pair (a single particle material) sends the second pass through
+// jkr_normals, which decides the pairs' fates (tear-off, crushing) vectorised; the same cloud with
+// every other particle of a second material of the same properties goes through the branching
+// pass. Bit for bit alike: with cdt's torque and epsd2's spring, with resting particles that wake
+// (a fifth of the cloud frozen in the air), with a crushing bound low enough that the fall crushes
+// some (3 % of the smaller radius: two), and at a work of adhesion (2 mJ/m2) at which the
+// vibrating floor tears contacts off (some 170 times; a handful at 50 mJ/m2). A fate lost (a torn contact kept, its history not forgotten, a crushed pair's
+// radius not solved) or a slot shifted when a pair is dropped breaks it.
+Engine make_jkr_cloud(bool two_materials, double work_of_adhesion, Rolling rolling, bool wake, bool crush) {
+  EngineSettings settings;
+  settings.sort_every = 1;
+  settings.time_step = 0.1 * rayleigh_time(5e-6, Material{});
+  settings.periodic_y = true;
+  settings.period_high_y = 2e-4;
+  settings.remove_crushed = crush;
+  settings.crush_overlap_ratio = 0.03;
+  Interaction pp = jkr_interaction(0.5, 0.34, 0.05, work_of_adhesion);
+  pp.rolling = rolling;
+  const std::vector<Interaction> row(3, pp);
+  Engine engine({Material{}, Material{8000, 193e9, 0.275}, Material{}}, {row, row, row}, settings);
+  Wall floor = Wall::plane({0, 0, 0}, {0, 0, 1});
+  floor.material = 1;
+  floor.motion().amplitude = {0, 0, 2e-6};
+  floor.motion().frequency = 2000.0;
+  engine.add_wall(floor);
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<double> radii;
+  for (int i = 0; i < 150; ++i) radii.push_back(5e-6 + 5e-6 * u(random));
+  int count = 0;
+  for (const auto& p : insert_without_overlap(radii, {0, 0, 0}, {2e-4, 2e-4, 1.2e-4}, random, 1000, true)) {
+    engine.add_particle(p.centre, p.radius, two_materials && count++ % 2 == 1 ? 2 : 0, {0.0, 0.0, -0.2});
+  }
+  if (wake) {
+    std::vector<unsigned char> frozen(engine.particles().size(), 0);
+    for (std::size_t i = 0; i < frozen.size(); i += 5) frozen[i] = 1;
+    engine.set_frozen(frozen);
+    engine.set_wake_speed(0.05);
+  }
+  return engine;
+}
+
+TEST(PairLoop, JkrPassGivesTheBranchingPassBits) {
+  struct Case {
+    double work_of_adhesion;
+    Rolling rolling;
+    bool wake, crush;
+  };
+  for (const Case& c : {Case{0.05, Rolling::cdt, false, false}, Case{0.05, Rolling::epsd2, false, false}, Case{0.05, Rolling::cdt, true, false},
+                        Case{0.05, Rolling::cdt, false, true}, Case{0.002, Rolling::epsd2, false, false}}) {
+    Engine uniform = make_jkr_cloud(false, c.work_of_adhesion, c.rolling, c.wake, c.crush);
+    Engine branching = make_jkr_cloud(true, c.work_of_adhesion, c.rolling, c.wake, c.crush);
+    uniform.run(12000);
+    branching.run(12000);
+    SCOPED_TRACE(::testing::Message() << "Gamma " << c.work_of_adhesion << ", epsd2 " << (c.rolling == Rolling::epsd2) << ", wake " << c.wake << ", crush " << c.crush);
+    expect_same_bits(uniform, branching);
+    EXPECT_GT(uniform.diagnostics().contacts, 5u);
+    if (c.wake) {
+      EXPECT_LT(uniform.frozen_count(), 30u);  // some of the 30 frozen woke
+    }
+    if (c.crush) {
+      EXPECT_GT(uniform.diagnostics().crushed, 0);
+    }
+  }
+}
+
 // Inside another parallel region the engine's regions get a team of one (nested regions off); that
 // thread takes the parts of the cut in turn, and the cloud moves exactly as on three threads.
 TEST(Threads, ARunInsideAParallelRegionTakesEveryPartOfTheCut) {

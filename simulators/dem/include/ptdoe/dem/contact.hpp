@@ -1,5 +1,6 @@
 #pragma once
 
+#include <numbers>
 #include <cmath>
 // Contact physics of the DEM engine as plain functions of their inputs (SI units), each with a
 // closed-form test: Hertz-Mindlin normal and tangential stiffness, viscous damping set from the
@@ -92,7 +93,7 @@ double hertz_contact_duration(double reduced_mass, double r_star, double e_star,
 
 // JKR (seed 002, eq. 4-7): pull-off force 3/2 pi R* Gamma; tear-off approach
 // (3 F_po^2 / (16 R* E*^2))^(1/3); force and approach as functions of the contact radius a.
-double jkr_pull_off_force(double r_star, double work_of_adhesion);
+inline double jkr_pull_off_force(double r_star, double work_of_adhesion) { return 1.5 * std::numbers::pi * r_star * work_of_adhesion; }
 double jkr_tear_off_distance(double r_star, double e_star, double work_of_adhesion);
 double jkr_force_of_radius(double a, double r_star, double e_star, double work_of_adhesion);
 double jkr_approach_of_radius(double a, double r_star, double e_star, double work_of_adhesion);

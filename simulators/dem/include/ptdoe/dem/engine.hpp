@@ -261,9 +261,11 @@ class Engine {
   // normal slots (vectorised where one model without JKR serves all, else branching), their forces,
   // and the forces into the particles' sums; after the team's barrier, the shares that crossed
   // between threads.
-  int gather_touching(PairBatch& b, long& next, long last, bool plain);
+  int gather_touching(PairBatch& b, long& next, long last, bool plain, bool jkr);
   int plain_normals(PairBatch& b, int count, const PairModel& m, double& worst, std::size_t& worst_pair) const;
+  int jkr_normals(PairBatch& b, int count, const PairModel& m, double& worst, std::size_t& worst_pair);
   int branching_normals(PairBatch& b, int count, double& worst, std::size_t& worst_pair);
+  void solve_jkr_batch(PairBatch& b, const PairModel* uniform);
   void batch_forces(PairBatch& b, int kept) const;
   void edem_rolling_torques(PairBatch& b, int kept) const;
   void add_batch(const PairBatch& b, int kept, std::size_t thread);
@@ -287,6 +289,9 @@ class Engine {
   // The pair model of every pair when the pair loop may take its vectorised second pass (see
   // shared_material_), or null.
   const PairModel* plain_pair_model() const;
+  // The pair model of every pair when it is JKR (one material), for the second pass that decides
+  // the pairs' fates vectorised (jkr_normals), or null.
+  const PairModel* uniform_jkr_model() const;
   // Where the pair model of materials a and b stands in models_, of `materials` materials.
   static std::size_t model_index(int a, int b, std::size_t materials) { return static_cast<std::size_t>(a) * materials + static_cast<std::size_t>(b); }
   const PairModel& model(int a, int b) const { return models_[model_index(a, b, materials_.size())]; }
