@@ -46,6 +46,7 @@ void Engine::wall_forces_team() {
       const auto hit = wall.touch_from(wall_origin, p_.position(i), ri + reach);
       if (!hit) {
         s = WallState{};
+        s.reach = reach;  // the particle's, kept while it stays a candidate (a cube root otherwise each step)
         continue;
       }
       const double overlap = hit->overlap - reach;  // >= -reach: the tear-off distance is the reach
