@@ -2,6 +2,7 @@
 #include "ptdoe/dem/engine.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 
@@ -32,17 +33,15 @@ void Engine::compute_forces(bool kick, int moved_known) {
   if (!rebuild && moved_known >= 0) {
     rebuild = moved_known != 0;
   } else if (!rebuild) {
-    int moved = 0;
-#pragma omp parallel num_threads(threads) reduction(| : moved) if (threads > 1)
-    {
-    for (const int part : ThreadParts(threads)) {
-      // Plain locals, not a structured binding: clang 14 cannot use those inside OpenMP loops.
-      const std::pair<long, long> owned = owned_particles(part, threads);
-      const long begin = owned.first, end = owned.second;
-      moved |= moved_half_skin(begin, end);
-    }
-    }
-    rebuild = moved != 0;
+    std::atomic<int> moved{0};
+    in_team(threads, [&] {
+      for (const int part : ThreadParts(threads)) {
+        // Plain locals, not a structured binding: clang 14 cannot use those inside OpenMP loops.
+        const std::pair<long, long> owned = owned_particles(part, threads);
+        if (moved_half_skin(owned.first, owned.second)) moved.store(1, std::memory_order_relaxed);
+      }
+    });
+    rebuild = moved.load() != 0;
   }
   if (built_wall_offset_.size() != walls_.size()) rebuild = true;
   // A wall that has moved its skin needs only its candidates anew.
@@ -75,8 +74,7 @@ void Engine::compute_forces(bool kick, int moved_known) {
   // One team for the forces and the kick that follows: body forces, pairs (a barrier before the
   // shares that cross between threads are added), walls, the kick, each thread on the particles
   // it owns (see owned_particles), so that only the pair loop waits for the other threads.
-#pragma omp parallel num_threads(threads) if (threads > 1)
-  {
+  in_team(threads, [&] {
   // Body forces: gravity; in a turning frame its inertial forces, with the velocities the other
   // forces see; the air's drag.
   for (const int part : ThreadParts(threads)) {
@@ -135,7 +133,7 @@ void Engine::compute_forces(bool kick, int moved_known) {
     }
     }
   }
-  }
+  });
   timings_.contacts_s += std::chrono::duration<double>(contacts_end - start).count();
   timings_.walls_s += std::chrono::duration<double>(walls_end - contacts_end).count();
   if (kick) timings_.integration_s += seconds_since(walls_end);
@@ -163,7 +161,7 @@ void Engine::step() {
   ux_.resize(n); uy_.resize(n); uz_.resize(n); ox_.resize(n); oy_.resize(n); oz_.resize(n);
   const int threads = std::max(1, settings_.threads);
   const bool check_moved = built_x_.size() == n;
-  int moved = 0;
+  std::atomic<int> moved{0};
   // Both loops on raw pointers with selects for the frozen particles, so that they vectorise (over
   // the vectors with branches they did not, and took 13 % of a bed's run without gaining from a
   // second thread). A frozen particle keeps its state; its force-velocities are zero. (Pointers
@@ -172,8 +170,7 @@ void Engine::step() {
     const StepArrays a = step_arrays();
     const bool periodic = settings_.periodic_y;
     const double low = settings_.period_low_y, high = settings_.period_high_y, length = high - low;
-#pragma omp parallel num_threads(threads) reduction(| : moved) if (threads > 1)
-    {
+    in_team(threads, [&] {
     for (const int part : ThreadParts(threads)) {
     // Plain locals, not a structured binding: clang 14 cannot use those inside OpenMP loops.
     const std::pair<long, long> owned = owned_particles(part, threads);
@@ -205,13 +202,13 @@ void Engine::step() {
     }
     // Whether any particle has moved half the skin since the list was built (for compute_forces,
     // in the same team: one region fewer a step).
-    if (check_moved) moved |= moved_half_skin(begin, end);
+    if (check_moved && moved_half_skin(begin, end)) moved.store(1, std::memory_order_relaxed);
     }
-    }
+    });
   }
   time_ += dt;
   timings_.integration_s += seconds_since(start);
-  compute_forces(true, check_moved ? moved : -1);  // with the second half kick
+  compute_forces(true, check_moved ? moved.load() : -1);  // with the second half kick
   ++step_;
   if (settings_.diagnostics_every > 0 && step_ % settings_.diagnostics_every == 0) check();
   if (snapshots_ && time_ >= next_snapshot_ && snapshots_written_ < snapshots_most_) {
