@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 
@@ -64,9 +66,8 @@ double restitution_for_damping_ratio(double zeta) {
   return 0.0;  // over-damped: no rebound
 }
 
-double damping_ratio_for_restitution(double restitution) {
-  if (!(restitution > 0.0) || restitution > 1.0) throw std::invalid_argument("restitution must be in (0, 1]");
-  if (restitution == 1.0) return 0.0;
+namespace {
+double bisect_damping_ratio(double restitution) {
   double lo = 0.0, hi = 1.0;
   while (restitution_for_damping_ratio(hi) > restitution) hi *= 2.0;
   for (int i = 0; i < 60; ++i) {
@@ -75,6 +76,24 @@ double damping_ratio_for_restitution(double restitution) {
     else hi = mid;
   }
   return 0.5 * (lo + hi);
+}
+}  // namespace
+
+double damping_ratio_for_restitution(double restitution) {
+  if (!(restitution > 0.0) || restitution > 1.0) throw std::invalid_argument("restitution must be in (0, 1]");
+  if (restitution == 1.0) return 0.0;
+  // Some 60 impacts integrated (a few ms); every engine of a trial (heap, blade, each material pair)
+  // asks it again for the same few restitutions, so the answers are kept.
+  static std::mutex mutex;
+  static std::map<double, double> known;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (const auto found = known.find(restitution); found != known.end()) return found->second;
+  }
+  const double zeta = bisect_damping_ratio(restitution);
+  const std::lock_guard<std::mutex> lock(mutex);
+  known.emplace(restitution, zeta);
+  return zeta;
 }
 
 double hertz_contact_duration(double reduced_mass, double r_star, double e_star, double speed) {
