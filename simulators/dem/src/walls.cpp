@@ -62,6 +62,12 @@ std::optional<WallContact> Wall::touch_from(const Vec3& origin, const Vec3& cent
   }
   // Prism: the closest point of the polygon in (u, v), and of [from, to] along w.
   const double pu = d.dot(u_), pv = d.dot(v_), pw = d.dot(w_);
+  // Most candidates do not touch: the distance is at least the farthest of the faces' planes (the
+  // prism is convex), so a sphere beyond one by a millionth of its radius (far above round-off)
+  // misses, whatever the closest point.
+  double beyond = std::max(from_ - pw, pw - to_);
+  for (const Edge& e : edges_) beyond = std::max(beyond, (pu - e.au) * e.nu + (pv - e.av) * e.nv);
+  if (beyond >= radius * (1.0 + 1e-6)) return std::nullopt;
   bool inside = true;
   double best = std::numeric_limits<double>::infinity();
   double cu = pu, cv = pv;  // closest point on the boundary
