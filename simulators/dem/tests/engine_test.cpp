@@ -337,6 +337,19 @@ TEST(Engine, PrismWallTouchesOnlyWithinItsFaces) {
   ASSERT_TRUE(edge);
   EXPECT_NEAR(edge->overlap, r - std::sqrt(72.0) * 1e-6, 1e-12);
   EXPECT_NEAR(edge->normal.x, std::sqrt(0.5), 1e-9);
+  // Grazing touches survive the test that rejects spheres beyond a face's plane first: 1e-12 m
+  // deep on the top face and on the end face at y = 0 (w = 0), 1e-12 m beyond them none.
+  for (const double depth : {1e-12, -1e-12}) {
+    const auto graze_top = plate.touch({5e-4, -5e-4, 1e-4 + r - depth}, r, 0.0);
+    const auto graze_end = plate.touch({5e-4, r - depth, 5e-5}, r, 0.0);
+    ASSERT_EQ(graze_top.has_value(), depth > 0.0);
+    ASSERT_EQ(graze_end.has_value(), depth > 0.0);
+    if (depth > 0.0) {
+      EXPECT_NEAR(graze_top->overlap, depth, 1e-17);
+      EXPECT_NEAR(graze_end->overlap, depth, 1e-17);
+      EXPECT_NEAR(graze_end->normal.y, 1.0, 1e-12);
+    }
+  }
   EXPECT_THROW(Wall::prism({}, {1, 0, 0}, {0, 0, 1}, {{0, 0}, {0, 1}, {1, 0}}, 0, 1), std::invalid_argument);  // clockwise
 }
 
