@@ -81,6 +81,17 @@ void Engine::compute_forces(bool kick, int moved_known) {
     // Plain locals, not a structured binding: clang 14 cannot use those inside OpenMP loops.
     const std::pair<long, long> owned = owned_particles(part, threads);
     const long begin = owned.first, end = owned.second;
+  if (!turning && !drag) {  // gravity alone, vectorised (the loop below reloads every array's pointer)
+    double *fx = p_.fx.data(), *fy = p_.fy.data(), *fz = p_.fz.data(), *tx = p_.tx.data(), *ty = p_.ty.data(), *tz = p_.tz.data();
+    const double* mass = p_.mass.data();
+    const Vec3 g = settings_.gravity;
+#pragma omp simd
+    for (long i = begin; i < end; ++i) {
+      fx[i] = mass[i] * g.x; fy[i] = mass[i] * g.y; fz[i] = mass[i] * g.z;
+      tx[i] = 0.0; ty[i] = 0.0; tz[i] = 0.0;
+    }
+    continue;
+  }
   for (long ii = begin; ii < end; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     p_.fx[i] = p_.mass[i] * settings_.gravity.x;
