@@ -15,14 +15,21 @@ namespace ptdoe::dem {
 using namespace detail;
 
 bool Engine::moved_half_skin(long begin, long end) const {
+  // Vectorised on plain pointers, with wrap_dy written out.
   const double limit = 0.25 * settings_.skin * settings_.skin;
-  bool moved = false;
-  for (long ii = begin; ii < end; ++ii) {
-    const std::size_t i = static_cast<std::size_t>(ii);
-    const double dx = p_.x[i] - built_x_[i], dy = wrap_dy(p_.y[i] - built_y_[i]), dz = p_.z[i] - built_z_[i];
-    moved |= dx * dx + dy * dy + dz * dz > limit;
+  const double *x = p_.x.data(), *y = p_.y.data(), *z = p_.z.data();
+  const double *bx = built_x_.data(), *by = built_y_.data(), *bz = built_z_.data();
+  const bool periodic = settings_.periodic_y;
+  const double length = settings_.period_high_y - settings_.period_low_y, half = 0.5 * length;
+  int moved = 0;
+#pragma omp simd reduction(| : moved)
+  for (long i = begin; i < end; ++i) {
+    const double dx = x[i] - bx[i], dz = z[i] - bz[i];
+    double dy = y[i] - by[i];
+    if (periodic) dy = dy > half ? dy - length : dy < -half ? dy + length : dy;
+    moved |= dx * dx + dy * dy + dz * dz > limit ? 1 : 0;
   }
-  return moved;
+  return moved != 0;
 }
 
 void Engine::compute_forces(bool kick, int moved_known) {
