@@ -25,3 +25,18 @@ diagnostics:
   time_step_s: 3.317226570786762e-08
   heap_wall_time_s: 1647.2       # with pauses
   blade_wall_time_s: 6655.5      # with pauses; split: contacts 4386.7, integration 1726.5, walls 492.0, neighbour 33.8
+
+# Run again with the binary of commit 5586104 (2026-12-18, twelfth session), same scene and seed,
+# `threads: 2`, alone on the 2 cores but for 13.7 min of SIGSTOP pauses (builds and benchmarks),
+# taken off its 61.8 min of wall time. The responses and diagnostics are the run above's to the
+# last digit (the engine's changes keep every bit). The two runs are 9 hours apart on this shared
+# machine, whose speed drifts by up to 40 %: same-run comparisons of the two binaries gave 1.09
+# (the JKR bed on 2 threads) to 1.25 (quick trial 9 on one), so part of the difference is the
+# machine's phase.
+rerun:
+  commit: 5586104
+  running_min: 48.1        # alone on 2 cores (goal of issue 20: 60)
+  user_cpu_s: 5704.0
+  responses_equal_above: true
+  heap_wall_time_s: 1403.5       # with pauses
+  blade_wall_time_s: 2306.6      # with pauses; split: contacts 1510.1, integration 436.4, walls 312.0, neighbour 30.3
