@@ -351,6 +351,16 @@ int Engine::plain_normals(PairBatch& b, int count, const PairModel& m, double& w
   return count;
 }
 
+// A JKR contact torn off: its springs (the rolling one where a model has it, `spring`) and its last
+// radius forgotten.
+void Engine::forget_torn_contact(Contact& c, PairHistory& h, bool spring) {
+  h.sx = h.sy = h.sz = 0.0;
+  c.tangential_loaded = false;
+  if (spring) h.mx = h.my = h.mz = 0.0;
+  c.spring_loaded = false;
+  h.radius = 0.0;
+}
+
 // Pass 2 for the rest: cohesion, tear-off, waking, crushing, the worst overlap; what the forces
 // need of each kept pair (returns how many, moved to the batch's front). JKR's contacts are solved
 // together after the loop (JkrBatch).
@@ -390,11 +400,7 @@ int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_
     const double r_star = ri * rj / sum;
     const bool jkr = m.cohesion == Cohesion::jkr;
     if (jkr && !jkr_holds(overlap, static_cast<double>(h.tear_off), c.attached)) {
-      h.sx = h.sy = h.sz = 0.0;
-      c.tangential_loaded = false;
-      if (spring) h.mx = h.my = h.mz = 0.0;
-      c.spring_loaded = false;
-      h.radius = 0.0;
+      forget_torn_contact(c, h, spring);
       continue;
     }
     // Overlap relative to the smaller radius, divided out only for a new worst.
@@ -528,12 +534,7 @@ int Engine::jkr_normals(PairBatch& b, int count, const PairModel& m, double& wor
     }
     pair.attached = b.attached[q] != 0.0;
     if (b.fate[q] == kTorn) {
-      PairHistory& h = histories_[k];
-      h.sx = h.sy = h.sz = 0.0;
-      pair.tangential_loaded = false;
-      if (spring) h.mx = h.my = h.mz = 0.0;
-      pair.spring_loaded = false;
-      h.radius = 0.0;
+      forget_torn_contact(pair, histories_[k], spring);
       continue;
     }
     // Its place in the JKR batch (the same as in this one until a pair has been torn).

@@ -28,14 +28,10 @@ std::string fmt_time(double t) {
 }
 
 // A small falling, colliding, cohesive cloud on a vibrating floor: every kind of state is exercised.
-Engine make_scene(int sort_every = 0, int threads = 1, Interaction pp = jkr_interaction(0.5, 0.34, 0.05, 0.05)) {
-  EngineSettings settings;
-  settings.sort_every = sort_every;
-  settings.threads = threads;
-  settings.time_step = 0.1 * rayleigh_time(5e-6, Material{});
-  settings.periodic_y = true;
-  settings.period_high_y = 2e-4;
-  Engine engine({Material{}, Material{8000, 193e9, 0.275}}, {{pp, pp}, {pp, pp}}, settings);
+// The cloud's scene: a vibrating steel floor (material 1) and 150 particles of 5-10 um radius
+// falling onto it, the k-th of material material_of(k).
+template <class MaterialOf>
+void add_floor_and_cloud(Engine& engine, MaterialOf material_of) {
   Wall floor = Wall::plane({0, 0, 0}, {0, 0, 1});
   floor.material = 1;
   floor.motion().amplitude = {0, 0, 2e-6};
@@ -45,9 +41,21 @@ Engine make_scene(int sort_every = 0, int threads = 1, Interaction pp = jkr_inte
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<double> radii;
   for (int i = 0; i < 150; ++i) radii.push_back(5e-6 + 5e-6 * u(random));
+  int count = 0;
   for (const auto& p : insert_without_overlap(radii, {0, 0, 0}, {2e-4, 2e-4, 1.2e-4}, random, 1000, true)) {
-    engine.add_particle(p.centre, p.radius, 0, {0.0, 0.0, -0.2});
+    engine.add_particle(p.centre, p.radius, material_of(count++), {0.0, 0.0, -0.2});
   }
+}
+
+Engine make_scene(int sort_every = 0, int threads = 1, Interaction pp = jkr_interaction(0.5, 0.34, 0.05, 0.05)) {
+  EngineSettings settings;
+  settings.sort_every = sort_every;
+  settings.threads = threads;
+  settings.time_step = 0.1 * rayleigh_time(5e-6, Material{});
+  settings.periodic_y = true;
+  settings.period_high_y = 2e-4;
+  Engine engine({Material{}, Material{8000, 193e9, 0.275}}, {{pp, pp}, {pp, pp}}, settings);
+  add_floor_and_cloud(engine, [](int) { return 0; });
   return engine;
 }
 
@@ -331,19 +339,7 @@ Engine make_jkr_cloud(bool two_materials, double work_of_adhesion, Rolling rolli
   pp.rolling = rolling;
   const std::vector<Interaction> row(3, pp);
   Engine engine({Material{}, Material{8000, 193e9, 0.275}, Material{}}, {row, row, row}, settings);
-  Wall floor = Wall::plane({0, 0, 0}, {0, 0, 1});
-  floor.material = 1;
-  floor.motion().amplitude = {0, 0, 2e-6};
-  floor.motion().frequency = 2000.0;
-  engine.add_wall(floor);
-  std::mt19937_64 random(11);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<double> radii;
-  for (int i = 0; i < 150; ++i) radii.push_back(5e-6 + 5e-6 * u(random));
-  int count = 0;
-  for (const auto& p : insert_without_overlap(radii, {0, 0, 0}, {2e-4, 2e-4, 1.2e-4}, random, 1000, true)) {
-    engine.add_particle(p.centre, p.radius, two_materials && count++ % 2 == 1 ? 2 : 0, {0.0, 0.0, -0.2});
-  }
+  add_floor_and_cloud(engine, [two_materials](int k) { return two_materials && k % 2 == 1 ? 2 : 0; });
   if (wake) {
     std::vector<unsigned char> frozen(engine.particles().size(), 0);
     for (std::size_t i = 0; i < frozen.size(); i += 5) frozen[i] = 1;

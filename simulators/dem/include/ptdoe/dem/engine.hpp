@@ -266,6 +266,7 @@ class Engine {
   int jkr_normals(PairBatch& b, int count, const PairModel& m, double& worst, std::size_t& worst_pair);
   int branching_normals(PairBatch& b, int count, double& worst, std::size_t& worst_pair);
   void solve_jkr_batch(PairBatch& b, const PairModel* uniform);
+  static void forget_torn_contact(Contact& c, PairHistory& h, bool spring);
   void batch_forces(PairBatch& b, int kept) const;
   void edem_rolling_torques(PairBatch& b, int kept) const;
   void add_batch(const PairBatch& b, int kept, std::size_t thread);
