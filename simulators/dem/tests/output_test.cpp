@@ -109,6 +109,25 @@ void expect_restart_continues_bit_for_bit(int sort_every, const std::string& nam
   expect_same_bits(reference, resumed);
   EXPECT_EQ(reference.time(), resumed.time());
   EXPECT_GT(reference.diagnostics().contacts, 0u);
+  // The contact histories too, pair by pair: a history kept where the uninterrupted run forgot it
+  // moves no particle until the pair touches again.
+  reference.save_restart(dir / "reference_end.h5");
+  resumed.save_restart(dir / "resumed_end.h5");
+  h5::silence_hdf5();
+  const hid_t a = H5Fopen((dir / "reference_end.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t b = H5Fopen((dir / "resumed_end.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(a, 0);
+  ASSERT_GE(b, 0);
+  EXPECT_EQ(h5::read_integers(a, "pair_i"), h5::read_integers(b, "pair_i"));
+  EXPECT_EQ(h5::read_integers(a, "pair_j"), h5::read_integers(b, "pair_j"));
+  for (const char* slot : {"tangential.spring_x", "tangential.spring_y", "tangential.spring_z", "jkr.contact_radius",
+                           "rolling.spring_torque_x"}) {
+    const std::string name = std::string("pair_history/") + slot;
+    EXPECT_EQ(h5::read_doubles(a, name), h5::read_doubles(b, name)) << name;
+  }
+  EXPECT_EQ(h5::read_integers(a, "pair_history/jkr.attached"), h5::read_integers(b, "pair_history/jkr.attached"));
+  H5Fclose(a);
+  H5Fclose(b);
   fs::remove_all(dir);
 }
 
@@ -121,6 +140,14 @@ TEST(Restart, ContinuesBitForBitWithSpatialSorting) { expect_restart_continues_b
 // On three threads, the cut between them follows their measured speeds, so a restarted run cuts
 // elsewhere; the sums do not depend on the cut and the run still continues bit for bit.
 TEST(Restart, ContinuesBitForBitOnThreeThreads) { expect_restart_continues_bit_for_bit(3, "ptdoe_restart_threads_test", 3); }
+
+// Without cohesion (restitution 0.1, the cloud comes to rest on the vibrating floor), contacts open
+// and close again after the restart, and a pair that parts must forget its tangential spring: the
+// file gives back which pairs may still carry one (a restarted pair believed unloaded would keep
+// its spring where the uninterrupted run drops it).
+TEST(Restart, ContinuesBitForBitWithoutCohesion) {
+  expect_restart_continues_bit_for_bit(3, "ptdoe_restart_hertz_test", 1, 1, hertz_interaction(0.1, 0.34, 0.05));
+}
 
 // Written on one thread, continued on two: the same bits as the run on one.
 TEST(Restart, WrittenOnOneThreadContinuesOnTwo) { expect_restart_continues_bit_for_bit(3, "ptdoe_restart_one_two_test", 1, 2); }
@@ -155,6 +182,61 @@ TEST(Restart, ContinuesBitForBitWithTheRollingSpring) {
     worst_spin = std::max(worst_spin, std::abs(reference.particles().wx[i] - zeroed.particles().wx[i]));
   }
   EXPECT_GT(worst_spin, 1.0) << "rad/s: the springs made no difference";
+  fs::remove_all(dir);
+}
+
+// A restart written on a contact's last step keeps which pairs may carry a tangential spring: two
+// spheres meet obliquely (sliding past each other in y), the file of their last touching step is
+// loaded and stepped once; they part in that step, and the spring is forgotten as in the run that
+// never stopped. (The pair loop reads the springs of touching pairs only, so a flag lost in the
+// file would leave this spring in place.)
+TEST(Restart, APairPartingRightAfterTheRestartForgetsItsSpring) {
+  const ptdoe::testing::TempDir temp("ptdoe_restart_parting_test");
+  const fs::path dir = temp.path();
+  fs::create_directories(dir);
+  const double r = 10e-6;
+  auto make = [&]() {
+    EngineSettings settings;
+    settings.gravity = {};
+    settings.diagnostics_every = 0;
+    settings.time_step = 0.05 * rayleigh_time(r, Material{});
+    const Interaction pp = hertz_interaction(0.5, 0.34, 0.5);
+    Engine engine({Material{}}, {{pp}}, settings);
+    engine.add_particle({0, 0, 0}, r, 0, {0.005, 0.002, 0});
+    engine.add_particle({2 * r + 0.2e-6, 0, 0}, r, 0, {-0.005, -0.002, 0});
+    return engine;
+  };
+  auto springs = [&](Engine& engine, const std::string& file) {
+    engine.save_restart(dir / file);
+    const hid_t f = H5Fopen((dir / file).c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    double sum = 0.0;
+    for (const char* axis : {"x", "y", "z"}) {
+      for (const double v : h5::read_doubles(f, std::string("pair_history/tangential.spring_") + axis)) sum += std::abs(v);
+    }
+    H5Fclose(f);
+    return sum;
+  };
+  Engine engine = make();
+  bool touched = false;
+  double last_spring = 0.0;
+  while (engine.steps() < 20000) {
+    engine.step();
+    if (engine.diagnostics().contacts > 0) {
+      touched = true;
+      last_spring = springs(engine, "last_touching.h5");
+    } else if (touched) {
+      break;
+    }
+  }
+  ASSERT_TRUE(touched);
+  ASSERT_GT(last_spring, 0.0) << "the sliding loaded no spring";
+  ASSERT_EQ(engine.neighbour_pairs(), 1u);  // still listed: the first pass sees it apart
+  EXPECT_EQ(springs(engine, "parted.h5"), 0.0);
+  Engine resumed = make();
+  resumed.load_restart(dir / "last_touching.h5");
+  resumed.step();
+  EXPECT_EQ(resumed.diagnostics().contacts, 0u);
+  EXPECT_EQ(springs(resumed, "resumed_parted.h5"), 0.0);
   fs::remove_all(dir);
 }
 
