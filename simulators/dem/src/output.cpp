@@ -2,6 +2,7 @@
 // series of snapshots as particles with radius, velocity and force.
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <fstream>
@@ -88,10 +89,14 @@ void read_slots(hid_t group, std::vector<State>& states, const Slots& slots, lon
     for (std::size_t k = 0; k < states.size(); ++k) states[k].*slot.field = values[k];
   }
 }
-// A contact flag of each state from a file of format `version`, as 0 or 1.
+// A contact flag's dataset in a file of format `version`, and its values (0 or 1).
+template <class Flag>
+const char* flag_name(const Flag& flag_slot, long long version) {
+  return names_by_slot(version) ? flag_slot.name : flag_slot.first_format_name;
+}
 template <class Flag>
 std::vector<long long> read_flags(hid_t group, const Flag& flag_slot, long long version) {
-  return read_integers(group, names_by_slot(version) ? flag_slot.name : flag_slot.first_format_name);
+  return read_integers(group, flag_name(flag_slot, version));
 }
 // Reads a history back into `states` from a file of format `version`: sized by the flag's dataset
 // when `sized_by_flag`, else every dataset must hold states.size() values.
@@ -100,7 +105,7 @@ void read_history(hid_t group, std::vector<State>& states, const Slots& slots, c
                   bool sized_by_flag, const fs::path& file, const std::string& what) {
   const auto flags = read_flags(group, flag_slot, version);
   if (sized_by_flag) states.assign(flags.size(), State{});
-  check_history_size(flags.size(), states.size(), names_by_slot(version) ? flag_slot.name : flag_slot.first_format_name, file, what);
+  check_history_size(flags.size(), states.size(), flag_name(flag_slot, version), file, what);
   for (std::size_t k = 0; k < states.size(); ++k) states[k].*flag = flags[k] != 0;
   read_slots(group, states, slots, version, file, what);
 }
@@ -121,29 +126,29 @@ void Engine::write_snapshot(const fs::path& file) const {
   write_matrix(h.get(), "id", H5T_NATIVE_LLONG, ids.data(), n, 1);
 }
 
+// The slots a pair's and a wall contact's histories share (the same names from format 2 on; format
+// 1 named the datasets by field, `first`: the springs' three, then the JKR radius's).
+// (Slot: Engine::HistorySlot<State>, named by the members that call it.)
+template <class Slot, class State>
+constexpr std::array<Slot, 7> contact_history_slots(const char* const (&first)[4]) {
+  return {{{"tangential.spring_x", first[0], &State::sx},
+           {"tangential.spring_y", first[1], &State::sy},
+           {"tangential.spring_z", first[2], &State::sz},
+           {"jkr.contact_radius", first[3], &State::radius},
+           {"rolling.spring_torque_x", nullptr, &State::mx, 3},
+           {"rolling.spring_torque_y", nullptr, &State::my, 3},
+           {"rolling.spring_torque_z", nullptr, &State::mz, 3}}};
+}
+
 std::span<const Engine::HistorySlot<Engine::PairHistory>> Engine::pair_history_slots() {
-  static constexpr HistorySlot<PairHistory> slots[] = {
-      {"tangential.spring_x", "pair_sx", &PairHistory::sx},
-      {"tangential.spring_y", "pair_sy", &PairHistory::sy},
-      {"tangential.spring_z", "pair_sz", &PairHistory::sz},
-      {"jkr.contact_radius", "pair_radius", &PairHistory::radius},
-      {"rolling.spring_torque_x", nullptr, &PairHistory::mx, 3},
-      {"rolling.spring_torque_y", nullptr, &PairHistory::my, 3},
-      {"rolling.spring_torque_z", nullptr, &PairHistory::mz, 3},
-  };
+  static constexpr const char* first[] = {"pair_sx", "pair_sy", "pair_sz", "pair_radius"};
+  static constexpr auto slots = contact_history_slots<HistorySlot<PairHistory>, PairHistory>(first);
   return slots;
 }
 
 std::span<const Engine::HistorySlot<Engine::WallState>> Engine::wall_history_slots() {
-  static constexpr HistorySlot<WallState> slots[] = {
-      {"tangential.spring_x", "sx", &WallState::sx},
-      {"tangential.spring_y", "sy", &WallState::sy},
-      {"tangential.spring_z", "sz", &WallState::sz},
-      {"jkr.contact_radius", "radius", &WallState::radius},
-      {"rolling.spring_torque_x", nullptr, &WallState::mx, 3},
-      {"rolling.spring_torque_y", nullptr, &WallState::my, 3},
-      {"rolling.spring_torque_z", nullptr, &WallState::mz, 3},
-  };
+  static constexpr const char* first[] = {"sx", "sy", "sz", "radius"};
+  static constexpr auto slots = contact_history_slots<HistorySlot<WallState>, WallState>(first);
   return slots;
 }
 
@@ -250,7 +255,7 @@ void Engine::load_restart(const fs::path& file) {
     if (by_slot) group.emplace(open_group(f, "pair_history"));
     const hid_t where = by_slot ? group->get() : f;
     const auto attached = read_flags(where, kPairAttached, version);
-    check_history_size(attached.size(), pairs_.size(), by_slot ? kPairAttached.name : kPairAttached.first_format_name, file, "pairs");
+    check_history_size(attached.size(), pairs_.size(), flag_name(kPairAttached, version), file, "pairs");
     histories_.assign(pairs_.size(), PairHistory{});
     read_slots(where, histories_, pair_history_slots(), version, file, "pairs");
     auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v) << 1; };  // -0 counts as zero, as the pair loop does
