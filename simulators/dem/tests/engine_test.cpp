@@ -65,6 +65,33 @@ TEST(Engine, MultiLevelGridFindsExactlyTheBruteForcePairs) {
   EXPECT_LE(found.size(), expected + expected / 100 + 5);
 }
 
+// The list is rebuilt once a particle has moved half the skin, so a pair that was out of reach at
+// the build is listed before it can touch: a sphere flying at a resting one from seven skins
+// (14 um) beyond reach meets it as a pair within reach at the start does, with the overlap of a
+// 0.1 m/s Hertz impact (far under a tenth of the radius) and rebounding at the restitution's speed
+// (1 %, the wall impact test's tolerance). A list kept over several skins of travel lets the two
+// overlap unseen and fling apart.
+TEST(Engine, TheListIsRebuiltBeforeAFarPairCanTouch) {
+  const double r = 10e-6, speed = 0.1;
+  EngineSettings settings = weightless(0.05 * rayleigh_time(r, kAlumina));
+  Engine engine = make_engine(settings);
+  const double start = 2 * r + 8 * settings.skin;
+  engine.add_particle({0, 0, 0}, r, 0);
+  engine.add_particle({start, 0, 0}, r, 0, {-speed, 0, 0});
+  double deepest = 0.0;
+  const auto& p = engine.particles();
+  while (engine.steps() < 200000 && !(p.vx[1] > p.vx[0] && p.x[1] - p.x[0] > 2 * r)) {
+    engine.step();
+    deepest = std::max(deepest, 2 * r - std::abs(p.x[1] - p.x[0]));
+  }
+  ASSERT_GT(p.vx[1], p.vx[0]) << "no rebound";
+  EXPECT_GT(deepest, 0.0);
+  EXPECT_LT(deepest, 0.1 * r);
+  // Equal spheres: the rebound splits the approach speed e v_rel between them (e = 0.5).
+  EXPECT_NEAR(p.vx[1] - p.vx[0], 0.5 * speed, 0.01 * 0.5 * speed);
+  EXPECT_GE(engine.diagnostics().neighbour_builds, 14);  // one per half skin of the 8 skins' approach
+}
+
 TEST(Engine, PeriodicBoundaryJoinsBothSides) {
   EngineSettings settings;
   settings.gravity = {};
