@@ -10,6 +10,17 @@ target_link_libraries(ptdoe_dem PUBLIC ptdoe::sim PRIVATE Boost::headers fmt::fm
 # result: the first drops errno, the second the promise that a masked lane raises no FP trap (the
 # project enables none); the arithmetic stays IEEE (no reassociation, no FMA).
 target_compile_options(ptdoe_dem PRIVATE -fno-math-errno -fno-trapping-math)
+# Indexed loads as scalar loads put into the vector, not as gather instructions, where GCC takes
+# the choice: the force pass loads 28 values of the two particles of each pair, and on this AMD
+# EPYC a gather of 8 doubles costs about 2.7 times what 8 loads put into a vector do (same values,
+# so the same bits: the quick trial 9 3.4 % faster, the bed 1.5 %).
+if(PTDOE_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag("-mtune-ctrl=^use_gather" PTDOE_HAS_NO_GATHER_TUNING)
+  if(PTDOE_HAS_NO_GATHER_TUNING)
+    target_compile_options(ptdoe_dem PRIVATE "-mtune-ctrl=^use_gather")
+  endif()
+endif()
 
 ptdoe_add_test(dem_tests SOURCES tests/contact_test.cpp tests/size_distribution_test.cpp tests/engine_test.cpp tests/packing_test.cpp tests/output_test.cpp LIBS ptdoe::dem OpenMP::OpenMP_CXX)
 

@@ -23,7 +23,7 @@ using namespace detail;
 // crushing, the worst overlap); a vectorised pass computes the forces of the whole batch; a last
 // scalar pass adds them to the particles in pair order, so every sum, and every bit of the result,
 // is that of one pair after another.
-constexpr int kPairBatch = 256;
+constexpr int kPairBatch = 128;
 constexpr double kEdemRolling = 1.0, kSpringRolling = 2.0;  // PairBatch::rolling_rule
 struct PairBatch {
   // In: the pair (its list index and particles), centre offset j - i, distance, radii, stiffnesses,
@@ -250,43 +250,57 @@ void Engine::pair_forces_team() {
 // batch at most.
 int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain, bool jkr) {
   // Settings in locals: the stores might alias them, which would reload them for every pair.
-  const bool periodic = settings_.periodic_y, spring = spring_rolling_any_;
+  const bool spring = spring_rolling_any_;
   PairHistory* histories = histories_.data();
+  Contact* pairs = pairs_.data();
   const double period = settings_.period_high_y - settings_.period_low_y, half_period = 0.5 * period;
   const unsigned char* frozen = p_.frozen.data();
   const double *px = p_.x.data(), *py = p_.y.data(), *pz = p_.z.data(), *radius = p_.radius.data();
   int count = 0;
-  for (; next < last && count < kPairBatch; ++next) {
-    const std::size_t k = static_cast<std::size_t>(next);
-    Contact& c = pairs_[k];
-    const std::size_t i = c.i, j = c.j;
-    const double dx = px[j] - px[i], dz = pz[j] - pz[i];
-    double dy = py[j] - py[i];
-    if (periodic) dy = dy > half_period ? dy - period : dy < -half_period ? dy + period : dy;  // as wrap_dy
-    const double sum = radius[i] + radius[j];
-    const double dist2 = dx * dx + dy * dy + dz * dz;
-    // Pairs of two frozen particles are skipped, their history kept.
-    const bool moves = (frozen[i] & frozen[j]) == 0;
-    const bool near = !(dist2 >= sum * sum) | c.attached;
-    b.pair[count] = static_cast<std::uint32_t>(k);
-    b.dx[count] = dx; b.dy[count] = dy; b.dz[count] = dz; b.dist[count] = dist2;
-    if (plain) {  // what the plain second pass reads (the other reads the pair again)
-      b.i[count] = c.i; b.j[count] = c.j;
-      b.ri[count] = radius[i]; b.rj[count] = radius[j];
+  // The loop for each case of the periodic wrap and the plain pass (branches in it, even invariant
+  // ones, cost the registers and the stores that keep their flags), the list position in a local.
+  auto scan = [&]<bool kPeriodic, bool kPlain>() {
+    long k = next;
+    for (; k < last && count < kPairBatch; ++k) {
+      Contact& c = pairs[k];
+      const std::uint32_t i = c.i, j = c.j;
+      const double dx = px[j] - px[i], dz = pz[j] - pz[i];
+      double dy = py[j] - py[i];
+      if constexpr (kPeriodic) dy = dy > half_period ? dy - period : dy < -half_period ? dy + period : dy;  // as wrap_dy
+      const double sum = radius[i] + radius[j];
+      const double dist2 = dx * dx + dy * dy + dz * dz;
+      // Pairs of two frozen particles are skipped, their history kept.
+      const bool moves = (frozen[i] & frozen[j]) == 0;
+      const bool near = !(dist2 >= sum * sum) | c.attached;
+      b.pair[count] = static_cast<std::uint32_t>(k);
+      b.dx[count] = dx; b.dy[count] = dy; b.dz[count] = dz; b.dist[count] = dist2;
+      if constexpr (kPlain) {  // what the plain second pass reads (the other reads the pair again)
+        b.i[count] = i; b.j[count] = j;
+        b.ri[count] = radius[i]; b.rj[count] = radius[j];
+      }
+      count += moves & near;
+      // Apart: forget the springs, tangential and rolling, where their flags say they may be loaded
+      // (the histories of the many listed pairs that never touch are neither read nor written).
+      if (__builtin_expect(moves & !near & c.tangential_loaded, 0)) {
+        PairHistory& h = histories[k];
+        h.sx = h.sy = h.sz = 0.0;
+        c.tangential_loaded = false;
+      }
+      if (__builtin_expect(spring & moves & !near & c.spring_loaded, 0)) {
+        PairHistory& h = histories[k];
+        h.mx = h.my = h.mz = 0.0;
+        c.spring_loaded = false;
+      }
     }
-    count += moves & near;
-    // Apart: forget the springs, tangential and rolling, where their flags say they may be loaded
-    // (the histories of the many listed pairs that never touch are neither read nor written).
-    if (__builtin_expect(moves & !near & c.tangential_loaded, 0)) {
-      PairHistory& h = histories[k];
-      h.sx = h.sy = h.sz = 0.0;
-      c.tangential_loaded = false;
-    }
-    if (__builtin_expect(spring & moves & !near & c.spring_loaded, 0)) {
-      PairHistory& h = histories[k];
-      h.mx = h.my = h.mz = 0.0;
-      c.spring_loaded = false;
-    }
+    next = k;
+  };
+  if (settings_.periodic_y) {
+    if (plain) scan.template operator()<true, true>();
+    else scan.template operator()<true, false>();
+  } else if (plain) {
+    scan.template operator()<false, true>();
+  } else {
+    scan.template operator()<false, false>();
   }
   if (plain) {  // the histories of the touching pairs only
     for (int q = 0; q < count; ++q) {
