@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "engine_threads.hpp"
+#include "jkr_lanes.hpp"
 
 namespace ptdoe::dem {
 
@@ -23,7 +24,7 @@ using namespace detail;
 // crushing, the worst overlap); a vectorised pass computes the forces of the whole batch; a last
 // scalar pass adds them to the particles in pair order, so every sum, and every bit of the result,
 // is that of one pair after another.
-constexpr int kPairBatch = 128;
+constexpr int kPairBatch = kContactBatch;  // jkr_lanes.hpp
 constexpr double kEdemRolling = 1.0, kSpringRolling = 2.0;  // PairBatch::rolling_rule
 struct PairBatch {
   // In: the pair (its list index and particles), centre offset j - i, distance, radii, stiffnesses,
@@ -56,49 +57,6 @@ double rolling_rule_of(Rolling model) { return model == Rolling::edem ? kEdemRol
 
 // One per thread (OpenMP's threads persist), so engines on different threads never share one.
 thread_local PairBatch pair_batch;
-
-// The JKR contacts of a batch, gathered by the branching pass and solved together: Newton's steps
-// (jkr_newton_step) run over all of them in vector lanes while any still moves; the few it leaves
-// (state -1 or 0) go to the robust solver one by one. Each lane does what the scalar
-// jkr_contact_fast does for it, so the bits are the same.
-struct JkrBatch {
-  int count = 0;
-  int slot[kPairBatch];    // the pair's place in the batch's kept list (-1: crushed, solved for its radius only)
-  int model[kPairBatch];   // its pair model's index
-  int state[kPairBatch];   // jkr_newton_step's: 1 converged, 0 going on, -1 for the robust solver
-  std::uint32_t pair[kPairBatch];
-  alignas(64) double overlap[kPairBatch], r_star[kPairBatch], inverse_r[kPairBatch], e_star[kPairBatch], c[kPairBatch];
-  alignas(64) double guess[kPairBatch], s[kPairBatch], root[kPairBatch];
-};
-thread_local JkrBatch jkr_batch;
-
-// Newton's steps from each contact's last radius (`guess`; none: state -1 for the robust solver),
-// until every lane has converged or failed, or kJkrNewtonSteps.
-void run_jkr_newton(JkrBatch& jb) {
-#pragma omp simd
-  for (int q = 0; q < jb.count; ++q) {
-    const double guess = jb.guess[q];
-    jb.inverse_r[q] = 1.0 / jb.r_star[q];
-    jb.s[q] = std::sqrt(guess > 0.0 ? guess : 1.0);
-    jb.state[q] = guess > 0.0 ? 0 : -1;
-    jb.root[q] = 0.0;
-  }
-  bool running = true;
-  for (int step = 0; step < kJkrNewtonSteps && running; ++step) {
-    int moving = 0;
-#pragma omp simd reduction(| : moving)
-    for (int q = 0; q < jb.count; ++q) {
-      double s = jb.s[q], root = jb.root[q];
-      const int now = jkr_newton_step(s, jb.overlap[q], jb.inverse_r[q], jb.c[q], root);
-      const bool active = jb.state[q] == 0;
-      jb.s[q] = active ? s : jb.s[q];
-      jb.root[q] = active ? root : jb.root[q];
-      jb.state[q] = active ? now : jb.state[q];
-      moving |= (active & (now == 0)) ? 1 : 0;
-    }
-    running = moving != 0;
-  }
-}
 
 // What the forces need of a kept pair's normal slot (Model: Engine's PairModel).
 template <class Model>
@@ -303,6 +261,7 @@ int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain, boo
     scan.template operator()<false, false>();
   }
   if (plain) {  // the histories of the touching pairs only
+    JkrBatch& lanes = thread_jkr_batch();
     for (int q = 0; q < count; ++q) {
       const PairHistory& h = histories[b.pair[q]];
       b.sx[q] = h.sx; b.sy[q] = h.sy; b.sz[q] = h.sz;
@@ -310,7 +269,7 @@ int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain, boo
       if (jkr) {
         b.attached[q] = pairs_[b.pair[q]].attached ? 1.0 : 0.0;
         b.tear_off[q] = static_cast<double>(h.tear_off);
-        jkr_batch.guess[q] = h.radius;
+        lanes.guess[q] = h.radius;
       }
     }
   }
@@ -388,7 +347,7 @@ int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_
   const int* material = p_.material.data();
   const std::size_t material_count = materials_.size();  // a local: the batch's stores might alias the member
   int kept = 0;
-  JkrBatch& jb = jkr_batch;
+  JkrBatch& jb = thread_jkr_batch();
   jb.count = 0;
   for (int q = 0; q < count; ++q) {
     const std::size_t k = b.pair[q];
@@ -458,29 +417,17 @@ int Engine::branching_normals(PairBatch& b, int count, double& worst, std::size_
   return kept;
 }
 
-// JKR's contacts of a batch (jkr_batch, filled by the second pass) solved together: Newton's steps
+// JKR's contacts of a batch (thread_jkr_batch, filled by the second pass) solved together: Newton's steps
 // in vector lanes, the robust solver for the lanes they leave; each radius kept for the next step,
 // the normal slot of each kept one stored (vectorised where `uniform`, the one pair model, serves
 // them all and none was crushed, so that each entry's slot is its place).
 void Engine::solve_jkr_batch(PairBatch& b, const PairModel* uniform) {
-  JkrBatch& jb = jkr_batch;
+  JkrBatch& jb = thread_jkr_batch();
   const int count = jb.count;
   if (count == 0) return;
-  run_jkr_newton(jb);
-  // The contacts, in place of Newton's iterates: radius in s, force in root.
-#pragma omp simd
-  for (int n = 0; n < count; ++n) {
-    const JkrContact solved = jkr_contact_of_root(jb.root[n], jb.inverse_r[n], jb.e_star[n], jb.c[n]);
-    jb.s[n] = solved.radius;
-    jb.root[n] = solved.force;
-  }
+  solve_jkr_lanes(jb, [&](int n) { return jkr_contact_robust(jb.overlap[n], jb.r_star[n], models_[static_cast<std::size_t>(jb.model[n])].jkr); });
   bool in_place = uniform != nullptr;
   for (int n = 0; n < count; ++n) {
-    if (jb.state[n] <= 0) {
-      const JkrContact solved = jkr_contact_robust(jb.overlap[n], jb.r_star[n], models_[static_cast<std::size_t>(jb.model[n])].jkr);
-      jb.s[n] = solved.radius;
-      jb.root[n] = solved.force;
-    }
     histories_[jb.pair[n]].radius = jb.s[n];
     in_place &= jb.slot[n] == n;
   }
@@ -513,7 +460,7 @@ int Engine::jkr_normals(PairBatch& b, int count, const PairModel& m, double& wor
   const double crush_ratio = settings_.crush_overlap_ratio, wake_speed = settings_.wake_speed;
   const double wake_overlap_ratio = settings_.wake_overlap_ratio;
   const double e_star = m.jkr.e_star, c = m.jkr.c;
-  JkrBatch& jb = jkr_batch;
+  JkrBatch& jb = thread_jkr_batch();
 #pragma omp simd
   for (int q = 0; q < count; ++q) {
     const double ri = b.ri[q], rj = b.rj[q], sum = ri + rj;

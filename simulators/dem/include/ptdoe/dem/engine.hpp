@@ -272,6 +272,11 @@ class Engine {
   void add_batch(const PairBatch& b, int kept, std::size_t thread);
   void add_deferred_shares(int threads);
   void wall_forces_team();
+  // The wall pass's passes over a batch of one wall's candidates (wall_forces_team): the touching
+  // ones with their normal slots, their forces, the forces into the particles' sums.
+  int gather_wall_contacts(std::size_t w, long& next, long last);
+  void wall_batch_forces(std::size_t w, int kept) const;
+  void add_wall_batch(std::size_t w, int kept);
   void finish_contact_forces();
   std::vector<double> worst_of_;  // per part: the worst overlap / smaller radius and its pair
   std::vector<std::size_t> worst_pair_of_;
