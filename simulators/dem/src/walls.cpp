@@ -53,13 +53,8 @@ Wall Wall::prism(Vec3 origin, Vec3 u, Vec3 v, std::vector<std::pair<double, doub
   return wall;
 }
 
-std::optional<WallContact> Wall::touch_from(const Vec3& origin, const Vec3& centre, double radius) const {
+std::optional<WallContact> Wall::prism_touch_from(const Vec3& origin, const Vec3& centre, double radius) const {
   const Vec3 d = centre - origin;
-  if (kind_ == Kind::Plane) {
-    const double distance = d.dot(normal_);
-    if (distance >= radius) return std::nullopt;
-    return WallContact{normal_, radius - distance};
-  }
   // Prism: the closest point of the polygon in (u, v), and of [from, to] along w.
   const double pu = d.dot(u_), pv = d.dot(v_), pw = d.dot(w_);
   // Most candidates do not touch: the distance is at least the farthest of the faces' planes (the

@@ -41,7 +41,13 @@ class Wall {
   }
   // The same with the wall's reference point already placed (origin_at(t)), so that a caller
   // evaluates the motion once a step rather than once a particle.
-  std::optional<WallContact> touch_from(const Vec3& origin, const Vec3& centre, double radius) const;
+  // (The plane's case inline: most candidates of a bed are the floor's, every step.)
+  std::optional<WallContact> touch_from(const Vec3& origin, const Vec3& centre, double radius) const {
+    if (kind_ != Kind::Plane) return prism_touch_from(origin, centre, radius);
+    const double distance = (centre - origin).dot(normal_);
+    if (distance >= radius) return std::nullopt;
+    return WallContact{normal_, radius - distance};
+  }
   Vec3 origin_at(double t) const { return origin_ + motion_.offset(t); }
   // A plane's contact normal never turns; a prism's does at its edges and corners.
   bool is_plane() const { return kind_ == Kind::Plane; }
@@ -50,6 +56,7 @@ class Wall {
   int material = 1;
 
  private:
+  std::optional<WallContact> prism_touch_from(const Vec3& origin, const Vec3& centre, double radius) const;
   enum class Kind { Plane, Prism } kind_ = Kind::Plane;
   Vec3 origin_;
   Vec3 normal_;  // plane
