@@ -650,6 +650,20 @@ void Engine::edem_rolling_torques(PairBatch& b, int kept) const {
 // Pass 4: the batch's forces into the particles' sums, pair after pair (or into the spill and
 // deferred lists, see pair_forces_team).
 void Engine::add_batch(const PairBatch& b, int kept, std::size_t thread) {
+  Contact* pairs = pairs_.data();
+  PairHistory* histories = histories_.data();
+  const bool spring = spring_rolling_any_;
+  auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v) << 1; };  // the sign shifted out: -0 is no spring
+  for (int q = 0; q < kept; ++q) {
+    Contact& c = pairs[b.pair[q]];
+    PairHistory& h = histories[b.pair[q]];
+    h.sx = b.sx[q]; h.sy = b.sy[q]; h.sz = b.sz[q];
+    c.tangential_loaded = (bits(b.sx[q]) | bits(b.sy[q]) | bits(b.sz[q])) != 0;
+    if (spring) {
+      h.mx = b.mx[q]; h.my = b.my[q]; h.mz = b.mz[q];
+      c.spring_loaded = true;
+    }
+  }
   double *fx = p_.fx.data(), *fy = p_.fy.data(), *fz = p_.fz.data();
   double *tx = p_.tx.data(), *ty = p_.ty.data(), *tz = p_.tz.data();
   std::vector<Spill>& spill = spills_[thread].items;
@@ -657,37 +671,32 @@ void Engine::add_batch(const PairBatch& b, int kept, std::size_t thread) {
   const unsigned char* deferred = deferred_.data();
   const std::uint32_t owned_end = static_cast<std::uint32_t>(owner_cut_[thread + 1]);
   const double *rjx = edem_rolling_any_ ? b.qx : b.rx, *rjy = edem_rolling_any_ ? b.qy : b.ry, *rjz = edem_rolling_any_ ? b.qz : b.rz;
-  const bool spring = spring_rolling_any_;
-  auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v) << 1; };  // the sign shifted out: -0 is no spring
-  for (int q = 0; q < kept; ++q) {
-    Contact& c = pairs_[b.pair[q]];
-    PairHistory& h = histories_[b.pair[q]];
-    h.sx = b.sx[q]; h.sy = b.sy[q]; h.sz = b.sz[q];
-    c.tangential_loaded = (bits(b.sx[q]) | bits(b.sy[q]) | bits(b.sz[q])) != 0;
-    if (spring) {
-      h.mx = b.mx[q]; h.my = b.my[q]; h.mz = b.mz[q];
-      c.spring_loaded = true;
+  // One thread owns every particle and defers none: its loop tests neither.
+  auto sums = [&]<bool kAlone>() {
+    for (int q = 0; q < kept; ++q) {
+      const std::size_t i = b.i[q], j = b.j[q];
+      const bool rolls = b.rolls[q] != 0.0;
+      if (kAlone || !deferred[i]) {
+        fx[i] += b.fx[q]; fy[i] += b.fy[q]; fz[i] += b.fz[q];
+        tx[i] += b.tix[q]; ty[i] += b.tiy[q]; tz[i] += b.tiz[q];
+        if (rolls) { tx[i] -= b.rx[q]; ty[i] -= b.ry[q]; tz[i] -= b.rz[q]; }
+      } else {
+        deferral.push_back({static_cast<std::uint32_t>(i), true, rolls, {b.fx[q], b.fy[q], b.fz[q]}, {b.tix[q], b.tiy[q], b.tiz[q]},
+                            {b.rx[q], b.ry[q], b.rz[q]}});
+      }
+      if (kAlone || (j < owned_end && !deferred[j])) {
+        fx[j] -= b.fx[q]; fy[j] -= b.fy[q]; fz[j] -= b.fz[q];
+        tx[j] += b.tjx[q]; ty[j] += b.tjy[q]; tz[j] += b.tjz[q];
+        if (rolls) { tx[j] += rjx[q]; ty[j] += rjy[q]; tz[j] += rjz[q]; }
+      } else {
+        (j < owned_end ? deferral : spill)
+            .push_back({static_cast<std::uint32_t>(j), false, rolls, {b.fx[q], b.fy[q], b.fz[q]}, {b.tjx[q], b.tjy[q], b.tjz[q]},
+                        {rjx[q], rjy[q], rjz[q]}});
+      }
     }
-    const std::size_t i = b.i[q], j = b.j[q];
-    const bool rolls = b.rolls[q] != 0.0;
-    if (!deferred[i]) {
-      fx[i] += b.fx[q]; fy[i] += b.fy[q]; fz[i] += b.fz[q];
-      tx[i] += b.tix[q]; ty[i] += b.tiy[q]; tz[i] += b.tiz[q];
-      if (rolls) { tx[i] -= b.rx[q]; ty[i] -= b.ry[q]; tz[i] -= b.rz[q]; }
-    } else {
-      deferral.push_back({static_cast<std::uint32_t>(i), true, rolls, {b.fx[q], b.fy[q], b.fz[q]}, {b.tix[q], b.tiy[q], b.tiz[q]},
-                          {b.rx[q], b.ry[q], b.rz[q]}});
-    }
-    if (j < owned_end && !deferred[j]) {
-      fx[j] -= b.fx[q]; fy[j] -= b.fy[q]; fz[j] -= b.fz[q];
-      tx[j] += b.tjx[q]; ty[j] += b.tjy[q]; tz[j] += b.tjz[q];
-      if (rolls) { tx[j] += rjx[q]; ty[j] += rjy[q]; tz[j] += rjz[q]; }
-    } else {
-      (j < owned_end ? deferral : spill)
-          .push_back({static_cast<std::uint32_t>(j), false, rolls, {b.fx[q], b.fy[q], b.fz[q]}, {b.tjx[q], b.tjy[q], b.tjz[q]},
-                      {rjx[q], rjy[q], rjz[q]}});
-    }
-  }
+  };
+  if (pair_cut_.size() == 2) sums.template operator()<true>();
+  else sums.template operator()<false>();
 }
 
 // After the team's barrier: each thread's deferred particles get their shares in list order.
