@@ -32,6 +32,59 @@ bool Engine::moved_half_skin(long begin, long end) const {
   return moved != 0;
 }
 
+// The first half kick of the current forces, the drift, and (synchronised) the velocities the
+// forces of the new positions see (the other half kick with the same forces), for the particles
+// [begin, end); a frozen particle keeps its state, its force-velocities zero. The step and the
+// settings are locals here, the arrays plain pointers: captured by reference in the team's body
+// they may alias the stores, which reloads them in the loop and keeps it scalar.
+void Engine::first_half_kick_and_drift(long begin, long end) {
+  const StepArrays a = step_arrays();
+  const double dt = settings_.time_step;
+  const bool sync = settings_.integrator == Integrator::Synchronized, periodic = settings_.periodic_y;
+  const double low = settings_.period_low_y, high = settings_.period_high_y, length = high - low;
+#pragma omp simd
+  for (long i = begin; i < end; ++i) {
+    const bool live = a.frozen[i] == 0;
+    const double kick = 0.5 * dt * a.inverse_mass[i], spin = 0.5 * dt * a.inverse_inertia[i];
+    const double kx = kick * a.fx[i], ky = kick * a.fy[i], kz = kick * a.fz[i];
+    const double sx = spin * a.tx[i], sy = spin * a.ty[i], sz = spin * a.tz[i];
+    const double nvx = a.vx[i] + kx, nvy = a.vy[i] + ky, nvz = a.vz[i] + kz;
+    const double nwx = a.wx[i] + sx, nwy = a.wy[i] + sy, nwz = a.wz[i] + sz;
+    double ny = a.y[i] + dt * nvy;
+    // A step moves a particle far less than the period: one wrap at most, no division.
+    if (periodic) ny = ny < low ? ny + length : ny >= high ? ny - length : ny;
+    a.x[i] = live ? a.x[i] + dt * nvx : a.x[i];
+    a.y[i] = live ? ny : a.y[i];
+    a.z[i] = live ? a.z[i] + dt * nvz : a.z[i];
+    a.vx[i] = live ? nvx : a.vx[i]; a.vy[i] = live ? nvy : a.vy[i]; a.vz[i] = live ? nvz : a.vz[i];
+    a.wx[i] = live ? nwx : a.wx[i]; a.wy[i] = live ? nwy : a.wy[i]; a.wz[i] = live ? nwz : a.wz[i];
+    a.ux[i] = live ? nvx + (sync ? kx : 0.0) : 0.0;
+    a.uy[i] = live ? nvy + (sync ? ky : 0.0) : 0.0;
+    a.uz[i] = live ? nvz + (sync ? kz : 0.0) : 0.0;
+    a.ox[i] = live ? nwx + (sync ? sx : 0.0) : 0.0;
+    a.oy[i] = live ? nwy + (sync ? sy : 0.0) : 0.0;
+    a.oz[i] = live ? nwz + (sync ? sz : 0.0) : 0.0;
+  }
+}
+
+// The second half kick of the step, with the new forces, for the particles [begin, end) (as
+// first_half_kick_and_drift, vectorised on locals).
+void Engine::second_half_kick(long begin, long end) {
+  const StepArrays a = step_arrays();
+  const double half_dt = 0.5 * settings_.time_step;
+#pragma omp simd
+  for (long i = begin; i < end; ++i) {
+    const bool live = a.frozen[i] == 0;
+    const double kick_speed = half_dt * a.inverse_mass[i], spin_speed = half_dt * a.inverse_inertia[i];
+    a.vx[i] = live ? a.vx[i] + kick_speed * a.fx[i] : a.vx[i];
+    a.vy[i] = live ? a.vy[i] + kick_speed * a.fy[i] : a.vy[i];
+    a.vz[i] = live ? a.vz[i] + kick_speed * a.fz[i] : a.vz[i];
+    a.wx[i] = live ? a.wx[i] + spin_speed * a.tx[i] : a.wx[i];
+    a.wy[i] = live ? a.wy[i] + spin_speed * a.ty[i] : a.wy[i];
+    a.wz[i] = live ? a.wz[i] + spin_speed * a.tz[i] : a.wz[i];
+  }
+}
+
 void Engine::compute_forces(bool kick, int moved_known) {
   const std::size_t n = p_.size();
   // Rebuild the neighbour list once any particle has moved half the skin.
@@ -75,8 +128,6 @@ void Engine::compute_forces(bool kick, int moved_known) {
   const Vec3 spin = settings_.frame_spin;
   const bool turning = spin.dot(spin) > 0.0, drag = settings_.air_drag;
   prepare_contact_forces();
-  const StepArrays a = step_arrays();
-  const double half_dt = 0.5 * settings_.time_step;
   Clock::time_point contacts_end, walls_end;  // as thread 0 saw them
   // One team for the forces and the kick that follows: body forces, pairs (a barrier before the
   // shares that cross between threads are added), walls, the kick, each thread on the particles
@@ -135,20 +186,9 @@ void Engine::compute_forces(bool kick, int moved_known) {
   // The second half kick of the step, with the new forces.
   if (kick) {
     for (const int part : ThreadParts(threads)) {
-    // Plain locals, not a structured binding: clang 14 cannot use those inside OpenMP loops.
-    const std::pair<long, long> owned = owned_particles(part, threads);
-    const long begin = owned.first, end = owned.second;
-#pragma omp simd
-    for (long i = begin; i < end; ++i) {
-      const bool live = a.frozen[i] == 0;
-      const double kick_speed = half_dt * a.inverse_mass[i], spin_speed = half_dt * a.inverse_inertia[i];
-      a.vx[i] = live ? a.vx[i] + kick_speed * a.fx[i] : a.vx[i];
-      a.vy[i] = live ? a.vy[i] + kick_speed * a.fy[i] : a.vy[i];
-      a.vz[i] = live ? a.vz[i] + kick_speed * a.fz[i] : a.vz[i];
-      a.wx[i] = live ? a.wx[i] + spin_speed * a.tx[i] : a.wx[i];
-      a.wy[i] = live ? a.wy[i] + spin_speed * a.ty[i] : a.wy[i];
-      a.wz[i] = live ? a.wz[i] + spin_speed * a.tz[i] : a.wz[i];
-    }
+      // Plain locals, not a structured binding: clang 14 cannot use those inside OpenMP loops.
+      const std::pair<long, long> owned = owned_particles(part, threads);
+      second_half_kick(owned.first, owned.second);
     }
   }
   });
@@ -175,55 +215,24 @@ void Engine::step() {
   }
   const auto start = Clock::now();
   const double dt = settings_.time_step;
-  const bool sync = settings_.integrator == Integrator::Synchronized;
   ux_.resize(n); uy_.resize(n); uz_.resize(n); ox_.resize(n); oy_.resize(n); oz_.resize(n);
   const int threads = std::max(1, settings_.threads);
   const bool check_moved = built_x_.size() == n;
   std::atomic<int> moved{0};
-  // Both loops on raw pointers with selects for the frozen particles, so that they vectorise (over
-  // the vectors with branches they did not, and took 13 % of a bed's run without gaining from a
-  // second thread). A frozen particle keeps its state; its force-velocities are zero. (Pointers
-  // taken afresh for each loop: the force computation between them may remove particles.)
-  {
-    const StepArrays a = step_arrays();
-    const bool periodic = settings_.periodic_y;
-    const double low = settings_.period_low_y, high = settings_.period_high_y, length = high - low;
-    in_team(threads, [&] {
+  // Both halves of the integration on raw pointers with selects for the frozen particles, so that
+  // they vectorise (over the vectors with branches they did not, and took 13 % of a bed's run
+  // without gaining from a second thread). Pointers taken afresh for each loop: the force
+  // computation between them may remove particles.
+  in_team(threads, [&] {
     for (const int part : ThreadParts(threads)) {
-    // Plain locals, not a structured binding: clang 14 cannot use those inside OpenMP loops.
-    const std::pair<long, long> owned = owned_particles(part, threads);
-    const long begin = owned.first, end = owned.second;
-#pragma omp simd
-    for (long i = begin; i < end; ++i) {
-      const bool live = a.frozen[i] == 0;
-      // Half a kick of the current forces, the drift, and (synchronised) the velocities the forces
-      // of the new positions see: the other half kick with the same forces.
-      const double kick = 0.5 * dt * a.inverse_mass[i], spin = 0.5 * dt * a.inverse_inertia[i];
-      const double kx = kick * a.fx[i], ky = kick * a.fy[i], kz = kick * a.fz[i];
-      const double sx = spin * a.tx[i], sy = spin * a.ty[i], sz = spin * a.tz[i];
-      const double nvx = a.vx[i] + kx, nvy = a.vy[i] + ky, nvz = a.vz[i] + kz;
-      const double nwx = a.wx[i] + sx, nwy = a.wy[i] + sy, nwz = a.wz[i] + sz;
-      double ny = a.y[i] + dt * nvy;
-      // A step moves a particle far less than the period: one wrap at most, no division.
-      if (periodic) ny = ny < low ? ny + length : ny >= high ? ny - length : ny;
-      a.x[i] = live ? a.x[i] + dt * nvx : a.x[i];
-      a.y[i] = live ? ny : a.y[i];
-      a.z[i] = live ? a.z[i] + dt * nvz : a.z[i];
-      a.vx[i] = live ? nvx : a.vx[i]; a.vy[i] = live ? nvy : a.vy[i]; a.vz[i] = live ? nvz : a.vz[i];
-      a.wx[i] = live ? nwx : a.wx[i]; a.wy[i] = live ? nwy : a.wy[i]; a.wz[i] = live ? nwz : a.wz[i];
-      a.ux[i] = live ? nvx + (sync ? kx : 0.0) : 0.0;
-      a.uy[i] = live ? nvy + (sync ? ky : 0.0) : 0.0;
-      a.uz[i] = live ? nvz + (sync ? kz : 0.0) : 0.0;
-      a.ox[i] = live ? nwx + (sync ? sx : 0.0) : 0.0;
-      a.oy[i] = live ? nwy + (sync ? sy : 0.0) : 0.0;
-      a.oz[i] = live ? nwz + (sync ? sz : 0.0) : 0.0;
+      // Plain locals, not a structured binding: clang 14 cannot use those inside OpenMP loops.
+      const std::pair<long, long> owned = owned_particles(part, threads);
+      first_half_kick_and_drift(owned.first, owned.second);
+      // Whether any particle has moved half the skin since the list was built (for compute_forces,
+      // in the same team: one region fewer a step).
+      if (check_moved && moved_half_skin(owned.first, owned.second)) moved.store(1, std::memory_order_relaxed);
     }
-    // Whether any particle has moved half the skin since the list was built (for compute_forces,
-    // in the same team: one region fewer a step).
-    if (check_moved && moved_half_skin(begin, end)) moved.store(1, std::memory_order_relaxed);
-    }
-    });
-  }
+  });
   time_ += dt;
   timings_.integration_s += seconds_since(start);
   compute_forces(true, check_moved ? moved.load() : -1);  // with the second half kick

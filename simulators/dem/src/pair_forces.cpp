@@ -68,6 +68,41 @@ void store_normal(PairBatch& b, int slot, const Model& m, double r_star, const N
   b.rolling_limit[slot] = rolling_torque_limit(m.rolling, r_star, normal.load);
 }
 
+// The loop of plain_normals, returning the batch's worst overlap ratio: a function of its own, so
+// that the model's numbers are its locals (captured by reference in a lambda they may alias the
+// batch's stores, which reloads them for every pair and keeps the loop scalar).
+template <bool kSjkr, class Model>
+double plain_normal_lanes(PairBatch& b, int count, const Model& m) {
+  const double e_star = m.e_star, g_star = m.g_star, k_sjkr = m.sjkr, friction = m.friction, rolling = m.rolling;
+  const double zeta = m.zeta, tangential_damping = m.tangential_damping_factor, rolls = m.rolling > 0.0 ? 1.0 : 0.0;
+  const double rolling_rule = rolling_rule_of(m.rolling_model);
+  double batch_worst = 0.0;
+#pragma omp simd reduction(max : batch_worst)
+  for (int q = 0; q < count; ++q) {
+    const double ri = b.ri[q], rj = b.rj[q];
+    const double sum = ri + rj;
+    const double dist = std::sqrt(b.dist[q]);
+    const double overlap = sum - dist;
+    const double r_star = ri * rj / sum;
+    NormalForce normal = hertz_normal(e_star, r_star, overlap);
+    if constexpr (kSjkr) add_sjkr_attraction(normal, k_sjkr, sjkr_contact_area(overlap, dist, ri, rj));
+    const double ratio = overlap / std::min(ri, rj);
+    b.fx[q] = ratio;
+    batch_worst = std::max(batch_worst, ratio);
+    b.dist[q] = dist;
+    b.sn[q] = mindlin_normal_stiffness(e_star, normal.contact_radius);
+    b.st[q] = mindlin_tangential_stiffness(g_star, normal.contact_radius);
+    b.zeta[q] = zeta;
+    b.tangential_damping[q] = tangential_damping;
+    b.elastic[q] = normal.elastic;
+    b.limit[q] = coulomb_limit(friction, normal.load);
+    b.rolls[q] = rolls;
+    b.rolling_rule[q] = rolling_rule;
+    b.rolling_limit[q] = rolling_torque_limit(rolling, r_star, normal.load);
+  }
+  return batch_worst;
+}
+
 }  // namespace
 
 
@@ -281,37 +316,7 @@ int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain, boo
 // worst overlap ratio of the batch is found after the loop (the ratios parked in b.fx, which pass
 // 3 writes later). Every touching pair is kept.
 int Engine::plain_normals(PairBatch& b, int count, const PairModel& m, double& worst, std::size_t& worst_pair) const {
-  const double e_star = m.e_star, g_star = m.g_star, k_sjkr = m.sjkr, friction = m.friction, rolling = m.rolling;
-  const double zeta = m.zeta, tangential_damping = m.tangential_damping_factor, rolls = m.rolling > 0.0 ? 1.0 : 0.0;
-  const double rolling_rule = rolling_rule_of(m.rolling_model);
-  double batch_worst = 0.0;
-  auto plain_pass = [&]<bool kSjkr>() {
-#pragma omp simd reduction(max : batch_worst)
-    for (int q = 0; q < count; ++q) {
-      const double ri = b.ri[q], rj = b.rj[q];
-      const double sum = ri + rj;
-      const double dist = std::sqrt(b.dist[q]);
-      const double overlap = sum - dist;
-      const double r_star = ri * rj / sum;
-      NormalForce normal = hertz_normal(e_star, r_star, overlap);
-      if constexpr (kSjkr) add_sjkr_attraction(normal, k_sjkr, sjkr_contact_area(overlap, dist, ri, rj));
-      const double ratio = overlap / std::min(ri, rj);
-      b.fx[q] = ratio;
-      batch_worst = std::max(batch_worst, ratio);
-      b.dist[q] = dist;
-      b.sn[q] = mindlin_normal_stiffness(e_star, normal.contact_radius);
-      b.st[q] = mindlin_tangential_stiffness(g_star, normal.contact_radius);
-      b.zeta[q] = zeta;
-      b.tangential_damping[q] = tangential_damping;
-      b.elastic[q] = normal.elastic;
-      b.limit[q] = coulomb_limit(friction, normal.load);
-      b.rolls[q] = rolls;
-      b.rolling_rule[q] = rolling_rule;
-      b.rolling_limit[q] = rolling_torque_limit(rolling, r_star, normal.load);
-    }
-  };
-  if (k_sjkr > 0.0) plain_pass.template operator()<true>();
-  else plain_pass.template operator()<false>();
+  const double batch_worst = m.sjkr > 0.0 ? plain_normal_lanes<true>(b, count, m) : plain_normal_lanes<false>(b, count, m);
   if (batch_worst > worst) {
     worst = batch_worst;
     for (int q = 0; q < count; ++q) {
