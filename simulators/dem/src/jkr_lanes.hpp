@@ -10,9 +10,10 @@
 
 namespace ptdoe::dem::detail {
 
-// The contacts a batch holds at most (the pair loop's and the wall pass's): 128 ran the bed 1 %
-// faster than 64 or 256, 3 % faster than 512.
-inline constexpr int kContactBatch = 128;
+// The contacts a batch holds at most (the pair loop's and the wall pass's): 256 ran quick trial 9
+// 2 % faster than 128 and 11 % faster than 512 (whose batch no longer stays in the nearer caches),
+// and the bed as fast as 128.
+inline constexpr int kContactBatch = 256;
 
 struct JkrBatch {
   int count = 0;
