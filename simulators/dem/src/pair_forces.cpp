@@ -677,22 +677,30 @@ void Engine::add_batch(const PairBatch& b, int kept, std::size_t thread) {
   const std::uint32_t owned_end = static_cast<std::uint32_t>(owner_cut_[thread + 1]);
   const double *rjx = edem_rolling_any_ ? b.qx : b.rx, *rjy = edem_rolling_any_ ? b.qy : b.ry, *rjz = edem_rolling_any_ ? b.qz : b.rz;
   // One thread owns every particle and defers none: its loop tests neither.
+  // The batch's numbers read into locals first, and a torque's two terms added in registers: a
+  // load or store between two updates of one sum might alias it, which stores and reloads the sum
+  // in between (the rolling torque's update waited on the tangential torque's store: 7 % of quick
+  // trial 9).
   auto sums = [&]<bool kAlone>() {
     for (int q = 0; q < kept; ++q) {
       const std::size_t i = b.i[q], j = b.j[q];
       const bool rolls = b.rolls[q] != 0.0;
+      const double f_x = b.fx[q], f_y = b.fy[q], f_z = b.fz[q];
+      const double r_x = b.rx[q], r_y = b.ry[q], r_z = b.rz[q], rj_x = rjx[q], rj_y = rjy[q], rj_z = rjz[q];
+      const double ti_x = b.tix[q], ti_y = b.tiy[q], ti_z = b.tiz[q], tj_x = b.tjx[q], tj_y = b.tjy[q], tj_z = b.tjz[q];
       if (kAlone || !deferred[i]) {
-        fx[i] += b.fx[q]; fy[i] += b.fy[q]; fz[i] += b.fz[q];
-        tx[i] += b.tix[q]; ty[i] += b.tiy[q]; tz[i] += b.tiz[q];
-        if (rolls) { tx[i] -= b.rx[q]; ty[i] -= b.ry[q]; tz[i] -= b.rz[q]; }
+        fx[i] += f_x; fy[i] += f_y; fz[i] += f_z;
+        // The torque's two terms in turn, in registers (stores to one array might alias another).
+        const double ui_x = tx[i] + ti_x, ui_y = ty[i] + ti_y, ui_z = tz[i] + ti_z;
+        tx[i] = rolls ? ui_x - r_x : ui_x; ty[i] = rolls ? ui_y - r_y : ui_y; tz[i] = rolls ? ui_z - r_z : ui_z;
       } else {
         deferral.push_back({static_cast<std::uint32_t>(i), true, rolls, {b.fx[q], b.fy[q], b.fz[q]}, {b.tix[q], b.tiy[q], b.tiz[q]},
                             {b.rx[q], b.ry[q], b.rz[q]}});
       }
       if (kAlone || (j < owned_end && !deferred[j])) {
-        fx[j] -= b.fx[q]; fy[j] -= b.fy[q]; fz[j] -= b.fz[q];
-        tx[j] += b.tjx[q]; ty[j] += b.tjy[q]; tz[j] += b.tjz[q];
-        if (rolls) { tx[j] += rjx[q]; ty[j] += rjy[q]; tz[j] += rjz[q]; }
+        fx[j] -= f_x; fy[j] -= f_y; fz[j] -= f_z;
+        const double uj_x = tx[j] + tj_x, uj_y = ty[j] + tj_y, uj_z = tz[j] + tj_z;
+        tx[j] = rolls ? uj_x + rj_x : uj_x; ty[j] = rolls ? uj_y + rj_y : uj_y; tz[j] = rolls ? uj_z + rj_z : uj_z;
       } else {
         (j < owned_end ? deferral : spill)
             .push_back({static_cast<std::uint32_t>(j), false, rolls, {b.fx[q], b.fy[q], b.fz[q]}, {b.tjx[q], b.tjy[q], b.tjz[q]},

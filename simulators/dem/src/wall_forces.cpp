@@ -224,14 +224,15 @@ void Engine::add_wall_batch(std::size_t w, int kept) {
     const std::uint32_t i = b.particle[q];
     WallState& s = states[i];
     s.sx = b.sx[q]; s.sy = b.sy[q]; s.sz = b.sz[q];
-    fx[i] += b.fx[q]; fy[i] += b.fy[q]; fz[i] += b.fz[q];
-    tx[i] += b.tx[q]; ty[i] += b.ty[q]; tz[i] += b.tz[q];
-    if (b.spring_rule[q] > 0.0) {
-      s.mx = b.qx[q]; s.my = b.qy[q]; s.mz = b.qz[q];
-      tx[i] -= s.mx; ty[i] -= s.my; tz[i] -= s.mz;
-    } else if (b.rolls[q] > 0.0) {
-      tx[i] -= b.rx[q]; ty[i] -= b.ry[q]; tz[i] -= b.rz[q];
-    }
+    const bool spring = b.spring_rule[q] > 0.0, rolls = spring || b.rolls[q] > 0.0;
+    if (spring) { s.mx = b.qx[q]; s.my = b.qy[q]; s.mz = b.qz[q]; }
+    // The rolling torque taken from the sphere: the spring's, or the one against its rotation.
+    const double r_x = spring ? b.qx[q] : b.rx[q], r_y = spring ? b.qy[q] : b.ry[q], r_z = spring ? b.qz[q] : b.rz[q];
+    const double f_x = b.fx[q], f_y = b.fy[q], f_z = b.fz[q], t_x = b.tx[q], t_y = b.ty[q], t_z = b.tz[q];
+    fx[i] += f_x; fy[i] += f_y; fz[i] += f_z;
+    // The torque's two terms in turn, in registers (stores to one array might alias another).
+    const double u_x = tx[i] + t_x, u_y = ty[i] + t_y, u_z = tz[i] + t_z;
+    tx[i] = rolls ? u_x - r_x : u_x; ty[i] = rolls ? u_y - r_y : u_y; tz[i] = rolls ? u_z - r_z : u_z;
   }
 }
 
