@@ -259,7 +259,9 @@ void LevelGrids::visit_near(const Particles& p, std::size_t i, double extra, Vis
     const long z0 = cell_z(g, p.z[i] - reach), z1 = cell_z(g, p.z[i] + reach);
     for (long cz = z0; cz <= z1; ++cz) {
       for (long cyu = y0; cyu <= y1; ++cyu) {
-        const long cy = periodic ? ((cyu % g.ny) + g.ny) % g.ny : cyu;
+        // Wrapped by a division only beyond the box's cells (most rows lie within: the division
+        // for every row was the build's costliest instruction).
+        const long cy = periodic && (cyu < 0 || cyu >= g.ny) ? ((cyu % g.ny) + g.ny) % g.ny : cyu;
         for (long cx = x0; cx <= x1; ++cx) {
           const std::size_t c = static_cast<std::size_t>(cx + g.nx * (cy + g.ny * cz));
           for (std::uint32_t k = g.start[c]; k < g.start[c + 1]; ++k) {
