@@ -684,6 +684,41 @@ TEST(Engine, DmtPairAndWallContactRestWhereHertzBalancesThePullOff) {
   EXPECT_NEAR(jkr_zero_load_approach(r / 2, hand_effective_modulus(kAlumina, kAlumina), gamma) / pair, std::cbrt(1.0 / 3.0), 1e-9);
 }
 
+// The wall pass works through a wall's candidates in batches of 256 (with JKR's contacts solved
+// together in vector lanes): 300 spheres of 300 radii (8-12 um), apart from each other, each set down
+// just touching a floor without gravity, each come to rest at its own closed form, with DMT where
+// Hertz balances the pull-off, with JKR at the zero-load approach. A contact's result given to
+// another's slot, or one lost where a batch ends, puts some sphere off its radius's rest (to 1e-6).
+TEST(Engine, MoreFloorContactsThanABatchEachRestAtTheirClosedForm) {
+  const double gamma = 2e-3, r_min = 8e-6;
+  const int count = 300;
+  const double e_star = hand_effective_modulus(kAlumina, kSteel);
+  for (const bool jkr : {false, true}) {
+    SCOPED_TRACE(jkr ? "jkr" : "dmt");
+    EngineSettings settings = weightless(0.1 * rayleigh_time(r_min, kAlumina));
+    const Interaction contact = jkr ? jkr_interaction(0.5, 0.34, 0.05, gamma) : dmt_interaction(0.5, 0.34, 0.05, gamma);
+    Engine engine({kAlumina, kSteel}, {{contact, contact}, {contact, contact}}, settings);
+    Wall floor = Wall::plane({0, 0, 0}, {0, 0, 1});
+    floor.material = 1;
+    engine.add_wall(floor);
+    std::vector<double> radius(count);
+    for (int k = 0; k < count; ++k) {
+      radius[k] = r_min * (1.0 + 0.5 * k / count);
+      engine.add_particle({30e-6 * (k % 20), 30e-6 * (k / 20), radius[k] - 1e-12}, radius[k], 0);
+    }
+    engine.run(60000);
+    const auto& p = engine.particles();
+    ASSERT_EQ(p.size(), static_cast<std::size_t>(count));
+    int off = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double r = p.radius[i];
+      const double rest = jkr ? jkr_zero_load_approach(r, e_star, gamma) : std::pow(3.0 * kPi * gamma * std::sqrt(r) / (2.0 * e_star), 2.0 / 3.0);
+      off += std::abs(r - p.z[i] - rest) > 1e-6 * rest;
+    }
+    EXPECT_EQ(off, 0);
+  }
+}
+
 // Friction under JKR: the Coulomb limit takes the effective load |F_JKR + 2 F_po| (Thornton and
 // Yin), so a sphere held to a wall by adhesion alone (no gravity, resting at the zero-load approach,
 // F_JKR = 0) slides at mu 2 F_po / m = mu 3 pi r Gamma / m, 24 g here, where the Hertz part alone
