@@ -3,6 +3,7 @@
 // wall_forces.cpp, integration.cpp): the clock of their timings and the parts of the threads' cut.
 
 #include <chrono>
+#include <cstddef>
 #include <numbers>
 
 #include <omp.h>
@@ -49,5 +50,25 @@ class ThreadParts {
  private:
   int first_, step_, parts_;
 };
+
+// The particles' force and torque sums, as plain pointers.
+struct ForceSums {
+  double *fx, *fy, *fz, *tx, *ty, *tz;
+};
+
+// One contact's share added to particle p's sums, as every pass adds them: the force with `sign`
+// (+1 on the pair's i or a wall's sphere, -1 on its j), then the torque's two terms in turn, the
+// tangential one and, where it `rolls`, the rolling one with `rolling_sign`. Both torque terms in
+// registers: stored in between, the sum waited on a store and a reload (the compiler cannot rule
+// out that one array's store aliases the next load), 7 % of quick trial 9. (x + (-f) is x - f to
+// the bit: the same sums as one statement per term.)
+inline void add_share(const ForceSums& s, std::size_t p, double sign, const double (&force)[3], const double (&torque)[3], bool rolls,
+                      double rolling_sign, const double (&rolling)[3]) {
+  s.fx[p] += sign * force[0]; s.fy[p] += sign * force[1]; s.fz[p] += sign * force[2];
+  const double tx = s.tx[p] + torque[0], ty = s.ty[p] + torque[1], tz = s.tz[p] + torque[2];
+  s.tx[p] = rolls ? tx + rolling_sign * rolling[0] : tx;
+  s.ty[p] = rolls ? ty + rolling_sign * rolling[1] : ty;
+  s.tz[p] = rolls ? tz + rolling_sign * rolling[2] : tz;
+}
 
 }  // namespace ptdoe::dem::detail

@@ -302,7 +302,7 @@ int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain, boo
       b.sx[q] = h.sx; b.sy[q] = h.sy; b.sz[q] = h.sz;
       if (spring) { b.mx[q] = h.mx; b.my[q] = h.my; b.mz[q] = h.mz; }
       if (jkr) {
-        b.attached[q] = pairs_[b.pair[q]].attached ? 1.0 : 0.0;
+        b.attached[q] = pairs[b.pair[q]].attached ? 1.0 : 0.0;
         b.tear_off[q] = static_cast<double>(h.tear_off);
         lanes.guess[q] = h.radius;
       }
@@ -669,42 +669,33 @@ void Engine::add_batch(const PairBatch& b, int kept, std::size_t thread) {
       c.spring_loaded = true;
     }
   }
-  double *fx = p_.fx.data(), *fy = p_.fy.data(), *fz = p_.fz.data();
-  double *tx = p_.tx.data(), *ty = p_.ty.data(), *tz = p_.tz.data();
+  const ForceSums sums_of{p_.fx.data(), p_.fy.data(), p_.fz.data(), p_.tx.data(), p_.ty.data(), p_.tz.data()};
   std::vector<Spill>& spill = spills_[thread].items;
   std::vector<Spill>& deferral = deferrals_[thread].items;
   const unsigned char* deferred = deferred_.data();
   const std::uint32_t owned_end = static_cast<std::uint32_t>(owner_cut_[thread + 1]);
   const double *rjx = edem_rolling_any_ ? b.qx : b.rx, *rjy = edem_rolling_any_ ? b.qy : b.ry, *rjz = edem_rolling_any_ ? b.qz : b.rz;
-  // One thread owns every particle and defers none: its loop tests neither.
-  // The batch's numbers read into locals first, and a torque's two terms added in registers: a
-  // load or store between two updates of one sum might alias it, which stores and reloads the sum
-  // in between (the rolling torque's update waited on the tangential torque's store: 7 % of quick
-  // trial 9).
+  // The batch's numbers read into locals first (read between two updates of one sum, they might
+  // alias it). One thread owns every particle and defers none: its loop tests neither.
   auto sums = [&]<bool kAlone>() {
     for (int q = 0; q < kept; ++q) {
-      const std::size_t i = b.i[q], j = b.j[q];
+      const std::uint32_t i = b.i[q], j = b.j[q];
       const bool rolls = b.rolls[q] != 0.0;
-      const double f_x = b.fx[q], f_y = b.fy[q], f_z = b.fz[q];
-      const double r_x = b.rx[q], r_y = b.ry[q], r_z = b.rz[q], rj_x = rjx[q], rj_y = rjy[q], rj_z = rjz[q];
-      const double ti_x = b.tix[q], ti_y = b.tiy[q], ti_z = b.tiz[q], tj_x = b.tjx[q], tj_y = b.tjy[q], tj_z = b.tjz[q];
+      const double force[3] = {b.fx[q], b.fy[q], b.fz[q]};
+      const double torque_i[3] = {b.tix[q], b.tiy[q], b.tiz[q]}, torque_j[3] = {b.tjx[q], b.tjy[q], b.tjz[q]};
+      const double rolling_i[3] = {b.rx[q], b.ry[q], b.rz[q]}, rolling_j[3] = {rjx[q], rjy[q], rjz[q]};
       if (kAlone || !deferred[i]) {
-        fx[i] += f_x; fy[i] += f_y; fz[i] += f_z;
-        // The torque's two terms in turn, in registers (stores to one array might alias another).
-        const double ui_x = tx[i] + ti_x, ui_y = ty[i] + ti_y, ui_z = tz[i] + ti_z;
-        tx[i] = rolls ? ui_x - r_x : ui_x; ty[i] = rolls ? ui_y - r_y : ui_y; tz[i] = rolls ? ui_z - r_z : ui_z;
+        add_share(sums_of, i, 1.0, force, torque_i, rolls, -1.0, rolling_i);
       } else {
-        deferral.push_back({static_cast<std::uint32_t>(i), true, rolls, {b.fx[q], b.fy[q], b.fz[q]}, {b.tix[q], b.tiy[q], b.tiz[q]},
-                            {b.rx[q], b.ry[q], b.rz[q]}});
+        deferral.push_back({i, true, rolls, {force[0], force[1], force[2]}, {torque_i[0], torque_i[1], torque_i[2]},
+                            {rolling_i[0], rolling_i[1], rolling_i[2]}});
       }
       if (kAlone || (j < owned_end && !deferred[j])) {
-        fx[j] -= f_x; fy[j] -= f_y; fz[j] -= f_z;
-        const double uj_x = tx[j] + tj_x, uj_y = ty[j] + tj_y, uj_z = tz[j] + tj_z;
-        tx[j] = rolls ? uj_x + rj_x : uj_x; ty[j] = rolls ? uj_y + rj_y : uj_y; tz[j] = rolls ? uj_z + rj_z : uj_z;
+        add_share(sums_of, j, -1.0, force, torque_j, rolls, 1.0, rolling_j);
       } else {
         (j < owned_end ? deferral : spill)
-            .push_back({static_cast<std::uint32_t>(j), false, rolls, {b.fx[q], b.fy[q], b.fz[q]}, {b.tjx[q], b.tjy[q], b.tjz[q]},
-                        {rjx[q], rjy[q], rjz[q]}});
+            .push_back({j, false, rolls, {force[0], force[1], force[2]}, {torque_j[0], torque_j[1], torque_j[2]},
+                        {rolling_j[0], rolling_j[1], rolling_j[2]}});
       }
     }
   };
@@ -719,17 +710,9 @@ void Engine::add_deferred_shares(int threads) {
   // first in the list), thread after thread, then its own deferred shares, in list order.
   for (const std::size_t part : ThreadParts(threads)) {
     const std::uint32_t begin = static_cast<std::uint32_t>(owner_cut_[part]), end = static_cast<std::uint32_t>(owner_cut_[part + 1]);
+    const ForceSums sums_of{p_.fx.data(), p_.fy.data(), p_.fz.data(), p_.tx.data(), p_.ty.data(), p_.tz.data()};
     auto apply = [&](const Spill& e) {
-      const std::uint32_t p = e.particle;
-      if (e.as_i) {
-        p_.fx[p] += e.force[0]; p_.fy[p] += e.force[1]; p_.fz[p] += e.force[2];
-        p_.tx[p] += e.torque[0]; p_.ty[p] += e.torque[1]; p_.tz[p] += e.torque[2];
-        if (e.rolls) { p_.tx[p] -= e.rolling[0]; p_.ty[p] -= e.rolling[1]; p_.tz[p] -= e.rolling[2]; }
-      } else {
-        p_.fx[p] -= e.force[0]; p_.fy[p] -= e.force[1]; p_.fz[p] -= e.force[2];
-        p_.tx[p] += e.torque[0]; p_.ty[p] += e.torque[1]; p_.tz[p] += e.torque[2];
-        if (e.rolls) { p_.tx[p] += e.rolling[0]; p_.ty[p] += e.rolling[1]; p_.tz[p] += e.rolling[2]; }
-      }
+      add_share(sums_of, e.particle, e.as_i ? 1.0 : -1.0, e.force, e.torque, e.rolls, e.as_i ? -1.0 : 1.0, e.rolling);
     };
     for (std::size_t earlier = 0; earlier < part; ++earlier) {
       for (const Spill& e : spills_[earlier].items) {

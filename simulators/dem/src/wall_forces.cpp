@@ -24,8 +24,8 @@ struct WallBatch {
   alignas(64) double nx[kContactBatch], ny[kContactBatch], nz[kContactBatch], mx[kContactBatch], my[kContactBatch], mz[kContactBatch];
   alignas(64) double ri[kContactBatch], elastic[kContactBatch], contact_radius[kContactBatch], load[kContactBatch];
   alignas(64) double e_star[kContactBatch], g_star[kContactBatch], zeta[kContactBatch], friction[kContactBatch], rolling[kContactBatch];
-  // The rolling slot: 1 where the torque against the sphere's own rotation applies (cdt, edem),
-  // where the spring does (epsd2); in and out, the springs.
+  // The rolling slot: torque_rule 1 where the torque against the sphere's own rotation applies
+  // (cdt, edem), spring_rule 1 where the spring does (epsd2); the springs in and out.
   alignas(64) double torque_rule[kContactBatch], spring_rule[kContactBatch];
   alignas(64) double sx[kContactBatch], sy[kContactBatch], sz[kContactBatch], qx[kContactBatch], qy[kContactBatch], qz[kContactBatch];
   alignas(64) double fx[kContactBatch], fy[kContactBatch], fz[kContactBatch], tx[kContactBatch], ty[kContactBatch], tz[kContactBatch];
@@ -219,20 +219,16 @@ void Engine::wall_batch_forces(std::size_t w, int kept) const {
 void Engine::add_wall_batch(std::size_t w, int kept) {
   const WallBatch& b = wall_batch;
   auto& states = wall_states_[w];
-  double *fx = p_.fx.data(), *fy = p_.fy.data(), *fz = p_.fz.data(), *tx = p_.tx.data(), *ty = p_.ty.data(), *tz = p_.tz.data();
+  const ForceSums sums_of{p_.fx.data(), p_.fy.data(), p_.fz.data(), p_.tx.data(), p_.ty.data(), p_.tz.data()};
   for (int q = 0; q < kept; ++q) {
     const std::uint32_t i = b.particle[q];
     WallState& s = states[i];
     s.sx = b.sx[q]; s.sy = b.sy[q]; s.sz = b.sz[q];
-    const bool spring = b.spring_rule[q] > 0.0, rolls = spring || b.rolls[q] > 0.0;
+    const bool spring = b.spring_rule[q] > 0.0;
     if (spring) { s.mx = b.qx[q]; s.my = b.qy[q]; s.mz = b.qz[q]; }
     // The rolling torque taken from the sphere: the spring's, or the one against its rotation.
-    const double r_x = spring ? b.qx[q] : b.rx[q], r_y = spring ? b.qy[q] : b.ry[q], r_z = spring ? b.qz[q] : b.rz[q];
-    const double f_x = b.fx[q], f_y = b.fy[q], f_z = b.fz[q], t_x = b.tx[q], t_y = b.ty[q], t_z = b.tz[q];
-    fx[i] += f_x; fy[i] += f_y; fz[i] += f_z;
-    // The torque's two terms in turn, in registers (stores to one array might alias another).
-    const double u_x = tx[i] + t_x, u_y = ty[i] + t_y, u_z = tz[i] + t_z;
-    tx[i] = rolls ? u_x - r_x : u_x; ty[i] = rolls ? u_y - r_y : u_y; tz[i] = rolls ? u_z - r_z : u_z;
+    const double rolling[3] = {spring ? b.qx[q] : b.rx[q], spring ? b.qy[q] : b.ry[q], spring ? b.qz[q] : b.rz[q]};
+    add_share(sums_of, i, 1.0, {b.fx[q], b.fy[q], b.fz[q]}, {b.tx[q], b.ty[q], b.tz[q]}, spring || b.rolls[q] > 0.0, -1.0, rolling);
   }
 }
 
