@@ -9,10 +9,22 @@
 #include <fmt/format.h>
 
 #include "engine_threads.hpp"
+#include "records.hpp"
 
 namespace ptdoe::dem {
 
 using namespace detail;
+
+namespace {
+// Particles a chunk of the drift: 50 kB of its 25 arrays, about the first cache level.
+constexpr long kIntegrationChunk = 256;
+// From this many particles, the 14 arrays that the force pass reads (112 bytes a particle) outgrow
+// a second-level cache of 1 MB, and the kinematics records pay on one thread: +2 % on the bed of
+// 20 000, -2 % on quick trial 9's 1 000 (interleaved runs).
+constexpr std::size_t kRecordsFrom = 8192;
+}  // namespace
+
+bool Engine::records_pay() const { return settings_.threads > 1 || p_.size() >= kRecordsFrom; }
 
 bool Engine::moved_half_skin(long begin, long end) const {
   // Vectorised on plain pointers, with wrap_dy written out.
@@ -65,6 +77,13 @@ void Engine::first_half_kick_and_drift(long begin, long end) {
     a.oy[i] = live ? nwy + (sync ? sy : 0.0) : 0.0;
     a.oz[i] = live ? nwz + (sync ? sz : 0.0) : 0.0;
   }
+}
+
+void Engine::set_kinematics(long begin, long end) {
+  const StepArrays a = step_arrays();
+  const double* const fields[kRecordNumbers] = {a.ux, a.uy, a.uz, a.ox, a.oy, a.oz, a.vx, a.vy, a.vz, a.wx, a.wy, a.wz,
+                                                a.inverse_mass, a.inverse_inertia, nullptr, nullptr};
+  arrays_to_records(fields, kinematics_.data()->number, begin, end);
 }
 
 // The second half kick of the step, with the new forces, for the particles [begin, end) (as
@@ -129,10 +148,23 @@ void Engine::compute_forces(bool kick, int moved_known) {
   const bool turning = spin.dot(spin) > 0.0, drag = settings_.air_drag;
   prepare_contact_forces();
   Clock::time_point contacts_end, walls_end;  // as thread 0 saw them
+  // The records the force pass reads: the step's drift wrote them, unless a build has sorted or
+  // removed the particles since (or no drift came before).
+  records_in_use_ = records_pay();
+  const bool kinematics_written = kinematics_set_ && !rebuild;
+  kinematics_set_ = false;
+  if (records_in_use_) kinematics_.resize(p_.size());
   // One team for the forces and the kick that follows: body forces, pairs (a barrier before the
   // shares that cross between threads are added), walls, the kick, each thread on the particles
   // it owns (see owned_particles), so that only the pair loop waits for the other threads.
   in_team(threads, [&] {
+  if (records_in_use_ && !kinematics_written) {  // (the pair loop reads other threads' particles' records)
+    for (const int part : ThreadParts(threads)) {
+      const std::pair<long, long> owned = owned_particles(part, threads);
+      set_kinematics(owned.first, owned.second);
+    }
+#pragma omp barrier
+  }
   // Body forces: gravity; in a turning frame its inertial forces, with the velocities the other
   // forces see; the air's drag.
   for (const int part : ThreadParts(threads)) {
@@ -216,6 +248,8 @@ void Engine::step() {
   const auto start = Clock::now();
   const double dt = settings_.time_step;
   ux_.resize(n); uy_.resize(n); uz_.resize(n); ox_.resize(n); oy_.resize(n); oz_.resize(n);
+  const bool records = records_pay();
+  if (records) kinematics_.resize(n);
   const int threads = std::max(1, settings_.threads);
   const bool check_moved = built_x_.size() == n;
   std::atomic<int> moved{0};
@@ -227,12 +261,21 @@ void Engine::step() {
     for (const int part : ThreadParts(threads)) {
       // Plain locals, not a structured binding: clang 14 cannot use those inside OpenMP loops.
       const std::pair<long, long> owned = owned_particles(part, threads);
-      first_half_kick_and_drift(owned.first, owned.second);
-      // Whether any particle has moved half the skin since the list was built (for compute_forces,
-      // in the same team: one region fewer a step).
-      if (check_moved && moved_half_skin(owned.first, owned.second)) moved.store(1, std::memory_order_relaxed);
+      // In chunks that stay in the first cache level, so that the records and the skin check read
+      // what the drift has just written there (a thread's range streams 2 MB in a bed of 20 000).
+      bool moved_here = false;
+      for (long begin = owned.first; begin < owned.second; begin += kIntegrationChunk) {
+        const long end = std::min(begin + kIntegrationChunk, owned.second);
+        first_half_kick_and_drift(begin, end);
+        if (records) set_kinematics(begin, end);
+        // Whether any particle has moved half the skin since the list was built (for
+        // compute_forces, in the same team: one region fewer a step).
+        if (check_moved && !moved_here) moved_here = moved_half_skin(begin, end);
+      }
+      if (moved_here) moved.store(1, std::memory_order_relaxed);
     }
   });
+  kinematics_set_ = records;
   time_ += dt;
   timings_.integration_s += seconds_since(start);
   compute_forces(true, check_moved ? moved.load() : -1);  // with the second half kick

@@ -8,11 +8,13 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #include <fmt/format.h>
 
 #include "engine_threads.hpp"
 #include "jkr_lanes.hpp"
+#include "records.hpp"
 
 namespace ptdoe::dem {
 
@@ -49,6 +51,8 @@ struct PairBatch {
   // JKR's pass (jkr_normals): the pair's attached flag in and out, its tear-off distance, and what
   // becomes of it (kKept, kTorn, kCrushed).
   alignas(64) double attached[kPairBatch], tear_off[kPairBatch], fate[kPairBatch];
+  // Pass 3's copies of the two particles' kinematics records, number by number (records.hpp).
+  alignas(64) double ki[kRecordNumbers][kPairBatch], kj[kRecordNumbers][kPairBatch];
 };
 constexpr double kKept = 0.0, kTorn = 1.0, kCrushed = 2.0;  // PairBatch::fate
 namespace {
@@ -548,23 +552,43 @@ int Engine::jkr_normals(PairBatch& b, int count, const PairModel& m, double& wor
 void Engine::batch_forces(PairBatch& b, int kept) const {
   const double dt = settings_.time_step;
   const bool sync = settings_.integrator == Integrator::Synchronized;
-  const double *inverse_mass = p_.inverse_mass.data(), *inverse_inertia = p_.inverse_inertia.data();
-  const double *ux = ux_.data(), *uy = uy_.data(), *uz = uz_.data(), *ox = ox_.data(), *oy = oy_.data(), *oz = oz_.data();
-  const double *vx = p_.vx.data(), *vy = p_.vy.data(), *vz = p_.vz.data(), *wx = p_.wx.data(), *wy = p_.wy.data(), *wz = p_.wz.data();
+  // The two particles' numbers: from the kinematics records in rows, loaded as vectors, where the
+  // records are kept (records_in_use_); else from the particles' arrays, a load per lane.
+  const bool rows = records_in_use_;
+  if (rows) {
+    records_to_rows<kPairBatch>(kinematics_.data()->number, b.i, kept, b.ki);
+    records_to_rows<kPairBatch>(kinematics_.data()->number, b.j, kept, b.kj);
+  }
+  auto of_i = [&](int number, const std::vector<double>& array) { return rows ? b.ki[number] : array.data(); };
+  auto of_j = [&](int number, const std::vector<double>& array) { return rows ? b.kj[number] : array.data(); };
+  const double *inverse_mass_i = of_i(kInverseMass, p_.inverse_mass), *inverse_mass_j = of_j(kInverseMass, p_.inverse_mass);
+  const double *inverse_inertia_i = of_i(kInverseInertia, p_.inverse_inertia);
+  const double *inverse_inertia_j = of_j(kInverseInertia, p_.inverse_inertia);
+  const double *ux_i = of_i(kUx, ux_), *uy_i = of_i(kUy, uy_), *uz_i = of_i(kUz, uz_);
+  const double *ux_j = of_j(kUx, ux_), *uy_j = of_j(kUy, uy_), *uz_j = of_j(kUz, uz_);
+  const double *ox_i = of_i(kOx, ox_), *oy_i = of_i(kOy, oy_), *oz_i = of_i(kOz, oz_);
+  const double *ox_j = of_j(kOx, ox_), *oy_j = of_j(kOy, oy_), *oz_j = of_j(kOz, oz_);
+  const double *vx_i = of_i(kVx, p_.vx), *vy_i = of_i(kVy, p_.vy), *vz_i = of_i(kVz, p_.vz);
+  const double *vx_j = of_j(kVx, p_.vx), *vy_j = of_j(kVy, p_.vy), *vz_j = of_j(kVz, p_.vz);
+  const double *wx_i = of_i(kWx, p_.wx), *wy_i = of_i(kWy, p_.wy), *wz_i = of_i(kWz, p_.wz);
+  const double *wx_j = of_j(kWx, p_.wx), *wy_j = of_j(kWy, p_.wy), *wz_j = of_j(kWz, p_.wz);
   // Pass 3, vectorised: the forces of the batch, without branches (the integrator's choice is a
-  // template argument: a branch in the loop, even an invariant one, keeps it scalar).
-  auto force_pass = [&]<bool kSync, bool kSpring>() {
+  // template argument: a branch in the loop, even an invariant one, keeps it scalar). Not inlined:
+  // its eight instances inlined into this function ran quick trial 9 11 % slower.
+  auto force_pass = [&]<bool kSync, bool kSpring, bool kRows>() __attribute__((noinline)) {
 #pragma omp simd
     for (int q = 0; q < kept; ++q) {
-      const std::uint32_t i = b.i[q], j = b.j[q];
+      using Index = std::conditional_t<kRows, int, std::uint32_t>;  // into the rows, or the arrays
+      const Index i = kRows ? static_cast<Index>(q) : static_cast<Index>(b.i[q]);
+      const Index j = kRows ? static_cast<Index>(q) : static_cast<Index>(b.j[q]);
       const double ri = b.ri[q], rj = b.rj[q];
       const double inverse_dist = 1.0 / b.dist[q];
       const double nx = b.dx[q] * inverse_dist, ny = b.dy[q] * inverse_dist, nz = b.dz[q] * inverse_dist;
-      const double m_star = 1.0 / (inverse_mass[i] + inverse_mass[j]);
+      const double m_star = 1.0 / (inverse_mass_i[i] + inverse_mass_j[j]);
       // Velocity of i's surface relative to j's at the contact point.
-      const double vrx = ux[i] - ux[j] + (oy[i] * ri + oy[j] * rj) * nz - (oz[i] * ri + oz[j] * rj) * ny;
-      const double vry = uy[i] - uy[j] + (oz[i] * ri + oz[j] * rj) * nx - (ox[i] * ri + ox[j] * rj) * nz;
-      const double vrz = uz[i] - uz[j] + (ox[i] * ri + ox[j] * rj) * ny - (oy[i] * ri + oy[j] * rj) * nx;
+      const double vrx = ux_i[i] - ux_j[j] + (oy_i[i] * ri + oy_j[j] * rj) * nz - (oz_i[i] * ri + oz_j[j] * rj) * ny;
+      const double vry = uy_i[i] - uy_j[j] + (oz_i[i] * ri + oz_j[j] * rj) * nx - (ox_i[i] * ri + ox_j[j] * rj) * nz;
+      const double vrz = uz_i[i] - uz_j[j] + (ox_i[i] * ri + ox_j[j] * rj) * ny - (oy_i[i] * ri + oy_j[j] * rj) * nx;
       const double vn = vrx * nx + vry * ny + vrz * nz;  // > 0 while approaching
       const double cn = damping_coefficient(b.zeta[q], b.sn[q], m_star);
       const double ct = cn * b.tangential_damping[q];
@@ -577,13 +601,13 @@ void Engine::batch_forces(PairBatch& b, int kept) const {
       // omega r |dn| per step that wedges it in (Vyas et al. 2025; a test).
       double mx = nx, my = ny, mz = nz;
       if constexpr (kSync) {
-        const double gx = vx[j] - vx[i], gy = vy[j] - vy[i], gz = vz[j] - vz[i];
+        const double gx = vx_j[j] - vx_i[i], gy = vy_j[j] - vy_i[i], gz = vz_j[j] - vz_i[i];
         const double gn = gx * nx + gy * ny + gz * nz, turn = 0.5 * dt * inverse_dist;
         mx -= turn * (gx - gn * nx); my -= turn * (gy - gn * ny); mz -= turn * (gz - gn * nz);
       }
-      const double hx = vx[i] - vx[j] + (wy[i] * ri + wy[j] * rj) * mz - (wz[i] * ri + wz[j] * rj) * my;
-      const double hy = vy[i] - vy[j] + (wz[i] * ri + wz[j] * rj) * mx - (wx[i] * ri + wx[j] * rj) * mz;
-      const double hz = vz[i] - vz[j] + (wx[i] * ri + wx[j] * rj) * my - (wy[i] * ri + wy[j] * rj) * mx;
+      const double hx = vx_i[i] - vx_j[j] + (wy_i[i] * ri + wy_j[j] * rj) * mz - (wz_i[i] * ri + wz_j[j] * rj) * my;
+      const double hy = vy_i[i] - vy_j[j] + (wz_i[i] * ri + wz_j[j] * rj) * mx - (wx_i[i] * ri + wx_j[j] * rj) * mz;
+      const double hz = vz_i[i] - vz_j[j] + (wx_i[i] * ri + wx_j[j] * rj) * my - (wy_i[i] * ri + wy_j[j] * rj) * mx;
       const double hm = hx * mx + hy * my + hz * mz;
       double slip_x = (hx - hm * mx) * dt, slip_y = (hy - hm * my) * dt, slip_z = (hz - hm * mz) * dt;
       if constexpr (kSync) {  // into the new tangent plane
@@ -601,17 +625,17 @@ void Engine::batch_forces(PairBatch& b, int kept) const {
       b.tjx[q] = rj * cx; b.tjy[q] = rj * cy; b.tjz[q] = rj * cz;
       // Constant rolling torque against the relative rotation, capped so that it cannot reverse it
       // within one step (which would make it chatter).
-      const double rwx = ox[i] - ox[j], rwy = oy[i] - oy[j], rwz = oz[i] - oz[j];
+      const double rwx = ox_i[i] - ox_j[j], rwy = oy_i[i] - oy_j[j], rwz = oz_i[i] - oz_j[j];
       const double w = std::sqrt(rwx * rwx + rwy * rwy + rwz * rwz);
-      const double torque = rolling_torque_per_rate(b.rolling_limit[q], w, dt, inverse_inertia[i] + inverse_inertia[j]);
+      const double torque = rolling_torque_per_rate(b.rolling_limit[q], w, dt, inverse_inertia_i[i] + inverse_inertia_j[j]);
       b.rolls[q] = (b.rolls[q] > 0.0) & (w > 0.0) ? 1.0 : 0.0;  // w = 0 left its torque NaN
       b.rx[q] = torque * rwx; b.ry[q] = torque * rwy; b.rz[q] = torque * rwz;
       if constexpr (kSpring) {
         // epsd2's spring where the pair's model names it, in place of that torque: grown by the
         // rotation over the step (the half-step rates), about the normal.
         double mx = b.mx[q], my = b.my[q], mz = b.mz[q];
-        rolling_spring_torque(mx, my, mz, nx, ny, nz, wx[i] - wx[j], wy[i] - wy[j], wz[i] - wz[j], b.st[q], ri * rj / (ri + rj), dt,
-                              b.rolling_limit[q]);
+        rolling_spring_torque(mx, my, mz, nx, ny, nz, wx_i[i] - wx_j[j], wy_i[i] - wy_j[j], wz_i[i] - wz_j[j], b.st[q], ri * rj / (ri + rj),
+                              dt, b.rolling_limit[q]);
         const bool springs = b.rolling_rule[q] == kSpringRolling;
         b.mx[q] = springs ? mx : b.mx[q]; b.my[q] = springs ? my : b.my[q]; b.mz[q] = springs ? mz : b.mz[q];
         b.rx[q] = springs ? mx : b.rx[q]; b.ry[q] = springs ? my : b.ry[q]; b.rz[q] = springs ? mz : b.rz[q];
@@ -619,13 +643,17 @@ void Engine::batch_forces(PairBatch& b, int kept) const {
       }
     }
   };
+  auto with_source = [&]<bool kSync, bool kSpring>() {
+    if (rows) force_pass.template operator()<kSync, kSpring, true>();
+    else force_pass.template operator()<kSync, kSpring, false>();
+  };
   if (spring_rolling_any_) {
-    if (sync) force_pass.template operator()<true, true>();
-    else force_pass.template operator()<false, true>();
+    if (sync) with_source.template operator()<true, true>();
+    else with_source.template operator()<false, true>();
   } else if (sync) {
-    force_pass.template operator()<true, false>();
+    with_source.template operator()<true, false>();
   } else {
-    force_pass.template operator()<false, false>();
+    with_source.template operator()<false, false>();
   }
 }
 

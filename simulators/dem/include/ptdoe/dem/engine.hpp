@@ -333,6 +333,23 @@ class Engine {
   long step_ = 0;
   long builds_ = 0;
   bool forces_valid_ = false;
+  // What the pair loop's force pass reads of each particle, in one record of two cache lines (in
+  // the order of detail::KinematicsNumber, records.hpp): the velocities the forces see, the
+  // half-step velocities, the inverse mass and inertia; written by the drift, or by compute_forces
+  // where no drift came before or a build has sorted or removed particles since. From 14 arrays
+  // the force pass touches 14 lines of a pair's particle where it touches two records' lines, and
+  // a second thread reading a boundary particle's arrays took their lines from their owner, whose
+  // drift then had to take them back (a fifth of that thread's drift on the bed of 20 000). Kept
+  // where that pays (records_pay): copying them costs more than it saves in a small scene that
+  // fits in the caches.
+  struct alignas(64) ParticleRecord {
+    double number[16];
+  };
+  std::vector<ParticleRecord> kinematics_;
+  bool records_in_use_ = false;  // for this force computation
+  bool kinematics_set_ = false;  // by the step's drift, for the particles as they are now
+  bool records_pay() const;
+  void set_kinematics(long begin, long end);
   std::int64_t next_id_ = 0;
   double reference_energy_ = -1.0;
   std::vector<bool> survivors_;
