@@ -211,6 +211,24 @@ TEST(ContactLaws, JkrLoadIsTheForceFromThePullOffPoint) {
   EXPECT_EQ(radius, n.contact_radius);  // the history slot carries the radius to the next step
 }
 
+TEST(ContactLaws, JkrHertzianLoadIsTheForcesRepulsiveTerm) {
+  // The hertzian load is the JKR force's repulsive term 4 E* a^3 / (3 R*) = F + sqrt(8 pi Gamma E* a^3):
+  // at the zero-load approach 6 pi Gamma R* = 4 F_po; pressed to three times that approach, the
+  // force plus its adhesive term. The repulsive load, max(F, 0), is 0 at the zero-load approach.
+  const double e = 1e6, r = 1e-5, gamma = 2e-4;
+  const double a0 = std::cbrt(9.0 * kPi * gamma * r * r / (2.0 * e));
+  const double pull_off = jkr_pull_off_force(r, gamma);
+  double radius = a0;
+  const NormalForce rest = jkr_normal(a0 * a0 / (3.0 * r), r, JkrConstants(e, gamma), pull_off, radius, JkrLoad::hertzian);
+  EXPECT_NEAR(rest.load, 4.0 * pull_off, 1e-9 * pull_off);
+  const NormalForce pressed = jkr_normal(a0 * a0 / r, r, JkrConstants(e, gamma), pull_off, radius, JkrLoad::hertzian);
+  const double a = pressed.contact_radius;
+  ASSERT_GT(pressed.elastic, pull_off);
+  EXPECT_NEAR(pressed.load, pressed.elastic + std::sqrt(8.0 * kPi * gamma * e * a * a * a), 1e-9 * pressed.load);
+  radius = a0;
+  EXPECT_NEAR(jkr_normal(a0 * a0 / (3.0 * r), r, JkrConstants(e, gamma), pull_off, radius, JkrLoad::repulsive).load, 0.0, 1e-9 * pull_off);
+}
+
 TEST(ContactLaws, SimplifiedJkrAttractsWithoutChangingTheLoad) {
   const double e = 1e7, r = 1e-5, d = 1e-7, k = 5e4, area = 2e-12;
   NormalForce n = hertz_normal(e, r, d);

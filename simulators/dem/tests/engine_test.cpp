@@ -723,8 +723,9 @@ TEST(Engine, MoreFloorContactsThanABatchEachRestAtTheirClosedForm) {
 // Yin), so a sphere held to a wall by adhesion alone (no gravity, resting at the zero-load approach,
 // F_JKR = 0) slides at mu 2 F_po / m = mu 3 pi r Gamma / m, 24 g here, where the Hertz part alone
 // would give nothing. Rolling friction off; the first half of the slide (it rolls once
-// v = omega r) within 1 %, as for the slides above. With EDEM's repulsive load, max(F_JKR, 0), the
-// same sphere feels no friction at all: under 1 % of that deceleration.
+// v = omega r) within 1 %, as for the slides above. With the repulsive load, max(F_JKR, 0), the
+// same sphere feels no friction at all: under 1 % of that deceleration; with the hertzian load, the
+// JKR force's repulsive term (4 F_po at zero load), twice that deceleration, within 1 %.
 TEST(Engine, JkrSphereSlidesOnTheEffectiveLoad) {
   const double r = 10e-6, gamma = 2e-4, mu = 0.34, v0 = 0.05;
   const double m = mass_of(r), load = 2.0 * 1.5 * kPi * r * gamma;
@@ -733,7 +734,7 @@ TEST(Engine, JkrSphereSlidesOnTheEffectiveLoad) {
   const double decel = mu * load / m;
   ASSERT_GT(decel, 20.0 * 9.81);
   const double slide_time = v0 / (3.5 * decel);
-  for (const JkrLoad model : {JkrLoad::effective, JkrLoad::repulsive}) {
+  for (const JkrLoad model : {JkrLoad::effective, JkrLoad::repulsive, JkrLoad::hertzian}) {
     Interaction contact = jkr_interaction(0.5, mu, 0.0, gamma);
     contact.jkr_load = model;
     Engine engine({kAlumina, kSteel}, {{contact, contact}, {contact, contact}}, settings);
@@ -741,9 +742,11 @@ TEST(Engine, JkrSphereSlidesOnTheEffectiveLoad) {
     floor.material = 1;
     engine.add_wall(floor);
     engine.add_particle({0, 0, r - rest}, r, 0, {v0, 0, 0});
-    engine.run(static_cast<long>(0.5 * slide_time / settings.time_step));
+    const double hertzian = model == JkrLoad::hertzian ? 2.0 : 1.0;  // its slide is half as long
+    engine.run(static_cast<long>(0.5 * slide_time / hertzian / settings.time_step));
     const double measured = (v0 - engine.particles().vx[0]) / engine.time();
     if (model == JkrLoad::effective) EXPECT_NEAR(measured, decel, 0.01 * decel);
+    else if (model == JkrLoad::hertzian) EXPECT_NEAR(measured, 2.0 * decel, 0.02 * decel);
     else EXPECT_LT(std::abs(measured), 0.01 * decel);
     EXPECT_NEAR(r - engine.particles().z[0], rest, 0.01 * rest);  // still at rest normally
   }

@@ -36,8 +36,10 @@ enum class Rolling {
 #undef PTDOE_ROLLING_MODEL
 // The load JKR's Coulomb and rolling limits see: effective, |F_JKR + 2 F_po| (Thornton and Yin: the
 // force measured from the pull-off point, so an adhesion-held contact resists sliding); repulsive,
-// max(F_JKR, 0) (EDEM's: the repulsive part alone, no resistance at zero applied load).
-enum class JkrLoad { effective, repulsive };
+// max(F_JKR, 0) (no resistance at zero applied load: a powder held by adhesion creeps and never
+// settles); hertzian, the repulsive term 4 E* a^3 / (3 R*) of the JKR force, 4 F_po at zero applied
+// load (EDEM's manual: its friction "depends on the positive repulsive part" of the JKR force).
+enum class JkrLoad { effective, repulsive, hertzian };
 
 // What a pair of materials shares in contact. A cohesion model's parameter must be zero unless that
 // model is chosen (the engine refuses it otherwise).

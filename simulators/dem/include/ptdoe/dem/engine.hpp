@@ -179,7 +179,7 @@ class Engine {
     JkrConstants jkr;
     Cohesion cohesion = Cohesion::none;  // the cohesion slot's model (contact_laws.hpp)
     Rolling rolling_model = Rolling::cdt;  // the rolling slot's model (none: rolling is 0)
-    bool jkr_repulsive_load = false;     // JKR's limits on max(F, 0) (EDEM's) instead of |F + 2 F_po|
+    JkrLoad jkr_load = JkrLoad::effective;  // the load JKR's limits see
   };
   // A listed pair as the first pass of the pair loop reads it every step: its ends and what it
   // must know before it knows whether the pair touches (12 bytes). What the pair remembers

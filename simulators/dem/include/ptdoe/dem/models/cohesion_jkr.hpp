@@ -18,18 +18,26 @@ inline bool jkr_holds(double overlap, double tear_off, bool& attached) {
   return attached;
 }
 
-// JKR in place of Hertz, on the stable branch: what the normal slot gives for a solved contact;
-// the load is |F + 2 F_po|, the force measured from the pull-off point, or with `repulsive_load`
-// max(F, 0) (JkrLoad in contact.hpp).
-inline NormalForce jkr_normal_of(const JkrContact& jkr, double pull_off, bool repulsive_load) {
-  return {jkr.force, jkr.radius, repulsive_load ? std::max(jkr.force, 0.0) : std::abs(jkr.force + 2.0 * pull_off)};
+// The load JKR's Coulomb and rolling limits see (JkrLoad in contact.hpp): |F + 2 F_po|, the force
+// measured from the pull-off point; max(F, 0); or the Hertzian term 4 E* a^3 / (3 R*) of the JKR
+// force (4 F_po at zero applied load). All three computed and one chosen, so that the vectorised
+// passes need no branch.
+inline double jkr_limit_load(const JkrContact& jkr, double pull_off, JkrLoad load, double e_star, double r_star) {
+  const double effective = std::abs(jkr.force + 2.0 * pull_off), repulsive = std::max(jkr.force, 0.0);
+  const double hertzian = 4.0 * e_star * jkr.radius * jkr.radius * jkr.radius / (3.0 * r_star);
+  return load == JkrLoad::repulsive ? repulsive : load == JkrLoad::hertzian ? hertzian : effective;
+}
+
+// JKR in place of Hertz, on the stable branch: what the normal slot gives for a solved contact.
+inline NormalForce jkr_normal_of(const JkrContact& jkr, double pull_off, JkrLoad load, double e_star, double r_star) {
+  return {jkr.force, jkr.radius, jkr_limit_load(jkr, pull_off, load, e_star, r_star)};
 }
 // The same, solved from the contact radius of the last step (`radius`, updated).
 inline NormalForce jkr_normal(double overlap, double r_star, const JkrConstants& constants, double pull_off, double& radius,
-                              bool repulsive_load = false) {
+                              JkrLoad load = JkrLoad::effective) {
   const JkrContact jkr = jkr_contact_fast(overlap, r_star, constants, radius);
   radius = jkr.radius;
-  return jkr_normal_of(jkr, pull_off, repulsive_load);
+  return jkr_normal_of(jkr, pull_off, load, constants.e_star, r_star);
 }
 
 }  // namespace ptdoe::dem
