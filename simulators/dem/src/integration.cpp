@@ -261,11 +261,13 @@ void Engine::step() {
     for (const int part : ThreadParts(threads)) {
       // Plain locals, not a structured binding: clang 14 cannot use those inside OpenMP loops.
       const std::pair<long, long> owned = owned_particles(part, threads);
-      // In chunks that stay in the first cache level, so that the records and the skin check read
-      // what the drift has just written there (a thread's range streams 2 MB in a bed of 20 000).
+      // With records, in chunks that stay in the first cache level, so that the records and the
+      // skin check read what the drift has just written there (a thread's range streams 2 MB in a
+      // bed of 20 000); without, in one loop as before.
+      const long chunk = records ? kIntegrationChunk : std::max(1L, owned.second - owned.first);
       bool moved_here = false;
-      for (long begin = owned.first; begin < owned.second; begin += kIntegrationChunk) {
-        const long end = std::min(begin + kIntegrationChunk, owned.second);
+      for (long begin = owned.first; begin < owned.second; begin += chunk) {
+        const long end = std::min(begin + chunk, owned.second);
         first_half_kick_and_drift(begin, end);
         if (records) set_kinematics(begin, end);
         // Whether any particle has moved half the skin since the list was built (for
