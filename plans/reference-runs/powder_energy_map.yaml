@@ -59,3 +59,40 @@ points:
 # repose seeds 1-5 24.68, 25.52, 20.55, 22.65, 23.13 (mean 23.31, sd 1.93).
 # The defaults (0.2 / 0.05), from the engine page: repose 25.6 (mean of seeds 1 and 2), drum 45.9
 # (seed 1: 6 avalanches, rest 39.0).
+# EDEM's contact pair (issue 21's suspects: its rolling friction, the load its JKR friction sees),
+# 2026-12-23, at (0.2, 0.027), seed 1, one core each beside other work: the scenes above with
+# `rolling: edem` in both contacts and `jkr_load` as listed (the repulsive and effective runs with
+# the binary of df339ec, the hertzian ones with that of 1684d15, which adds the choice and computes
+# the others as before). The energies are (0.2, 0.027) unless listed.
+edem_points:
+  - rolling: edem
+    jkr_load: repulsive   # max(F_JKR, 0): no friction nor rolling resistance at zero applied load
+    seed: 1
+    drum: {settled: false, note: "99 % of the particles still above 7.66 mm/s after 200 ms", wall_s: 234}
+    repose: {settled: false, note: "99 % of the particles still above 7.83 mm/s after 300 ms", wall_s: 2632}
+  - rolling: edem
+    jkr_load: effective   # |F_JKR + 2 F_po|, the default
+    seed: 1
+    drum: {avalanche_angle: 51.31, rest_angle: 44.86, dynamic_angle: 49.00, avalanches: 3, wall_s: 1321}
+    repose: {repose_angle: 90.0, note: "the column stood (heap radius the cylinder's, fit r2 0.28)", wall_s: 510}
+  - rolling: edem
+    jkr_load: hertzian    # the JKR force's repulsive term, 4 F_po at zero applied load (EDEM's reading)
+    seed: 1
+    drum: {avalanche_angle: 56.03, rest_angle: 52.13, dynamic_angle: 53.70, avalanches: 7, wall_s: 1385}
+    repose: {repose_angle: 90.0, note: "the column stood (fit r2 0.32)", wall_s: 350}
+  # EDEM's pair (rolling edem, jkr_load hertzian) at lower energies, seed 1:
+  - rolling: edem
+    jkr_load: hertzian
+    gamma_particle_mJ_m2: 0.1
+    gamma_steel_mJ_m2: 0.0135
+    seed: 1
+    repose: {repose_angle: 30.65, fit_r2: 0.962, heap_radius_mm: 0.906, wall_s: 483}
+    drum: {avalanche_angle: 55.66, rest_angle: 46.41, dynamic_angle: 52.03, avalanches: 4, wall_s: 1240}
+  - rolling: edem
+    jkr_load: hertzian
+    gamma_particle_mJ_m2: 0.05
+    gamma_steel_mJ_m2: 0.00675
+    seed: 1
+    repose: {repose_angle: 22.85, fit_r2: 0.945, heap_radius_mm: 0.976, wall_s: 704}
+# With EDEM's pair the heap's 25.8 deg lies between a quarter and half of the cdt energies, while
+# the drum stays near 56 deg at the two energies run (the quarter's drum run was stopped unfinished).
