@@ -29,3 +29,9 @@ ptdoe_add_test(backend_tests SOURCES backends_test.cpp LIBS ptdoe::doe)
 if(TARGET backend_tests)
   add_dependencies(backend_tests doe)
 endif()
+# The mutation list (scripts/mutations.ini) still applies to the sources: each mutation's text
+# occurs exactly once in its file, so that scripts/mutation_check.py tests what it says it tests.
+find_program(PTDOE_PYTHON3 python3)
+if(PTDOE_PYTHON3)
+  add_test(NAME Mutations.ListAppliesToTheSources COMMAND ${PTDOE_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/mutation_check.py --check)
+endif()
