@@ -44,6 +44,16 @@ const Model kRollingModels[] = {
 };
 #undef PTDOE_COHESION_MODEL
 #undef PTDOE_ROLLING_MODEL
+// The load JKR's Coulomb and rolling limits see (JkrLoad), chosen like a model; none takes a
+// parameter.
+const Model kJkrLoads[] = {
+    {static_cast<int>(JkrLoad::effective), "effective",
+     "|F + 2 F_po|, Thornton and Yin's: an adhesion-held contact resists sliding, 2 F_po at zero applied load", ""},
+    {static_cast<int>(JkrLoad::repulsive), "repulsive",
+     "max(F, 0): none at zero applied load, so a powder held by adhesion creeps and does not settle", ""},
+    {static_cast<int>(JkrLoad::hertzian), "hertzian",
+     "the JKR force's repulsive term 4 E* a^3 / (3 R*), 4 F_po at zero applied load, EDEM's reading", ""},
+};
 
 template <std::size_t N>
 const Model& model_named(const Model (&models)[N], const std::string& name) {
@@ -87,8 +97,7 @@ Interaction interaction_of(const sim::ParameterSet& p, const std::string& prefix
   const Model& rolling = model_named(kRollingModels, p.text(prefix + ".rolling"));
   i.cohesion = static_cast<Cohesion>(cohesion.id);
   i.rolling = static_cast<Rolling>(rolling.id);
-  const std::string load = p.text(prefix + ".jkr_load");
-  i.jkr_load = load == "repulsive" ? JkrLoad::repulsive : load == "hertzian" ? JkrLoad::hertzian : JkrLoad::effective;
+  i.jkr_load = static_cast<JkrLoad>(model_named(kJkrLoads, p.text(prefix + ".jkr_load")).id);
   // Only the chosen models' parameters reach the engine (the others keep their schema defaults).
   if (std::string(cohesion.parameter) == "work_of_adhesion") i.work_of_adhesion = p.number(prefix + ".work_of_adhesion");
   if (std::string(cohesion.parameter) == "cohesion_energy_density") i.cohesion_energy_density = p.number(prefix + ".cohesion_energy_density");
@@ -120,11 +129,7 @@ sim::Field interaction_fields(const std::string& name, double restitution, doubl
       sim::real_field("friction", "Coulomb friction coefficient").at_least(0.0).at_most(10.0).def(friction),
       sim::choice_field("cohesion", names_of(kCohesionModels), documentation("cohesion model", kCohesionModels))
           .def(std::string(work_of_adhesion > 0.0 ? "jkr" : "none")),
-      sim::choice_field("jkr_load", {"effective", "repulsive", "hertzian"},
-                        "the load JKR's Coulomb and rolling limits see: effective, |F + 2 F_po| (Thornton and Yin: an adhesion-held "
-                        "contact resists sliding, 2 F_po at zero applied load); repulsive, max(F, 0) (none at zero applied load: a "
-                        "powder held by adhesion creeps and does not settle); or hertzian, the JKR force's repulsive term "
-                        "4 E* a^3 / (3 R*) (4 F_po at zero applied load; EDEM's reading)")
+      sim::choice_field("jkr_load", names_of(kJkrLoads), documentation("the load JKR's Coulomb and rolling limits see", kJkrLoads))
           .def(std::string("effective"))
           .only_with("cohesion", {"jkr"}),
       sim::choice_field("rolling", names_of(kRollingModels),

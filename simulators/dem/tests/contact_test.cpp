@@ -5,9 +5,12 @@
 #include <numbers>
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include "ptdoe/dem/contact.hpp"
 #include "ptdoe/dem/contact_laws.hpp"
+#include "ptdoe/dem/scene_parts.hpp"
+#include "ptdoe/sim/schema.hpp"
 
 namespace ptdoe::dem {
 namespace {
@@ -364,6 +367,18 @@ TEST(Contact, CohesiveTimeStepFollowsTheZeroLoadContact) {
   Interaction stronger = glue;
   stronger.work_of_adhesion = 5e-2;
   EXPECT_NEAR(cohesive_time_step(r, soft, soft, glue) / cohesive_time_step(r, soft, soft, stronger), std::pow(10.0, 1.0 / 6.0), 1e-9);
+}
+
+// A scene's `jkr_load` reaches the interaction by name: each of the three, and the default.
+TEST(ContactLaws, SceneNamesTheJkrLoad) {
+  const sim::Field schema = sim::object_field("scene", {interaction_fields("contact", 0.5, 0.34, 0.05, "contact", 2e-4)}, "scene");
+  const std::pair<const char*, JkrLoad> cases[] = {
+      {"effective", JkrLoad::effective}, {"repulsive", JkrLoad::repulsive}, {"hertzian", JkrLoad::hertzian}};
+  for (const auto& [name, load] : cases) {
+    const YAML::Node node = YAML::Load(std::string("contact: {jkr_load: ") + name + "}");
+    EXPECT_EQ(interaction_of(sim::resolve_parameters(schema, node), "contact").jkr_load, load) << name;
+  }
+  EXPECT_EQ(interaction_of(sim::resolve_parameters(schema, YAML::Load("contact: {}")), "contact").jkr_load, JkrLoad::effective);
 }
 
 }  // namespace

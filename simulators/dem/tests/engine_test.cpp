@@ -742,8 +742,8 @@ TEST(Engine, JkrSphereSlidesOnTheEffectiveLoad) {
     floor.material = 1;
     engine.add_wall(floor);
     engine.add_particle({0, 0, r - rest}, r, 0, {v0, 0, 0});
-    const double hertzian = model == JkrLoad::hertzian ? 2.0 : 1.0;  // its slide is half as long
-    engine.run(static_cast<long>(0.5 * slide_time / hertzian / settings.time_step));
+    const double load_factor = model == JkrLoad::hertzian ? 2.0 : 1.0;  // the hertzian slide is half as long
+    engine.run(static_cast<long>(0.5 * slide_time / load_factor / settings.time_step));
     const double measured = (v0 - engine.particles().vx[0]) / engine.time();
     if (model == JkrLoad::effective) EXPECT_NEAR(measured, decel, 0.01 * decel);
     else if (model == JkrLoad::hertzian) EXPECT_NEAR(measured, 2.0 * decel, 0.02 * decel);

@@ -20,8 +20,7 @@ inline bool jkr_holds(double overlap, double tear_off, bool& attached) {
 
 // The load JKR's Coulomb and rolling limits see (JkrLoad in contact.hpp): |F + 2 F_po|, the force
 // measured from the pull-off point; max(F, 0); or the Hertzian term 4 E* a^3 / (3 R*) of the JKR
-// force (4 F_po at zero applied load). Only the chosen one is computed (the choice is the same
-// for a whole pass, so a vectorised pass keeps the branch out of its loop).
+// force (4 F_po at zero applied load). Only the chosen one is computed.
 inline double jkr_limit_load(const JkrContact& jkr, double pull_off, JkrLoad load, double e_star, double r_star) {
   const double effective = std::abs(jkr.force + 2.0 * pull_off);
   if (load == JkrLoad::effective) return effective;
