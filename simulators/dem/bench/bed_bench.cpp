@@ -8,7 +8,8 @@
 // anywhere after the positional arguments: friction=MU and rolling=MU_R replace the baseline's
 // 0.34 and 0.05; rolling_model=NAME picks the rolling model (cdt, the default; epsd2, LIGGGHTS's
 // spring, the baseline's own; edem); report=N prints the kinetic energy and the contacts per
-// particle every N steps.
+// particle every N steps; near=F the near lists' skin as a fraction of the skin (0: the whole
+// list each step; EngineSettings::near_skin_fraction).
 // The box is periodic in y as in the baseline.
 
 #include <algorithm>
@@ -31,11 +32,13 @@ int main(int argc, char** argv_in) {
   double friction = 0.34, rolling = 0.05;
   Rolling rolling_model = Rolling::cdt;
   long report = 0;
+  double near_fraction = EngineSettings{}.near_skin_fraction;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv_in[a];
     if (arg.rfind("friction=", 0) == 0) friction = std::stod(arg.substr(9));
     else if (arg.rfind("rolling=", 0) == 0) rolling = std::stod(arg.substr(8));
     else if (arg.rfind("report=", 0) == 0) report = std::stol(arg.substr(7));
+    else if (arg.rfind("near=", 0) == 0) near_fraction = std::stod(arg.substr(5));
     else if (arg.rfind("rolling_model=", 0) == 0) {
       const std::string name = arg.substr(14);
       if (name == "cdt") rolling_model = Rolling::cdt;
@@ -64,6 +67,7 @@ int main(int argc, char** argv_in) {
   settings.threads = threads;
   settings.time_step = 3.317e-8;
   settings.skin = 2e-6;
+  settings.near_skin_fraction = near_fraction;
   settings.diagnostics_every = 0;
   settings.periodic_y = true;
   settings.period_low_y = 0.0;
@@ -107,9 +111,10 @@ int main(int argc, char** argv_in) {
   const auto d = engine.diagnostics();
   const auto& t = engine.timings();
   const double total = t.neighbour_s + t.contacts_s + t.walls_s + t.integration_s;
-  std::printf("particles %zu, steps %ld, contacts %zu (%.2f per particle), listed pairs %zu, neighbour builds %ld\n", d.particles, steps,
-              d.contacts, 2.0 * static_cast<double>(d.contacts) / static_cast<double>(d.particles), engine.neighbour_pairs(),
-              d.neighbour_builds);
+  std::printf("particles %zu, steps %ld, contacts %zu (%.2f per particle), listed pairs %zu, neighbour builds %ld, near lists taken %ld "
+              "(%zu pairs at the last)\n",
+              d.particles, steps, d.contacts, 2.0 * static_cast<double>(d.contacts) / static_cast<double>(d.particles), engine.neighbour_pairs(),
+              d.neighbour_builds, d.near_takes, d.near_pairs);
   std::printf("wall time %.3f s: %.3f million particle-steps per second (%d thread%s, spatial sort every %d builds)\n", seconds,
               static_cast<double>(d.particles) * static_cast<double>(steps) / seconds / 1e6, threads, threads > 1 ? "s" : "", sort_every);
   std::printf("split: neighbour %.1f%%, contacts %.1f%%, walls %.1f%%, integration %.1f%%\n", 100 * t.neighbour_s / total,

@@ -207,6 +207,8 @@ Diagnostics Engine::diagnostics() const {
   d.time = time_;
   d.particles = p_.size();
   d.neighbour_builds = builds_;
+  d.near_takes = near_takes_;
+  for (const long count : near_count_) d.near_pairs += static_cast<std::size_t>(count);
   d.crushed = crushed_count_;
   for (std::size_t i = 0; i < p_.size(); ++i) {
     const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i];

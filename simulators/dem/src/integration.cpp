@@ -26,13 +26,15 @@ constexpr std::size_t kRecordsFrom = 8192;
 
 bool Engine::records_pay() const { return settings_.threads > 1 || p_.size() >= kRecordsFrom; }
 
-bool Engine::moved_half_skin(long begin, long end) const {
-  // Vectorised on plain pointers, with wrap_dy written out.
-  const double limit = 0.25 * settings_.skin * settings_.skin;
-  const double *x = p_.x.data(), *y = p_.y.data(), *z = p_.z.data();
-  const double *bx = built_x_.data(), *by = built_y_.data(), *bz = built_z_.data();
-  const bool periodic = settings_.periodic_y;
-  const double length = settings_.period_high_y - settings_.period_low_y, half = 0.5 * length;
+namespace {
+// Whether a particle of [begin, end) lies farther than `reach` from where (bx, by, bz) found it.
+// Vectorised on plain pointers, with wrap_dy written out.
+bool moved_beyond(const Particles& p, const EngineSettings& settings, const double* bx, const double* by, const double* bz, double reach,
+                  long begin, long end) {
+  const double limit = reach * reach;
+  const double *x = p.x.data(), *y = p.y.data(), *z = p.z.data();
+  const bool periodic = settings.periodic_y;
+  const double length = settings.period_high_y - settings.period_low_y, half = 0.5 * length;
   int moved = 0;
 #pragma omp simd reduction(| : moved)
   for (long i = begin; i < end; ++i) {
@@ -42,6 +44,15 @@ bool Engine::moved_half_skin(long begin, long end) const {
     moved |= dx * dx + dy * dy + dz * dz > limit ? 1 : 0;
   }
   return moved != 0;
+}
+}  // namespace
+
+bool Engine::moved_half_skin(long begin, long end) const {
+  return moved_beyond(p_, settings_, built_x_.data(), built_y_.data(), built_z_.data(), 0.5 * settings_.skin, begin, end);
+}
+
+bool Engine::moved_half_near_skin(long begin, long end) const {
+  return moved_beyond(p_, settings_, near_x_.data(), near_y_.data(), near_z_.data(), 0.5 * near_skin(), begin, end);
 }
 
 // The first half kick of the current forces, the drift, and (synchronised) the velocities the
@@ -104,7 +115,7 @@ void Engine::second_half_kick(long begin, long end) {
   }
 }
 
-void Engine::compute_forces(bool kick, int moved_known) {
+void Engine::compute_forces(bool kick, int moved_known, bool near_moved) {
   const std::size_t n = p_.size();
   // Rebuild the neighbour list once any particle has moved half the skin.
   const int threads = std::max(1, settings_.threads);
@@ -143,7 +154,9 @@ void Engine::compute_forces(bool kick, int moved_known) {
     build_neighbours();
   }
   const auto start = Clock::now();
-  if (pair_cut_.size() != static_cast<std::size_t>(threads) + 1) cut_pairs();
+  if (pair_cut_.size() != static_cast<std::size_t>(threads) + 1) cut_pairs();  // (and the near lists stale)
+  if (near_moved && near_lists_used()) near_stale_ = true;
+  const bool near_taken = near_stale_;
   const Vec3 spin = settings_.frame_spin;
   const bool turning = spin.dot(spin) > 0.0, drag = settings_.air_drag;
   prepare_contact_forces();
@@ -227,6 +240,18 @@ void Engine::compute_forces(bool kick, int moved_known) {
   timings_.contacts_s += std::chrono::duration<double>(contacts_end - start).count();
   timings_.walls_s += std::chrono::duration<double>(walls_end - contacts_end).count();
   if (kick) timings_.integration_s += seconds_since(walls_end);
+  if (near_taken) {
+    // Until a particle moves half the near skin, none lies farther from where the build found it
+    // than it then did plus that: the list needs no check while this stays within half the skin
+    // (with a margin over the rounding of the distances).
+    near_stale_ = false;
+    ++near_takes_;
+    const double farthest = *std::max_element(near_offset_.begin(), near_offset_.end());
+    long close = 0;
+    for (const long c : near_close_) close += c;
+    near_share_ = pairs_.empty() ? 1.0 : static_cast<double>(close) / static_cast<double>(pairs_.size());
+    outer_settled_ = near_lists_used() && farthest + 0.5 * near_skin() < 0.999 * 0.5 * settings_.skin;
+  }
   finish_contact_forces();
 }
 
@@ -252,7 +277,11 @@ void Engine::step() {
   if (records) kinematics_.resize(n);
   const int threads = std::max(1, settings_.threads);
   const bool check_moved = built_x_.size() == n;
-  std::atomic<int> moved{0};
+  // The near lists' check where they are in use and not to be taken anew anyway; the list's check
+  // where the near lists' cannot vouch for it (outer_settled_).
+  const bool check_near = check_moved && near_lists_used() && !near_stale_ && near_x_.size() == n;
+  const bool check_list = check_moved && !(check_near && outer_settled_);
+  std::atomic<int> moved{0}, near_moved{0};
   // Both halves of the integration on raw pointers with selects for the frozen particles, so that
   // they vectorise (over the vectors with branches they did not, and took 13 % of a bed's run
   // without gaining from a second thread). Pointers taken afresh for each loop: the force
@@ -265,22 +294,28 @@ void Engine::step() {
       // skin check read what the drift has just written there (a thread's range streams 2 MB in a
       // bed of 20 000); without, in one loop as before.
       const long chunk = records ? kIntegrationChunk : std::max(1L, owned.second - owned.first);
-      bool moved_here = false;
+      bool moved_here = false, near_moved_here = false;
       for (long begin = owned.first; begin < owned.second; begin += chunk) {
         const long end = std::min(begin + chunk, owned.second);
         first_half_kick_and_drift(begin, end);
         if (records) set_kinematics(begin, end);
-        // Whether any particle has moved half the skin since the list was built (for
-        // compute_forces, in the same team: one region fewer a step).
-        if (check_moved && !moved_here) moved_here = moved_half_skin(begin, end);
+        // Whether any particle has moved half the skin since the list was built, or half the near
+        // skin since the near lists were taken (for compute_forces, in the same team: one region
+        // fewer a step).
+        if (check_list && !moved_here) moved_here = moved_half_skin(begin, end);
+        if (check_near && !near_moved_here) near_moved_here = moved_half_near_skin(begin, end);
       }
       if (moved_here) moved.store(1, std::memory_order_relaxed);
+      if (near_moved_here) near_moved.store(1, std::memory_order_relaxed);
     }
   });
   kinematics_set_ = records;
   time_ += dt;
   timings_.integration_s += seconds_since(start);
-  compute_forces(true, check_moved ? moved.load() : -1);  // with the second half kick
+  // The list's check, where skipped, is known to be negative unless the near lists' was positive.
+  const bool near_moved_now = !check_near || near_moved.load() != 0;
+  const int list_moved = !check_moved ? -1 : check_list ? moved.load() : near_moved_now ? -1 : 0;
+  compute_forces(true, list_moved, near_moved_now);  // with the second half kick
   ++step_;
   if (settings_.diagnostics_every > 0 && step_ % settings_.diagnostics_every == 0) check();
   if (snapshots_ && time_ >= next_snapshot_ && snapshots_written_ < snapshots_most_) {

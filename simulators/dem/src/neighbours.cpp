@@ -304,15 +304,19 @@ void Engine::build_neighbours() {
   // histories over. The list does not depend on which thread found a pair.
   const int threads = std::max(1, settings_.threads);
   const std::size_t parts = static_cast<std::size_t>(threads);
-  struct Ends {
-    std::uint32_t i, j;
-  };
-  std::vector<std::vector<std::vector<Ends>>> found_by(parts, std::vector<std::vector<Ends>>(parts));
+  // The buffers persist from build to build (taken fresh, their pages cost the system's page
+  // faults and the histories' zeroing, serially, a few per cent of a bed's run).
+  std::vector<std::vector<std::vector<FoundPair>>>& found_by = found_by_;
+  found_by.resize(parts);
+  for (auto& by : found_by) {
+    by.resize(parts);
+    for (auto& part : by) part.clear();
+  }
   std::vector<std::size_t> range_start(parts + 1), range_pairs(parts + 1, 0);
   for (std::size_t u = 0; u <= parts; ++u) range_start[u] = n * u / parts;
   std::vector<std::vector<std::size_t>> first_of(parts);  // per range: where each i's pairs start
-  std::vector<Contact> found;
-  std::vector<PairHistory> found_histories;  // the histories carried over beside them
+  std::vector<Contact>& found = spare_pairs_;
+  std::vector<PairHistory>& found_histories = spare_histories_;  // the histories carried over beside them
   const std::vector<Contact>& old = pairs_;
   const long count = static_cast<long>(n);
 #pragma omp parallel num_threads(threads) if (threads > 1)
@@ -341,7 +345,7 @@ void Engine::build_neighbours() {
     std::vector<std::size_t>& first = first_of[u];
     first.assign(end - begin + 1, 0);
     for (std::size_t t = 0; t < parts; ++t) {
-      for (const Ends& e : found_by[t][u]) ++first[e.i - begin + 1];
+      for (const FoundPair& e : found_by[t][u]) ++first[e.i - begin + 1];
     }
     for (std::size_t i = begin; i < end; ++i) first[i - begin + 1] += first[i - begin];
     range_pairs[u + 1] = first[end - begin];
@@ -350,7 +354,7 @@ void Engine::build_neighbours() {
 #pragma omp single
   {
     for (std::size_t v = 0; v < parts; ++v) range_pairs[v + 1] += range_pairs[v];
-    found.resize(range_pairs[parts]);
+    found.resize(range_pairs[parts]);  // (what was there is written over below)
     found_histories.resize(range_pairs[parts]);
   }
   for (const std::size_t u : ThreadParts(threads)) {
@@ -358,11 +362,7 @@ void Engine::build_neighbours() {
     std::vector<std::size_t>& first = first_of[u];
     Contact* out = found.data() + range_pairs[u];
     for (std::size_t t = 0; t < parts; ++t) {
-      for (const Ends& e : found_by[t][u]) {
-        Contact& c = out[first[e.i - begin]++];
-        c.i = e.i;
-        c.j = e.j;
-      }
+      for (const FoundPair& e : found_by[t][u]) out[first[e.i - begin]++] = Contact{e.i, e.j};
     }
     const std::size_t size = range_pairs[u + 1] - range_pairs[u];
     for (std::size_t a = 0, b = 0; a < size; a = b) {
@@ -371,6 +371,7 @@ void Engine::build_neighbours() {
     }
     const std::span<Contact> range(out, size);
     PairHistory* out_histories = found_histories.data() + range_pairs[u];
+    std::fill(out_histories, out_histories + size, PairHistory{});
     cache_tear_off(range, std::span<PairHistory>(out_histories, size));
     // Carry every surviving pair's history over (both lists are sorted).
     std::size_t k = static_cast<std::size_t>(std::lower_bound(old.begin(), old.end(), begin, [](const Contact& c, std::size_t i) { return c.i < i; }) - old.begin());

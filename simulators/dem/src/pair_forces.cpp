@@ -116,6 +116,23 @@ void Engine::cut_pairs() {
   owner_cut_.assign(threads + 1, n);
   pair_cut_[0] = owner_cut_[0] = 0;
   deferred_.assign(n, 0);
+  near_pairs_.resize(threads);
+  near_count_.assign(threads, 0);
+  near_offset_.assign(threads, 0.0);
+  near_close_.assign(threads, 0);
+  near_x_.resize(n); near_y_.resize(n); near_z_.resize(n);
+  near_stale_ = true;
+  // Whether the near lists pay until the next build: per step they cost the pairs they hold, a take
+  // (the whole list) every so many steps, and the drift's check; from the last take's share of
+  // close pairs and the steps the last build lasted (a take comes about near_skin_fraction of that
+  // apart: the drift is about steady between builds). In use while that is under 0.8 of the whole
+  // list: the bed of 20 000 (0.70 + 0.05) gains 5 %, quick trial 9's flowing powder (0.80 + 0.05)
+  // loses 1.3 % (no better than the whole list at 0.85). The first build's period tries them.
+  const double fraction = settings_.near_skin_fraction;
+  const long lasted = step_ - last_build_step_;
+  last_build_step_ = step_;
+  near_on_ = fraction > 0.0 && fraction < 1.0;
+  if (near_on_ && !settings_.near_lists_always && near_share_ >= 0.0 && lasted > 0) near_on_ = near_share_ + 1.0 / (fraction * static_cast<double>(lasted)) < 0.8;
   if (threads == 1) {
     part_work_.assign(1, 0.0);
     part_seconds_.assign(1, 0.0);
@@ -222,12 +239,15 @@ void Engine::pair_forces_team() {
     deferrals_[thread].items.clear();
     double worst = 0.0;
     std::size_t worst_pair = 0;
-    const long first = static_cast<long>(pair_cut_[thread]), last = static_cast<long>(pair_cut_[thread + 1]);
+    if (near_stale_) take_near_pairs(thread);
+    // From the near list where in use, else from the list itself (no index to read).
+    const std::uint32_t* near = near_lists_used() ? near_pairs_[thread].data() : nullptr;
+    const long last = near ? near_count_[thread] : static_cast<long>(pair_cut_[thread + 1]);
     PairBatch& b = pair_batch;
     const PairModel* plain = plain_pair_model();
     const PairModel* jkr = plain ? nullptr : uniform_jkr_model();
-    for (long next = first; next < last;) {
-      const int count = gather_touching(b, next, last, plain != nullptr || jkr != nullptr, jkr != nullptr);
+    for (long next = near ? 0 : static_cast<long>(pair_cut_[thread]); next < last;) {
+      const int count = gather_touching(b, near, next, last, plain != nullptr || jkr != nullptr, jkr != nullptr);
       const int kept = plain ? plain_normals(b, count, *plain, worst, worst_pair)
                        : jkr ? jkr_normals(b, count, *jkr, worst, worst_pair)
                              : branching_normals(b, count, worst, worst_pair);
@@ -243,9 +263,75 @@ void Engine::pair_forces_team() {
   add_deferred_shares(threads);
 }
 
-// Pass 1: the touching (or JKR-attached) pairs of the list from `next` (moved on) up to `last`, a
-// batch at most.
-int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain, bool jkr) {
+void Engine::forget_springs(Contact& c, PairHistory& h, bool spring) {
+  if (c.tangential_loaded) {
+    h.sx = h.sy = h.sz = 0.0;
+    c.tangential_loaded = false;
+  }
+  if (spring && c.spring_loaded) {
+    h.mx = h.my = h.mz = 0.0;
+    c.spring_loaded = false;
+  }
+}
+
+bool Engine::near_lists_used() const { return near_on_; }
+
+// The near list of `thread`'s part of the cut, from the positions as they are (the step's first
+// pass would see the same): the pairs closer than the near skin, the pairs JKR holds, and those of
+// two frozen particles whose springs may be loaded (their history waits for a wake). What it leaves
+// out is apart now: its springs are forgotten here, as the first pass would have done. The
+// particles' positions are kept for the drift's check, with how far each then lay from where the
+// neighbour build found it.
+void Engine::take_near_pairs(std::size_t thread) {
+  const long first = static_cast<long>(pair_cut_[thread]), last = static_cast<long>(pair_cut_[thread + 1]);
+  const bool used = near_lists_used(), spring = spring_rolling_any_, periodic = settings_.periodic_y;
+  std::vector<std::uint32_t>& near = near_pairs_[thread];
+  near.resize(used ? static_cast<std::size_t>(last - first) : 0);
+  std::uint32_t* out = near.data();
+  const double reach = near_skin();
+  const double period = settings_.period_high_y - settings_.period_low_y, half_period = 0.5 * period;
+  const double *px = p_.x.data(), *py = p_.y.data(), *pz = p_.z.data(), *radius = p_.radius.data();
+  const unsigned char* frozen = p_.frozen.data();
+  Contact* pairs = pairs_.data();
+  PairHistory* histories = histories_.data();
+  long count = 0, close_count = 0;
+  for (long k = first; k < last; ++k) {
+    Contact& c = pairs[k];
+    const std::uint32_t i = c.i, j = c.j;
+    const double dx = px[j] - px[i], dz = pz[j] - pz[i];
+    double dy = py[j] - py[i];
+    if (periodic) dy = dy > half_period ? dy - period : dy < -half_period ? dy + period : dy;  // as wrap_dy
+    const double sum = radius[i] + radius[j], dist2 = dx * dx + dy * dy + dz * dz;
+    const bool moves = (frozen[i] & frozen[j]) == 0, loaded = c.tangential_loaded | (spring & c.spring_loaded);
+    const bool close = (dist2 < (sum + reach) * (sum + reach)) | c.attached | (!moves & loaded);
+    close_count += close;
+    if (!used) continue;  // (only counted: the pair loop reads the list itself)
+    out[count] = static_cast<std::uint32_t>(k);
+    count += close;
+    if (__builtin_expect(!close & loaded, 0)) forget_springs(c, histories[k], spring);
+  }
+  near_count_[thread] = count;
+  near_close_[thread] = close_count;
+  if (!used) return;
+  const int threads = std::max(1, settings_.threads);
+  const std::pair<long, long> owned = owned_particles(static_cast<int>(thread), threads);
+  const double *bx = built_x_.data(), *by = built_y_.data(), *bz = built_z_.data();
+  double *nx = near_x_.data(), *ny = near_y_.data(), *nz = near_z_.data();
+  double farthest = 0.0;
+#pragma omp simd reduction(max : farthest)
+  for (long p = owned.first; p < owned.second; ++p) {
+    nx[p] = px[p]; ny[p] = py[p]; nz[p] = pz[p];
+    const double dx = px[p] - bx[p], dz = pz[p] - bz[p];
+    double dy = py[p] - by[p];
+    if (periodic) dy = dy > half_period ? dy - period : dy < -half_period ? dy + period : dy;
+    farthest = std::max(farthest, dx * dx + dy * dy + dz * dz);
+  }
+  near_offset_[thread] = std::sqrt(farthest);
+}
+
+// Pass 1: the touching (or JKR-attached) pairs from `next` (moved on) up to `last`, a batch at
+// most: positions in the near list `near_pairs`, or (null) in the list itself.
+[[gnu::always_inline]] inline int Engine::gather_touching(PairBatch& b, const std::uint32_t* near_pairs, long& next, long last, bool plain, bool jkr) {
   // Settings in locals: the stores might alias them, which would reload them for every pair.
   const bool spring = spring_rolling_any_;
   PairHistory* histories = histories_.data();
@@ -256,9 +342,11 @@ int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain, boo
   int count = 0;
   // The loop for each case of the periodic wrap and the plain pass (branches in it, even invariant
   // ones, cost the registers and the stores that keep their flags), the list position in a local.
-  auto scan = [&]<bool kPeriodic, bool kPlain>() {
-    long k = next;
-    for (; k < last && count < kPairBatch; ++k) {
+  auto scan = [&]<bool kPeriodic, bool kPlain, bool kNear>() {
+    long q = next;
+    for (; q < last && count < kPairBatch; ++q) {
+      long k = q;  // (a long index, as the list's own)
+      if constexpr (kNear) k = near_pairs[q];
       Contact& c = pairs[k];
       const std::uint32_t i = c.i, j = c.j;
       const double dx = px[j] - px[i], dz = pz[j] - pz[i];
@@ -276,28 +364,20 @@ int Engine::gather_touching(PairBatch& b, long& next, long last, bool plain, boo
         b.ri[count] = radius[i]; b.rj[count] = radius[j];
       }
       count += moves & near;
-      // Apart: forget the springs, tangential and rolling, where their flags say they may be loaded
-      // (the histories of the many listed pairs that never touch are neither read nor written).
-      if (__builtin_expect(moves & !near & c.tangential_loaded, 0)) {
-        PairHistory& h = histories[k];
-        h.sx = h.sy = h.sz = 0.0;
-        c.tangential_loaded = false;
-      }
-      if (__builtin_expect(spring & moves & !near & c.spring_loaded, 0)) {
-        PairHistory& h = histories[k];
-        h.mx = h.my = h.mz = 0.0;
-        c.spring_loaded = false;
-      }
+      // Apart: forget the springs where their flags say they may be loaded (the histories of the
+      // many listed pairs that never touch are neither read nor written).
+      if (__builtin_expect(moves & !near & (c.tangential_loaded | (spring & c.spring_loaded)), 0)) forget_springs(c, histories[k], spring);
     }
-    next = k;
+    next = q;
   };
+  const bool near = near_pairs != nullptr;
   if (settings_.periodic_y) {
-    if (plain) scan.template operator()<true, true>();
-    else scan.template operator()<true, false>();
+    if (plain) near ? scan.template operator()<true, true, true>() : scan.template operator()<true, true, false>();
+    else near ? scan.template operator()<true, false, true>() : scan.template operator()<true, false, false>();
   } else if (plain) {
-    scan.template operator()<false, true>();
+    near ? scan.template operator()<false, true, true>() : scan.template operator()<false, true, false>();
   } else {
-    scan.template operator()<false, false>();
+    near ? scan.template operator()<false, false, true>() : scan.template operator()<false, false, false>();
   }
   if (plain) {  // the histories of the touching pairs only
     JkrBatch& lanes = thread_jkr_batch();

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <string>
@@ -409,9 +410,13 @@ TEST(PairLoop, VectorisedSecondPassGivesTheBranchingPassBits) {
 // some (3 % of the smaller radius: two), and at a work of adhesion (2 mJ/m2) at which the
 // vibrating floor tears contacts off (some 170 times; a handful at 50 mJ/m2). A fate lost (a torn contact kept, its history not forgotten, a crushed pair's
 // radius not solved) or a slot shifted when a pair is dropped breaks it.
-Engine make_jkr_cloud(bool two_materials, double work_of_adhesion, Rolling rolling, bool wake, bool crush) {
+Engine make_jkr_cloud(bool two_materials, double work_of_adhesion, Rolling rolling, bool wake, bool crush,
+                      double near_fraction = EngineSettings{}.near_skin_fraction, int threads = 1, bool near_always = false) {
   EngineSettings settings;
   settings.sort_every = 1;
+  settings.near_skin_fraction = near_fraction;
+  settings.near_lists_always = near_always;
+  settings.threads = threads;
   settings.time_step = 0.1 * rayleigh_time(5e-6, Material{});
   settings.periodic_y = true;
   settings.period_high_y = 2e-4;
@@ -452,6 +457,51 @@ TEST(PairLoop, JkrPassGivesTheBranchingPassBits) {
     if (c.crush) {
       EXPECT_GT(uniform.diagnostics().crushed, 0);
     }
+  }
+}
+
+// The pair loop reads the near lists (the listed pairs within an eighth of the skin, or held by
+// JKR), taken anew once a particle has moved half that; a pair they leave out cannot touch before
+// the next take, so the run is the whole list's, bit for bit: through JKR's tear-offs (2 mJ/m2),
+// wakes, crushing and epsd2's spring, on one thread and three, with the near lists in use
+// throughout and where the engine's rule puts them (build by build, where they should pay). A pair
+// left out that could touch (a near skin not halved for the check, a JKR-held pair dropped, a
+// frozen pair's loaded spring forgotten) or a list check skipped when the near lists cannot vouch
+// for it breaks it; the lists must also be shorter than the list and taken between builds, or they
+// would prove nothing.
+TEST(PairLoop, NearListsGiveTheWholeListsBits) {
+  struct Case {
+    double work_of_adhesion;
+    Rolling rolling;
+    bool wake, crush;
+    int threads;
+    double fraction = EngineSettings{}.near_skin_fraction;
+  };
+  // The last case's near skin (20 nm) is shorter than the stretch at which JKR's contacts tear off
+  // at 50 mJ/m2 (50-63 nm for these spheres), so that the held pairs must be kept for being held.
+  for (const Case& c : {Case{0.05, Rolling::cdt, false, false, 1}, Case{0.002, Rolling::epsd2, false, false, 1},
+                        Case{0.05, Rolling::epsd2, true, false, 1}, Case{0.05, Rolling::cdt, false, true, 1},
+                        Case{0.002, Rolling::epsd2, true, false, 3}, Case{0.05, Rolling::cdt, false, false, 1, 0.01}}) {
+    const double fraction = c.fraction;
+    Engine near = make_jkr_cloud(false, c.work_of_adhesion, c.rolling, c.wake, c.crush, fraction, c.threads, true);
+    Engine chosen = make_jkr_cloud(false, c.work_of_adhesion, c.rolling, c.wake, c.crush, fraction, c.threads);
+    Engine whole = make_jkr_cloud(false, c.work_of_adhesion, c.rolling, c.wake, c.crush, 0.0, 1);
+    long shortest = std::numeric_limits<long>::max();
+    for (int leg = 0; leg < 12; ++leg) {
+      near.run(1000);
+      chosen.run(1000);
+      whole.run(1000);
+      shortest = std::min(shortest, static_cast<long>(whole.neighbour_pairs()) - static_cast<long>(near.diagnostics().near_pairs));
+    }
+    SCOPED_TRACE(::testing::Message() << "Gamma " << c.work_of_adhesion << ", epsd2 " << (c.rolling == Rolling::epsd2) << ", wake " << c.wake
+                                      << ", crush " << c.crush << ", threads " << c.threads);
+    expect_same_bits(near, whole);
+    expect_same_bits(chosen, whole);
+    const Diagnostics d = near.diagnostics();
+    EXPECT_GT(d.near_takes, 2 * d.neighbour_builds);
+    EXPECT_EQ(whole.diagnostics().near_takes, whole.diagnostics().neighbour_builds);  // the whole list: taken at each build only
+    EXPECT_GT(shortest, 0);  // shorter at every twelfth of the run
+    EXPECT_GT(d.contacts, 5u);
   }
 }
 

@@ -47,6 +47,14 @@ struct EngineSettings {
   double air_density = 1.225;
   double air_viscosity = 1.81e-5;
   double skin = 2e-6;  // Verlet skin; the list is rebuilt when a particle has moved half of it
+  // The pair loop reads, of the Verlet list, the pairs closer than this fraction of the skin (the
+  // near skin) and those JKR holds, taken anew from the list whenever a particle has moved half
+  // the near skin: the list holds about twice as many pairs as touch, most of them far from
+  // touching for many steps. Changes no result (a pair left out cannot touch before the next
+  // take); 0 or 1: the whole list. An eighth: the bed of 20 000 5 % faster than the whole list (a
+  // quarter and a twentieth 1-2 % slower than an eighth: more pairs, more takes).
+  double near_skin_fraction = 0.125;
+  bool near_lists_always = false;  // in use whether or not they are expected to pay (for tests)
   // How far a wall may move before only its candidate list is rebuilt (the pair list does not
   // depend on walls); candidates are taken within skin + wall_skin. A vibrating blade wants more.
   double wall_skin = 1e-6;
@@ -113,6 +121,8 @@ struct Diagnostics {
   std::size_t wall_contacts = 0;
   std::size_t particles = 0;
   long neighbour_builds = 0;
+  long near_takes = 0;        // times the near lists were taken from the list (EngineSettings::near_skin_fraction)
+  std::size_t near_pairs = 0;  // pairs in them at the last take
   long crushed = 0;  // particles removed for overlapping a wall beyond the bound (remove_crushed)
 };
 
@@ -242,9 +252,14 @@ class Engine {
   // The forces of the current state; with `kick`, the step's second half kick with them, in the
   // same team of threads. `moved_known`: whether a particle has moved half the skin since the
   // last build (0 or 1, found by the drift), or -1 to look here.
-  void compute_forces(bool kick, int moved_known = -1);
+  // `near_moved`: whether a particle may have moved half the near skin since the near lists were
+  // taken (true where unknown).
+  void compute_forces(bool kick, int moved_known = -1, bool near_moved = true);
   // Whether a particle of [begin, end) has moved more than half the skin since the last build.
   bool moved_half_skin(long begin, long end) const;
+  // Whether a particle of [begin, end) has moved more than half the near skin since the near
+  // lists were taken.
+  bool moved_half_near_skin(long begin, long end) const;
   // The arrays the integration loops read and write, as plain pointers (the loops are `omp simd`,
   // so the compiler need not prove them apart).
   struct StepArrays {
@@ -264,7 +279,7 @@ class Engine {
   // normal slots (vectorised where one model without JKR serves all, else branching), their forces,
   // and the forces into the particles' sums; after the team's barrier, the shares that crossed
   // between threads.
-  int gather_touching(PairBatch& b, long& next, long last, bool plain, bool jkr);
+  int gather_touching(PairBatch& b, const std::uint32_t* near, long& next, long last, bool plain, bool jkr);
   int plain_normals(PairBatch& b, int count, const PairModel& m, double& worst, std::size_t& worst_pair) const;
   int jkr_normals(PairBatch& b, int count, const PairModel& m, double& worst, std::size_t& worst_pair);
   int branching_normals(PairBatch& b, int count, double& worst, std::size_t& worst_pair);
@@ -321,6 +336,14 @@ class Engine {
   std::vector<std::vector<WallState>> wall_states_;
   std::vector<Contact> pairs_;
   std::vector<PairHistory> histories_;  // one per listed pair, in the list's order
+  // The neighbour build's buffers, kept from build to build: the pairs each thread found, by the
+  // part of the list they fall in, and the next list with its histories (swapped with the list).
+  struct FoundPair {
+    std::uint32_t i, j;
+  };
+  std::vector<std::vector<std::vector<FoundPair>>> found_by_;
+  std::vector<Contact> spare_pairs_;
+  std::vector<PairHistory> spare_histories_;
   std::vector<std::vector<std::uint32_t>> wall_candidates_;  // particles within reach of each wall
   std::vector<Vec3> built_wall_offset_;                       // wall positions at the last build
   std::vector<double> built_x_, built_y_, built_z_;  // positions at the last neighbour build
@@ -358,6 +381,28 @@ class Engine {
   // (cut_pairs; cleared when the list changes). Where the cut lies changes no result.
   std::vector<std::size_t> pair_cut_, owner_cut_;
   void cut_pairs();
+  // Each thread's near list: the positions in pairs_ of its pairs (of its part of the cut) that
+  // may touch before a particle moves half the near skin, in list order (near_count_ of them); the
+  // positions they were taken at; the largest distance a particle then lay from its position at
+  // the neighbour build, by part. Taken anew (near_stale_) after a cut, or once a particle has
+  // moved half the near skin. While that distance plus half the near skin stays within half the
+  // skin, no particle can have moved half the skin either (outer_settled_): the drift's check of
+  // the list is skipped.
+  std::vector<std::vector<std::uint32_t>> near_pairs_;
+  std::vector<long> near_count_, near_close_;  // by part: the pairs in the near list, and those close (in it where in use)
+  std::vector<double> near_x_, near_y_, near_z_;
+  std::vector<double> near_offset_;
+  bool near_stale_ = true, outer_settled_ = false;
+  bool near_on_ = false;     // the near lists in use until the next build (cut_pairs decides)
+  double near_share_ = -1.0;  // the close pairs' share of the list at the last take (-1: none yet)
+  long last_build_step_ = 0;
+  long near_takes_ = 0;
+  double near_skin() const { return settings_.near_skin_fraction * settings_.skin; }
+  bool near_lists_used() const;
+  void take_near_pairs(std::size_t thread);
+  // Forgets a pair's springs, tangential and (where a model has it) rolling, where its flags say
+  // they may be loaded: a pair apart.
+  static void forget_springs(Contact& c, PairHistory& h, bool spring);
   // Per part of the cut: its estimated work per step and the seconds it took in the pair loop
   // since the cut, from which the next cut takes the threads' speeds.
   std::vector<double> part_work_, part_seconds_;
