@@ -51,8 +51,10 @@ struct EngineSettings {
   // near skin) and those JKR holds, taken anew from the list whenever a particle has moved half
   // the near skin: the list holds about twice as many pairs as touch, most of them far from
   // touching for many steps. Changes no result (a pair left out cannot touch before the next
-  // take); 0 or 1: the whole list. An eighth: the bed of 20 000 5 % faster than the whole list (a
-  // quarter and a twentieth 1-2 % slower than an eighth: more pairs, more takes).
+  // take); 0 or 1: the whole list. An eighth: on the bed of 20 000 (single runs) 36 700 of 52 500
+  // listed pairs, a take every 20 steps, 6 % faster than a quarter (40 200 pairs) and as fast as a
+  // sixteenth (34 100 pairs, twice the takes). Where they should not pay, the list itself is read
+  // (cut_pairs decides at each build).
   double near_skin_fraction = 0.125;
   bool near_lists_always = false;  // in use whether or not they are expected to pay (for tests)
   // How far a wall may move before only its candidate list is rebuilt (the pair list does not
