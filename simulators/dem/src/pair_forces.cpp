@@ -329,6 +329,12 @@ void Engine::take_near_pairs(std::size_t thread) {
   near_offset_[thread] = std::sqrt(farthest);
 }
 
+// The touching pairs' histories are asked for this many pairs ahead where they outgrow a
+// second-level cache of 1 MB (16 384 pairs): the bed of 20 000, 2.5-3 % faster (16 and 32 alike, 8
+// less); in a small scene they are in the cache already (quick trial 9 0.6 % slower with).
+constexpr int kHistoryPrefetch = 32;
+constexpr std::size_t kHistoryPrefetchFrom = 16384;
+
 // Pass 1: the touching (or JKR-attached) pairs from `next` (moved on) up to `last`, a batch at
 // most: positions in the near list `near_pairs`, or (null) in the list itself.
 [[gnu::always_inline]] inline int Engine::gather_touching(PairBatch& b, const std::uint32_t* near_pairs, long& next, long last, bool plain, bool jkr) {
@@ -381,7 +387,11 @@ void Engine::take_near_pairs(std::size_t thread) {
   }
   if (plain) {  // the histories of the touching pairs only
     JkrBatch& lanes = thread_jkr_batch();
+    const int ahead = histories_.size() >= kHistoryPrefetchFrom ? kHistoryPrefetch : kPairBatch;
     for (int q = 0; q < count; ++q) {
+      // The line of the pair `ahead` places on asked for now (touching pairs lie scattered over a
+      // history array larger than the second-level cache: each load otherwise waits on memory).
+      if (q + ahead < count) __builtin_prefetch(&histories[b.pair[q + ahead]]);
       const PairHistory& h = histories[b.pair[q]];
       b.sx[q] = h.sx; b.sy[q] = h.sy; b.sz[q] = h.sz;
       if (spring) { b.mx[q] = h.mx; b.my[q] = h.my; b.mz[q] = h.mz; }
