@@ -126,13 +126,15 @@ void Engine::cut_pairs() {
   // (the whole list) every so many steps, and the drift's check; from the last take's share of
   // close pairs and the steps the last build lasted (a take comes about near_skin_fraction of that
   // apart: the drift is about steady between builds). In use while that is under 0.8 of the whole
-  // list: the bed of 20 000 (0.70 + 0.05) gains 5 %, quick trial 9's flowing powder (0.80 + 0.05)
-  // loses 1.3 % (no better than the whole list at 0.85). The first build's period tries them.
+  // list: the bed of 20 000 (0.70 + 0.05) 5-9 % faster with them, quick trial 9's flowing powder
+  // (0.80 + 0.05) 1.3 % slower with them throughout (one pair of runs). The first period tries them.
   const double fraction = settings_.near_skin_fraction;
   const long lasted = step_ - last_build_step_;
   last_build_step_ = step_;
   near_on_ = fraction > 0.0 && fraction < 1.0;
-  if (near_on_ && !settings_.near_lists_always && near_share_ >= 0.0 && lasted > 0) near_on_ = near_share_ + 1.0 / (fraction * static_cast<double>(lasted)) < 0.8;
+  if (near_on_ && !settings_.near_lists_always && near_share_ >= 0.0 && lasted > 0) {
+    near_on_ = near_share_ + 1.0 / (fraction * static_cast<double>(lasted)) < 0.8;
+  }
   if (threads == 1) {
     part_work_.assign(1, 0.0);
     part_seconds_.assign(1, 0.0);
@@ -330,7 +332,7 @@ void Engine::take_near_pairs(std::size_t thread) {
 }
 
 // The touching pairs' histories are asked for this many pairs ahead where they outgrow a
-// second-level cache of 1 MB (16 384 pairs): the bed of 20 000, 2.5-3 % faster (16 and 32 alike, 8
+// second-level cache of 1 MB (16 384 pairs): the bed of 20 000 2-3 % faster (16 and 32 alike, 8
 // less); in a small scene they are in the cache already (quick trial 9 0.6 % slower with).
 constexpr int kHistoryPrefetch = 32;
 constexpr std::size_t kHistoryPrefetchFrom = 16384;
@@ -376,14 +378,14 @@ constexpr std::size_t kHistoryPrefetchFrom = 16384;
     }
     next = q;
   };
-  const bool near = near_pairs != nullptr;
+  const bool indexed = near_pairs != nullptr;
   if (settings_.periodic_y) {
-    if (plain) near ? scan.template operator()<true, true, true>() : scan.template operator()<true, true, false>();
-    else near ? scan.template operator()<true, false, true>() : scan.template operator()<true, false, false>();
+    if (plain) indexed ? scan.template operator()<true, true, true>() : scan.template operator()<true, true, false>();
+    else indexed ? scan.template operator()<true, false, true>() : scan.template operator()<true, false, false>();
   } else if (plain) {
-    near ? scan.template operator()<false, true, true>() : scan.template operator()<false, true, false>();
+    indexed ? scan.template operator()<false, true, true>() : scan.template operator()<false, true, false>();
   } else {
-    near ? scan.template operator()<false, false, true>() : scan.template operator()<false, false, false>();
+    indexed ? scan.template operator()<false, false, true>() : scan.template operator()<false, false, false>();
   }
   if (plain) {  // the histories of the touching pairs only
     JkrBatch& lanes = thread_jkr_batch();
