@@ -96,3 +96,49 @@ edem_points:
     repose: {repose_angle: 22.85, fit_r2: 0.945, heap_radius_mm: 0.976, wall_s: 704}
 # With EDEM's pair the heap's 25.8 deg lies between a quarter and half of the cdt energies, while
 # the drum stays near 56 deg at the two energies run (the quarter's drum run was stopped unfinished).
+# EDEM's pair at half the cdt energies with lower rolling friction (mu_r in both contacts),
+# 2026-12-24, the binary of 84bff70 (the same bits as 58b1071's for these scenes), one core each,
+# the two cores shared by two such runs or by builds:
+edem_rolling_points:
+  - rolling: edem
+    jkr_load: hertzian
+    gamma_particle_mJ_m2: 0.1
+    gamma_steel_mJ_m2: 0.0135
+    rolling_friction: 0.025
+    seed: 1
+    drum: {avalanche_angle: 41.47, rest_angle: 31.22, dynamic_angle: 47.15, avalanches: 5, wall_s: 565}
+    repose: {repose_angle: 23.86, fit_r2: 0.947, heap_radius_mm: 1.002, wall_s: 272}
+  - rolling: edem
+    jkr_load: hertzian
+    gamma_particle_mJ_m2: 0.1
+    gamma_steel_mJ_m2: 0.0135
+    rolling_friction: 0.025
+    seed: 2
+    drum: {avalanche_angle: 47.81, rest_angle: 36.71, dynamic_angle: 47.64, avalanches: 3, wall_s: 560}
+    repose: {repose_angle: 20.92, fit_r2: 0.979, heap_radius_mm: 1.000, wall_s: 247}
+  - rolling: edem
+    jkr_load: hertzian
+    gamma_particle_mJ_m2: 0.1
+    gamma_steel_mJ_m2: 0.0135
+    rolling_friction: 0.025
+    seed: 3
+    drum: {avalanche_angle: 49.19, rest_angle: 45.06, dynamic_angle: 49.61, avalanches: 8, wall_s: 504}
+  - rolling: edem
+    jkr_load: hertzian
+    gamma_particle_mJ_m2: 0.1
+    gamma_steel_mJ_m2: 0.0135
+    rolling_friction: 0.0125
+    seed: 1
+    drum: {avalanche_angle: 49.24, rest_angle: 41.98, dynamic_angle: 45.95, avalanches: 6, wall_s: 556}
+  - rolling: edem
+    jkr_load: hertzian
+    gamma_particle_mJ_m2: 0.1
+    gamma_steel_mJ_m2: 0.0135
+    rolling_friction: 0.0125
+    seed: 2
+    drum: {avalanche_angle: 49.70, rest_angle: 42.75, dynamic_angle: 48.15, avalanches: 5, wall_s: 560}
+# At (0.1, 0.0135) with EDEM's pair: mu_r 0.05 drum 55.66 (seed 1), heap 30.65; mu_r 0.025 drum
+# seeds 1-3 41.47, 47.81, 49.19 (mean 46.16, sd 4.1), heap seeds 1-2 23.86, 20.92 (mean 22.39);
+# mu_r 0.0125 drum seeds 1-2 49.24, 49.70 (mean 49.47). Halving mu_r from 0.05 takes about 9 deg
+# off the drum and 8 off the heap; halving it again takes nothing more off the drum, which stays
+# near 46-50 deg, 10 above the measured 36.7, while the heap lies at or below the measured 25.8.
