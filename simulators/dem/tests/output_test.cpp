@@ -465,10 +465,9 @@ TEST(PairLoop, JkrPassGivesTheBranchingPassBits) {
 // the next take, so the run is the whole list's, bit for bit: through JKR's tear-offs (2 mJ/m2),
 // wakes, crushing and epsd2's spring, on one thread and three, with the near lists in use
 // throughout and where the engine's rule puts them (build by build, where they should pay). A pair
-// left out that could touch (a near skin not halved for the check, a JKR-held pair dropped, a
-// frozen pair's loaded spring forgotten) or a list check skipped when the near lists cannot vouch
-// for it breaks it; the lists must also be shorter than the list and taken between builds, or they
-// would prove nothing.
+// left out that could touch (a near skin dropped or not halved for the check, a JKR-held pair
+// dropped) or a list check skipped when the near lists cannot vouch for it breaks it; the lists
+// must also be shorter than the list and taken between builds, or they would prove nothing.
 TEST(PairLoop, NearListsGiveTheWholeListsBits) {
   struct Case {
     double work_of_adhesion;
