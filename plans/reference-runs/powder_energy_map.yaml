@@ -137,8 +137,28 @@ edem_rolling_points:
     rolling_friction: 0.0125
     seed: 2
     drum: {avalanche_angle: 49.70, rest_angle: 42.75, dynamic_angle: 48.15, avalanches: 5, wall_s: 560}
+  # The same with jkr_load effective (|F + 2 F_po|) in both contacts, mu_r 0.025, the binary of
+  # 6db74dc (same bits as 58b1071's for these scenes):
+  - rolling: edem
+    jkr_load: effective
+    gamma_particle_mJ_m2: 0.1
+    gamma_steel_mJ_m2: 0.0135
+    rolling_friction: 0.025
+    seed: 1
+    drum: {avalanche_angle: 42.08, rest_angle: 38.76, dynamic_angle: 40.61, avalanches: 4, wall_s: 600}
+    repose: {repose_angle: 16.81, fit_r2: 0.933, heap_radius_mm: 1.022, wall_s: 367}
+  - rolling: edem
+    jkr_load: effective
+    gamma_particle_mJ_m2: 0.1
+    gamma_steel_mJ_m2: 0.0135
+    rolling_friction: 0.025
+    seed: 2
+    drum: {avalanche_angle: 45.43, rest_angle: 40.43, dynamic_angle: 44.49, avalanches: 3, wall_s: 585}
 # At (0.1, 0.0135) with EDEM's pair: mu_r 0.05 drum 55.66 (seed 1), heap 30.65; mu_r 0.025 drum
 # seeds 1-3 41.47, 47.81, 49.19 (mean 46.16, sd 4.1), heap seeds 1-2 23.86, 20.92 (mean 22.39);
 # mu_r 0.0125 drum seeds 1-2 49.24, 49.70 (mean 49.47). Halving mu_r from 0.05 takes about 9 deg
 # off the drum and 8 off the heap; halving it again takes nothing more off the drum, which stays
 # near 46-50 deg, 10 above the measured 36.7, while the heap lies at or below the measured 25.8.
+# With jkr_load effective in place of hertzian (mu_r 0.025): drum seeds 1-2 42.08, 45.43 (mean
+# 43.76, against 44.64 for hertzian's seeds 1-2), heap seed 1 16.81 (against 23.86): the load the
+# friction sees moves the heap by 7 deg and the drum by less than its seeds scatter.
