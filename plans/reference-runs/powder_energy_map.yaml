@@ -154,6 +154,16 @@ edem_rolling_points:
     rolling_friction: 0.025
     seed: 2
     drum: {avalanche_angle: 45.43, rest_angle: 40.43, dynamic_angle: 44.49, avalanches: 3, wall_s: 585}
+  # cdt's rolling (mu_r 0.05) with EDEM's friction load (jkr_load hertzian) at the cdt energies
+  # (0.2, 0.027), the binary of 6db74dc:
+  - rolling: cdt
+    jkr_load: hertzian
+    gamma_particle_mJ_m2: 0.2
+    gamma_steel_mJ_m2: 0.027
+    rolling_friction: 0.05
+    seed: 1
+    drum: {avalanche_angle: 51.39, rest_angle: 45.96, dynamic_angle: 47.90, avalanches: 10, wall_s: 401}
+    repose: {repose_angle: 22.69, fit_r2: 0.965, heap_radius_mm: 1.0, wall_s: 229}
 # At (0.1, 0.0135) with EDEM's pair: mu_r 0.05 drum 55.66 (seed 1), heap 30.65; mu_r 0.025 drum
 # seeds 1-3 41.47, 47.81, 49.19 (mean 46.16, sd 4.1), heap seeds 1-2 23.86, 20.92 (mean 22.39);
 # mu_r 0.0125 drum seeds 1-2 49.24, 49.70 (mean 49.47). Halving mu_r from 0.05 takes about 9 deg
@@ -162,3 +172,6 @@ edem_rolling_points:
 # With jkr_load effective in place of hertzian (mu_r 0.025): drum seeds 1-2 42.08, 45.43 (mean
 # 43.76, against 44.64 for hertzian's seeds 1-2), heap seed 1 16.81 (against 23.86): the load the
 # friction sees moves the heap by 7 deg and the drum by less than its seeds scatter.
+# With cdt's rolling at (0.2, 0.027), seed 1, hertzian in place of effective takes the drum from
+# 36.31 to 51.39 and the heap from 24.68 to 22.69 (within the heap's seed scatter, sd 1.9): with
+# cdt the friction load sets the drum, with EDEM's rolling at half the energies it does not.
