@@ -319,6 +319,8 @@ void Engine::take_near_pairs(std::size_t thread) {
   const std::pair<long, long> owned = owned_particles(static_cast<int>(thread), threads);
   const double *bx = built_x_.data(), *by = built_y_.data(), *bz = built_z_.data();
   double *nx = near_x_.data(), *ny = near_y_.data(), *nz = near_z_.data();
+  // (moved_beyond's loop with a max in place of its test: the drift's check written as this max
+  // ran quick trial 9 0.8-1 % slower, twice in 3-4 interleaved pairs.)
   double farthest = 0.0;
 #pragma omp simd reduction(max : farthest)
   for (long p = owned.first; p < owned.second; ++p) {
