@@ -9,6 +9,7 @@ add_library(ptdoe_doe
   src/plan.cpp
   src/response_surface.cpp
   src/result_store.cpp
+  src/run_journal.cpp
   src/version.cpp)
 add_library(ptdoe::doe ALIAS ptdoe_doe)
 add_dependencies(ptdoe_doe ptdoe_build_info)

@@ -988,6 +988,117 @@ TEST_F(Analysis, CalibrationSeedsRunSideBySideGiveTheSameAnswer) {
   EXPECT_EQ(one["value"].get<double>(), three["value"].get<double>());
 }
 
+// A calibration's journal: every finished run is kept as it finishes, and a run already there
+// (same engine, parameters and seed) is taken from it, so that an interrupted calibration resumes
+// with the same answer. Each case could fail: a journal that is written but never read (the
+// doctored value would not show), one that drops or garbles runs (the resumed answer would move
+// or the journal would not hold each run once), a cut-short last line that breaks the next
+// append, a corrupt line read as if it were fine, or a run reused under other parameters.
+TEST_F(Analysis, CalibrationJournalResumesWhereItStopped) {
+  const std::string scene = write("mcj.yaml",
+                                  "simulator: compaction.mc\nseed: 7\nscene:\n  height: 5 mm\n  walks: 1000\n  particle_pool: 20000\n");
+  const std::string arguments = "calibrate " + scene + " --parameter wall_friction --response bottom_fraction --target 0.6 "
+                                "--low 0.05 --high 0.6 --seeds 3 --max-runs 4 --jobs 2";
+  auto calibrate = [&](const std::string& scene_file, const fs::path& journal, const std::string& name) {
+    const std::string json_path = (dir_ / name).string();
+    std::string command = arguments + " --journal " + journal.string() + " --json " + json_path;
+    if (scene_file != scene) command.replace(command.find(scene), scene.size(), scene_file);
+    const Result r = doe(command);
+    return std::make_pair(r, r.status == 0 ? nlohmann::json::parse(read(json_path)) : nlohmann::json());
+  };
+  auto lines_of = [&](const fs::path& path) {
+    std::vector<std::string> lines;
+    std::istringstream in(read(path));
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+  };
+  const fs::path full = dir_ / "full.jsonl";
+  const auto [first, answer] = calibrate(scene, full, "first.json");
+  ASSERT_EQ(first.status, 0) << first.output;
+  const std::vector<std::string> runs = lines_of(full);
+  const std::size_t points = answer["runs"].size();
+  ASSERT_EQ(runs.size(), 3 * points) << "one line a run: 3 seeds a point";
+  std::set<std::string> keys;
+  for (const auto& line : runs) keys.insert(nlohmann::json::parse(line)["key"].get<std::string>());
+  EXPECT_EQ(keys.size(), runs.size()) << "each run its own key";
+
+  // Interrupted after five runs, the sixth cut short while written: resumed, the same answer to
+  // the bit, and the journal holds every run once, each line whole.
+  const fs::path cut = dir_ / "cut.jsonl";
+  {
+    std::ofstream out(cut);
+    for (int k = 0; k < 5; ++k) out << runs[static_cast<std::size_t>(k)] << '\n';
+    out << runs[5].substr(0, runs[5].size() / 2);
+  }
+  const auto [resumed, resumed_answer] = calibrate(scene, cut, "resumed.json");
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("5 run(s) from earlier calls (a last line cut short was dropped)"), std::string::npos) << resumed.output;
+  EXPECT_EQ(resumed_answer["value"].get<double>(), answer["value"].get<double>());
+  EXPECT_EQ(resumed_answer["runs"], answer["runs"]);
+  const std::vector<std::string> after = lines_of(cut);
+  ASSERT_EQ(after.size(), runs.size());
+  std::set<std::string> after_keys;
+  for (const auto& line : after) after_keys.insert(nlohmann::json::parse(line)["key"].get<std::string>());
+  EXPECT_EQ(after_keys, keys);
+
+  // The journal's runs are read, not run again: a value doctored in it is the one averaged (a
+  // seed of the last point, lines 10-12: the points run one after another, and nothing depends on
+  // the last).
+  ASSERT_EQ(points, 4u);
+  const fs::path doctored = dir_ / "doctored.jsonl";
+  {
+    std::ofstream out(doctored);
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      nlohmann::json line = nlohmann::json::parse(runs[k]);
+      if (k == 9) line["responses"]["bottom_fraction"] = line["responses"]["bottom_fraction"].get<double>() + 0.3;
+      out << line.dump() << '\n';
+    }
+  }
+  const auto [reread, reread_answer] = calibrate(scene, doctored, "doctored.json");
+  ASSERT_EQ(reread.status, 0) << reread.output;
+  EXPECT_NE(reread.output.find("(from the journal)"), std::string::npos) << reread.output;
+  EXPECT_EQ(reread_answer["runs"][2], answer["runs"][2]);
+  EXPECT_EQ(reread.output.find("were made by commit"), std::string::npos) << "this program's own runs: " << reread.output;
+  EXPECT_NEAR(reread_answer["runs"][3]["response"].get<double>(), answer["runs"][3]["response"].get<double>() + 0.1, 1e-12);
+  EXPECT_EQ(lines_of(doctored).size(), runs.size()) << "nothing ran again";
+
+  // Runs of another commit: taken, with a note.
+  const fs::path older = dir_ / "older.jsonl";
+  {
+    std::ofstream out(older);
+    for (const auto& text : runs) {
+      nlohmann::json line = nlohmann::json::parse(text);
+      line["commit"] = "0123456789ab";
+      out << line.dump() << '\n';
+    }
+  }
+  const auto [old_runs, old_answer] = calibrate(scene, older, "older.json");
+  ASSERT_EQ(old_runs.status, 0) << old_runs.output;
+  EXPECT_NE(old_runs.output.find("were made by commit 0123456789ab"), std::string::npos) << old_runs.output;
+  EXPECT_EQ(old_answer["runs"], answer["runs"]);
+
+  // Other parameters (more walks): none of the journal's runs is theirs.
+  const std::string other = write("mcj2.yaml",
+                                  "simulator: compaction.mc\nseed: 7\nscene:\n  height: 5 mm\n  walks: 1200\n  particle_pool: 20000\n");
+  fs::copy_file(full, dir_ / "other.jsonl");
+  const auto [fresh, fresh_answer] = calibrate(other, dir_ / "other.jsonl", "other.json");
+  ASSERT_EQ(fresh.status, 0) << fresh.output;
+  EXPECT_EQ(fresh.output.find("(from the journal)"), std::string::npos) << fresh.output;
+  EXPECT_EQ(lines_of(dir_ / "other.jsonl").size(), runs.size() + 3 * fresh_answer["runs"].size());
+
+  // A corrupt line in the middle: an error naming the file and the line, the journal untouched.
+  const fs::path corrupt = dir_ / "corrupt.jsonl";
+  {
+    std::ofstream out(corrupt);
+    out << runs[0] << "\n{\"key\": \"x\", \"responses\": {\"bottom_fraction\": \"high\"}}\n" << runs[2] << '\n';
+  }
+  const std::string before = read(corrupt);
+  const auto [bad, unused] = calibrate(scene, corrupt, "corrupt.json");
+  EXPECT_EQ(bad.status, 1) << bad.output;
+  EXPECT_NE(bad.output.find("corrupt.jsonl, line 2: key 'responses.bottom_fraction': not a number"), std::string::npos) << bad.output;
+  EXPECT_EQ(read(corrupt), before);
+}
+
 // Unckel's stress ratio and Janssen's bottom fraction, written out here from seed 000's closed
 // forms (eq. 2.3 and the exponential law), independently of the engine's code.
 double unckel_beta(double mu, double mu_i) {

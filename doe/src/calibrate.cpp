@@ -10,15 +10,18 @@
 #include <filesystem>
 #include <limits>
 #include <memory>
+#include <set>
 #include <vector>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include "command_support.hpp"
+#include "ptdoe/build_info.hpp"
 #include "ptdoe/doe/commands.hpp"
 #include "ptdoe/doe/response_surface.hpp"
 #include "registry/registry.hpp"
+#include "run_journal.hpp"
 
 namespace ptdoe::doe {
 namespace {
@@ -164,7 +167,8 @@ struct Point {
 // Runs points on the evaluator: every scene that gives a requested response, at `seeds` seeds each
 // (the scene's seed, + 1, ...: the same at every point, common random numbers), all of a batch's
 // runs mapped at once. The responses are summed in seed order, so the means do not depend on how
-// many run at once; each point is printed as soon as it and those before it are known.
+// many run at once; each point is printed as soon as it and those before it are known. With a
+// journal, every finished run is appended to it, and a run already there is taken from it.
 class PointRunner {
  public:
   PointRunner(const Problem& problem, const CalibrateOptions& options, const std::atomic<bool>& stop, std::ostream& out)
@@ -174,6 +178,12 @@ class PointRunner {
       if (std::find(scenes_.begin(), scenes_.end(), r.scene) == scenes_.end()) scenes_.push_back(r.scene);
     }
     std::sort(scenes_.begin(), scenes_.end());
+    if (!options.journal_path.empty()) {
+      journal_ = std::make_unique<RunJournal>(options.journal_path);
+      journal_->set_commit(kCommit);
+      out_ << fmt::format("journal {}: {} run(s) from earlier calls{}\n", journal_->path(), journal_->size(),
+                          journal_->dropped_partial_lines() > 0 ? " (a last line cut short was dropped)" : "");
+    }
   }
 
   int seeds() const { return seeds_; }
@@ -191,6 +201,8 @@ class PointRunner {
     auto scene_of = [&](std::size_t t) { return scenes_[(t % per_point) / static_cast<std::size_t>(seeds_)]; };
     auto seed_of = [&](std::size_t t) { return t % static_cast<std::size_t>(seeds_); };
     std::vector<evaluation::Request> requests;
+    std::vector<std::string> keys(tasks);
+    std::vector<const RunJournal::Run*> journaled(tasks, nullptr);
     for (std::size_t t = 0; t < tasks; ++t) {
       const std::size_t point = t / per_point, scene = scene_of(t);
       const std::size_t seed = seed_of(t);
@@ -204,13 +216,42 @@ class PointRunner {
       request.trial = static_cast<int>(first + point) + 1;
       request.seed = loaded.seed + seed;
       if (loaded.engine->cost) request.cost = loaded.engine->cost(request.parameters);
+      if (journal_) {
+        keys[t] = RunJournal::key_of(loaded.kind, request.parameters, request.seed);
+        journaled[t] = journal_->find(keys[t]);
+        if (journaled[t] != nullptr) continue;
+      }
       requests.push_back(std::move(request));
     }
-    evaluator_->map(std::move(requests));
-    std::vector<int> remaining(xs.size(), static_cast<int>(per_point));
+    std::vector<int> remaining(xs.size(), static_cast<int>(per_point)), reused(xs.size(), 0);
     std::vector<Point> done(xs.size());
     std::vector<evaluation::Result> failures;
     std::size_t printed = 0;
+    auto finished = [&](std::size_t point) {
+      if (--remaining[point] > 0) return;
+      done[point] = summarise(xs[point], values[point]);
+      while (printed < xs.size() && remaining[printed] == 0) {
+        print(first + printed, done[printed], reused[printed] == static_cast<int>(per_point));
+        ++printed;
+      }
+    };
+    // The journal's runs first (a point wholly there printed at once), then the rest run.
+    for (std::size_t t = 0; t < tasks; ++t) {
+      if (journaled[t] == nullptr) continue;
+      sim::TrialOutcome outcome;
+      outcome.responses = journaled[t]->responses;
+      if (journaled[t]->commit != kCommit) other_commits_.insert(journaled[t]->commit.empty() ? "(not said)" : journaled[t]->commit);
+      record(outcome, xs[t / per_point], scene_of(t), seed_of(t), values[t / per_point]);
+      ++reused[t / per_point];
+      finished(t / per_point);
+    }
+    if (!other_commits_.empty() && !warned_commits_) {
+      out_ << fmt::format("note: runs taken from the journal were made by commit {}, this program is {}: if an engine changed "
+                          "between them, start a new journal\n",
+                          fmt::join(other_commits_, ", "), kCommit);
+      warned_commits_ = true;
+    }
+    evaluator_->map(std::move(requests));
     while (evaluator_->outstanding() > 0) {
       if (stop_.load()) evaluator_->cancel();
       for (auto& result : evaluator_->synchronize_some(std::chrono::milliseconds(100))) {
@@ -220,6 +261,7 @@ class PointRunner {
           continue;
         }
         try {
+          if (journal_) journal_->append(keys[t], about(xs[point], scene_of(t), seed_of(t), result.outcome), result.outcome.responses);
           record(result.outcome, xs[point], scene_of(t), seed_of(t), values[point]);
         } catch (const std::exception& error) {
           result.status = "failed";
@@ -227,10 +269,7 @@ class PointRunner {
           failures.push_back(std::move(result));
           continue;
         }
-        if (--remaining[point] == 0) {
-          done[point] = summarise(xs[point], values[point]);
-          while (printed < xs.size() && remaining[printed] == 0) print(first + printed, done[printed]), ++printed;
-        }
+        finished(point);
       }
     }
     if (!failures.empty()) {
@@ -248,6 +287,17 @@ class PointRunner {
   }
 
  private:
+  // What a journal line says of its run for a reader.
+  nlohmann::json about(const std::vector<double>& x, std::size_t scene, std::size_t seed, const sim::TrialOutcome& outcome) const {
+    nlohmann::json values = nlohmann::json::object();
+    for (std::size_t i = 0; i < x.size(); ++i) values[problem_.parameters[i].key] = x[i];
+    nlohmann::json json = {{"scene", problem_.scene_names[scene]}, {"simulator", problem_.scenes[scene].kind}, {"values", values},
+                           {"seed", problem_.scenes[scene].seed + seed}};
+    const auto wall = outcome.diagnostics.find("wall_time_s");
+    if (wall != outcome.diagnostics.end()) json["wall_time_s"] = wall->second;
+    return json;
+  }
+
   void record(const sim::TrialOutcome& outcome, const std::vector<double>& x, std::size_t scene, std::uint64_t seed,
               std::vector<std::vector<double>>& values) const {
     for (std::size_t r = 0; r < problem_.responses.size(); ++r) {
@@ -276,13 +326,14 @@ class PointRunner {
     return p;
   }
 
-  void print(std::size_t index, const Point& p) const {
+  void print(std::size_t index, const Point& p, bool journaled) const {
     std::string line = fmt::format("  run {:>2}: {}", index + 1, describe(p.x));
     for (std::size_t r = 0; r < problem_.responses.size(); ++r) {
       line += fmt::format("  {} = {:.6g}", problem_.responses[r].name, p.mean[r]);
       if (seeds_ > 1) line += fmt::format(" (sd {:.3g})", p.spread[r]);
     }
     if (seeds_ > 1) line += fmt::format("  [{} seeds]", seeds_);
+    if (journaled) line += "  (from the journal)";
     out_ << line << '\n';
     out_.flush();  // each point as soon as it is known (a DEM point takes minutes)
   }
@@ -304,6 +355,9 @@ class PointRunner {
   std::unique_ptr<evaluation::Evaluator> evaluator_;
   std::vector<std::size_t> scenes_;
   std::vector<Point> points_;
+  std::unique_ptr<RunJournal> journal_;
+  std::set<std::string> other_commits_;  // of the runs taken from the journal, where not this program's
+  bool warned_commits_ = false;
 };
 
 std::string simulators_of(const Problem& problem) {

@@ -209,6 +209,9 @@ int run_command(int argc, char** argv) {
       ->check(whole_number(1, 20));
   calibrate->add_option("--json", calibration.json_path, "also write the result and every run as JSON");
   calibrate->add_option("--fidelity", calibration.fidelity, fidelity_help);
+  calibrate->add_option("--journal", calibration.journal_path,
+                        "keep every finished run in FILE (JSON lines); a run already there (same engine, parameters, seed) is not run "
+                        "again, so an interrupted calibration resumes");
 
   // The engines' own commands (the spreading engine's `metrics`), built from their declarations.
   struct RegisteredCommand {

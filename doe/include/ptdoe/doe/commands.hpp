@@ -99,6 +99,7 @@ struct CalibrateOptions {
   int rounds = 3;    // designs of the response surface, each in a box half as wide as the last
   std::string json_path;
   std::string fidelity;  // empty: the scene's own
+  std::string journal_path;  // every finished run appended; runs already there taken from it (empty: none)
 };
 int command_calibrate(const CalibrateOptions& options, const std::atomic<bool>& stop, std::ostream& out);
 

@@ -1,0 +1,135 @@
+#include "run_journal.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "ptdoe/doe/plan.hpp"
+
+namespace ptdoe::doe {
+
+namespace {
+// The entry of one line, or an error sentence.
+struct Entry {
+  std::string key;
+  RunJournal::Run run;
+  std::string error;
+};
+
+Entry read_entry(const std::string& line) {
+  Entry entry;
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(line);
+  } catch (const nlohmann::json::parse_error& error) {
+    entry.error = fmt::format("not JSON ({})", error.what());
+    return entry;
+  }
+  if (!json.is_object() || !json.contains("key") || !json["key"].is_string()) {
+    entry.error = "no 'key' (a run of doe calibrate has one)";
+    return entry;
+  }
+  if (!json.contains("responses") || !json["responses"].is_object()) {
+    entry.error = "no 'responses' object";
+    return entry;
+  }
+  entry.key = json["key"].get<std::string>();
+  for (const auto& [name, value] : json["responses"].items()) {
+    if (!value.is_number()) {
+      entry.error = fmt::format("key 'responses.{}': not a number", name);
+      return entry;
+    }
+    entry.run.responses[name] = value.get<double>();
+  }
+  if (json.contains("commit") && json["commit"].is_string()) entry.run.commit = json["commit"].get<std::string>();
+  return entry;
+}
+}  // namespace
+
+RunJournal::RunJournal(std::string path) : path_(std::move(path)) {
+  std::uintmax_t keep = 0;  // bytes of whole lines
+  if (std::filesystem::exists(path_)) {
+    std::ifstream in(path_, std::ios::binary);
+    if (!in) throw std::runtime_error(fmt::format("{}: cannot be read", path_));
+    std::stringstream whole;
+    whole << in.rdbuf();
+    const std::string text = whole.str();
+    std::size_t begin = 0;
+    int line_number = 0;
+    while (begin < text.size()) {
+      ++line_number;
+      const std::size_t newline = text.find('\n', begin);
+      const bool complete = newline != std::string::npos;
+      const std::string line = text.substr(begin, complete ? newline - begin : std::string::npos);
+      const std::size_t next = complete ? newline + 1 : text.size();
+      if (line.find_first_not_of(" \t\r") == std::string::npos) {
+        if (complete) keep = next;
+        begin = next;
+        continue;
+      }
+      Entry entry = read_entry(line);
+      if (!entry.error.empty()) {
+        if (!complete) {  // cut short while it was written: dropped
+          ++dropped_;
+          break;
+        }
+        throw std::runtime_error(fmt::format("{}, line {}: {}; not a journal of doe calibrate's runs (move it away or name another file)",
+                                             path_, line_number, entry.error));
+      }
+      if (!complete) {  // whole JSON but no newline: kept, and the newline written before the next run
+        runs_[entry.key] = std::move(entry.run);
+        keep = text.size();
+        break;
+      }
+      runs_[entry.key] = std::move(entry.run);
+      keep = next;
+      begin = next;
+    }
+    if (keep < text.size() && dropped_ > 0) std::filesystem::resize_file(path_, keep);
+    const bool needs_newline = keep > 0 && keep == text.size() && text.back() != '\n';
+    out_.open(path_, std::ios::app | std::ios::binary);
+    if (needs_newline) out_ << '\n';
+  } else {
+    out_.open(path_, std::ios::app | std::ios::binary);
+  }
+  if (!out_) throw std::runtime_error(fmt::format("{}: cannot be written", path_));
+  out_.flush();
+}
+
+std::string RunJournal::key_of(const std::string& kind, const sim::ParameterSet& parameters, std::uint64_t seed) {
+  std::string text = fmt::format("{}\nseed {}\n", kind, seed);
+  for (const auto& [key, value] : parameters.numbers()) text += fmt::format("{} {:a}\n", key, value);  // hex float: every bit
+  for (const auto& [key, value] : parameters.texts()) text += fmt::format("{} '{}'\n", key, value);
+  for (const auto& [key, values] : parameters.lists()) {
+    text += key;
+    for (const double v : values) text += fmt::format(" {:a}", v);
+    text += '\n';
+  }
+  return text_hash(text);
+}
+
+const RunJournal::Run* RunJournal::find(const std::string& key) const {
+  const auto it = runs_.find(key);
+  return it == runs_.end() ? nullptr : &it->second;
+}
+
+void RunJournal::append(const std::string& key, nlohmann::json about, const std::map<std::string, double>& responses) {
+  nlohmann::json line = std::move(about);
+  line["key"] = key;
+  if (!commit_.empty()) line["commit"] = commit_;
+  // Finite values only (JSON has no NaN): a run without a requested response is run again.
+  std::map<std::string, double> finite;
+  for (const auto& [name, value] : responses) {
+    if (std::isfinite(value)) finite[name] = value;
+  }
+  line["responses"] = finite;
+  out_ << line.dump() << '\n';
+  out_.flush();
+  if (!out_) throw std::runtime_error(fmt::format("{}: a run could not be written", path_));
+  runs_[key] = {std::move(finite), commit_};
+}
+
+}  // namespace ptdoe::doe
