@@ -138,6 +138,7 @@ class DrumScene final : public sim::Simulator {
     out.responses["dynamic_angle"] = mean(std::vector<double>(angles.begin() + static_cast<long>(first), angles.end()));
     out.diagnostics["avalanches"] = static_cast<double>(found.peaks.size());
     out.diagnostics["first_avalanche_angle"] = none ? std::nan("") : found.peaks.front();
+    out.diagnostics["avalanche_angle_sd"] = found.peak_spread();  // within the run (NaN below two avalanches)
     out.diagnostics["initial_angle"] = angles.front();
     out.diagnostics["particles"] = static_cast<double>(count);
     out.diagnostics["particles_left"] = static_cast<double>(engine.particles().size());

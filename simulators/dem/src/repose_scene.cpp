@@ -105,6 +105,17 @@ Avalanches find_avalanches(const std::vector<double>& angles, double drop) {
   return out;
 }
 
+double Avalanches::peak_spread() const {
+  const std::size_t n = peaks.size();
+  if (n < 2) return std::nan("");
+  double mean = 0.0;
+  for (const double a : peaks) mean += a;
+  mean /= static_cast<double>(n);
+  double squares = 0.0;
+  for (const double a : peaks) squares += (a - mean) * (a - mean);
+  return std::sqrt(squares / static_cast<double>(n - 1));
+}
+
 namespace {
 
 class ReposeScene final : public sim::Simulator {

@@ -109,6 +109,22 @@ TEST(Packing, AvalanchesOfASawtooth) {
   EXPECT_TRUE(find_avalanches(std::vector<double>(10, 30.0), 2.0).peaks.empty());
 }
 
+// The spread of a run's avalanches: peaks at 30, 34 and 32 deg (straight ramps, 5 deg falls) have
+// a sample standard deviation of 2 deg (the n - 1 form; n would give 1.63); one peak has none.
+TEST(Packing, AvalanchePeaksSpread) {
+  std::vector<double> angles;
+  for (const double peak : {30.0, 34.0, 32.0}) {
+    for (int k = 0; k <= 10; ++k) angles.push_back(peak - 5.0 + 0.5 * k);
+    for (int k = 1; k <= 10; ++k) angles.push_back(peak - 0.5 * k);
+  }
+  const Avalanches found = find_avalanches(angles, 2.0);
+  ASSERT_EQ(found.peaks.size(), 3u);
+  EXPECT_NEAR(found.peak_spread(), 2.0, 1e-12);
+  Avalanches one;
+  one.peaks = {33.0};
+  EXPECT_TRUE(std::isnan(one.peak_spread()));
+}
+
 TEST(Packing, ImpossibleInsertionSaysSo) {
   std::mt19937_64 random(1);
   const std::vector<double> radii(200, 10e-6);

@@ -38,6 +38,9 @@ SlopeFit drum_surface(const std::vector<Vec3>& centres, const std::vector<double
 struct Avalanches {
   std::vector<double> peaks;  // angle at the onset of each avalanche
   std::vector<double> rests;  // angle after each (one fewer when the series ends inside one)
+  // The sample standard deviation of the peaks (NaN below two): how much one run's avalanches
+  // scatter, against which the seed-to-seed scatter of their mean can be read.
+  double peak_spread() const;
 };
 Avalanches find_avalanches(const std::vector<double>& angles, double drop);
 
