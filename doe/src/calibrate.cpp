@@ -293,8 +293,11 @@ class PointRunner {
     for (std::size_t i = 0; i < x.size(); ++i) values[problem_.parameters[i].key] = x[i];
     nlohmann::json json = {{"scene", problem_.scene_names[scene]}, {"simulator", problem_.scenes[scene].kind}, {"values", values},
                            {"seed", problem_.scenes[scene].seed + seed}};
-    const auto wall = outcome.diagnostics.find("wall_time_s");
-    if (wall != outcome.diagnostics.end()) json["wall_time_s"] = wall->second;
+    nlohmann::json diagnostics = nlohmann::json::object();  // (finite ones: JSON has no NaN)
+    for (const auto& [name, value] : outcome.diagnostics) {
+      if (std::isfinite(value)) diagnostics[name] = value;
+    }
+    json["diagnostics"] = diagnostics;
     return json;
   }
 
