@@ -29,6 +29,41 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
+// The responses of a history of surface angles: the avalanches' onsets, what they fall to, the
+// angle from the first onset on (with the diagnostics and notes they need).
+sim::TrialOutcome angles_outcome(const std::vector<double>& angles, const sim::ParameterSet& p) {
+  const Avalanches found = find_avalanches(angles, p.number("measure.drop"));
+  const bool none = found.peaks.empty();
+  const double steepest = *std::max_element(angles.begin(), angles.end());
+  if (none && p.flag("measure.require_avalanche")) {
+    throw SimulationError(fmt::format("no avalanche in {:.3g} revolutions (the surface rose from {:.1f} to at most {:.1f} deg): turn "
+                                      "further, or slower if the powder flows continuously",
+                                      p.number("rotation.revolutions"), angles.front() * 180.0 / kPi, steepest * 180.0 / kPi));
+  }
+  auto mean = [](const std::vector<double>& v) {
+    double sum = 0.0;
+    for (double x : v) sum += x;
+    return v.empty() ? std::nan("") : sum / static_cast<double>(v.size());
+  };
+  sim::TrialOutcome out;
+  out.responses["avalanche_angle"] = none ? steepest : mean(found.peaks);
+  out.responses["rest_angle"] = found.rests.empty() ? std::nan("") : mean(found.rests);
+  // The dynamic angle: the mean surface angle from the first avalanche on.
+  std::size_t first = 0;
+  while (first < angles.size() && angles[first] < (none ? steepest : found.peaks.front())) ++first;
+  out.responses["dynamic_angle"] = mean(std::vector<double>(angles.begin() + static_cast<long>(first), angles.end()));
+  out.diagnostics["avalanches"] = static_cast<double>(found.peaks.size());
+  out.diagnostics["first_avalanche_angle"] = none ? std::nan("") : found.peaks.front();
+  out.diagnostics["avalanche_angle_sd"] = found.peak_spread();  // within the run (NaN below two avalanches)
+  out.diagnostics["initial_angle"] = angles.front();
+  if (none) {
+    out.notes["avalanche_angle"] = "no avalanche: the steepest angle the surface reached (a lower bound)";
+  } else if (found.rests.empty()) {
+    out.notes["rest_angle"] = "the run ended inside the only avalanche: no rest angle";
+  }
+  return out;
+}
+
 class DrumScene final : public sim::Simulator {
  public:
   sim::TrialOutcome run(const sim::ParameterSet& p, const sim::TrialContext& context) override {
@@ -115,31 +150,7 @@ class DrumScene final : public sim::Simulator {
     }
     measure();
 
-    const Avalanches found = find_avalanches(angles, p.number("measure.drop"));
-    const bool none = found.peaks.empty();
-    if (none && p.flag("measure.require_avalanche")) {
-      throw SimulationError(fmt::format("no avalanche in {:.3g} revolutions (the surface rose from {:.1f} to at most {:.1f} deg): turn "
-                                        "further, or slower if the powder flows continuously",
-                                        p.number("rotation.revolutions"), angles.front() * 180.0 / kPi,
-                                        *std::max_element(angles.begin(), angles.end()) * 180.0 / kPi));
-    }
-    auto mean = [](const std::vector<double>& v) {
-      double sum = 0.0;
-      for (double x : v) sum += x;
-      return v.empty() ? std::nan("") : sum / static_cast<double>(v.size());
-    };
-    sim::TrialOutcome out;
-    const double steepest = *std::max_element(angles.begin(), angles.end());
-    out.responses["avalanche_angle"] = none ? steepest : mean(found.peaks);
-    out.responses["rest_angle"] = found.rests.empty() ? std::nan("") : mean(found.rests);
-    // The dynamic angle: the mean surface angle from the first avalanche on.
-    std::size_t first = 0;
-    while (first < angles.size() && angles[first] < (none ? steepest : found.peaks.front())) ++first;
-    out.responses["dynamic_angle"] = mean(std::vector<double>(angles.begin() + static_cast<long>(first), angles.end()));
-    out.diagnostics["avalanches"] = static_cast<double>(found.peaks.size());
-    out.diagnostics["first_avalanche_angle"] = none ? std::nan("") : found.peaks.front();
-    out.diagnostics["avalanche_angle_sd"] = found.peak_spread();  // within the run (NaN below two avalanches)
-    out.diagnostics["initial_angle"] = angles.front();
+    sim::TrialOutcome out = angles_outcome(angles, p);
     out.diagnostics["particles"] = static_cast<double>(count);
     out.diagnostics["particles_left"] = static_cast<double>(engine.particles().size());
     double solid = 0.0;
@@ -151,11 +162,6 @@ class DrumScene final : public sim::Simulator {
     out.diagnostics["time_step_s"] = dt;
     out.diagnostics["time_step_rayleigh_fraction"] = dt / rayleigh_time(r_min, particle);
     out.diagnostics["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (none) {
-      out.notes["avalanche_angle"] = "no avalanche: the steepest angle the surface reached (a lower bound)";
-    } else if (found.rests.empty()) {
-      out.notes["rest_angle"] = "the run ended inside the only avalanche: no rest angle";
-    }
     report_snapshots(engine, p, context, out);
     out.artifacts.push_back({"surface_angle", {history.size() / 3, 3}, std::move(history), "s, rad, rad", 0.0, {"time", "drum_angle", "surface_angle"}, {"s", "rad", "rad"}});
     return out;

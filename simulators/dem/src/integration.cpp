@@ -115,6 +115,52 @@ void Engine::second_half_kick(long begin, long end) {
   }
 }
 
+// The body forces on the particles [begin, end), which start their sums: gravity; in a turning
+// frame its inertial forces, with the velocities the other forces see; the air's drag.
+void Engine::body_forces(long begin, long end) {
+  const Vec3 spin = settings_.frame_spin;
+  const bool turning = spin.dot(spin) > 0.0, drag = settings_.air_drag;
+  if (!turning && !drag) {  // gravity alone, vectorised (the loop below reloads every array's pointer)
+    double *fx = p_.fx.data(), *fy = p_.fy.data(), *fz = p_.fz.data(), *tx = p_.tx.data(), *ty = p_.ty.data(), *tz = p_.tz.data();
+    const double* mass = p_.mass.data();
+    const Vec3 g = settings_.gravity;
+#pragma omp simd
+    for (long i = begin; i < end; ++i) {
+      fx[i] = mass[i] * g.x; fy[i] = mass[i] * g.y; fz[i] = mass[i] * g.z;
+      tx[i] = 0.0; ty[i] = 0.0; tz[i] = 0.0;
+    }
+    return;
+  }
+  for (long ii = begin; ii < end; ++ii) {
+    const std::size_t i = static_cast<std::size_t>(ii);
+    p_.fx[i] = p_.mass[i] * settings_.gravity.x;
+    p_.fy[i] = p_.mass[i] * settings_.gravity.y;
+    p_.fz[i] = p_.mass[i] * settings_.gravity.z;
+    p_.tx[i] = p_.ty[i] = p_.tz[i] = 0.0;
+    if (turning && !p_.frozen[i]) {
+      const Vec3 r = p_.position(i) - settings_.frame_origin;
+      const Vec3 coriolis = spin.cross(Vec3{ux_[i], uy_[i], uz_[i]}) * 2.0;
+      const Vec3 centrifugal = spin.cross(spin.cross(r));
+      p_.fx[i] -= p_.mass[i] * (coriolis.x + centrifugal.x);
+      p_.fy[i] -= p_.mass[i] * (coriolis.y + centrifugal.y);
+      p_.fz[i] -= p_.mass[i] * (coriolis.z + centrifugal.z);
+      const Vec3 gyro = spin.cross(Vec3{ox_[i], oy_[i], oz_[i]}) * (1.0 / p_.inverse_inertia[i]);
+      p_.tx[i] -= gyro.x;
+      p_.ty[i] -= gyro.y;
+      p_.tz[i] -= gyro.z;
+    }
+    if (drag) {
+      const double speed = std::sqrt(ux_[i] * ux_[i] + uy_[i] * uy_[i] + uz_[i] * uz_[i]);
+      if (speed > 0.0) {
+        const double c = schiller_naumann_drag(2.0 * p_.radius[i], speed, settings_.air_density, settings_.air_viscosity) / speed;
+        p_.fx[i] -= c * ux_[i];
+        p_.fy[i] -= c * uy_[i];
+        p_.fz[i] -= c * uz_[i];
+      }
+    }
+  }
+}
+
 void Engine::compute_forces(bool kick, int moved_known, bool near_moved) {
   const std::size_t n = p_.size();
   // Rebuild the neighbour list once any particle has moved half the skin.
@@ -157,8 +203,6 @@ void Engine::compute_forces(bool kick, int moved_known, bool near_moved) {
   if (pair_cut_.size() != static_cast<std::size_t>(threads) + 1) cut_pairs();  // (and the near lists stale)
   if (near_moved && near_lists_used()) near_stale_ = true;
   const bool near_taken = near_stale_;
-  const Vec3 spin = settings_.frame_spin;
-  const bool turning = spin.dot(spin) > 0.0, drag = settings_.air_drag;
   prepare_contact_forces();
   Clock::time_point contacts_end, walls_end;  // as thread 0 saw them
   // The records the force pass reads: the step's drift wrote them, unless a build has sorted or
@@ -178,51 +222,10 @@ void Engine::compute_forces(bool kick, int moved_known, bool near_moved) {
     }
 #pragma omp barrier
   }
-  // Body forces: gravity; in a turning frame its inertial forces, with the velocities the other
-  // forces see; the air's drag.
   for (const int part : ThreadParts(threads)) {
     // Plain locals, not a structured binding: clang 14 cannot use those inside OpenMP loops.
     const std::pair<long, long> owned = owned_particles(part, threads);
-    const long begin = owned.first, end = owned.second;
-  if (!turning && !drag) {  // gravity alone, vectorised (the loop below reloads every array's pointer)
-    double *fx = p_.fx.data(), *fy = p_.fy.data(), *fz = p_.fz.data(), *tx = p_.tx.data(), *ty = p_.ty.data(), *tz = p_.tz.data();
-    const double* mass = p_.mass.data();
-    const Vec3 g = settings_.gravity;
-#pragma omp simd
-    for (long i = begin; i < end; ++i) {
-      fx[i] = mass[i] * g.x; fy[i] = mass[i] * g.y; fz[i] = mass[i] * g.z;
-      tx[i] = 0.0; ty[i] = 0.0; tz[i] = 0.0;
-    }
-    continue;
-  }
-  for (long ii = begin; ii < end; ++ii) {
-    const std::size_t i = static_cast<std::size_t>(ii);
-    p_.fx[i] = p_.mass[i] * settings_.gravity.x;
-    p_.fy[i] = p_.mass[i] * settings_.gravity.y;
-    p_.fz[i] = p_.mass[i] * settings_.gravity.z;
-    p_.tx[i] = p_.ty[i] = p_.tz[i] = 0.0;
-    if (turning && !p_.frozen[i]) {
-      const Vec3 r = p_.position(i) - settings_.frame_origin;
-      const Vec3 coriolis = spin.cross(Vec3{ux_[i], uy_[i], uz_[i]}) * 2.0;
-      const Vec3 centrifugal = spin.cross(spin.cross(r));
-      p_.fx[i] -= p_.mass[i] * (coriolis.x + centrifugal.x);
-      p_.fy[i] -= p_.mass[i] * (coriolis.y + centrifugal.y);
-      p_.fz[i] -= p_.mass[i] * (coriolis.z + centrifugal.z);
-      const Vec3 gyro = spin.cross(Vec3{ox_[i], oy_[i], oz_[i]}) * (1.0 / p_.inverse_inertia[i]);
-      p_.tx[i] -= gyro.x;
-      p_.ty[i] -= gyro.y;
-      p_.tz[i] -= gyro.z;
-    }
-    if (drag) {
-      const double speed = std::sqrt(ux_[i] * ux_[i] + uy_[i] * uy_[i] + uz_[i] * uz_[i]);
-      if (speed > 0.0) {
-        const double c = schiller_naumann_drag(2.0 * p_.radius[i], speed, settings_.air_density, settings_.air_viscosity) / speed;
-        p_.fx[i] -= c * ux_[i];
-        p_.fy[i] -= c * uy_[i];
-        p_.fz[i] -= c * uz_[i];
-      }
-    }
-  }
+    body_forces(owned.first, owned.second);
   }
   pair_forces_team();
   if (omp_get_thread_num() == 0) contacts_end = Clock::now();

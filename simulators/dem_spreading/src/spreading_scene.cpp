@@ -238,6 +238,40 @@ std::string heap_key(const sim::ParameterSet& p, std::uint64_t seed) {
   return key.str();
 }
 
+// The blade's pass: `steps` steps of the engine; where skip.freeze is on, every check interval the
+// settled particles far from the blade (ahead of its front or behind its rear) rest until touched.
+// Returns the mean share of particles resting at the checks.
+double spread(dem::Engine& engine, const sim::ParameterSet& p, const Geometry& g, long steps, const sim::TrialContext& context) {
+  const double u = p.number("u_tr"), dt = engine.settings().time_step;
+  const bool freeze = p.flag("skip.freeze");
+  const double freeze_distance = p.number("skip.freeze_distance"), freeze_speed = p.number("skip.freeze_speed");
+  const long check = std::max(1L, std::lround(p.number("skip.check_interval") / dt));
+  const double t0 = engine.time();
+  double frozen_sum = 0.0;
+  long frozen_checks = 0;
+  std::vector<unsigned char> frozen;
+  for (long s = 0; s < steps; ++s) {
+    if (s % check == 0) {
+      context.throw_if_cancelled();
+      if (freeze) {
+        const auto& q = engine.particles();
+        const double front = g.x_start() + u * (engine.time() - t0), rear = front - g.blade_length;
+        frozen.assign(q.size(), 0);
+        for (std::size_t i = 0; i < q.size(); ++i) {
+          const double away = q.x[i] > front ? q.x[i] - front : (q.x[i] < rear ? rear - q.x[i] : 0.0);
+          const double v2 = q.vx[i] * q.vx[i] + q.vy[i] * q.vy[i] + q.vz[i] * q.vz[i];
+          frozen[i] = away > freeze_distance && v2 < freeze_speed * freeze_speed;
+        }
+        engine.set_frozen(frozen);
+        frozen_sum += static_cast<double>(engine.frozen_count()) / static_cast<double>(std::max<std::size_t>(1, q.size()));
+        ++frozen_checks;
+      }
+    }
+    engine.step();
+  }
+  return frozen_checks ? frozen_sum / static_cast<double>(frozen_checks) : 0.0;
+}
+
 class SpreadingScene final : public sim::Simulator {
  public:
   sim::TrialOutcome run(const sim::ParameterSet& p, const sim::TrialContext& context) override {
@@ -268,33 +302,7 @@ class SpreadingScene final : public sim::Simulator {
     const double travel = g.length + g.blade_length;  // until the rear has passed the far end
     const double duration = travel / u + p.number("relax_time");
     const long steps = std::lround(duration / dt);
-    const bool freeze = p.flag("skip.freeze");
-    const double freeze_distance = p.number("skip.freeze_distance"), freeze_speed = p.number("skip.freeze_speed");
-    const long check = std::max(1L, std::lround(p.number("skip.check_interval") / dt));
-    const double t0 = engine.time();
-    double frozen_sum = 0.0;
-    long frozen_checks = 0;
-    std::vector<unsigned char> frozen;
-    for (long s = 0; s < steps; ++s) {
-      if (s % check == 0) {
-        context.throw_if_cancelled();
-        if (freeze) {
-          // Settled particles far from the blade (ahead of its front or behind its rear) rest.
-          const auto& q = engine.particles();
-          const double front = g.x_start() + u * (engine.time() - t0), rear = front - g.blade_length;
-          frozen.assign(q.size(), 0);
-          for (std::size_t i = 0; i < q.size(); ++i) {
-            const double away = q.x[i] > front ? q.x[i] - front : (q.x[i] < rear ? rear - q.x[i] : 0.0);
-            const double v2 = q.vx[i] * q.vx[i] + q.vy[i] * q.vy[i] + q.vz[i] * q.vz[i];
-            frozen[i] = away > freeze_distance && v2 < freeze_speed * freeze_speed;
-          }
-          engine.set_frozen(frozen);
-          frozen_sum += static_cast<double>(engine.frozen_count()) / static_cast<double>(std::max<std::size_t>(1, q.size()));
-          ++frozen_checks;
-        }
-      }
-      engine.step();
-    }
+    const double frozen_fraction = spread(engine, p, g, steps, context);
 
     // The layer: every particle whose centre lies over the sample rectangle.
     const auto& q = engine.particles();
@@ -352,7 +360,7 @@ class SpreadingScene final : public sim::Simulator {
           dt / std::min(dem::cohesive_time_step(r_min, particle, particle, dem::interaction_of(p, "contact")),
                         dem::cohesive_time_step(r_min, particle, steel, dem::interaction_of(p, "wall_contact")));
     }
-    out.diagnostics["frozen_fraction"] = frozen_checks ? frozen_sum / static_cast<double>(frozen_checks) : 0.0;
+    out.diagnostics["frozen_fraction"] = frozen_fraction;
     out.diagnostics["max_overlap_ratio"] = d.max_overlap_ratio;
     out.diagnostics["neighbour_builds"] = static_cast<double>(d.neighbour_builds);
     out.diagnostics["particles_crushed"] = static_cast<double>(d.crushed);

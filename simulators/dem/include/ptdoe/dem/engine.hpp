@@ -273,6 +273,7 @@ class Engine {
   // The integration's loops over the particles [begin, end) (each thread's own).
   void first_half_kick_and_drift(long begin, long end);
   void second_half_kick(long begin, long end);
+  void body_forces(long begin, long end);
   // The contact forces: serial preparation, the parts every thread of the team runs (each on its
   // parts of the cut), and the serial checks after the team (which throw SimulationError).
   void prepare_contact_forces();
