@@ -988,6 +988,28 @@ TEST_F(Analysis, CalibrationSeedsRunSideBySideGiveTheSameAnswer) {
   EXPECT_EQ(one["value"].get<double>(), three["value"].get<double>());
 }
 
+// Responses are printed in the unit the target was written in (an angle typed in degrees shows
+// in degrees, not radians); the JSON stays SI. Janssen's mid-height wall pressure against the wall
+// friction: the target in MPa, every run line and the unbracketed error in MPa too.
+TEST_F(Analysis, CalibrationPrintsResponsesInTheTargetsUnit) {
+  const std::string scene = write("janssen_unit.yaml", "simulator: compaction.janssen\nscene:\n  height: 10 mm\n  diameter: 20 mm\n");
+  const std::string json_path = (dir_ / "unit.json").string();
+  const Result r = doe("calibrate " + scene + " --parameter wall_friction --response wall_pressure_mid --target \"27 MPa\" --low 0.05 "
+                       "--high 0.19 --json " + json_path);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("so that wall_pressure_mid = 27 MPa"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("wall_pressure_mid = 25.2797 MPa"), std::string::npos) << r.output;  // the first run, wall_friction 0.05
+  EXPECT_EQ(r.output.find(" Pa"), std::string::npos) << "no line in pascals: " << r.output;
+  const nlohmann::json result = nlohmann::json::parse(read(json_path));
+  EXPECT_EQ(result["target"].get<double>(), 2.7e7);
+  EXPECT_NEAR(result["runs"][0]["response"].get<double>(), 2.52797e7, 1e3);
+  const Result bad = doe("calibrate " + scene + " --parameter wall_friction --response wall_pressure_mid --target \"20MPa\" --low 0.05 --high 0.19");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.output.find("wall_pressure_mid is 25.2797 MPa at 0.05 and 28.8844 MPa at 0.19"), std::string::npos) << bad.output;
+  const Result si = doe("calibrate " + scene + " --parameter wall_friction --response wall_pressure_mid --target 2.7e7 --low 0.05 --high 0.19");
+  EXPECT_NE(si.output.find("so that wall_pressure_mid = 2.7e+07 Pa"), std::string::npos) << si.output;
+}
+
 // A calibration's journal: every finished run is kept as it finishes, and a run already there
 // (same engine, parameters and seed) is taken from it, so that an interrupted calibration resumes
 // with the same answer. Each case could fail: a journal that is written but never read (the

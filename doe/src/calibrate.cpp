@@ -9,7 +9,9 @@
 #include <exception>
 #include <filesystem>
 #include <limits>
+#include <cstdlib>
 #include <memory>
+#include <optional>
 #include <set>
 #include <vector>
 
@@ -47,8 +49,25 @@ struct Response {
   std::size_t scene = 0;
   const sim::ResponseSpec* spec = nullptr;
   double target = 0.0;
-  std::string unit;  // " m", "" when dimensionless
+  std::string unit;  // as printed: the unit the target was written in (" deg"), else SI's (" rad"); "" when dimensionless
+  double unit_to_si = 1.0;
+  // A value (SI) as printed, in `unit`.
+  double shown(double si) const { return si / unit_to_si; }
 };
+
+// The unit a value was written in ("25.8 deg": "deg"), where it is a known unit of `dimension`.
+std::optional<sim::Unit> written_unit(const std::string& text, sim::Dimension dimension) {
+  const char* start = text.c_str();
+  char* after = nullptr;
+  std::strtod(start, &after);
+  if (after == start) return std::nullopt;
+  std::string symbol(after);
+  const std::size_t first = symbol.find_first_not_of(" \t"), last = symbol.find_last_not_of(" \t");
+  if (first == std::string::npos) return std::nullopt;
+  const std::optional<sim::Unit> unit = sim::find_unit(symbol.substr(first, last + 1 - first));
+  if (!unit || unit->dimension != dimension) return std::nullopt;
+  return unit;
+}
 
 // What the command line asks for, checked: scenes loaded, parameters found in every scene,
 // responses resolved to their scene ("NAME", or "FILE:NAME" where several scenes give NAME).
@@ -153,6 +172,10 @@ Problem read_problem(const CalibrateOptions& options) {
                                  : sim::quantity_field(response.name, response.spec->dimension, sim::si_symbol(response.spec->dimension),
                                                        response.spec->doc);
     response.target = value_of(field, options.targets[r], "--target");
+    if (const auto unit = written_unit(options.targets[r], response.spec->dimension)) {
+      response.unit = " " + unit->symbol;
+      response.unit_to_si = unit->to_si;
+    }
     problem.responses.push_back(response);
   }
   return problem;
@@ -332,8 +355,9 @@ class PointRunner {
   void print(std::size_t index, const Point& p, bool journaled) const {
     std::string line = fmt::format("  run {:>2}: {}", index + 1, describe(p.x));
     for (std::size_t r = 0; r < problem_.responses.size(); ++r) {
-      line += fmt::format("  {} = {:.6g}", problem_.responses[r].name, p.mean[r]);
-      if (seeds_ > 1) line += fmt::format(" (sd {:.3g})", p.spread[r]);
+      const Response& response = problem_.responses[r];
+      line += fmt::format("  {} = {:.6g}{}", response.name, response.shown(p.mean[r]), response.unit);
+      if (seeds_ > 1) line += fmt::format(" (sd {:.3g})", response.shown(p.spread[r]));
     }
     if (seeds_ > 1) line += fmt::format("  [{} seeds]", seeds_);
     if (journaled) line += "  (from the journal)";
@@ -380,14 +404,15 @@ int calibrate_bracket(const Problem& problem, const CalibrateOptions& options, P
   const double target = response.target;
   const int max_runs = options.max_runs > 0 ? options.max_runs : 20;
   auto evaluate = [&](double x) { return evaluator.points()[evaluator.run({{x}}).front()].mean.front() - target; };
-  out << fmt::format("calibrating {} of {} so that {} = {:.6g}{}\n", parameter.key, simulators_of(problem), response.name, target, response.unit);
+  out << fmt::format("calibrating {} of {} so that {} = {:.6g}{}\n", parameter.key, simulators_of(problem), response.name,
+                     response.shown(target), response.unit);
   double low = parameter.low, high = parameter.high;
   double f_low = evaluate(low);
   double f_high = evaluate(high);
   if (f_low * f_high > 0.0) {
-    throw std::runtime_error(fmt::format("the target is not bracketed: {} is {:.6g} at {} and {:.6g} at {}; widen --low/--high", response.name,
-                                         f_low + target, sim::show_value(*parameter.field, low), f_high + target,
-                                         sim::show_value(*parameter.field, high)));
+    throw std::runtime_error(fmt::format("the target is not bracketed: {} is {:.6g}{} at {} and {:.6g}{} at {}; widen --low/--high",
+                                         response.name, response.shown(f_low + target), response.unit, sim::show_value(*parameter.field, low),
+                                         response.shown(f_high + target), response.unit, sim::show_value(*parameter.field, high)));
   }
   int side = 0;
   while (high - low > parameter.tolerance && static_cast<int>(evaluator.points().size()) < max_runs && f_low != 0.0 && f_high != 0.0) {
@@ -451,7 +476,7 @@ int calibrate_surface(const Problem& problem, const CalibrateOptions& options, P
   for (const auto& p : problem.parameters) low.push_back(p.low), high.push_back(p.high);
   for (const auto& r : problem.responses) targets.push_back(r.target);
   std::vector<std::string> goal;
-  for (const auto& r : problem.responses) goal.push_back(fmt::format("{} = {:.6g}{}", r.name, r.target, r.unit));
+  for (const auto& r : problem.responses) goal.push_back(fmt::format("{} = {:.6g}{}", r.name, r.shown(r.target), r.unit));
   std::vector<std::string> keys;
   for (const auto& p : problem.parameters) keys.push_back(p.key);
   out << fmt::format("calibrating {} of {} so that {}\n", fmt::join(keys, ", "), simulators_of(problem), fmt::join(goal, ", "));
@@ -499,7 +524,11 @@ int calibrate_surface(const Problem& problem, const CalibrateOptions& options, P
     }
     solution = solve_targets(surfaces, targets, scales, box_low, box_high);
     std::string predicted;
-    for (std::size_t r = 0; r < m; ++r) predicted += fmt::format("{}{} {:.6g} (surface R2 {:.4f})", r ? ", " : "", problem.responses[r].name, solution.predicted[r], surfaces[r].r2());
+    for (std::size_t r = 0; r < m; ++r) {
+      const Response& response = problem.responses[r];
+      predicted += fmt::format("{}{} {:.6g}{} (surface R2 {:.4f})", r ? ", " : "", response.name, response.shown(solution.predicted[r]), response.unit,
+                               surfaces[r].r2());
+    }
     out << fmt::format("  the surfaces predict {} at {}{}\n", predicted, evaluator.describe(solution.x), solution.on_bound ? " (at the box's edge)" : "");
     rounds_json.push_back({{"low", box_low}, {"high", box_high}, {"points", inside_x.size()}, {"surface_r2", r2},
                            {"predicted_at", solution.x}, {"predicted", solution.predicted}, {"misfit", solution.misfit}});
@@ -552,7 +581,8 @@ int calibrate_surface(const Problem& problem, const CalibrateOptions& options, P
   }
   std::vector<std::string> rows;
   for (std::size_t r = 0; r < m; ++r) {
-    rows.push_back(fmt::format("{} {:.6g} against {:.6g}{}", problem.responses[r].name, check.mean[r], targets[r], problem.responses[r].unit));
+    const Response& response = problem.responses[r];
+    rows.push_back(fmt::format("{} {:.6g} against {:.6g}{}", response.name, response.shown(check.mean[r]), response.shown(targets[r]), response.unit));
   }
   for (std::size_t i = 0; i < k; ++i) out << fmt::format("{} = {}\n", problem.parameters[i].key, answer[i]);
   out << fmt::format("  {}; {} runs of {} seed(s){}\n", fmt::join(rows, ", "), evaluator.points().size(), seeds,
