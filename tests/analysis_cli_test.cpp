@@ -1008,6 +1008,10 @@ TEST_F(Analysis, CalibrationPrintsResponsesInTheTargetsUnit) {
   EXPECT_NE(bad.output.find("wall_pressure_mid is 25.2797 MPa at 0.05 and 28.8844 MPa at 0.19"), std::string::npos) << bad.output;
   const Result si = doe("calibrate " + scene + " --parameter wall_friction --response wall_pressure_mid --target 2.7e7 --low 0.05 --high 0.19");
   EXPECT_NE(si.output.find("so that wall_pressure_mid = 2.7e+07 Pa"), std::string::npos) << si.output;
+  // A parameter shows in the unit its --low was written in (the die's height in cm, not its mm).
+  const Result cm = doe("calibrate " + scene + " --parameter height --response bottom_fraction --target 0.5 --low \"0.5 cm\" --high \"2 cm\" --max-runs 3");
+  EXPECT_NE(cm.output.find("run  1: height = 0.5 cm"), std::string::npos) << cm.output;
+  EXPECT_NE(cm.output.find("run  2: height = 2 cm"), std::string::npos) << cm.output;
 }
 
 // A calibration's journal: every finished run is kept as it finishes, and a run already there

@@ -39,7 +39,8 @@ double value_of(const sim::Field& field, const std::string& text, const std::str
 // A parameter of the calibration: its key, set in every scene, and its bounds.
 struct Parameter {
   std::string key;
-  const sim::Field* field = nullptr;  // the first scene's (every scene's has the same dimension)
+  sim::Field field;  // the first scene's (every scene's has the same dimension), shown in the unit --low was written in
+  bool found = false;
   double low = 0.0, high = 0.0, tolerance = 0.0;
 };
 
@@ -152,16 +153,19 @@ Problem read_problem(const CalibrateOptions& options) {
                                      problem.scenes.size() > 1 ? " (" + problem.scene_names[s] + ")" : std::string(),
                                      sim::did_you_mean(p.key, sim::numeric_parameter_keys(engine.scene))));
       }
-      if (p.field == nullptr) p.field = field;
+      if (!p.found) p.field = *field, p.found = true;
     }
-    p.low = value_of(*p.field, options.lows[i], "--low");
-    p.high = value_of(*p.field, options.highs[i], "--high");
+    p.low = value_of(p.field, options.lows[i], "--low");
+    p.high = value_of(p.field, options.highs[i], "--high");
+    if (p.field.type == sim::FieldType::Quantity) {
+      if (const auto unit = written_unit(options.lows[i], p.field.dimension)) p.field.display_unit = unit->symbol;
+    }
     if (!(p.high > p.low)) throw UsageError(fmt::format("--high must lie above --low ({})", p.key));
     for (const double v : {p.low, p.high}) {
-      const std::string problem_text = sim::range_violation(*p.field, v);
-      if (!problem_text.empty()) throw UsageError(fmt::format("--low/--high: {} = {}: {}", p.key, sim::show_value(*p.field, v), problem_text));
+      const std::string problem_text = sim::range_violation(p.field, v);
+      if (!problem_text.empty()) throw UsageError(fmt::format("--low/--high: {} = {}: {}", p.key, sim::show_value(p.field, v), problem_text));
     }
-    p.tolerance = options.tolerances.empty() ? 1e-3 * (p.high - p.low) : value_of(*p.field, options.tolerances[i], "--tolerance");
+    p.tolerance = options.tolerances.empty() ? 1e-3 * (p.high - p.low) : value_of(p.field, options.tolerances[i], "--tolerance");
     if (!(p.tolerance > 0.0)) throw UsageError("--tolerance must be positive");
     problem.parameters.push_back(p);
   }
@@ -369,7 +373,7 @@ class PointRunner {
   std::string describe(const std::vector<double>& x) const {
     std::string text;
     for (std::size_t i = 0; i < x.size(); ++i) {
-      text += fmt::format("{}{} = {}", i ? ", " : "", problem_.parameters[i].key, sim::show_value(*problem_.parameters[i].field, x[i]));
+      text += fmt::format("{}{} = {}", i ? ", " : "", problem_.parameters[i].key, sim::show_value(problem_.parameters[i].field, x[i]));
     }
     return text;
   }
@@ -411,8 +415,8 @@ int calibrate_bracket(const Problem& problem, const CalibrateOptions& options, P
   double f_high = evaluate(high);
   if (f_low * f_high > 0.0) {
     throw std::runtime_error(fmt::format("the target is not bracketed: {} is {:.6g}{} at {} and {:.6g}{} at {}; widen --low/--high",
-                                         response.name, response.shown(f_low + target), response.unit, sim::show_value(*parameter.field, low),
-                                         response.shown(f_high + target), response.unit, sim::show_value(*parameter.field, high)));
+                                         response.name, response.shown(f_low + target), response.unit, sim::show_value(parameter.field, low),
+                                         response.shown(f_high + target), response.unit, sim::show_value(parameter.field, high)));
   }
   int side = 0;
   while (high - low > parameter.tolerance && static_cast<int>(evaluator.points().size()) < max_runs && f_low != 0.0 && f_high != 0.0) {
@@ -449,7 +453,7 @@ int calibrate_bracket(const Problem& problem, const CalibrateOptions& options, P
     const double noise = 0.5 * (below->spread[0] + above->spread[0]) / std::sqrt(static_cast<double>(seeds));
     if (slope != 0.0) uncertainty = noise / std::abs(slope);
   }
-  const sim::Field& field = *parameter.field;
+  const sim::Field& field = parameter.field;
   out << fmt::format("{} = {}{}  (bracket {} .. {}, {} runs of {} seed(s))\n", parameter.key, sim::show_value(field, result),
                      std::isfinite(uncertainty) ? " +- " + sim::show_value(field, uncertainty) + " from the response's scatter" : std::string(),
                      sim::show_value(field, low), sim::show_value(field, high), evaluator.points().size(), seeds);
@@ -575,7 +579,7 @@ int calibrate_surface(const Problem& problem, const CalibrateOptions& options, P
   }
   std::vector<std::string> answer;
   for (std::size_t i = 0; i < k; ++i) {
-    const sim::Field& field = *problem.parameters[i].field;
+    const sim::Field& field = problem.parameters[i].field;
     answer.push_back(sim::show_value(field, solution.x[i]) +
                      (std::isfinite(uncertainty[i]) ? " +- " + sim::show_value(field, uncertainty[i]) : std::string()));
   }
