@@ -1205,6 +1205,62 @@ TEST_F(Analysis, CalibrateAcrossTwoScenesNamesTheScene) {
   EXPECT_NE(bad.output.find("no scene 'wide'"), std::string::npos) << bad.output;
 }
 
+// Each scene its own number of seeds (--seeds-of FILE:N): the heap scatters more than the drum
+// in the powder's calibration. Two Monte Carlo dies, one run a point of the first and three of the
+// second: every point must hold exactly those runs (counted in the journal) and each response be
+// the mean of its own scene's runs, the spread of the three; a wrong scene or count is refused.
+TEST_F(Analysis, CalibrationSeedsPerScene) {
+  const std::string low_die = write("die_a.yaml", "simulator: compaction.mc\nseed: 3\nscene:\n  height: 5 mm\n  walks: 1000\n  particle_pool: 20000\n");
+  const std::string high_die = write("die_b.yaml", "simulator: compaction.mc\nseed: 11\nscene:\n  height: 8 mm\n  walks: 1000\n  particle_pool: 20000\n");
+  const std::string common = fmt::format("calibrate {} {} --parameter wall_friction --low 0.05 --high 0.4 --parameter voidage --low 0.4 "
+                                         "--high 0.6 --response die_a:bottom_fraction --target 0.7 --response die_b:lateral_spread_diameters "
+                                         "--target 3 --rounds 1 ",
+                                         low_die, high_die);
+  const fs::path journal = dir_ / "per_scene.jsonl";
+  const std::string json_path = (dir_ / "per_scene.json").string();
+  const Result r = doe(common + "--seeds 1 --seeds-of die_b.yaml:3 --journal " + journal.string() + " --json " + json_path);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("[seeds: " + low_die + " 1, " + high_die + " 3]"), std::string::npos) << r.output;
+  const nlohmann::json result = nlohmann::json::parse(read(json_path));
+  EXPECT_EQ(result["seeds"][low_die].get<int>(), 1);
+  EXPECT_EQ(result["seeds"][high_die].get<int>(), 3);
+  // The journal's runs by point (the calibrated values) and scene.
+  std::map<std::vector<double>, std::map<std::string, std::vector<nlohmann::json>>> by_point;
+  std::istringstream in(read(journal));
+  for (std::string line; std::getline(in, line);) {
+    const nlohmann::json run = nlohmann::json::parse(line);
+    const std::vector<double> x = {run["values"]["wall_friction"].get<double>(), run["values"]["voidage"].get<double>()};
+    by_point[x][run["scene"].get<std::string>()].push_back(run);
+  }
+  ASSERT_EQ(by_point.size(), result["runs"].size());
+  for (const auto& point : result["runs"]) {
+    const std::vector<double> x = point["values"].get<std::vector<double>>();
+    auto& runs = by_point[x];
+    ASSERT_EQ(runs[low_die].size(), 1u);
+    ASSERT_EQ(runs[high_die].size(), 3u);
+    EXPECT_EQ(point["responses"][0].get<double>(), runs[low_die][0]["responses"]["bottom_fraction"].get<double>());
+    std::set<std::uint64_t> seeds;
+    double sum = 0.0, sum_sq = 0.0;
+    for (const auto& run : runs[high_die]) {
+      seeds.insert(run["seed"].get<std::uint64_t>());
+      const double v = run["responses"]["lateral_spread_diameters"].get<double>();
+      sum += v;
+      sum_sq += v * v;
+    }
+    EXPECT_EQ(seeds, (std::set<std::uint64_t>{11, 12, 13}));
+    const double mean = sum / 3.0;
+    EXPECT_NEAR(point["responses"][1].get<double>(), mean, 1e-12 * std::abs(mean));
+    EXPECT_NEAR(point["spreads"][1].get<double>(), std::sqrt(std::max(0.0, (sum_sq - 3.0 * mean * mean) / 2.0)), 1e-9);
+    EXPECT_EQ(point["spreads"][0].get<double>(), 0.0) << "one run: no spread";
+  }
+  Result bad = doe(common + "--seeds-of die_c.yaml:2");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("--seeds-of 'die_c.yaml:2': no scene 'die_c.yaml'"), std::string::npos) << bad.output;
+  bad = doe(common + "--seeds-of die_b.yaml:0");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("write FILE:N"), std::string::npos) << bad.output;
+}
+
 // The surface calibration's runs side by side give the same points as one after another (the
 // Monte Carlo engine with few walks, two seeds a point); its uncertainty is finite.
 TEST_F(Analysis, CalibrateSurfaceRunsSideBySideGiveTheSameAnswer) {

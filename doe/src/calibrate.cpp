@@ -77,6 +77,7 @@ struct Problem {
   std::vector<std::string> scene_names;  // as given on the command line
   std::vector<Parameter> parameters;
   std::vector<Response> responses;
+  std::vector<int> seeds;  // runs a point, per scene (--seeds, or that scene's --seeds-of)
 };
 
 bool names_scene(const std::string& given, const std::string& path) {
@@ -169,6 +170,25 @@ Problem read_problem(const CalibrateOptions& options) {
     if (!(p.tolerance > 0.0)) throw UsageError("--tolerance must be positive");
     problem.parameters.push_back(p);
   }
+  problem.seeds.assign(problem.scenes.size(), std::max(1, options.seeds));
+  for (const std::string& text : options.scene_seeds) {
+    const auto colon = text.rfind(':');
+    const std::string scene_part = colon == std::string::npos ? std::string() : text.substr(0, colon);
+    const std::string count = colon == std::string::npos ? text : text.substr(colon + 1);
+    char* end = nullptr;
+    const long n = std::strtol(count.c_str(), &end, 10);
+    if (scene_part.empty() || count.empty() || *end != '\0' || n < 1 || n > 1000) {
+      throw UsageError(fmt::format("--seeds-of '{}': write FILE:N, N a whole number 1..1000 (scenes: {})", text, fmt::join(problem.scene_names, ", ")));
+    }
+    bool matched = false;
+    for (std::size_t s = 0; s < problem.scenes.size(); ++s) {
+      if (names_scene(scene_part, problem.scene_names[s])) problem.seeds[s] = static_cast<int>(n), matched = true;
+    }
+    if (!matched) {
+      throw UsageError(fmt::format("--seeds-of '{}': no scene '{}' on the command line (scenes: {})", text, scene_part,
+                                   fmt::join(problem.scene_names, ", ")));
+    }
+  }
   for (std::size_t r = 0; r < options.responses.size(); ++r) {
     Response response = resolve_response(problem, options.responses[r]);
     const sim::Field field = response.spec->dimension == sim::Dimension::Dimensionless
@@ -191,20 +211,22 @@ struct Point {
   std::vector<double> mean, spread;
 };
 
-// Runs points on the evaluator: every scene that gives a requested response, at `seeds` seeds each
-// (the scene's seed, + 1, ...: the same at every point, common random numbers), all of a batch's
+// Runs points on the evaluator: every scene that gives a requested response, at its seeds (the
+// scene's seed, + 1, ...: the same at every point, common random numbers), all of a batch's
 // runs mapped at once. The responses are summed in seed order, so the means do not depend on how
 // many run at once; each point is printed as soon as it and those before it are known. With a
 // journal, every finished run is appended to it, and a run already there is taken from it.
 class PointRunner {
  public:
   PointRunner(const Problem& problem, const CalibrateOptions& options, const std::atomic<bool>& stop, std::ostream& out)
-      : problem_(problem), stop_(stop), out_(out), seeds_(std::max(1, options.seeds)),
-        evaluator_(evaluation::make_evaluator(options.jobs)) {
+      : problem_(problem), stop_(stop), out_(out), evaluator_(evaluation::make_evaluator(options.jobs)) {
     for (const auto& r : problem.responses) {
       if (std::find(scenes_.begin(), scenes_.end(), r.scene) == scenes_.end()) scenes_.push_back(r.scene);
     }
     std::sort(scenes_.begin(), scenes_.end());
+    for (const std::size_t scene : scenes_) {
+      for (int seed = 0; seed < problem.seeds[scene]; ++seed) slots_.push_back({scene, static_cast<std::size_t>(seed)});
+    }
     if (!options.journal_path.empty()) {
       journal_ = std::make_unique<RunJournal>(options.journal_path);
       journal_->set_commit(kCommit);
@@ -213,20 +235,42 @@ class PointRunner {
     }
   }
 
-  int seeds() const { return seeds_; }
+  // Runs a point of the scene that gives response r.
+  int seeds(std::size_t r) const { return problem_.seeds[problem_.responses[r].scene]; }
+  // "2 seeds", or "seeds: repose_large.yaml 9, drum.yaml 2" where the scenes differ.
+  std::string seeds_text() const {
+    bool same = true;
+    for (const std::size_t scene : scenes_) same = same && problem_.seeds[scene] == problem_.seeds[scenes_.front()];
+    if (same) return fmt::format("{} seed{}", problem_.seeds[scenes_.front()], problem_.seeds[scenes_.front()] > 1 ? "s" : "");
+    std::vector<std::string> each;
+    for (const std::size_t scene : scenes_) each.push_back(fmt::format("{} {}", problem_.scene_names[scene], problem_.seeds[scene]));
+    return fmt::format("seeds: {}", fmt::join(each, ", "));
+  }
+  // For the JSON: the seeds a point, one number where every scene has the same.
+  nlohmann::json seeds_json() const {
+    nlohmann::json each = nlohmann::json::object();
+    bool same = true;
+    for (const std::size_t scene : scenes_) {
+      each[problem_.scene_names[scene]] = problem_.seeds[scene];
+      same = same && problem_.seeds[scene] == problem_.seeds[scenes_.front()];
+    }
+    return same ? nlohmann::json(problem_.seeds[scenes_.front()]) : each;
+  }
   const std::vector<Point>& points() const { return points_; }
 
   // Evaluates xs (in order) and returns their indices in points().
   std::vector<std::size_t> run(const std::vector<std::vector<double>>& xs) {
     const std::size_t first = points_.size();
-    const std::size_t per_point = scenes_.size() * static_cast<std::size_t>(seeds_);
+    const std::size_t per_point = slots_.size();
     const std::size_t tasks = xs.size() * per_point;
     // values[point][response][seed]
-    std::vector<std::vector<std::vector<double>>> values(
-        xs.size(), std::vector<std::vector<double>>(problem_.responses.size(), std::vector<double>(static_cast<std::size_t>(seeds_))));
-    // Task t is point t / per_point, in the scene and at the seed its remainder names.
-    auto scene_of = [&](std::size_t t) { return scenes_[(t % per_point) / static_cast<std::size_t>(seeds_)]; };
-    auto seed_of = [&](std::size_t t) { return t % static_cast<std::size_t>(seeds_); };
+    std::vector<std::vector<std::vector<double>>> values(xs.size());
+    for (auto& v : values) {
+      for (std::size_t r = 0; r < problem_.responses.size(); ++r) v.emplace_back(static_cast<std::size_t>(seeds(r)));
+    }
+    // Task t is point t / per_point, in the scene and at the seed of the slot its remainder names.
+    auto scene_of = [&](std::size_t t) { return slots_[t % per_point].scene; };
+    auto seed_of = [&](std::size_t t) { return slots_[t % per_point].seed; };
     std::vector<evaluation::Request> requests;
     std::vector<std::string> keys(tasks);
     std::vector<const RunJournal::Run*> journaled(tasks, nullptr);
@@ -349,9 +393,10 @@ class PointRunner {
         sum += v;
         sum_sq += v * v;
       }
-      const double mean = sum / seeds_;
+      const double n = static_cast<double>(per_seed.size());
+      const double mean = sum / n;
       p.mean.push_back(mean);
-      p.spread.push_back(seeds_ > 1 ? std::sqrt(std::max(0.0, (sum_sq - seeds_ * mean * mean) / (seeds_ - 1))) : 0.0);
+      p.spread.push_back(n > 1 ? std::sqrt(std::max(0.0, (sum_sq - n * mean * mean) / (n - 1))) : 0.0);
     }
     return p;
   }
@@ -361,9 +406,9 @@ class PointRunner {
     for (std::size_t r = 0; r < problem_.responses.size(); ++r) {
       const Response& response = problem_.responses[r];
       line += fmt::format("  {} = {:.6g}{}", response.name, response.shown(p.mean[r]), response.unit);
-      if (seeds_ > 1) line += fmt::format(" (sd {:.3g})", response.shown(p.spread[r]));
+      if (seeds(r) > 1) line += fmt::format(" (sd {:.3g})", response.shown(p.spread[r]));
     }
-    if (seeds_ > 1) line += fmt::format("  [{} seeds]", seeds_);
+    if (slots_.size() > scenes_.size()) line += fmt::format("  [{}]", seeds_text());
     if (journaled) line += "  (from the journal)";
     out_ << line << '\n';
     out_.flush();  // each point as soon as it is known (a DEM point takes minutes)
@@ -382,7 +427,10 @@ class PointRunner {
   const Problem& problem_;
   const std::atomic<bool>& stop_;
   std::ostream& out_;
-  int seeds_;
+  struct Slot {
+    std::size_t scene, seed;
+  };
+  std::vector<Slot> slots_;  // the runs of one point: each scene's seeds in turn
   std::unique_ptr<evaluation::Evaluator> evaluator_;
   std::vector<std::size_t> scenes_;
   std::vector<Point> points_;
@@ -447,16 +495,16 @@ int calibrate_bracket(const Problem& problem, const CalibrateOptions& options, P
     if (e.x[0] <= result && (below == nullptr || e.x[0] > below->x[0])) below = &e;
     if (e.x[0] >= result && (above == nullptr || e.x[0] < above->x[0])) above = &e;
   }
-  const int seeds = evaluator.seeds();
+  const int seeds = evaluator.seeds(0);
   if (seeds > 1 && below != nullptr && above != nullptr && above->x[0] > below->x[0]) {
     const double slope = (above->mean[0] - below->mean[0]) / (above->x[0] - below->x[0]);
     const double noise = 0.5 * (below->spread[0] + above->spread[0]) / std::sqrt(static_cast<double>(seeds));
     if (slope != 0.0) uncertainty = noise / std::abs(slope);
   }
   const sim::Field& field = parameter.field;
-  out << fmt::format("{} = {}{}  (bracket {} .. {}, {} runs of {} seed(s))\n", parameter.key, sim::show_value(field, result),
+  out << fmt::format("{} = {}{}  (bracket {} .. {}, {} runs of {})\n", parameter.key, sim::show_value(field, result),
                      std::isfinite(uncertainty) ? " +- " + sim::show_value(field, uncertainty) + " from the response's scatter" : std::string(),
-                     sim::show_value(field, low), sim::show_value(field, high), evaluator.points().size(), seeds);
+                     sim::show_value(field, low), sim::show_value(field, high), evaluator.points().size(), evaluator.seeds_text());
   if (!options.json_path.empty()) {
     nlohmann::json runs = nlohmann::json::array();
     for (const auto& e : evaluator.points()) runs.push_back({{"value", e.x[0]}, {"response", e.mean[0]}, {"spread", e.spread[0]}});
@@ -552,7 +600,6 @@ int calibrate_surface(const Problem& problem, const CalibrateOptions& options, P
   if (known != evaluator.points().end()) out << fmt::format(" run {} above", known - evaluator.points().begin() + 1);
   out << '\n';
   const Point check = known != evaluator.points().end() ? *known : evaluator.points()[evaluator.run({solution.x}).front()];
-  const int seeds = evaluator.seeds();
   // Reached: every response within three standard errors of its target (with one seed, within
   // 1 % of the spread its values had over the first box).
   bool reached = true;
@@ -560,6 +607,7 @@ int calibrate_surface(const Problem& problem, const CalibrateOptions& options, P
   for (std::size_t r = 0; r < m; ++r) {
     double pooled = 0.0;
     for (const auto& p : evaluator.points()) pooled += p.spread[r] * p.spread[r];
+    const int seeds = evaluator.seeds(r);
     noise[r] = seeds > 1 ? std::sqrt(pooled / static_cast<double>(evaluator.points().size())) / std::sqrt(static_cast<double>(seeds)) : 0.0;
     const double allowed = seeds > 1 ? 3.0 * noise[r] : 0.01 * scales[r];
     reached = reached && std::abs(check.mean[r] - targets[r]) <= allowed;
@@ -567,7 +615,9 @@ int calibrate_surface(const Problem& problem, const CalibrateOptions& options, P
   // The answer's uncertainty from the responses' scatter: cov x = (J' S^-1 J)^-1, S the squared
   // standard errors, J the surfaces' slopes at the answer.
   std::vector<double> uncertainty(k, std::numeric_limits<double>::quiet_NaN());
-  if (seeds > 1) {
+  bool scattered = true;  // every response's mean over several seeds
+  for (std::size_t r = 0; r < m; ++r) scattered = scattered && evaluator.seeds(r) > 1;
+  if (scattered) {
     Eigen::MatrixXd weighted = solution.jacobian;
     for (std::size_t r = 0; r < m; ++r) weighted.row(static_cast<Eigen::Index>(r)) /= std::max(noise[r], std::numeric_limits<double>::min());
     const Eigen::MatrixXd information = weighted.transpose() * weighted;
@@ -589,8 +639,8 @@ int calibrate_surface(const Problem& problem, const CalibrateOptions& options, P
     rows.push_back(fmt::format("{} {:.6g} against {:.6g}{}", response.name, response.shown(check.mean[r]), response.shown(targets[r]), response.unit));
   }
   for (std::size_t i = 0; i < k; ++i) out << fmt::format("{} = {}\n", problem.parameters[i].key, answer[i]);
-  out << fmt::format("  {}; {} runs of {} seed(s){}\n", fmt::join(rows, ", "), evaluator.points().size(), seeds,
-                     seeds > 1 ? " (+- from the responses' scatter)" : "");
+  out << fmt::format("  {}; {} runs of {}{}\n", fmt::join(rows, ", "), evaluator.points().size(), evaluator.seeds_text(),
+                     scattered ? " (+- from the responses' scatter)" : "");
   if (!reached) {
     out << fmt::format("the targets are NOT met together within --low/--high: this is the nearest point{}; the runs above map the responses "
                        "over the box\n",
@@ -605,7 +655,7 @@ int calibrate_surface(const Problem& problem, const CalibrateOptions& options, P
     }
     for (const auto& p : evaluator.points()) runs.push_back({{"values", p.x}, {"responses", p.mean}, {"spreads", p.spread}});
     nlohmann::json json = {{"simulator", simulators_of(problem)}, {"parameters", parameters}, {"responses", responses},
-                           {"value", solution.x}, {"reached", reached}, {"seeds", seeds}, {"rounds", rounds_json}, {"runs", runs}};
+                           {"value", solution.x}, {"reached", reached}, {"seeds", evaluator.seeds_json()}, {"rounds", rounds_json}, {"runs", runs}};
     nlohmann::json sd = nlohmann::json::array();
     for (const double u : uncertainty) sd.push_back(std::isfinite(u) ? nlohmann::json(u) : nlohmann::json());
     json["uncertainty"] = sd;

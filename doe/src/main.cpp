@@ -201,6 +201,8 @@ int run_command(int argc, char** argv) {
   repeatable(calibrate->add_option("--high", calibration.highs, "upper end of the bracket or box, one per --parameter"))->required();
   repeatable(calibrate->add_option("--tolerance", calibration.tolerances, "stop when the bracket (box) is this narrow (default 1e-3 of it), one per --parameter"));
   calibrate->add_option("--seeds", calibration.seeds, "runs averaged at every point (seeds from the scene's)")->check(whole_number(1, 1000));
+  repeatable(calibrate->add_option("--seeds-of", calibration.scene_seeds,
+                                   "FILE:N, one scene's runs a point where it scatters more or less than the others (repeat)"));
   calibrate->add_option("--jobs", calibration.jobs, "runs at once (default: one per core; results do not depend on it)")
       ->check(whole_number(1, 1000));
   calibrate->add_option("--max-runs", calibration.max_runs, "most points evaluated (default 20 for one parameter; the rounds bound several)")

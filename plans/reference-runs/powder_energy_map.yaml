@@ -175,3 +175,27 @@ edem_rolling_points:
 # With cdt's rolling at (0.2, 0.027), seed 1, hertzian in place of effective takes the drum from
 # 36.31 to 51.39 and the heap from 24.68 to 22.69 (within the heap's seed scatter, sd 1.9): with
 # cdt the friction load sets the drum, with EDEM's rolling at half the energies it does not.
+# The drum's slice twice as long along the axis (drum: {width: 0.3 mm}, about 3 000 particles in
+# place of 1 400; a "size" of the test), cdt + effective at (0.2, 0.027), seeds 1-3, 2026-12-24,
+# the binary of 74aac9c, one core each beside other work:
+drum_width_points:
+  - drum_width_mm: 0.3
+    gamma_particle_mJ_m2: 0.2
+    gamma_steel_mJ_m2: 0.027
+    seed: 1
+    drum: {avalanche_angle: 37.35, rest_angle: 32.78, dynamic_angle: 35.03, avalanches: 7, particles: 2936, wall_s: 1006}
+  - drum_width_mm: 0.3
+    gamma_particle_mJ_m2: 0.2
+    gamma_steel_mJ_m2: 0.027
+    seed: 2
+    drum: {avalanche_angle: 38.72, rest_angle: 34.60, dynamic_angle: 37.46, avalanches: 8, particles: 3140, wall_s: 1432}
+  - drum_width_mm: 0.3
+    gamma_particle_mJ_m2: 0.2
+    gamma_steel_mJ_m2: 0.027
+    seed: 3
+    drum: {avalanche_angle: 36.66, rest_angle: 32.54, dynamic_angle: 34.96, avalanches: 7, particles: 2968, wall_s: 974}
+# 0.3 mm slice, seeds 1-3: 37.35, 38.72, 36.66 (mean 37.58, sd 1.05); the 0.15 mm slice at the
+# same point, seeds 1-6: mean 38.80, sd 3.34 (seeds 1-3: 36.31, 44.57, 37.27). The two widths agree
+# within 1.2 deg (the difference's standard error 1.5), and the wider slice scatters a third as
+# much at twice the cost a run: for a given standard error it costs a fifth of the narrow one's
+# runs. The two-energy calibration uses it (its journal: plans/reference-runs/powder_calibration.jsonl).

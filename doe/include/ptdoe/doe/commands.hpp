@@ -94,6 +94,7 @@ struct CalibrateOptions {
   std::vector<std::string> targets;      // one per response
   std::vector<std::string> tolerances;   // per parameter: the bracket (box) width at which to stop; default 1e-3 of --low .. --high
   int seeds = 1;
+  std::vector<std::string> scene_seeds;  // "FILE:N": that scene's runs a point (overrides seeds)
   int jobs = 0;  // runs at once (0: one per processor core); the answer does not depend on it
   int max_runs = 0;  // most points evaluated (0: 20 for one parameter, no limit but the rounds for several)
   int rounds = 3;    // designs of the response surface, each in a box half as wide as the last
