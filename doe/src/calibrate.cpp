@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <limits>
-#include <cstdlib>
 #include <memory>
 #include <optional>
 #include <set>
@@ -516,6 +516,9 @@ int calibrate_bracket(const Problem& problem, const CalibrateOptions& options, P
   return 0;
 }
 
+int check_surface_answer(const Problem& problem, const CalibrateOptions& options, PointRunner& evaluator, const TargetSolution& solution,
+                         const std::vector<double>& scales, const nlohmann::json& rounds_json, std::ostream& out);
+
 // Several parameters: a face-centred central composite design in the box, a full quadratic per
 // response on the points inside the box, the point where the surfaces come nearest the targets;
 // then a box half as wide about that point (kept inside the bounds), `rounds` times; finally a run
@@ -594,7 +597,16 @@ int calibrate_surface(const Problem& problem, const CalibrateOptions& options, P
       box_high[i] = centre + half;
     }
   }
-  // The check: a run at the answer.
+  return check_surface_answer(problem, options, evaluator, solution, scales, rounds_json, out);
+}
+
+// The surface calibration's end: a run at the answer checks it; the answer with its uncertainty
+// from the responses' scatter, whether the targets are met, and the JSON.
+int check_surface_answer(const Problem& problem, const CalibrateOptions& options, PointRunner& evaluator, const TargetSolution& solution,
+                         const std::vector<double>& scales, const nlohmann::json& rounds_json, std::ostream& out) {
+  const std::size_t k = problem.parameters.size(), m = problem.responses.size();
+  std::vector<double> targets;
+  for (const auto& r : problem.responses) targets.push_back(r.target);
   const auto known = std::find_if(evaluator.points().begin(), evaluator.points().end(), [&](const Point& p) { return p.x == solution.x; });
   out << "check at the answer:";
   if (known != evaluator.points().end()) out << fmt::format(" run {} above", known - evaluator.points().begin() + 1);
