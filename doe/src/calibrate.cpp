@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
@@ -322,6 +323,9 @@ class PointRunner {
                           fmt::join(other_commits_, ", "), kCommit);
       warned_commits_ = true;
     }
+    const std::size_t to_run = requests.size();
+    std::size_t ran = 0;
+    const auto batch_start = std::chrono::steady_clock::now();
     evaluator_->map(std::move(requests));
     while (evaluator_->outstanding() > 0) {
       if (stop_.load()) evaluator_->cancel();
@@ -340,6 +344,10 @@ class PointRunner {
           failures.push_back(std::move(result));
           continue;
         }
+        ++ran;
+        // Where runs take a while (a DEM scene: minutes), each one as it finishes, since a point
+        // waits for all its runs and the costliest run first.
+        if (std::chrono::steady_clock::now() - batch_start > kProgressAfter) progress(ran, to_run, t, first + point, result.outcome);
         finished(point);
       }
     }
@@ -358,6 +366,23 @@ class PointRunner {
   }
 
  private:
+  static constexpr std::chrono::seconds kProgressAfter{5};
+
+  void progress(std::size_t ran, std::size_t to_run, std::size_t task, std::size_t point, const sim::TrialOutcome& outcome) const {
+    const std::size_t scene = slots_[task % slots_.size()].scene;
+    std::string line = fmt::format("    (run {}: {} seed {} done", point + 1, problem_.scene_names[scene],
+                                   problem_.scenes[scene].seed + slots_[task % slots_.size()].seed);
+    for (const auto& response : problem_.responses) {
+      if (response.scene != scene) continue;
+      const auto it = outcome.responses.find(response.name);
+      if (it != outcome.responses.end()) line += fmt::format(", {} = {:.6g}{}", response.name, response.shown(it->second), response.unit);
+    }
+    const auto wall = outcome.diagnostics.find("wall_time_s");
+    if (wall != outcome.diagnostics.end()) line += fmt::format(" in {:.0f} s", wall->second);
+    out_ << line << fmt::format("; {} of {} runs of this batch)\n", ran, to_run);
+    out_.flush();
+  }
+
   // What a journal line says of its run for a reader.
   nlohmann::json about(const std::vector<double>& x, std::size_t scene, std::size_t seed, const sim::TrialOutcome& outcome) const {
     nlohmann::json values = nlohmann::json::object();
