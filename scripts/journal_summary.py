@@ -1,0 +1,52 @@
+#!/usr/bin/env python3
+"""A calibration journal (doe calibrate --journal FILE) point by point: for each set of calibrated
+values, each scene's responses over its seeds (mean, sample sd, the values), with the runs' wall
+times. Responses are SI as stored; --degrees NAME shows a response (an angle in radians) in degrees.
+
+  scripts/journal_summary.py plans/reference-runs/powder_calibration.jsonl --degrees repose_angle avalanche_angle
+"""
+import argparse
+import json
+import math
+import statistics
+import sys
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("journal")
+    parser.add_argument("--degrees", nargs="*", default=[], help="responses to show in degrees")
+    parser.add_argument("--responses", nargs="*", help="only these responses (default: every one)")
+    args = parser.parse_args()
+    points = {}
+    with open(args.journal) as f:
+        for number, line in enumerate(f, 1):
+            if not line.strip():
+                continue
+            try:
+                run = json.loads(line)
+            except json.JSONDecodeError as error:
+                sys.exit(f"{args.journal}, line {number}: not JSON ({error})")
+            values = tuple(sorted(run.get("values", {}).items()))
+            per_scene = points.setdefault(values, {}).setdefault(run.get("scene", "?"), [])
+            per_scene.append(run)
+    for values, scenes in points.items():
+        print(", ".join(f"{key} = {value:.6g}" for key, value in values) or "(no values)")
+        for scene, runs in scenes.items():
+            runs.sort(key=lambda r: r.get("seed", 0))
+            names = sorted({name for r in runs for name in r["responses"]})
+            if args.responses:
+                names = [n for n in names if n in args.responses]
+            walls = [r.get("diagnostics", {}).get("wall_time_s", r.get("wall_time_s")) for r in runs]
+            wall_text = ", ".join(f"{w:.0f}" for w in walls if w is not None)
+            print(f"  {scene}: seeds {', '.join(str(r.get('seed')) for r in runs)}" + (f" ({wall_text} s)" if wall_text else ""))
+            for name in names:
+                scale = 180.0 / math.pi if name in args.degrees else 1.0
+                xs = [r["responses"][name] * scale for r in runs if name in r["responses"]]
+                sd = f", sd {statistics.stdev(xs):.4g}" if len(xs) > 1 else ""
+                unit = " deg" if name in args.degrees else ""
+                print(f"    {name}: mean {statistics.fmean(xs):.6g}{unit}{sd} ({', '.join(f'{x:.4g}' for x in xs)})")
+
+
+if __name__ == "__main__":
+    main()
