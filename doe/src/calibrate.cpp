@@ -233,6 +233,7 @@ class PointRunner {
       journal_->set_commit(kCommit);
       out_ << fmt::format("journal {}: {} run(s) from earlier calls{}\n", journal_->path(), journal_->size(),
                           journal_->dropped_partial_lines() > 0 ? " (a last line cut short was dropped)" : "");
+      out_.flush();
     }
   }
 
@@ -578,6 +579,7 @@ int calibrate_surface(const Problem& problem, const CalibrateOptions& options, P
       break;
     }
     out << fmt::format("round {}: {} .. {}\n", round, evaluator.describe(box_low), evaluator.describe(box_high));
+    out.flush();  // (its first point may take hours)
     evaluator.run(fresh);
     std::vector<std::vector<double>> inside_x;
     std::vector<std::vector<double>> inside_y(m);
