@@ -70,6 +70,33 @@ SlopeFit heap_slope(const std::vector<Vec3>& centres, const std::vector<double>&
   return top_line_fit(rho, tops, inner, outer, bins);
 }
 
+SectorSlopes heap_sector_slopes(const std::vector<Vec3>& centres, const std::vector<double>& radii, double inner, double outer, int bins,
+                                int sectors) {
+  if (sectors < 1) throw std::invalid_argument("the sector fits need at least one sector");
+  std::vector<std::vector<double>> rho(static_cast<std::size_t>(sectors)), tops(static_cast<std::size_t>(sectors));
+  for (std::size_t i = 0; i < centres.size(); ++i) {
+    const double phi = std::atan2(centres[i].y, centres[i].x) + std::numbers::pi;  // 0 .. 2 pi
+    const int s = std::min(sectors - 1, static_cast<int>(phi / (2.0 * std::numbers::pi) * sectors));
+    rho[static_cast<std::size_t>(s)].push_back(std::hypot(centres[i].x, centres[i].y));
+    tops[static_cast<std::size_t>(s)].push_back(centres[i].z + radii[i]);
+  }
+  SectorSlopes out;
+  for (int s = 0; s < sectors; ++s) {
+    try {
+      out.angles.push_back(top_line_fit(rho[static_cast<std::size_t>(s)], tops[static_cast<std::size_t>(s)], inner, outer, bins).angle);
+    } catch (const std::runtime_error&) {  // too few occupied bins in this sector: left out
+    }
+  }
+  const std::size_t n = out.angles.size();
+  double sum = 0.0;
+  for (const double a : out.angles) sum += a;
+  out.mean = n > 0 ? sum / static_cast<double>(n) : std::nan("");
+  double squares = 0.0;
+  for (const double a : out.angles) squares += (a - out.mean) * (a - out.mean);
+  out.spread = n > 1 ? std::sqrt(squares / static_cast<double>(n - 1)) : std::nan("");
+  return out;
+}
+
 SlopeFit drum_surface(const std::vector<Vec3>& centres, const std::vector<double>& radii, double tilt, double half_width, int bins) {
   // A turn by `tilt` about +y: x' = x cos + z sin, z' = -x sin + z cos.
   const double c = std::cos(tilt), s = std::sin(tilt);
@@ -196,12 +223,17 @@ class ReposeScene final : public sim::Simulator {
     std::sort(distance.begin(), distance.end());
     const double extent = distance[static_cast<std::size_t>(0.95 * static_cast<double>(distance.size() - 1))];
     const SlopeFit fit = heap_slope(centres, rs, p.number("fit.inner") * extent, p.number("fit.outer") * extent, 12);
+    const SectorSlopes sectors = heap_sector_slopes(centres, rs, p.number("fit.inner") * extent, p.number("fit.outer") * extent, 12, 8);
     sim::TrialOutcome out;
     out.responses["repose_angle"] = fit.angle;
+    out.responses["repose_angle_sectors"] = sectors.mean;
+    out.diagnostics["repose_angle_sector_sd"] = sectors.spread;
+    out.diagnostics["sectors_fitted"] = static_cast<double>(sectors.angles.size());
     if (extent < 1.05 * radius) {
       // Cohesion held the column up: its flank is the ring's vertical wall, not a slope (and 90 deg
       // keeps the response growing with Gamma, as a calibration needs).
       out.responses["repose_angle"] = 0.5 * std::numbers::pi;
+      out.responses["repose_angle_sectors"] = 0.5 * std::numbers::pi;
       out.notes["repose_angle"] = "the column stood by itself (heap radius within 1.05 ring radii): reported as 90 deg; a wider ring "
                                   "or less cohesion gives a slope";
     }
@@ -253,6 +285,9 @@ sim::EngineInfo repose_engine_info() {
   }, "settings of dem.repose");
   info.responses = {
       {"repose_angle", Dimension::Angle, "angle of the heap's flank"},
+      {"repose_angle_sectors", Dimension::Angle,
+       "the flank's angle fitted in each of 8 sectors of azimuth on its own, averaged (repose_angle fits the highest tops over every "
+       "azimuth, which lean to the heap's steepest side)"},
       {"fit_r2", Dimension::Dimensionless, "R^2 of the flank's straight-line fit"},
       {"heap_radius", Dimension::Length, "radius within which 95 % of the particles lie"},
   };

@@ -64,6 +64,43 @@ TEST(Packing, HeapSlopeOfAKnownCone) {
   EXPECT_THROW(heap_slope(centres, radii, 4e-4, 1e-4, 12), std::invalid_argument);
 }
 
+// A lopsided heap: a 30-degree flank where x > 0, a 20-degree one where x < 0 (tops on
+// z = H - tan(angle) rho). The highest tops over every azimuth are the gentler side's (higher at
+// each radius), so heap_slope finds 20 deg; the eight sectors (four on each side, their edges on
+// the x = 0 line) find 30 and 20 each, 25 deg on average, a spread of sqrt(8 * 25 / 7) = 5.35 deg.
+// The bins sample each surface exactly, so to 0.3 degree.
+TEST(Packing, HeapSectorSlopesOfALopsidedCone) {
+  std::vector<Vec3> centres;
+  std::vector<double> radii;
+  const double r = 5e-6, height = 3e-4;
+  for (int k = 0; k < 16000; ++k) {
+    const double rho = 5e-4 * (k + 0.5) / 16000.0, phi = 2.399963 * k;  // golden-angle spiral
+    const double x = rho * std::cos(phi), y = rho * std::sin(phi);
+    const double slope = std::tan((x > 0.0 ? 30.0 : 20.0) * kPi / 180.0);
+    centres.push_back({x, y, height - slope * rho - r});
+    radii.push_back(r);
+  }
+  EXPECT_NEAR(heap_slope(centres, radii, 1e-4, 4e-4, 12).angle * 180.0 / kPi, 20.0, 0.3);
+  const SectorSlopes sectors = heap_sector_slopes(centres, radii, 1e-4, 4e-4, 12, 8);
+  ASSERT_EQ(sectors.angles.size(), 8u);
+  int steep = 0;
+  for (const double a : sectors.angles) {
+    const double degrees = a * 180.0 / kPi;
+    EXPECT_TRUE(std::abs(degrees - 30.0) < 0.3 || std::abs(degrees - 20.0) < 0.3) << degrees;
+    steep += degrees > 25.0;
+  }
+  EXPECT_EQ(steep, 4);
+  EXPECT_NEAR(sectors.mean * 180.0 / kPi, 25.0, 0.3);
+  EXPECT_NEAR(sectors.spread * 180.0 / kPi, std::sqrt(8.0 * 25.0 / 7.0), 0.3);
+  // A sector holding nothing is left out, not fitted.
+  std::vector<Vec3> half;
+  std::vector<double> half_radii;
+  for (std::size_t i = 0; i < centres.size(); ++i) {
+    if (centres[i].x > 0.0) half.push_back(centres[i]), half_radii.push_back(r);
+  }
+  EXPECT_EQ(heap_sector_slopes(half, half_radii, 1e-4, 4e-4, 12, 8).angles.size(), 4u);
+}
+
 // A drum's surface: tops on the laboratory line z = -tan(30 deg) x (rising towards -x), the
 // particles given in a drum frame turned by 0.4 rad. Turned back, the fit finds 30 degrees (the bins
 // sample the line exactly: to 0.1 degree); with the wrong tilt it does not.

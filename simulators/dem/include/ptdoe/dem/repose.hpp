@@ -25,6 +25,17 @@ SlopeFit top_line_fit(const std::vector<double>& abscissa, const std::vector<dou
 // A heap's flank between the radii `inner` and `outer` (bins in rho = hypot(x, y)).
 SlopeFit heap_slope(const std::vector<Vec3>& centres, const std::vector<double>& radii, double inner, double outer, int bins);
 
+// The flank fitted in `sectors` equal sectors of azimuth on their own (heap_slope's bins in each):
+// where heap_slope's tops are the highest over every azimuth (the envelope, which leans to the
+// steepest side of a lopsided heap and to single proud particles), these are each side's own.
+struct SectorSlopes {
+  std::vector<double> angles;  // of the sectors with three or more occupied bins [rad]
+  double mean = 0.0;           // NaN where none could be fitted
+  double spread = 0.0;         // sample standard deviation over the sectors (NaN below two)
+};
+SectorSlopes heap_sector_slopes(const std::vector<Vec3>& centres, const std::vector<double>& radii, double inner, double outer, int bins,
+                                int sectors);
+
 // A drum's surface, the drum's axis along y through the origin: the particles (given in the drum's
 // frame) are turned by `tilt` about +y into the laboratory frame (gravity along -z), and the tops
 // fitted across |x| < half_width. The angle is positive where the surface rises towards -x, the
