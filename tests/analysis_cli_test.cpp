@@ -1103,6 +1103,22 @@ TEST_F(Analysis, CalibrationJournalResumesWhereItStopped) {
   EXPECT_NE(old_runs.output.find("were made by commit 0123456789ab"), std::string::npos) << old_runs.output;
   EXPECT_EQ(old_answer["runs"], answer["runs"]);
 
+  // A run kept without the response asked for (an engine that has added one since) runs again,
+  // and its new line is the one read afterwards.
+  const fs::path lacking = dir_ / "lacking.jsonl";
+  {
+    std::ofstream out(lacking);
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      nlohmann::json line = nlohmann::json::parse(runs[k]);
+      if (k == 9) line["responses"].erase("bottom_fraction");
+      out << line.dump() << '\n';
+    }
+  }
+  const auto [rerun, rerun_answer] = calibrate(scene, lacking, "lacking.json");
+  ASSERT_EQ(rerun.status, 0) << rerun.output;
+  EXPECT_EQ(rerun_answer["runs"], answer["runs"]);
+  EXPECT_EQ(lines_of(lacking).size(), runs.size() + 1) << "that one run again, appended";
+
   // Other parameters (more walks): none of the journal's runs is theirs.
   const std::string other = write("mcj2.yaml",
                                   "simulator: compaction.mc\nseed: 7\nscene:\n  height: 5 mm\n  walks: 1200\n  particle_pool: 20000\n");

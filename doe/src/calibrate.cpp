@@ -292,6 +292,8 @@ class PointRunner {
       if (journal_) {
         keys[t] = RunJournal::key_of(loaded.kind, request.parameters, request.seed);
         journaled[t] = journal_->find(keys[t]);
+        // (a run kept without a response asked for now, e.g. one an engine added since, runs again)
+        if (journaled[t] != nullptr && !gives_all(scene, journaled[t]->responses)) journaled[t] = nullptr;
         if (journaled[t] != nullptr) continue;
       }
       requests.push_back(std::move(request));
@@ -368,6 +370,16 @@ class PointRunner {
 
  private:
   static constexpr std::chrono::seconds kProgressAfter{5};
+
+  // Whether `responses` hold a finite value of every response asked of `scene`.
+  bool gives_all(std::size_t scene, const std::map<std::string, double>& responses) const {
+    for (const auto& r : problem_.responses) {
+      if (r.scene != scene) continue;
+      const auto it = responses.find(r.name);
+      if (it == responses.end() || !std::isfinite(it->second)) return false;
+    }
+    return true;
+  }
 
   void progress(std::size_t ran, std::size_t to_run, std::size_t task, std::size_t point, const sim::TrialOutcome& outcome) const {
     const std::size_t scene = slots_[task % slots_.size()].scene;
