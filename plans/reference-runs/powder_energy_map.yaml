@@ -199,3 +199,19 @@ drum_width_points:
 # within 1.2 deg (the difference's standard error 1.5), and the wider slice scatters a third as
 # much at twice the cost a run: for a given standard error it costs a fifth of the narrow one's
 # runs. The two-energy calibration uses it (its journal: plans/reference-runs/powder_calibration.jsonl).
+# The heap's two estimators on the same five heaps (cdt + effective at (0.2, 0.027), seeds 1-5,
+# 2026-12-24, the binary of 36633fa, one core each beside the calibration): repose_angle (the
+# highest tops over every azimuth, as before: each value the same to the last digit as the runs
+# above, made at 9a1a0d4 and 389156c) and repose_angle_sectors (eight sectors fitted on their own,
+# averaged; sector_sd their spread within the heap):
+heap_estimator_points:
+  - {seed: 1, repose_angle: 24.68, repose_angle_sectors: 23.43, sector_sd: 1.79, fit_r2: 0.979, heap_radius_mm: 0.892, wall_s: 326}
+  - {seed: 2, repose_angle: 25.52, repose_angle_sectors: 22.73, sector_sd: 3.97, fit_r2: 0.967, heap_radius_mm: 0.869, wall_s: 363}
+  - {seed: 3, repose_angle: 20.55, repose_angle_sectors: 20.70, sector_sd: 2.38, fit_r2: 0.969, heap_radius_mm: 0.915, wall_s: 349}
+  - {seed: 4, repose_angle: 22.65, repose_angle_sectors: 21.10, sector_sd: 3.17, fit_r2: 0.961, heap_radius_mm: 0.870, wall_s: 336}
+  - {seed: 5, repose_angle: 23.13, repose_angle_sectors: 22.12, sector_sd: 2.30, fit_r2: 0.963, heap_radius_mm: 0.880, wall_s: 320}
+# Envelope: mean 23.30, sd 1.93; sectors: mean 22.01, sd 1.13. The sector mean scatters about 40 %
+# less over seeds (a third of the variance: for one standard error a third of the heaps), and lies
+# 1.3 deg below the envelope, which follows each heap's highest side. Five heaps a side: the
+# variance ratio 2.9 is suggestive, not yet proven (an F test at 4 and 4 degrees of freedom gives
+# p = 0.16).
