@@ -9,6 +9,8 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <tuple>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -22,6 +24,19 @@
 namespace ptdoe::dem {
 
 using sim::Dimension;
+
+namespace {
+// The mean (NaN when empty) and the sample standard deviation, n - 1 form (NaN below two).
+std::pair<double, double> mean_and_sample_sd(const std::vector<double>& values) {
+  const std::size_t n = values.size();
+  double sum = 0.0;
+  for (const double v : values) sum += v;
+  const double mean = n > 0 ? sum / static_cast<double>(n) : std::nan("");
+  double squares = 0.0;
+  for (const double v : values) squares += (v - mean) * (v - mean);
+  return {mean, n > 1 ? std::sqrt(squares / static_cast<double>(n - 1)) : std::nan("")};
+}
+}  // namespace
 
 SlopeFit top_line_fit(const std::vector<double>& abscissa, const std::vector<double>& tops, double low, double high, int bins) {
   if (!(high > low) || bins < 3) throw std::invalid_argument("the fit needs a range with high > low and at least three bins");
@@ -87,13 +102,7 @@ SectorSlopes heap_sector_slopes(const std::vector<Vec3>& centres, const std::vec
     } catch (const std::runtime_error&) {  // too few occupied bins in this sector: left out
     }
   }
-  const std::size_t n = out.angles.size();
-  double sum = 0.0;
-  for (const double a : out.angles) sum += a;
-  out.mean = n > 0 ? sum / static_cast<double>(n) : std::nan("");
-  double squares = 0.0;
-  for (const double a : out.angles) squares += (a - out.mean) * (a - out.mean);
-  out.spread = n > 1 ? std::sqrt(squares / static_cast<double>(n - 1)) : std::nan("");
+  std::tie(out.mean, out.spread) = mean_and_sample_sd(out.angles);
   return out;
 }
 
@@ -132,16 +141,7 @@ Avalanches find_avalanches(const std::vector<double>& angles, double drop) {
   return out;
 }
 
-double Avalanches::peak_spread() const {
-  const std::size_t n = peaks.size();
-  if (n < 2) return std::nan("");
-  double mean = 0.0;
-  for (const double a : peaks) mean += a;
-  mean /= static_cast<double>(n);
-  double squares = 0.0;
-  for (const double a : peaks) squares += (a - mean) * (a - mean);
-  return std::sqrt(squares / static_cast<double>(n - 1));
-}
+double Avalanches::peak_spread() const { return mean_and_sample_sd(peaks).second; }
 
 namespace {
 
