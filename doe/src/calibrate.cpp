@@ -241,22 +241,20 @@ class PointRunner {
   int seeds(std::size_t r) const { return problem_.seeds[problem_.responses[r].scene]; }
   // "2 seeds", or "seeds: repose_large.yaml 9, drum.yaml 2" where the scenes differ.
   std::string seeds_text() const {
-    bool same = true;
-    for (const std::size_t scene : scenes_) same = same && problem_.seeds[scene] == problem_.seeds[scenes_.front()];
-    if (same) return fmt::format("{} seed{}", problem_.seeds[scenes_.front()], problem_.seeds[scenes_.front()] > 1 ? "s" : "");
+    if (seeds_uniform()) return fmt::format("{} seed{}", problem_.seeds[scenes_.front()], problem_.seeds[scenes_.front()] > 1 ? "s" : "");
     std::vector<std::string> each;
     for (const std::size_t scene : scenes_) each.push_back(fmt::format("{} {}", problem_.scene_names[scene], problem_.seeds[scene]));
     return fmt::format("seeds: {}", fmt::join(each, ", "));
   }
   // For the JSON: the seeds a point, one number where every scene has the same.
   nlohmann::json seeds_json() const {
+    if (seeds_uniform()) return problem_.seeds[scenes_.front()];
     nlohmann::json each = nlohmann::json::object();
-    bool same = true;
-    for (const std::size_t scene : scenes_) {
-      each[problem_.scene_names[scene]] = problem_.seeds[scene];
-      same = same && problem_.seeds[scene] == problem_.seeds[scenes_.front()];
-    }
-    return same ? nlohmann::json(problem_.seeds[scenes_.front()]) : each;
+    for (const std::size_t scene : scenes_) each[problem_.scene_names[scene]] = problem_.seeds[scene];
+    return each;
+  }
+  bool seeds_uniform() const {
+    return std::all_of(scenes_.begin(), scenes_.end(), [&](std::size_t s) { return problem_.seeds[s] == problem_.seeds[scenes_.front()]; });
   }
   const std::vector<Point>& points() const { return points_; }
 
