@@ -1277,6 +1277,93 @@ TEST_F(Analysis, CalibrationSeedsPerScene) {
   EXPECT_NE(bad.output.find("write FILE:N"), std::string::npos) << bad.output;
 }
 
+// A run whose response stands in for a measurement (a heap's column that stood, reported as 90 deg)
+// is no value of that response: the surface leaves its point out, and the seeds' pooled scatter
+// too. A two-parameter Monte Carlo calibration is read back from its journal with one seed of one
+// point made a stand-in of an absurd value (5, where the fraction lies in 0..1): averaged in, it
+// would lift that corner of the surface by about 2 and the pooled standard error about fivefold.
+// Left out, the answer is the clean one's within one of its standard uncertainties (the same
+// runs less one point of nine). A stand-in at four of the nine points leaves five for a quadratic
+// of six coefficients: refused, saying so.
+TEST_F(Analysis, CalibrationLeavesStandInsOutOfItsSurfaces) {
+  // (the targets are met inside the box, at about 0.24 and 0.55, each known within 0.03)
+  const std::string scene = write("mcs.yaml", "simulator: compaction.mc\nseed: 3\nscene:\n  height: 5 mm\n  walks: 1000\n  particle_pool: 20000\n");
+  const std::string common = "calibrate " + scene + " --parameter wall_friction --low 0.05 --high 0.4 --parameter voidage --low 0.4 --high 0.6 "
+                             "--response bottom_fraction --target 0.56 --response wall_pressure_mid --target 2.6e7 --seeds 2 --rounds 1 ";
+  auto calibrate = [&](const fs::path& journal, const std::string& name) {
+    const std::string json_path = (dir_ / name).string();
+    const Result r = doe(common + "--journal " + journal.string() + " --json " + json_path);
+    return std::make_pair(r, r.status == 0 ? nlohmann::json::parse(read(json_path)) : nlohmann::json());
+  };
+  const fs::path clean_journal = dir_ / "clean.jsonl";
+  const auto [clean, answer] = calibrate(clean_journal, "clean.json");
+  ASSERT_EQ(clean.status, 0) << clean.output;
+  std::vector<nlohmann::json> lines;
+  {
+    std::istringstream in(read(clean_journal));
+    for (std::string line; std::getline(in, line);) lines.push_back(nlohmann::json::parse(line));
+  }
+  // A copy of the journal in which the answer's runs `runs` (numbered as printed) give a stand-in of
+  // 5 for bottom_fraction: at one seed each, or at every seed.
+  auto doctor = [&](const std::string& name, const std::set<std::size_t>& runs, bool every_seed) {
+    const fs::path path = dir_ / name;
+    std::ofstream out(path);
+    std::set<std::size_t> done;
+    for (nlohmann::json line : lines) {
+      const std::vector<double> x = {line["values"]["wall_friction"].get<double>(), line["values"]["voidage"].get<double>()};
+      for (const std::size_t run : runs) {
+        if (answer["runs"][run - 1]["values"].get<std::vector<double>>() != x || (!every_seed && done.contains(run))) continue;
+        line["responses"]["bottom_fraction"] = 5.0;
+        line["stand_ins"] = {"bottom_fraction"};
+        done.insert(run);
+      }
+      out << line.dump() << '\n';
+    }
+    EXPECT_EQ(done, runs);
+    return path;
+  };
+  const auto [read_back, result] = calibrate(doctor("one.jsonl", {2}, false), "one.json");
+  ASSERT_EQ(read_back.status, 0) << read_back.output;
+  EXPECT_NE(read_back.output.find("bottom_fraction's surface leaves out run 2 (a seed's value there a stand-in"), std::string::npos)
+      << read_back.output;
+  EXPECT_NE(read_back.output.find("[1 of 2 a stand-in]"), std::string::npos) << read_back.output;
+  EXPECT_EQ(result["rounds"][0]["left_out"], nlohmann::json({{"bottom_fraction", {2}}}));
+  EXPECT_EQ(result["runs"][1]["stand_ins"], nlohmann::json({1, 0}));
+  EXPECT_GT(result["runs"][1]["spreads"][0].get<double>(), 2.0) << "the stand-in is in the point's mean and spread";
+  double pooled = 0.0;
+  int measured = 0;
+  for (const auto& run : result["runs"]) {
+    if (run["stand_ins"][0].get<int>() > 0) continue;
+    pooled += std::pow(run["spreads"][0].get<double>(), 2);
+    ++measured;
+  }
+  EXPECT_EQ(measured, static_cast<int>(result["runs"].size()) - 1);
+  EXPECT_NEAR(result["responses"][0]["standard_error"].get<double>(), std::sqrt(pooled / measured / 2.0), 1e-12);
+  for (std::size_t i = 0; i < 2; ++i) {
+    std::cout << "answer " << i << ": " << answer["value"][i] << " +- " << answer["uncertainty"][i] << ", one point a stand-in: " << result["value"][i] << '\n';
+    EXPECT_NEAR(result["value"][i].get<double>(), answer["value"][i].get<double>(), answer["uncertainty"][i].get<double>()) << i;
+  }
+
+  const Result too_few = doe(common + "--journal " + doctor("four.jsonl", {1, 2, 3, 4}, true).string());
+  EXPECT_EQ(too_few.status, 1) << too_few.output;
+  EXPECT_NE(too_few.output.find("bottom_fraction was measured at 5 of the box's 9 points, and its quadratic surface in 2 parameters has 6 "
+                                "coefficients"),
+            std::string::npos)
+      << too_few.output;
+
+  // A journal line whose stand-ins are not a list of names is refused, naming the line.
+  const fs::path bad = dir_ / "bad.jsonl";
+  {
+    std::ofstream out(bad);
+    nlohmann::json line = lines.front();
+    line["stand_ins"] = "bottom_fraction";
+    out << lines[1].dump() << '\n' << line.dump() << '\n';
+  }
+  const Result refused = doe(common + "--journal " + bad.string());
+  EXPECT_EQ(refused.status, 1) << refused.output;
+  EXPECT_NE(refused.output.find(bad.string() + ", line 2: key 'stand_ins': not a list of response names"), std::string::npos) << refused.output;
+}
+
 // The surface calibration's runs side by side give the same points as one after another (the
 // Monte Carlo engine with few walks, two seeds a point); its uncertainty is finite.
 TEST_F(Analysis, CalibrateSurfaceRunsSideBySideGiveTheSameAnswer) {

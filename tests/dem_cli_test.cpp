@@ -103,8 +103,8 @@ TEST(DemScenes, GluedBedTurnsWithTheDrum) {
 }
 
 // dem.repose on a column glued solid (Gamma 50 mJ/m2): when the ring is lifted away the column
-// stands by itself, and the scene says so (90 deg, the column's flank) instead of fitting a slope
-// to its flat top.
+// stands by itself, and the scene says so (90 deg, the column's flank, marked a stand-in) instead
+// of fitting a slope to its flat top.
 TEST(DemScenes, ReposeOfAColumnThatStands) {
   const nlohmann::json j = run_scene(
       "simulator: dem.repose\nseed: 1\nscene:\n  cylinder: {radius: 0.1 mm, height: 0.6 mm}\n"
@@ -112,6 +112,8 @@ TEST(DemScenes, ReposeOfAColumnThatStands) {
       "  contact: {cohesion: jkr, work_of_adhesion: 0.05 J/m2}\n  wall_contact: {cohesion: jkr, work_of_adhesion: 0.001 J/m2}\n");
   EXPECT_NEAR(j["responses"]["repose_angle"].get<double>(), M_PI / 2, 1e-12);
   EXPECT_LT(j["responses"]["heap_radius"].get<double>(), 1.05e-4);
+  // ... and that the 90 deg stands in for a slope it could not measure (a calibration leaves it out).
+  EXPECT_EQ(j["stand_ins"], nlohmann::json({"repose_angle", "repose_angle_sectors"}));
 }
 
 // doe metrics on a layer file in the paper's Table 5 layout: a square lattice of touching 50 um

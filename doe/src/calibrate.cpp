@@ -206,10 +206,13 @@ Problem read_problem(const CalibrateOptions& options) {
   return problem;
 }
 
-// One evaluated point: each response's mean over the seeds and their standard deviation.
+// One evaluated point: each response's mean over the seeds and their standard deviation, and how
+// many of those seeds gave a stand-in for it (sim::TrialOutcome::stand_ins) rather than a value.
 struct Point {
   std::vector<double> x;
   std::vector<double> mean, spread;
+  std::vector<int> stand_ins;
+  bool measured(std::size_t r) const { return stand_ins[r] == 0; }
 };
 
 // Runs points on the evaluator: every scene that gives a requested response, at its seeds (the
@@ -263,11 +266,12 @@ class PointRunner {
     const std::size_t first = points_.size();
     const std::size_t per_point = slots_.size();
     const std::size_t tasks = xs.size() * per_point;
-    // values[point][response][seed]
+    // values[point][response][seed]; stand_ins[point][response] counts the seeds that gave none
     std::vector<std::vector<std::vector<double>>> values(xs.size());
     for (auto& v : values) {
       for (std::size_t r = 0; r < problem_.responses.size(); ++r) v.emplace_back(static_cast<std::size_t>(seeds(r)));
     }
+    std::vector<std::vector<int>> stand_ins(xs.size(), std::vector<int>(problem_.responses.size(), 0));
     // Task t is point t / per_point, in the scene and at the seed of the slot its remainder names.
     auto scene_of = [&](std::size_t t) { return slots_[t % per_point].scene; };
     auto seed_of = [&](std::size_t t) { return slots_[t % per_point].seed; };
@@ -302,7 +306,7 @@ class PointRunner {
     std::size_t printed = 0;
     auto finished = [&](std::size_t point) {
       if (--remaining[point] > 0) return;
-      done[point] = summarise(xs[point], values[point]);
+      done[point] = summarise(xs[point], values[point], stand_ins[point]);
       while (printed < xs.size() && remaining[printed] == 0) {
         print(first + printed, done[printed], reused[printed] == static_cast<int>(per_point));
         ++printed;
@@ -313,8 +317,9 @@ class PointRunner {
       if (journaled[t] == nullptr) continue;
       sim::TrialOutcome outcome;
       outcome.responses = journaled[t]->responses;
+      outcome.stand_ins = journaled[t]->stand_ins;
       if (journaled[t]->commit != kCommit) other_commits_.insert(journaled[t]->commit.empty() ? "(not said)" : journaled[t]->commit);
-      record(outcome, xs[t / per_point], scene_of(t), seed_of(t), values[t / per_point]);
+      record(outcome, xs[t / per_point], scene_of(t), seed_of(t), values[t / per_point], stand_ins[t / per_point]);
       ++reused[t / per_point];
       finished(t / per_point);
     }
@@ -337,8 +342,11 @@ class PointRunner {
           continue;
         }
         try {
-          if (journal_) journal_->append(keys[t], about(xs[point], scene_of(t), seed_of(t), result.outcome), result.outcome.responses);
-          record(result.outcome, xs[point], scene_of(t), seed_of(t), values[point]);
+          if (journal_) {
+            journal_->append(keys[t], about(xs[point], scene_of(t), seed_of(t), result.outcome), result.outcome.responses,
+                             result.outcome.stand_ins);
+          }
+          record(result.outcome, xs[point], scene_of(t), seed_of(t), values[point], stand_ins[point]);
         } catch (const std::exception& error) {
           result.status = "failed";
           result.message = error.what();
@@ -386,7 +394,12 @@ class PointRunner {
     for (const auto& response : problem_.responses) {
       if (response.scene != scene) continue;
       const auto it = outcome.responses.find(response.name);
-      if (it != outcome.responses.end()) line += fmt::format(", {} = {:.6g}{}", response.name, response.shown(it->second), response.unit);
+      if (it == outcome.responses.end()) continue;
+      line += fmt::format(", {} = {:.6g}{}", response.name, response.shown(it->second), response.unit);
+      if (outcome.stand_ins.contains(response.name)) {
+        const auto why = outcome.notes.find(response.name);
+        line += why != outcome.notes.end() ? fmt::format(" (a stand-in: {})", why->second) : std::string(" (a stand-in, not a measurement)");
+      }
     }
     const auto wall = outcome.diagnostics.find("wall_time_s");
     if (wall != outcome.diagnostics.end()) line += fmt::format(" in {:.0f} s", wall->second);
@@ -409,7 +422,7 @@ class PointRunner {
   }
 
   void record(const sim::TrialOutcome& outcome, const std::vector<double>& x, std::size_t scene, std::uint64_t seed,
-              std::vector<std::vector<double>>& values) const {
+              std::vector<std::vector<double>>& values, std::vector<int>& stand_ins) const {
     for (std::size_t r = 0; r < problem_.responses.size(); ++r) {
       if (problem_.responses[r].scene != scene) continue;
       const auto it = outcome.responses.find(problem_.responses[r].name);
@@ -418,11 +431,12 @@ class PointRunner {
                                              problem_.scenes[scene].seed + seed, describe(x)));
       }
       values[r][seed] = it->second;
+      if (outcome.stand_ins.contains(problem_.responses[r].name)) ++stand_ins[r];
     }
   }
 
-  Point summarise(const std::vector<double>& x, const std::vector<std::vector<double>>& values) const {
-    Point p{x, {}, {}};
+  Point summarise(const std::vector<double>& x, const std::vector<std::vector<double>>& values, const std::vector<int>& stand_ins) const {
+    Point p{x, {}, {}, stand_ins};
     for (const auto& per_seed : values) {
       double sum = 0.0, sum_sq = 0.0;
       for (const double v : per_seed) {
@@ -443,6 +457,7 @@ class PointRunner {
       const Response& response = problem_.responses[r];
       line += fmt::format("  {} = {:.6g}{}", response.name, response.shown(p.mean[r]), response.unit);
       if (seeds(r) > 1) line += fmt::format(" (sd {:.3g})", response.shown(p.spread[r]));
+      if (!p.measured(r)) line += fmt::format(" [{} of {} a stand-in]", p.stand_ins[r], seeds(r));
     }
     if (slots_.size() > scenes_.size()) line += fmt::format("  [{}]", seeds_text());
     if (journaled) line += "  (from the journal)";
@@ -543,7 +558,9 @@ int calibrate_bracket(const Problem& problem, const CalibrateOptions& options, P
                      sim::show_value(field, low), sim::show_value(field, high), evaluator.points().size(), evaluator.seeds_text());
   if (!options.json_path.empty()) {
     nlohmann::json runs = nlohmann::json::array();
-    for (const auto& e : evaluator.points()) runs.push_back({{"value", e.x[0]}, {"response", e.mean[0]}, {"spread", e.spread[0]}});
+    for (const auto& e : evaluator.points()) {
+      runs.push_back({{"value", e.x[0]}, {"response", e.mean[0]}, {"spread", e.spread[0]}, {"stand_ins", e.stand_ins[0]}});
+    }
     nlohmann::json json = {{"simulator", simulators_of(problem)}, {"parameter", parameter.key}, {"response", response.name},
                            {"target", target}, {"value", result}, {"bracket", {low, high}}, {"runs", runs}};
     if (std::isfinite(uncertainty)) json["uncertainty"] = uncertainty;
@@ -591,26 +608,57 @@ int calibrate_surface(const Problem& problem, const CalibrateOptions& options, P
     out << fmt::format("round {}: {} .. {}\n", round, evaluator.describe(box_low), evaluator.describe(box_high));
     out.flush();  // (its first point may take hours)
     evaluator.run(fresh);
-    std::vector<std::vector<double>> inside_x;
-    std::vector<std::vector<double>> inside_y(m);
-    for (const auto& p : evaluator.points()) {
-      bool inside = true;
+    auto inside = [&](const std::vector<double>& x) {
       for (std::size_t i = 0; i < k; ++i) {
         const double slack = 1e-12 * (high[i] - low[i]);
-        inside = inside && p.x[i] >= box_low[i] - slack && p.x[i] <= box_high[i] + slack;
+        if (x[i] < box_low[i] - slack || x[i] > box_high[i] + slack) return false;
       }
-      if (!inside) continue;
-      inside_x.push_back(p.x);
-      for (std::size_t r = 0; r < m; ++r) inside_y[r].push_back(p.mean[r]);
-    }
+      return true;
+    };
+    // Each response's surface on the points inside the box where every seed measured it: a
+    // stand-in (a heap's column that stood, reported as 90 deg) is no value of the response, and
+    // one among four seeds would move the mean, the surface and the seeds' pooled scatter.
+    const std::size_t coefficients = (k + 1) * (k + 2) / 2;
     std::vector<QuadraticSurface> surfaces;
-    nlohmann::json r2 = nlohmann::json::array();
+    std::size_t points_inside = 0;
+    for (const auto& p : evaluator.points()) points_inside += inside(p.x) ? 1 : 0;
+    nlohmann::json r2 = nlohmann::json::array(), left_out = nlohmann::json::object();
     for (std::size_t r = 0; r < m; ++r) {
-      surfaces.emplace_back(inside_x, inside_y[r]);
+      const Response& response = problem.responses[r];
+      std::vector<std::vector<double>> xs;
+      std::vector<double> ys;
+      std::vector<std::size_t> without;  // run numbers, as printed
+      for (std::size_t i = 0; i < evaluator.points().size(); ++i) {
+        const Point& p = evaluator.points()[i];
+        if (!inside(p.x)) continue;
+        if (!p.measured(r)) {
+          without.push_back(i + 1);
+          continue;
+        }
+        xs.push_back(p.x);
+        ys.push_back(p.mean[r]);
+      }
+      if (!without.empty()) {
+        out << fmt::format("  {}'s surface leaves out run{} {} (a seed's value there a stand-in, not a measurement)\n", response.name,
+                           without.size() > 1 ? "s" : "", fmt::join(without, ", "));
+        left_out[response.name] = without;
+      }
+      if (xs.size() < coefficients) {
+        throw std::runtime_error(fmt::format("{} was measured at {} of the box's {} points, and its quadratic surface in {} parameters has {} "
+                                             "coefficients; a box clear of the stand-ins (other --low/--high) gives one",
+                                             response.name, xs.size(), points_inside, k, coefficients));
+      }
+      try {
+        surfaces.emplace_back(xs, ys);
+      } catch (const stats::SingularModel& error) {
+        throw std::runtime_error(fmt::format("{}'s surface on the {} points where it was measured: {}; a box clear of the stand-ins "
+                                             "(other --low/--high) gives one",
+                                             response.name, xs.size(), error.what()));
+      }
       r2.push_back(surfaces.back().r2());
       // The scale of a response's misfit: the spread of its values over the first box.
       if (round == 1) {
-        const auto [lo, hi] = std::minmax_element(inside_y[r].begin(), inside_y[r].end());
+        const auto [lo, hi] = std::minmax_element(ys.begin(), ys.end());
         scales[r] = std::max({*hi - *lo, 1e-12 * std::abs(targets[r]), std::numeric_limits<double>::min()});
       }
     }
@@ -622,8 +670,9 @@ int calibrate_surface(const Problem& problem, const CalibrateOptions& options, P
                                surfaces[r].r2());
     }
     out << fmt::format("  the surfaces predict {} at {}{}\n", predicted, evaluator.describe(solution.x), solution.on_bound ? " (at the box's edge)" : "");
-    rounds_json.push_back({{"low", box_low}, {"high", box_high}, {"points", inside_x.size()}, {"surface_r2", r2},
+    rounds_json.push_back({{"low", box_low}, {"high", box_high}, {"points", points_inside}, {"surface_r2", r2},
                            {"predicted_at", solution.x}, {"predicted", solution.predicted}, {"misfit", solution.misfit}});
+    if (!left_out.empty()) rounds_json.back()["left_out"] = left_out;
     bool narrow = true;
     for (std::size_t i = 0; i < k; ++i) narrow = narrow && box_high[i] - box_low[i] <= problem.parameters[i].tolerance;
     if (narrow) break;
@@ -651,15 +700,21 @@ int check_surface_answer(const Problem& problem, const CalibrateOptions& options
   const Point check = known != evaluator.points().end() ? *known : evaluator.points()[evaluator.run({solution.x}).front()];
   // Reached: every response within three standard errors of its target (with one seed, within
   // 1 % of the spread its values had over the first box).
+  // The seeds' scatter pooled over the points where each seed measured the response.
   bool reached = true;
   std::vector<double> noise(m, 0.0);
   for (std::size_t r = 0; r < m; ++r) {
     double pooled = 0.0;
-    for (const auto& p : evaluator.points()) pooled += p.spread[r] * p.spread[r];
+    std::size_t pooled_points = 0;
+    for (const auto& p : evaluator.points()) {
+      if (!p.measured(r)) continue;
+      pooled += p.spread[r] * p.spread[r];
+      ++pooled_points;
+    }
     const int seeds = evaluator.seeds(r);
-    noise[r] = seeds > 1 ? std::sqrt(pooled / static_cast<double>(evaluator.points().size())) / std::sqrt(static_cast<double>(seeds)) : 0.0;
+    noise[r] = seeds > 1 && pooled_points > 0 ? std::sqrt(pooled / static_cast<double>(pooled_points)) / std::sqrt(static_cast<double>(seeds)) : 0.0;
     const double allowed = seeds > 1 ? 3.0 * noise[r] : 0.01 * scales[r];
-    reached = reached && std::abs(check.mean[r] - targets[r]) <= allowed;
+    reached = reached && check.measured(r) && std::abs(check.mean[r] - targets[r]) <= allowed;
   }
   // The answer's uncertainty from the responses' scatter: cov x = (J' S^-1 J)^-1, S the squared
   // standard errors, J the surfaces' slopes at the answer.
@@ -685,7 +740,8 @@ int check_surface_answer(const Problem& problem, const CalibrateOptions& options
   std::vector<std::string> rows;
   for (std::size_t r = 0; r < m; ++r) {
     const Response& response = problem.responses[r];
-    rows.push_back(fmt::format("{} {:.6g} against {:.6g}{}", response.name, response.shown(check.mean[r]), response.shown(targets[r]), response.unit));
+    rows.push_back(fmt::format("{} {:.6g} against {:.6g}{}{}", response.name, response.shown(check.mean[r]), response.shown(targets[r]), response.unit,
+                               check.measured(r) ? "" : fmt::format(" ({} of the seeds a stand-in)", check.stand_ins[r])));
   }
   for (std::size_t i = 0; i < k; ++i) out << fmt::format("{} = {}\n", problem.parameters[i].key, answer[i]);
   out << fmt::format("  {}; {} runs of {}{}\n", fmt::join(rows, ", "), evaluator.points().size(), evaluator.seeds_text(),
@@ -702,7 +758,7 @@ int check_surface_answer(const Problem& problem, const CalibrateOptions& options
       responses.push_back({{"name", problem.responses[r].name}, {"scene", problem.scene_names[problem.responses[r].scene]},
                            {"target", targets[r]}, {"check", check.mean[r]}, {"standard_error", noise[r]}});
     }
-    for (const auto& p : evaluator.points()) runs.push_back({{"values", p.x}, {"responses", p.mean}, {"spreads", p.spread}});
+    for (const auto& p : evaluator.points()) runs.push_back({{"values", p.x}, {"responses", p.mean}, {"spreads", p.spread}, {"stand_ins", p.stand_ins}});
     nlohmann::json json = {{"simulator", simulators_of(problem)}, {"parameters", parameters}, {"responses", responses},
                            {"value", solution.x}, {"reached", reached}, {"seeds", evaluator.seeds_json()}, {"rounds", rounds_json}, {"runs", runs}};
     nlohmann::json sd = nlohmann::json::array();

@@ -828,7 +828,8 @@ int command_sim(const std::string& scene_path, const std::string& json_path, con
     nlohmann::json artifacts = nlohmann::json::array();  // what a plan's store would keep: each name, shape and columns
     for (const auto& a : outcome.artifacts) artifacts.push_back({{"name", a.name}, {"shape", a.shape}, {"column_names", a.column_names}});
     nlohmann::json json = {{"simulator", kind}, {"seed", seed}, {"responses", outcome.responses},
-                           {"diagnostics", outcome.diagnostics}, {"notes", outcome.notes}, {"artifacts", artifacts}};
+                           {"diagnostics", outcome.diagnostics}, {"notes", outcome.notes}, {"stand_ins", outcome.stand_ins},
+                           {"artifacts", artifacts}};
     write_json(json_path, json);
   }
   return 0;

@@ -1,5 +1,6 @@
 #include "run_journal.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -43,6 +44,15 @@ Entry read_entry(const std::string& line) {
       return entry;
     }
     entry.run.responses[name] = value.get<double>();
+  }
+  if (json.contains("stand_ins")) {
+    const nlohmann::json& names = json["stand_ins"];
+    const bool listed = names.is_array() && std::all_of(names.begin(), names.end(), [](const nlohmann::json& n) { return n.is_string(); });
+    if (!listed) {
+      entry.error = "key 'stand_ins': not a list of response names";
+      return entry;
+    }
+    for (const auto& name : names) entry.run.stand_ins.insert(name.get<std::string>());
   }
   if (json.contains("commit") && json["commit"].is_string()) entry.run.commit = json["commit"].get<std::string>();
   return entry;
@@ -116,7 +126,8 @@ const RunJournal::Run* RunJournal::find(const std::string& key) const {
   return it == runs_.end() ? nullptr : &it->second;
 }
 
-void RunJournal::append(const std::string& key, nlohmann::json about, const std::map<std::string, double>& responses) {
+void RunJournal::append(const std::string& key, nlohmann::json about, const std::map<std::string, double>& responses,
+                        const std::set<std::string>& stand_ins) {
   nlohmann::json line = std::move(about);
   line["key"] = key;
   if (!commit_.empty()) line["commit"] = commit_;
@@ -126,10 +137,11 @@ void RunJournal::append(const std::string& key, nlohmann::json about, const std:
     if (std::isfinite(value)) finite[name] = value;
   }
   line["responses"] = finite;
+  if (!stand_ins.empty()) line["stand_ins"] = stand_ins;
   out_ << line.dump() << '\n';
   out_.flush();
   if (!out_) throw std::runtime_error(fmt::format("{}: a run could not be written", path_));
-  runs_[key] = {std::move(finite), commit_};
+  runs_[key] = {std::move(finite), stand_ins, commit_};
 }
 
 }  // namespace ptdoe::doe

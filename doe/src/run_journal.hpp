@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <fstream>
 #include <map>
+#include <set>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -27,15 +28,17 @@ class RunJournal {
 
   struct Run {
     std::map<std::string, double> responses;  // SI
+    std::set<std::string> stand_ins;          // responses whose value stands in for a measurement (sim::TrialOutcome)
     std::string commit;                       // of the program that ran it ("" where not said)
   };
   // The run with this key, or null.
   const Run* find(const std::string& key) const;
 
   // Appends a finished run (and writes it to disk at once): `about` says what it was for a reader
-  // (scene file, the calibrated values, the seed, the commit); only the key and the responses are
-  // read back.
-  void append(const std::string& key, nlohmann::json about, const std::map<std::string, double>& responses);
+  // (scene file, the calibrated values, the seed, the commit); only the key, the responses and
+  // which of them are stand-ins are read back.
+  void append(const std::string& key, nlohmann::json about, const std::map<std::string, double>& responses,
+              const std::set<std::string>& stand_ins);
   // The commit written with each appended run.
   void set_commit(std::string commit) { commit_ = std::move(commit); }
 

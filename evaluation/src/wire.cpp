@@ -56,6 +56,7 @@ Bytes encode_result(const Result& result) {
                   {"responses", result.outcome.responses},
                   {"diagnostics", result.outcome.diagnostics},
                   {"notes", result.outcome.notes},
+                  {"stand_ins", result.outcome.stand_ins},
                   {"artifacts", artifacts}};
   return json::to_cbor(j);
 }
@@ -71,6 +72,7 @@ Result decode_result(const Bytes& bytes) {
     result.outcome.responses = j.at("responses").get<std::map<std::string, double>>();
     result.outcome.diagnostics = j.at("diagnostics").get<std::map<std::string, double>>();
     result.outcome.notes = j.at("notes").get<std::map<std::string, std::string>>();
+    result.outcome.stand_ins = j.at("stand_ins").get<std::set<std::string>>();
     for (const auto& a : j.at("artifacts")) {
       result.outcome.artifacts.push_back(
           {a.at("name").get<std::string>(), a.at("shape").get<std::vector<std::size_t>>(), a.at("values").get<std::vector<double>>(),

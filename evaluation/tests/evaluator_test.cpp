@@ -201,6 +201,7 @@ TEST(Wire, RequestsAndResultsRoundTripExactly) {
   result.outcome.responses = {{"a", 1.0 / 3.0}, {"nan", std::numeric_limits<double>::quiet_NaN()}, {"inf", -std::numeric_limits<double>::infinity()}};
   result.outcome.diagnostics = {{"steps", 4069550.0}};
   result.outcome.notes = {{"raw", std::string("\xff\xfe bytes")}};
+  result.outcome.stand_ins = {"a", "inf"};
   result.outcome.artifacts = {{"height_map", {2, 3}, {0.1, 0.2, 0.3, 0.4, 0.5, 6e-7}, "m", 2e-6, {}, {}},
                               {"table", {1, 2}, {1.0, 2.0}, "m, N", 0.0, {"x", "force"}, {"m", "N"}}};
   const Result r = decode_result(encode_result(result));
@@ -211,6 +212,7 @@ TEST(Wire, RequestsAndResultsRoundTripExactly) {
   EXPECT_EQ(r.outcome.responses.at("inf"), -std::numeric_limits<double>::infinity());
   EXPECT_EQ(r.outcome.diagnostics, result.outcome.diagnostics);
   EXPECT_EQ(r.outcome.notes, result.outcome.notes);
+  EXPECT_EQ(r.outcome.stand_ins, result.outcome.stand_ins);
   ASSERT_EQ(r.outcome.artifacts.size(), 2u);
   EXPECT_EQ(r.outcome.artifacts[0].shape, result.outcome.artifacts[0].shape);
   EXPECT_EQ(r.outcome.artifacts[0].values, result.outcome.artifacts[0].values);

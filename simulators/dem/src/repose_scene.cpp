@@ -234,8 +234,9 @@ class ReposeScene final : public sim::Simulator {
       // keeps the response growing with Gamma, as a calibration needs).
       out.responses["repose_angle"] = 0.5 * std::numbers::pi;
       out.responses["repose_angle_sectors"] = 0.5 * std::numbers::pi;
-      out.notes["repose_angle"] = "the column stood by itself (heap radius within 1.05 ring radii): reported as 90 deg; a wider ring "
-                                  "or less cohesion gives a slope";
+      out.stand_ins = {"repose_angle", "repose_angle_sectors"};
+      out.notes["repose_angle"] = "the column stood by itself (heap radius within 1.05 ring radii): reported as 90 deg, a stand-in, "
+                                  "not a slope; a wider ring or less cohesion gives one";
     }
     out.responses["fit_r2"] = fit.r2;
     out.responses["heap_radius"] = extent;
