@@ -2,6 +2,8 @@
 """A calibration journal (doe calibrate --journal FILE) point by point: for each set of calibrated
 values, each scene's responses over its seeds (mean, sample sd, the values), with the runs' wall
 times. Responses are SI as stored; --degrees NAME shows a response (an angle in radians) in degrees.
+A value that stood in for a measurement (a heap's column that stood) is marked with '*' and left
+out of the mean and sd, as doe calibrate leaves its point out of the surface.
 
   scripts/journal_summary.py plans/reference-runs/powder_calibration.jsonl --degrees repose_angle avalanche_angle
 """
@@ -42,10 +44,14 @@ def main():
             print(f"  {scene}: seeds {', '.join(str(r.get('seed')) for r in runs)}" + (f" ({wall_text} s)" if wall_text else ""))
             for name in names:
                 scale = 180.0 / math.pi if name in args.degrees else 1.0
-                xs = [r["responses"][name] * scale for r in runs if name in r["responses"]]
-                sd = f", sd {statistics.stdev(xs):.4g}" if len(xs) > 1 else ""
+                given = [r for r in runs if name in r["responses"]]
+                measured = [r["responses"][name] * scale for r in given if name not in r.get("stand_ins", [])]
+                shown = ", ".join(f"{r['responses'][name] * scale:.4g}" + ("*" if name in r.get("stand_ins", []) else "") for r in given)
+                sd = f", sd {statistics.stdev(measured):.4g}" if len(measured) > 1 else ""
                 unit = " deg" if name in args.degrees else ""
-                print(f"    {name}: mean {statistics.fmean(xs):.6g}{unit}{sd} ({', '.join(f'{x:.4g}' for x in xs)})")
+                mean = f"mean {statistics.fmean(measured):.6g}{unit}{sd}" if measured else "no measurement"
+                stood = len(given) - len(measured)
+                print(f"    {name}: {mean} ({shown}){f'; * {stood} a stand-in' if stood else ''}")
 
 
 if __name__ == "__main__":
