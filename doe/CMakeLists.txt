@@ -31,4 +31,5 @@ ptdoe_add_test(doe_tests
     tests/plan_test.cpp
     tests/response_surface_test.cpp
     tests/result_store_test.cpp
+    tests/run_journal_test.cpp
   LIBS ptdoe::doe ptdoe::janssen)

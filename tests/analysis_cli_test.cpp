@@ -1128,6 +1128,15 @@ TEST_F(Analysis, CalibrationJournalResumesWhereItStopped) {
   EXPECT_EQ(fresh.output.find("(from the journal)"), std::string::npos) << fresh.output;
   EXPECT_EQ(lines_of(dir_ / "other.jsonl").size(), runs.size() + 3 * fresh_answer["runs"].size());
 
+  // Another thread count, which the engine declares changes nothing: every run the journal's.
+  const std::string threaded = write("mcj3.yaml", "simulator: compaction.mc\nseed: 7\nscene:\n  height: 5 mm\n  walks: 1000\n"
+                                                  "  particle_pool: 20000\n  threads: 2\n");
+  fs::copy_file(full, dir_ / "threads.jsonl");
+  const auto [threads_run, threads_answer] = calibrate(threaded, dir_ / "threads.jsonl", "threads.json");
+  ASSERT_EQ(threads_run.status, 0) << threads_run.output;
+  EXPECT_EQ(threads_answer["runs"], answer["runs"]);
+  EXPECT_EQ(lines_of(dir_ / "threads.jsonl").size(), runs.size()) << "nothing ran again: " << threads_run.output;
+
   // A corrupt line in the middle: an error naming the file and the line, the journal untouched.
   const fs::path corrupt = dir_ / "corrupt.jsonl";
   {

@@ -109,11 +109,20 @@ RunJournal::RunJournal(std::string path) : path_(std::move(path)) {
   out_.flush();
 }
 
-std::string RunJournal::key_of(const std::string& kind, const sim::ParameterSet& parameters, std::uint64_t seed) {
+std::string RunJournal::key_of(const std::string& kind, const sim::ParameterSet& parameters, std::uint64_t seed, const sim::Field* scene) {
+  auto decides = [&](const std::string& key) {
+    const sim::Field* field = scene != nullptr ? sim::find_parameter(*scene, key) : nullptr;
+    return field == nullptr || !field->result_neutral;
+  };
   std::string text = fmt::format("{}\nseed {}\n", kind, seed);
-  for (const auto& [key, value] : parameters.numbers()) text += fmt::format("{} {:a}\n", key, value);  // hex float: every bit
-  for (const auto& [key, value] : parameters.texts()) text += fmt::format("{} '{}'\n", key, value);
+  for (const auto& [key, value] : parameters.numbers()) {
+    if (decides(key)) text += fmt::format("{} {:a}\n", key, value);  // hex float: every bit
+  }
+  for (const auto& [key, value] : parameters.texts()) {
+    if (decides(key)) text += fmt::format("{} '{}'\n", key, value);
+  }
   for (const auto& [key, values] : parameters.lists()) {
+    if (!decides(key)) continue;
     text += key;
     for (const double v : values) text += fmt::format(" {:a}", v);
     text += '\n';

@@ -22,9 +22,11 @@ class RunJournal {
   // the file and the line.
   explicit RunJournal(std::string path);
 
-  // What decides a run: the engine's kind, every resolved parameter (numbers to the bit) and the
-  // seed, as a 64-bit hash.
-  static std::string key_of(const std::string& kind, const sim::ParameterSet& parameters, std::uint64_t seed);
+  // What decides a run: the engine's kind, every resolved parameter (numbers to the bit) but those
+  // `scene` declares result-neutral (sim::Field::result_neutral: threads), and the seed, as a 64-bit
+  // hash. Without `scene`, every parameter: the key journals written before 2026-12-24 hold.
+  static std::string key_of(const std::string& kind, const sim::ParameterSet& parameters, std::uint64_t seed,
+                            const sim::Field* scene = nullptr);
 
   struct Run {
     std::map<std::string, double> responses;  // SI

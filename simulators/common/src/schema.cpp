@@ -453,6 +453,7 @@ std::string comment_of(const Field& field) {
   }
   if (field.required) comment += ", required";
   if (!field.only_with_key.empty()) comment += fmt::format(", with {}: {}", field.only_with_key, fmt::join(field.only_with_values, " or "));
+  if (field.result_neutral) comment += ", results the same for any value";
   return comment + ". " + field.doc;
 }
 

@@ -285,7 +285,7 @@ sim::EngineInfo engine_info() {
           quantity_field("dr", Dimension::Length, "in", "radial spacing of the force diagram").above(0.0).def(0.02 * kInch),
           quantity_field("dz", Dimension::Length, "in", "axial spacing of the force diagram").above(0.0).def(0.1 * kInch),
       }, "force-diagram grid (the thesis: 0.02 x 0.1 inch)"),
-      integer_field("threads", "threads for the walks (results do not depend on it)").at_least(1).at_most(256).def(1.0),
+      integer_field("threads", "threads for the walks").at_least(1).at_most(256).def(1.0).neutral(),
   }, "settings of compaction.mc");
   info.responses = {
       {"bottom_fraction", Dimension::Dimensionless, "fraction of the applied load reaching the bottom punch", 0.0, 1.0},

@@ -140,7 +140,7 @@ sim::EngineInfo bed_engine_info() {
       sim::quantity_field("skin", Dimension::Length, "um", "Verlet skin of the neighbour list").above(0.0).def(2e-6),
       sim::quantity_field("duration", Dimension::Time, "ms", "simulated time").above(0.0).def(2e-3),
       sim::boolean_field("air_drag", "Schiller-Naumann drag in still air").def(0.0),
-      sim::integer_field("threads", "threads for the engine").at_least(1).at_most(256).def(1.0),
+      sim::integer_field("threads", "threads for the engine").at_least(1).at_most(256).def(1.0).neutral(),
       sim::object_field("measure", {
           sim::quantity_field("z_low", Dimension::Length, "mm", "bottom of the slab where the packing fraction is measured").at_least(0.0).def(0.1e-3),
           sim::quantity_field("z_high", Dimension::Length, "mm", "top of that slab").above(0.0).def(0.3e-3),

@@ -209,7 +209,7 @@ sim::EngineInfo drum_engine_info() {
       }, "the surface angle and the avalanches"),
       sim::real_field("time_step_fraction", "time step / Rayleigh time of the smallest particle (less where cohesion needs it)").above(0.0).at_most(1.0).def(0.3),
       sim::quantity_field("skin", Dimension::Length, "um", "Verlet skin").above(0.0).def(2e-6),
-      sim::integer_field("threads", "threads").at_least(1).def(1.0),
+      sim::integer_field("threads", "threads").at_least(1).def(1.0).neutral(),
   }, "settings of dem.drum");
   info.responses = {
       {"avalanche_angle", Dimension::Angle, "mean surface angle at the onset of the avalanches"},

@@ -278,7 +278,7 @@ sim::EngineInfo repose_engine_info() {
       }, "when the fill and the heap count as at rest"),
       sim::real_field("time_step_fraction", "time step / Rayleigh time of the smallest particle (less where cohesion needs it)").above(0.0).at_most(1.0).def(0.2),
       sim::quantity_field("skin", Dimension::Length, "um", "Verlet skin").above(0.0).def(2e-6),
-      sim::integer_field("threads", "threads").at_least(1).def(1.0),
+      sim::integer_field("threads", "threads").at_least(1).def(1.0).neutral(),
       sim::object_field("fit", {
           sim::real_field("inner", "fit from this fraction of the heap radius").at_least(0.0).below(1.0).def(0.25),
           sim::real_field("outer", "to this fraction").above(0.0).at_most(1.0).def(0.85),

@@ -497,7 +497,7 @@ sim::EngineInfo engine_info() {
                           "how far a wall moves before its contact candidates are found again (the vibrating blade)")
           .above(0.0).def(5e-6),
       sim::boolean_field("air_drag", "Schiller-Naumann drag in still air (off: no drag term is evaluated)").def(0.0),
-      sim::integer_field("threads", "threads for the engine (a plan runs trials in parallel already)").at_least(1).at_most(256).def(1.0),
+      sim::integer_field("threads", "threads for the engine (a plan runs trials in parallel already)").at_least(1).at_most(256).def(1.0).neutral(),
       sim::quantity_field("relax_time", Dimension::Time, "ms", "simulated time after the blade's rear has passed the far end").at_least(0.0).def(1e-3),
       sim::object_field("skip", {
           sim::boolean_field("freeze",

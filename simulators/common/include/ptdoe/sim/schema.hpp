@@ -90,6 +90,9 @@ struct Field {
   // `only_with_values`; given with another, it is an error (never silently ignored).
   std::string only_with_key;
   std::vector<std::string> only_with_values;
+  // A setting of how a run is done, not of what it gives (threads, where the engine gives the same
+  // bits on any count): a calibration's journal leaves it out of a run's key.
+  bool result_neutral = false;
 
   // Chainable refinements.
   Field& req() { required = true; return *this; }
@@ -99,6 +102,7 @@ struct Field {
   Field& at_least(double value) { min = value; min_exclusive = false; return *this; }
   Field& below(double value) { max = value; max_exclusive = true; return *this; }
   Field& at_most(double value) { max = value; max_exclusive = false; return *this; }
+  Field& neutral() { result_neutral = true; return *this; }
   Field& only_with(std::string sibling, std::vector<std::string> values) {
     only_with_key = std::move(sibling);
     only_with_values = std::move(values);
