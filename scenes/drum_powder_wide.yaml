@@ -3,7 +3,8 @@
 # within 1.2 deg and scattered a third as much over seeds (sd 1.05 deg over three against 3.3 over
 # six), so for a given standard error it takes a fifth of the narrow slice's run time
 # (plans/reference-runs/powder_energy_map.yaml, drum_width_points). One thread: a calibration runs
-# several at once (--jobs), and the journal's keys include `threads`. 16-24 min a run on one core.
+# several at once (--jobs); the journal's keys leave `threads` out (the same bits on any count), so a
+# last run may be given two. 16-24 min a run on one core.
 simulator: dem.drum
 seed: 1
 scene:
