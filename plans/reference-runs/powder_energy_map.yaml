@@ -215,3 +215,20 @@ heap_estimator_points:
 # 1.3 deg below the envelope, which follows each heap's highest side. Five heaps a side: the
 # variance ratio 2.9 is suggestive, not yet proven (an F test at 4 and 4 degrees of freedom gives
 # p = 0.16).
+# The heap's size (2026-12-24, the binary of a048b78, one core each beside the calibration; wall
+# times include that sharing): scenes/repose_wide.yaml (ring 0.6 mm, 2.4 mm high: 1.5 times
+# repose_large.yaml in every length, 40 500 generated, about 30 700 kept) against repose_large.yaml
+# at the same energies and seeds. cdt + effective (the defaults). Angles in degrees.
+heap_size_points:
+  - {ring_mm: 0.6, gamma_particle_mJ_m2: 0.26, gamma_steel_mJ_m2: 0.01, seed: 1, repose_angle: 18.85, repose_angle_sectors: 18.68, sector_sd: 1.79, fit_r2: 0.978, heap_radius_mm: 1.353, particles: 30668, wall_s: 1579}
+  - {ring_mm: 0.6, gamma_particle_mJ_m2: 0.26, gamma_steel_mJ_m2: 0.01, seed: 2, repose_angle: 18.97, repose_angle_sectors: 19.65, sector_sd: 1.83, fit_r2: 0.935, heap_radius_mm: 1.363, particles: 30745, wall_s: 1597}
+  - {ring_mm: 0.6, gamma_particle_mJ_m2: 0.26, gamma_steel_mJ_m2: 0.01, seed: 3, repose_angle: 21.57, repose_angle_sectors: 19.90, sector_sd: 3.07, fit_r2: 0.944, heap_radius_mm: 1.354, particles: 30706, wall_s: 1071}
+# The 0.4 mm heap at the same point (the calibration's journal, seeds 1-4): 27.64, 29.21, 25.67,
+# 23.29 (mean 26.45, sd 2.55). The 0.6 mm heap: mean 19.80, sd 1.54 (sectors 19.41, sd 0.65): 6.7
+# deg lower, the difference's standard error 1.5 deg.
+# Without cohesion (Gamma 0 for particles and steel; `cohesion: none` in both contacts), seed 1:
+  - {ring_mm: 0.4, cohesion: none, rolling: cdt, seed: 1, repose_angle: 2.55, repose_angle_sectors: 2.24, fit_r2: 0.576, heap_radius_mm: 1.840, particles: 8971, wall_s: 510}
+  - {ring_mm: 0.4, cohesion: none, rolling: edem, seed: 1, repose_angle: 3.26, repose_angle_sectors: 3.18, fit_r2: 0.747, heap_radius_mm: 1.712, particles: 8971, wall_s: 564}
+# Without adhesion the powder runs out over the steel floor (heap radius 4.3-4.6 ring radii against
+# 2.2 with it) with either rolling rule at mu_r = 0.05: in this model the heap's slope is cohesion's
+# alone, and cohesion against weight is what a heap's size changes.
