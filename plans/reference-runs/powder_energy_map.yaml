@@ -226,9 +226,18 @@ heap_size_points:
 # The 0.4 mm heap at the same point (the calibration's journal, seeds 1-4): 27.64, 29.21, 25.67,
 # 23.29 (mean 26.45, sd 2.55). The 0.6 mm heap: mean 19.80, sd 1.54 (sectors 19.41, sd 0.65): 6.7
 # deg lower, the difference's standard error 1.5 deg.
+# The 0.6 mm heap at 0.36 / 0.01 mJ/m2, seed 1: more compact, no steeper.
+  - {ring_mm: 0.6, gamma_particle_mJ_m2: 0.36, gamma_steel_mJ_m2: 0.01, seed: 1, repose_angle: 18.76, repose_angle_sectors: 18.88, sector_sd: 2.84, fit_r2: 0.936, heap_radius_mm: 1.165, wall_s: 1136}
 # Without cohesion (Gamma 0 for particles and steel; `cohesion: none` in both contacts), seed 1:
   - {ring_mm: 0.4, cohesion: none, rolling: cdt, seed: 1, repose_angle: 2.55, repose_angle_sectors: 2.24, fit_r2: 0.576, heap_radius_mm: 1.840, particles: 8971, wall_s: 510}
   - {ring_mm: 0.4, cohesion: none, rolling: edem, seed: 1, repose_angle: 3.26, repose_angle_sectors: 3.18, fit_r2: 0.747, heap_radius_mm: 1.712, particles: 8971, wall_s: 564}
-# Without adhesion the powder runs out over the steel floor (heap radius 4.3-4.6 ring radii against
+  - {ring_mm: 0.4, cohesion: none, rolling: cdt, rolling_friction: 0.2, seed: 1, repose_angle: 11.73, repose_angle_sectors: 10.70, fit_r2: 0.963, heap_radius_mm: 1.082, particles: 8971, wall_s: 261}
+  - {ring_mm: 0.4, cohesion: none, rolling: cdt, lift_speed_mm_s: 10, seed: 1, repose_angle: 6.62, repose_angle_sectors: 5.80, fit_r2: 0.916, heap_radius_mm: 1.301, particles: 8971, wall_s: 450}
+  - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.26, gamma_steel_mJ_m2: 0.01, lift_speed_mm_s: 10, seed: 1, repose_angle: 22.40, repose_angle_sectors: 22.70, fit_r2: 0.961, heap_radius_mm: 0.822, wall_s: 490}
+  - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.26, gamma_steel_mJ_m2: 0.01, lift_speed_mm_s: 10, seed: 2, repose_angle: 23.68, repose_angle_sectors: 24.42, fit_r2: 0.926, heap_radius_mm: 0.781, wall_s: 473}
+  - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.26, gamma_steel_mJ_m2: 0.01, lift_speed_mm_s: 10, seed: 3, repose_angle: 21.67, repose_angle_sectors: 22.21, fit_r2: 0.908, heap_radius_mm: 0.813, wall_s: 599}
+# At 10 mm/s seeds 1-3: mean 22.58, sd 1.02; the same seeds at 50 mm/s (the journal): 27.64,
+# 29.21, 25.67 (mean 27.51): 5.24, 5.53, 4.00 deg lower seed for seed.
+# (rolling_friction set in both contacts; lift_speed 50 mm/s, the default, unless listed.) Without adhesion the powder runs out over the steel floor (heap radius 4.3-4.6 ring radii against
 # 2.2 with it) with either rolling rule at mu_r = 0.05: in this model the heap's slope is cohesion's
 # alone, and cohesion against weight is what a heap's size changes.
