@@ -232,6 +232,7 @@ heap_size_points:
   - {ring_mm: 0.4, cohesion: none, rolling: cdt, seed: 1, repose_angle: 2.55, repose_angle_sectors: 2.24, fit_r2: 0.576, heap_radius_mm: 1.840, particles: 8971, wall_s: 510}
   - {ring_mm: 0.4, cohesion: none, rolling: edem, seed: 1, repose_angle: 3.26, repose_angle_sectors: 3.18, fit_r2: 0.747, heap_radius_mm: 1.712, particles: 8971, wall_s: 564}
   - {ring_mm: 0.4, cohesion: none, rolling: cdt, rolling_friction: 0.2, seed: 1, repose_angle: 11.73, repose_angle_sectors: 10.70, fit_r2: 0.963, heap_radius_mm: 1.082, particles: 8971, wall_s: 261}
+  - {ring_mm: 0.4, cohesion: none, rolling: cdt, rolling_friction: 0.4, seed: 1, repose_angle: 14.48, repose_angle_sectors: 14.14, fit_r2: 0.969, heap_radius_mm: 1.027, particles: 8971, wall_s: 453}
   - {ring_mm: 0.4, cohesion: none, rolling: cdt, lift_speed_mm_s: 10, seed: 1, repose_angle: 6.62, repose_angle_sectors: 5.80, fit_r2: 0.916, heap_radius_mm: 1.301, particles: 8971, wall_s: 450}
   - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.26, gamma_steel_mJ_m2: 0.01, lift_speed_mm_s: 10, seed: 1, repose_angle: 22.40, repose_angle_sectors: 22.70, fit_r2: 0.961, heap_radius_mm: 0.822, wall_s: 490}
   - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.26, gamma_steel_mJ_m2: 0.01, lift_speed_mm_s: 10, seed: 2, repose_angle: 23.68, repose_angle_sectors: 24.42, fit_r2: 0.926, heap_radius_mm: 0.781, wall_s: 473}
