@@ -700,9 +700,9 @@ int check_surface_answer(const Problem& problem, const CalibrateOptions& options
   if (known != evaluator.points().end()) out << fmt::format(" run {} above", known - evaluator.points().begin() + 1);
   out << '\n';
   const Point check = known != evaluator.points().end() ? *known : evaluator.points()[evaluator.run({solution.x}).front()];
-  // Reached: every response within three standard errors of its target (with one seed, within
-  // 1 % of the spread its values had over the first box).
-  // The seeds' scatter pooled over the points where each seed measured the response.
+  // Reached: every response measured at the answer and within three standard errors of its target
+  // (with one seed, within 1 % of the spread its values had over the first box); the seeds' scatter
+  // pooled over the points where every seed measured the response.
   bool reached = true;
   std::vector<double> noise(m, 0.0);
   for (std::size_t r = 0; r < m; ++r) {

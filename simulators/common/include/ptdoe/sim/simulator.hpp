@@ -91,8 +91,8 @@ struct TrialOutcome {
   std::map<std::string, double> diagnostics;  // steps, energies, counts
   std::map<std::string, std::string> notes;   // textual diagnostics (method used, warnings)
   // Responses whose value stands in for one the scene could not measure (a heap whose column
-  // stood: 90 deg for its flank), each with its reason in `notes`: a mean over seeds or a fitted
-  // surface must not take them for measurements.
+  // stood: 90 deg for its flank), the reason in `notes`: a mean over seeds or a fitted surface must
+  // not take them for measurements.
   std::set<std::string> stand_ins;
   std::vector<Artifact> artifacts;
 };
