@@ -1373,6 +1373,56 @@ TEST_F(Analysis, CalibrationLeavesStandInsOutOfItsSurfaces) {
   EXPECT_NE(refused.output.find(bad.string() + ", line 2: key 'stand_ins': not a list of response names"), std::string::npos) << refused.output;
 }
 
+// The one-parameter bracket with a stand-in at an end (one seed of the high end's two giving an
+// absurd -5 where the fraction lies in 0..1, on the side of the target the end lies on): the sign
+// holds, so the target stays bracketed, but regula falsi on that value would put the next point
+// near the other end. The next point must be the bracket's middle, and where the bracket stops
+// there (--max-runs 2) the answer too, without an uncertainty drawn from the stand-in's spread.
+TEST_F(Analysis, CalibrationBracketBisectsAtAStandIn) {
+  const std::string scene = write("mcb.yaml", "simulator: compaction.mc\nseed: 7\nscene:\n  height: 5 mm\n  walks: 1000\n  particle_pool: 20000\n");
+  const std::string common = "calibrate " + scene + " --parameter wall_friction --response bottom_fraction --target 0.6 --low 0.05 --high 0.6 --seeds 2 ";
+  auto calibrate = [&](const fs::path& journal, int max_runs, const std::string& name) {
+    const std::string json_path = (dir_ / name).string();
+    const Result r = doe(common + fmt::format("--max-runs {} --journal {} --json {}", max_runs, journal.string(), json_path));
+    return std::make_pair(r, r.status == 0 ? nlohmann::json::parse(read(json_path)) : nlohmann::json());
+  };
+  const fs::path clean_journal = dir_ / "bracket_clean.jsonl";
+  const auto [clean, answer] = calibrate(clean_journal, 3, "bracket_clean.json");
+  ASSERT_EQ(clean.status, 0) << clean.output;
+  ASSERT_EQ(answer["runs"].size(), 3u);
+  const double middle = 0.5 * (0.05 + 0.6);
+  ASSERT_GT(std::abs(answer["runs"][2]["value"].get<double>() - middle), 0.01) << "regula falsi's point must differ from the middle";
+  EXPECT_EQ(answer["estimate"], "interpolated");
+  const fs::path doctored = dir_ / "bracket_stand_in.jsonl";
+  {
+    std::ofstream out(doctored);
+    std::istringstream in(read(clean_journal));
+    bool done = false;
+    for (std::string text; std::getline(in, text);) {
+      nlohmann::json line = nlohmann::json::parse(text);
+      if (!done && line["values"]["wall_friction"].get<double>() == 0.6) {
+        line["responses"]["bottom_fraction"] = -5.0;
+        line["stand_ins"] = {"bottom_fraction"};
+        done = true;
+      }
+      out << line.dump() << '\n';
+    }
+    ASSERT_TRUE(done);
+  }
+  const auto [third, result] = calibrate(doctored, 3, "bracket_third.json");
+  ASSERT_EQ(third.status, 0) << third.output;
+  EXPECT_EQ(result["runs"][1]["stand_ins"].get<int>(), 1);
+  EXPECT_LT(result["runs"][1]["response"].get<double>(), -2.0) << "the stand-in is in the point's mean";
+  EXPECT_EQ(result["runs"][2]["value"].get<double>(), middle);
+  const auto [two, stopped] = calibrate(doctored, 2, "bracket_two.json");
+  ASSERT_EQ(two.status, 0) << two.output;
+  EXPECT_EQ(stopped["value"].get<double>(), middle);
+  EXPECT_EQ(stopped["estimate"], "bracket middle");
+  EXPECT_FALSE(stopped.contains("uncertainty")) << stopped;
+  EXPECT_NE(two.output.find("an end of the bracket holds a stand-in for bottom_fraction: the answer is the bracket's middle"), std::string::npos)
+      << two.output;
+}
+
 // The surface calibration's runs side by side give the same points as one after another (the
 // Monte Carlo engine with few walks, two seeds a point); its uncertainty is finite.
 TEST_F(Analysis, CalibrateSurfaceRunsSideBySideGiveTheSameAnswer) {

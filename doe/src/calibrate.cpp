@@ -502,42 +502,54 @@ std::string simulators_of(const Problem& problem) {
 
 // One parameter, one response: regula falsi with the Illinois modification (the retained end's
 // value is halved when the same end survives twice), which keeps bisection's guarantee and
-// converges fast on smooth responses.
+// converges fast on smooth responses. A point where a seed gave a stand-in (a heap's column that
+// stood, reported as 90 deg) says on which side of the target it lies, not by how much: the
+// bracket keeps its sign, but bisects where an end holds one, and neither the answer's
+// interpolation nor its uncertainty uses such a point's value.
 int calibrate_bracket(const Problem& problem, const CalibrateOptions& options, PointRunner& evaluator, std::ostream& out) {
   const Parameter& parameter = problem.parameters.front();
   const Response& response = problem.responses.front();
   const double target = response.target;
   const int max_runs = options.max_runs > 0 ? options.max_runs : 20;
-  auto evaluate = [&](double x) { return evaluator.points()[evaluator.run({{x}}).front()].mean.front() - target; };
+  struct End {
+    double f = 0.0;  // the point's mean less the target
+    bool measured = true;
+  };
+  auto evaluate = [&](double x) {
+    const Point& p = evaluator.points()[evaluator.run({{x}}).front()];
+    return End{p.mean.front() - target, p.measured(0)};
+  };
   out << fmt::format("calibrating {} of {} so that {} = {:.6g}{}\n", parameter.key, simulators_of(problem), response.name,
                      response.shown(target), response.unit);
   double low = parameter.low, high = parameter.high;
-  double f_low = evaluate(low);
-  double f_high = evaluate(high);
-  if (f_low * f_high > 0.0) {
+  End at_low = evaluate(low);
+  End at_high = evaluate(high);
+  if (at_low.f * at_high.f > 0.0) {
     throw std::runtime_error(fmt::format("the target is not bracketed: {} is {:.6g}{} at {} and {:.6g}{} at {}; widen --low/--high",
-                                         response.name, response.shown(f_low + target), response.unit, sim::show_value(parameter.field, low),
-                                         response.shown(f_high + target), response.unit, sim::show_value(parameter.field, high)));
+                                         response.name, response.shown(at_low.f + target), response.unit, sim::show_value(parameter.field, low),
+                                         response.shown(at_high.f + target), response.unit, sim::show_value(parameter.field, high)));
   }
   int side = 0;
-  while (high - low > parameter.tolerance && static_cast<int>(evaluator.points().size()) < max_runs && f_low != 0.0 && f_high != 0.0) {
-    double x = (low * f_high - high * f_low) / (f_high - f_low);
+  auto interpolated = [&] { return (low * at_high.f - high * at_low.f) / (at_high.f - at_low.f); };
+  while (high - low > parameter.tolerance && static_cast<int>(evaluator.points().size()) < max_runs && at_low.f != 0.0 && at_high.f != 0.0) {
+    double x = at_low.measured && at_high.measured ? interpolated() : 0.5 * (low + high);
     if (!(x > low && x < high)) x = 0.5 * (low + high);
-    const double f = evaluate(x);
-    if (f * f_high > 0.0) {
+    const End at_x = evaluate(x);
+    if (at_x.f * at_high.f > 0.0) {
       high = x;
-      f_high = f;
-      if (side == -1) f_low *= 0.5;
+      at_high = at_x;
+      if (side == -1) at_low.f *= 0.5;
       side = -1;
     } else {
       low = x;
-      f_low = f;
-      if (side == 1) f_high *= 0.5;
+      at_low = at_x;
+      if (side == 1) at_high.f *= 0.5;
       side = 1;
     }
-    if (f == 0.0) low = high = x;
+    if (at_x.f == 0.0 && at_x.measured) low = high = x;
   }
-  const double estimate = f_low == f_high ? 0.5 * (low + high) : (low * f_high - high * f_low) / (f_high - f_low);
+  const bool ends_measured = at_low.measured && at_high.measured;
+  const double estimate = at_low.f == at_high.f || !ends_measured ? 0.5 * (low + high) : interpolated();
   const double result = std::clamp(estimate, low, high);
   // How far the response's own scatter leaves the answer uncertain: the standard error of the
   // mean at the nearest points on either side, over the local slope between them.
@@ -549,10 +561,16 @@ int calibrate_bracket(const Problem& problem, const CalibrateOptions& options, P
     if (e.x[0] >= result && (above == nullptr || e.x[0] < above->x[0])) above = &e;
   }
   const int seeds = evaluator.seeds(0);
-  if (seeds > 1 && below != nullptr && above != nullptr && above->x[0] > below->x[0]) {
+  const bool neighbours_measured = below != nullptr && above != nullptr && below->measured(0) && above->measured(0);
+  if (seeds > 1 && neighbours_measured && above->x[0] > below->x[0]) {
     const double slope = (above->mean[0] - below->mean[0]) / (above->x[0] - below->x[0]);
     const double noise = 0.5 * (below->spread[0] + above->spread[0]) / std::sqrt(static_cast<double>(seeds));
     if (slope != 0.0) uncertainty = noise / std::abs(slope);
+  }
+  if (!ends_measured) {
+    out << fmt::format("  (an end of the bracket holds a stand-in for {}: the answer is the bracket's middle, and {})\n", response.name,
+                       neighbours_measured ? "the uncertainty the scatter of its measured neighbours"
+                                           : "no uncertainty from the scatter is given; narrow --low/--high or add seeds");
   }
   const sim::Field& field = parameter.field;
   out << fmt::format("{} = {}{}  (bracket {} .. {}, {} runs of {})\n", parameter.key, sim::show_value(field, result),
@@ -566,6 +584,7 @@ int calibrate_bracket(const Problem& problem, const CalibrateOptions& options, P
     nlohmann::json json = {{"simulator", simulators_of(problem)}, {"parameter", parameter.key}, {"response", response.name},
                            {"target", target}, {"value", result}, {"bracket", {low, high}}, {"runs", runs}};
     if (std::isfinite(uncertainty)) json["uncertainty"] = uncertainty;
+    json["estimate"] = ends_measured ? "interpolated" : "bracket middle";
     write_json(options.json_path, json);
   }
   return 0;
