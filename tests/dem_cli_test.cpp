@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -114,6 +116,52 @@ TEST(DemScenes, ReposeOfAColumnThatStands) {
   EXPECT_LT(j["responses"]["heap_radius"].get<double>(), 1.05e-4);
   // ... and that the 90 deg stands in for a slope it could not measure (a calibration leaves it out).
   EXPECT_EQ(j["stand_ins"], nlohmann::json({"repose_angle", "repose_angle_sectors"}));
+}
+
+// A plan whose heaps stand at one level of the adhesion: the store keeps which responses were
+// stand-ins, the export leaves their cells empty and names them, and the analysis leaves out the
+// slope (and a response derived from it), naming the trials, while it analyses the heap's radius.
+// Taken as values, the 90 deg would give the adhesion most of the slope's variation.
+TEST(DemScenes, APlanLeavesTheStandingColumnsSlopesOut) {
+  const ptdoe::testing::TempDir temp("ptdoe_stand_in_plan");
+  const fs::path plan = temp / "plan.yaml";
+  std::ofstream(plan) << "name: stands\nsimulator: dem.repose\narray: L4\nseed: 1\nfactors:\n"
+                         "  - {name: contact.work_of_adhesion, unit: J/m2, levels: [0.00001, 0.05]}\n"
+                         "  - {name: lift_speed, unit: mm/s, levels: [50, 60]}\n"
+                         "responses:\n  - {name: repose_angle, unit: deg, goal: none}\n  - {name: twice, goal: none, expr: 2 * repose_angle}\n"
+                         "  - {name: heap_radius, unit: mm, goal: smaller}\n"
+                         "scene:\n  cylinder: {radius: 0.1 mm, height: 0.6 mm}\n"
+                         "  particles: {count: 300, d10: 18 um, d50: 20 um, d90: 22 um, d_min: 15 um, d_max: 25 um}\n"
+                         "  material: {shear_modulus: 1 MPa}\n  contact: {cohesion: jkr, work_of_adhesion: 0.05 J/m2}\n"
+                         "  wall_contact: {cohesion: jkr, work_of_adhesion: 0.00001 J/m2}\n";
+  const fs::path run = temp / "run";
+  const Result ran = doe("run " + plan.string() + " -o " + run.string() + " -q");
+  ASSERT_EQ(ran.status, 0) << ran.output;
+  const Result exported = doe("export " + run.string());
+  ASSERT_EQ(exported.status, 0) << exported.output;
+  std::vector<std::string> lines;
+  std::istringstream in(exported.output);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 5u) << exported.output;
+  for (std::size_t trial = 1; trial <= 4; ++trial) {
+    const bool stood = trial >= 3;  // (the glued half of L4)
+    std::vector<std::string> cells;  // (the message, quoted, comes last: its comma is past cell 9)
+    std::istringstream row(lines[trial]);
+    for (std::string cell; cells.size() < 9 && std::getline(row, cell, ',');) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 9u) << lines[trial];
+    EXPECT_EQ(cells[6].empty(), stood) << "repose_angle: " << lines[trial];
+    EXPECT_EQ(cells[7].empty(), stood) << "twice: " << lines[trial];
+    EXPECT_FALSE(cells[8].empty()) << "heap_radius: " << lines[trial];
+    EXPECT_EQ(lines[trial].find("stand-in, not measured: repose_angle, twice") != std::string::npos, stood) << lines[trial];
+  }
+  const Result analysed = doe("analyze " + run.string());
+  ASSERT_EQ(analysed.status, 0) << analysed.output;
+  EXPECT_NE(analysed.output.find("repose_angle has no value for trial(s) 3, 4 (a stand-in, not a measurement, in trial(s) 3, 4): not analysed"),
+            std::string::npos) << analysed.output;
+  EXPECT_NE(analysed.output.find("twice has no value for trial(s) 3, 4 (a stand-in"), std::string::npos) << analysed.output;
+  const std::size_t radius = analysed.output.find("=== heap_radius");
+  ASSERT_NE(radius, std::string::npos) << analysed.output;
+  EXPECT_NE(analysed.output.find("Regression ANOVA", radius), std::string::npos) << analysed.output;
 }
 
 // doe metrics on a layer file in the paper's Table 5 layout: a square lattice of touching 50 um

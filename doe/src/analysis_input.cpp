@@ -1,5 +1,6 @@
 #include "ptdoe/doe/analysis_input.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -59,6 +60,22 @@ void add_observation(stats::AnalysisInput& in, int trial, int row, const std::ve
 
 }  // namespace
 
+MeasuredResponses measured_responses(const Plan& plan, const TrialRecord& record, const Trial& trial) {
+  MeasuredResponses out;
+  if (record.stand_ins.empty()) {
+    out.values = plan.response_values(record.responses, trial.values);
+    return out;
+  }
+  std::map<std::string, double> measured = record.responses;
+  for (const auto& name : record.stand_ins) measured[name] = std::nan("");
+  out.values = plan.response_values(measured, trial.values);
+  const auto as_reported = plan.response_values(record.responses, trial.values);
+  for (const auto& r : plan.responses) {
+    if (std::isnan(out.values.at(r.name)) && !std::isnan(as_reported.at(r.name))) out.stand_ins.push_back(r.name);
+  }
+  return out;
+}
+
 Plan stored_plan(const ResultStore& store) {
   return parse_plan(store.plan().resolved_yaml, store.path().string() + ":/plan");
 }
@@ -70,7 +87,13 @@ stats::AnalysisInput analysis_input(const Plan& plan, const ResultStore& store) 
     const Trial& trial = trials.at(static_cast<std::size_t>(number - 1));
     std::map<std::string, double> values;
     if (record.status == "done") {
-      values = plan.response_values(record.responses, trial.values);
+      MeasuredResponses measured = measured_responses(plan, record, trial);
+      values = std::move(measured.values);
+      for (auto& r : in.responses) {
+        if (std::find(measured.stand_ins.begin(), measured.stand_ins.end(), r.name) != measured.stand_ins.end()) {
+          r.stand_in_trials.push_back(number);
+        }
+      }
     } else {
       for (const auto& r : plan.responses) values[r.name] = std::nan("");
     }

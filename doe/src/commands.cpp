@@ -434,14 +434,17 @@ int command_export(const std::string& dir, bool table, bool units, std::ostream&
                                       std::to_string(record.replicate), record.status};
     const Trial& trial = trials.at(static_cast<std::size_t>(record.trial - 1));
     for (double v : trial.values) cells.push_back(number(v));
-    const auto values = plan.response_values(record.responses, trial.values);
+    // (a stand-in's cell is left empty, as a missing value, and the message names it)
+    const MeasuredResponses measured = measured_responses(plan, record, trial);
     for (const auto& r : plan.responses) {
-      const double v = values.at(r.name);
+      const double v = measured.values.at(r.name);
       const bool usable = record.status == "done" && std::isfinite(v);
       cells.push_back(!usable ? "" : table ? fmt::format("{:.6g}", v) : number(v));
     }
     cells.push_back(fmt::format("{:.6f}", record.wall_time_s));
-    cells.push_back(record.message);
+    cells.push_back(measured.stand_ins.empty() ? record.message
+                                               : fmt::format("{}{}stand-in, not measured: {}", record.message, record.message.empty() ? "" : "; ",
+                                                             fmt::join(measured.stand_ins, ", ")));
     rows.push_back(std::move(cells));
   }
   if (table) {

@@ -101,6 +101,7 @@ TrialRecord trial_record(const Plan& plan, const Trial& trial, evaluation::Resul
   record.responses = std::move(outcome.responses);
   record.diagnostics = std::move(outcome.diagnostics);
   record.notes = std::move(outcome.notes);
+  record.stand_ins = std::move(outcome.stand_ins);
   record.artifacts = std::move(outcome.artifacts);
   record.status = problem.empty() ? "done" : "failed";
   record.message = problem;

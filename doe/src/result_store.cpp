@@ -98,6 +98,9 @@ void write_record_as(hid_t parent, const std::string& name, const TrialRecord& r
     Handle g = create_group(group.get(), "notes");
     for (const auto& [k, v] : record.notes) write_string(g.get(), k, v);
   }
+  if (!record.stand_ins.empty()) {
+    write_string_array(group.get(), "stand_ins", std::vector<std::string>(record.stand_ins.begin(), record.stand_ins.end()));
+  }
   if (!record.artifacts.empty()) {
     Handle g = create_group(group.get(), "artifacts");
     for (const auto& artifact : record.artifacts) write_artifact(g.get(), artifact);
@@ -136,6 +139,10 @@ bool read_record(hid_t g, TrialRecord& r) {
   if (has_link(g, "notes")) {
     Handle s = open_group(g, "notes");
     for (const auto& key : attribute_names(s.get())) r.notes[key] = read_string(s.get(), key);
+  }
+  // (files written before 2026-12-24 have none)
+  if (H5Aexists(g, "stand_ins") > 0) {
+    for (auto& name : read_string_array(g, "stand_ins")) r.stand_ins.insert(std::move(name));
   }
   return true;
 }

@@ -217,7 +217,11 @@ Analysis analyse(const AnalysisInput& in) {
     }
     if (!missing.empty()) {
       ra.skipped = true;
-      ra.warnings.push_back(fmt::format("{} has no value for trial(s) {}: not analysed", response.name, fmt::join(missing, ", ")));
+      const std::string stand_ins =
+          response.stand_in_trials.empty()
+              ? std::string()
+              : fmt::format(" (a stand-in, not a measurement, in trial(s) {})", fmt::join(response.stand_in_trials, ", "));
+      ra.warnings.push_back(fmt::format("{} has no value for trial(s) {}{}: not analysed", response.name, fmt::join(missing, ", "), stand_ins));
       out.responses.push_back(std::move(ra));
       continue;
     }

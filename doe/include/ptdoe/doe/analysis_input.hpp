@@ -2,7 +2,9 @@
 // Turns a plan and its results (a result store, or a CSV table of measured or foreign data) into
 // the plain table the statistics module analyses.
 
+#include <map>
 #include <string>
+#include <vector>
 
 #include "ptdoe/doe/plan.hpp"
 #include "ptdoe/doe/result_store.hpp"
@@ -14,7 +16,17 @@ namespace ptdoe::doe {
 // The plan a store was made from (its resolved YAML, checked again).
 Plan stored_plan(const ResultStore& store);
 
-// Every recorded trial; failed ones give missing values (which the analysis reports).
+// A done trial's responses in the plan's units, derived ones computed, where a response whose
+// engine value is a stand-in (TrialRecord::stand_ins), or one derived from such a value, is NaN:
+// not a measurement. `stand_ins` names those plan responses, in the plan's order.
+struct MeasuredResponses {
+  std::map<std::string, double> values;
+  std::vector<std::string> stand_ins;
+};
+MeasuredResponses measured_responses(const Plan& plan, const TrialRecord& record, const Trial& trial);
+
+// Every recorded trial; failed ones give missing values, and stand-ins too (the analysis
+// reports both, naming the stand-ins' trials).
 stats::AnalysisInput analysis_input(const Plan& plan, const ResultStore& store);
 
 // One CSV row per trial with a column per factor (the plan's names and units) and per engine

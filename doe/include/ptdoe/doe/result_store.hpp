@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -47,6 +48,7 @@ struct TrialRecord {
   std::map<std::string, double> responses;  // SI
   std::map<std::string, double> diagnostics;
   std::map<std::string, std::string> notes;
+  std::set<std::string> stand_ins;  // responses whose value stands in for a measurement (sim::TrialOutcome)
   std::vector<sim::Artifact> artifacts;
 };
 

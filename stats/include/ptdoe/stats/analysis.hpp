@@ -47,6 +47,9 @@ struct AnalysisInput {
     // The range the response cannot leave, in its unit (infinite where it has none).
     double lower = -std::numeric_limits<double>::infinity();
     double upper = std::numeric_limits<double>::infinity();
+    // Trials whose value the engine could not measure and reported a stand-in for (a heap's
+    // column that stood: 90 deg), or that is derived from one: missing here, said so.
+    std::vector<int> stand_in_trials;
   };
   std::vector<Response> responses;
   bool coded = false;
