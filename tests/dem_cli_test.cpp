@@ -104,6 +104,31 @@ TEST(DemScenes, GluedBedTurnsWithTheDrum) {
   EXPECT_LT(j["diagnostics"]["time_step_rayleigh_fraction"].get<double>(), 0.29);
 }
 
+// air_drag reaches the heap's and the drum's engine (the drag law itself: Engine's
+// FreeFallInAirReachesTerminalVelocity). A loose heap of 20 um grains (weight about 1.6e-10 N,
+// Stokes drag at 0.1 m/s about 3.4e-10 N) runs out less far with it. The glued drum turns as one
+// body in air that turns with it: its 20 degree turn stands (3 degrees, as above), while the fill's
+// fall before the turn, through air, leaves other bits.
+TEST(DemScenes, AirDragReachesTheHeapAndTheDrum) {
+  const std::string heap =
+      "simulator: dem.repose\nseed: 1\nscene:\n  cylinder: {radius: 0.1 mm, height: 0.6 mm}\n"
+      "  particles: {count: 300, d10: 18 um, d50: 20 um, d90: 22 um, d_min: 15 um, d_max: 25 um}\n  material: {shear_modulus: 1 MPa}\n"
+      "  contact: {cohesion: jkr, work_of_adhesion: 0.00001 J/m2}\n  wall_contact: {cohesion: jkr, work_of_adhesion: 0.00001 J/m2}\n";
+  const nlohmann::json still = run_scene(heap), dragged = run_scene(heap + "  air_drag: true\n");
+  EXPECT_LT(dragged["responses"]["heap_radius"].get<double>(), 0.97 * still["responses"]["heap_radius"].get<double>());
+  const std::string drum =
+      "simulator: dem.drum\nseed: 2\nscene:\n  drum: {radius: 0.25 mm, width: 0.05 mm, sides: 48}\n  fill: 0.2\n"
+      "  particles: {d10: 18 um, d50: 20 um, d90: 22 um, d_min: 15 um, d_max: 25 um}\n  material: {shear_modulus: 1 MPa}\n"
+      "  contact: {friction: 1.0, rolling_friction: 0.5, cohesion: jkr, work_of_adhesion: 0.05 J/m2}\n"
+      "  wall_contact: {friction: 1.0, rolling_friction: 0.5, cohesion: jkr, work_of_adhesion: 0.05 J/m2}\n"
+      "  rotation: {speed: 200 rpm, revolutions: 0.05556}\n  measure: {require_avalanche: false}\n";
+  const nlohmann::json turned_still = run_scene(drum), turned_dragged = run_scene(drum + "  air_drag: true\n");
+  const double turned =
+      (turned_dragged["responses"]["avalanche_angle"].get<double>() - turned_dragged["diagnostics"]["initial_angle"].get<double>()) * 180.0 / M_PI;
+  EXPECT_NEAR(turned, 20.0, 3.0);
+  EXPECT_NE(turned_dragged["diagnostics"]["initial_angle"], turned_still["diagnostics"]["initial_angle"]);
+}
+
 // dem.repose on a column glued solid (Gamma 50 mJ/m2): when the ring is lifted away the column
 // stands by itself, and the scene says so (90 deg, the column's flank, marked a stand-in) instead
 // of fitting a slope to its flat top.

@@ -295,7 +295,9 @@ class PointRunner {
         keys[t] = RunJournal::key_of(loaded.kind, request.parameters, request.seed, &loaded.engine->scene);
         journaled[t] = journal_->find(keys[t]);
         // (a run of a journal from before threads left the key: found where its threads are these)
-        if (journaled[t] == nullptr) journaled[t] = journal_->find(RunJournal::key_of(loaded.kind, request.parameters, request.seed));
+        if (journaled[t] == nullptr) {
+          journaled[t] = journal_->find(RunJournal::key_of(loaded.kind, request.parameters, request.seed, &loaded.engine->scene, true));
+        }
         // (a run kept without a response asked for now, e.g. one an engine added since, runs again)
         if (journaled[t] != nullptr && !gives_all(scene, journaled[t]->responses)) journaled[t] = nullptr;
         if (journaled[t] != nullptr) continue;

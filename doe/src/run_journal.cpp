@@ -109,14 +109,20 @@ RunJournal::RunJournal(std::string path) : path_(std::move(path)) {
   out_.flush();
 }
 
-std::string RunJournal::key_of(const std::string& kind, const sim::ParameterSet& parameters, std::uint64_t seed, const sim::Field* scene) {
+std::string RunJournal::key_of(const std::string& kind, const sim::ParameterSet& parameters, std::uint64_t seed, const sim::Field* scene,
+                               bool with_neutral) {
   auto decides = [&](const std::string& key) {
     const sim::Field* field = scene != nullptr ? sim::find_parameter(*scene, key) : nullptr;
-    return field == nullptr || !field->result_neutral;
+    return field == nullptr || with_neutral || !field->result_neutral;
+  };
+  // (a key added later, at the default that reproduces the engine before it: not in the key)
+  auto at_old_default = [&](const std::string& key, double value) {
+    const sim::Field* field = scene != nullptr ? sim::find_parameter(*scene, key) : nullptr;
+    return field != nullptr && field->keyed_only_off_default && field->default_number && *field->default_number == value;
   };
   std::string text = fmt::format("{}\nseed {}\n", kind, seed);
   for (const auto& [key, value] : parameters.numbers()) {
-    if (decides(key)) text += fmt::format("{} {:a}\n", key, value);  // hex float: every bit
+    if (decides(key) && !at_old_default(key, value)) text += fmt::format("{} {:a}\n", key, value);  // hex float: every bit
   }
   for (const auto& [key, value] : parameters.texts()) {
     if (decides(key)) text += fmt::format("{} '{}'\n", key, value);

@@ -39,17 +39,26 @@ TEST(RunJournal, ThreadsLeaveTheKeyWhereTheEngineSaysTheyChangeNothing) {
   two.set_number("threads", 2);
   const auto* schema = &loaded.engine->scene;
   EXPECT_EQ(RunJournal::key_of(loaded.kind, loaded.parameters, 1, schema), RunJournal::key_of(loaded.kind, two, 1, schema));
-  EXPECT_NE(RunJournal::key_of(loaded.kind, loaded.parameters, 1), RunJournal::key_of(loaded.kind, two, 1)) << "the old key holds threads";
+  EXPECT_NE(RunJournal::key_of(loaded.kind, loaded.parameters, 1, schema, true), RunJournal::key_of(loaded.kind, two, 1, schema, true))
+      << "the old key holds threads";
   // What decides a run still does: a seed, a number's last bit.
   EXPECT_NE(RunJournal::key_of(loaded.kind, loaded.parameters, 1, schema), RunJournal::key_of(loaded.kind, loaded.parameters, 2, schema));
   ptdoe::sim::ParameterSet nudged = loaded.parameters;
   const double gamma = nudged.number("contact.work_of_adhesion");
   nudged.set_number("contact.work_of_adhesion", std::nextafter(gamma, 1.0));
   EXPECT_NE(RunJournal::key_of(loaded.kind, loaded.parameters, 1, schema), RunJournal::key_of(loaded.kind, nudged, 1, schema));
+  // A key added later (air_drag) is in the key only away from its default, which reproduces the
+  // engine before it: there it keeps the runs' older keys (OldKeysOfThePowderJournalAreFound).
+  ASSERT_TRUE(loaded.parameters.has("air_drag"));
+  ptdoe::sim::ParameterSet dragged = loaded.parameters;
+  dragged.set_number("air_drag", 1.0);
+  EXPECT_NE(RunJournal::key_of(loaded.kind, loaded.parameters, 1, schema), RunJournal::key_of(loaded.kind, dragged, 1, schema));
+  EXPECT_NE(RunJournal::key_of(loaded.kind, loaded.parameters, 1, schema, true), RunJournal::key_of(loaded.kind, dragged, 1, schema, true));
 }
 
-// Every run of the powder's journal (written with the old key, threads in it) is found by the old
-// key of its scene file at its values and seed: a resumed calibration reruns none of them.
+// Every run of the powder's journal (written with the old key, threads in it, and before the
+// scenes had air_drag) is found by the old key of its scene file at its values and seed: a
+// resumed calibration reruns none of them.
 TEST(RunJournal, OldKeysOfThePowderJournalAreFound) {
   const fs::path path = fs::path(PTDOE_SOURCE_DIR) / "plans/reference-runs/powder_calibration.jsonl";
   std::ifstream in(path);
@@ -69,7 +78,7 @@ TEST(RunJournal, OldKeysOfThePowderJournalAreFound) {
     for (const auto& [key, value] : run["values"].items()) parameters.set_number(key, value.get<double>());
     const std::string key = run["key"].get<std::string>();
     const std::uint64_t seed = run["seed"].get<std::uint64_t>();
-    const bool old_key = RunJournal::key_of(loaded.kind, parameters, seed) == key;
+    const bool old_key = RunJournal::key_of(loaded.kind, parameters, seed, &loaded.engine->scene, true) == key;
     const bool new_key = RunJournal::key_of(loaded.kind, parameters, seed, &loaded.engine->scene) == key;
     EXPECT_TRUE(old_key || new_key) << "not found: " << line.substr(0, 200);
     found += old_key || new_key;
@@ -106,7 +115,7 @@ TEST(RunJournal, ACalibrationResumesFromAJournalOfOldKeys) {
       nlohmann::json run = nlohmann::json::parse(line);
       ptdoe::sim::ParameterSet parameters = loaded.parameters;
       for (const auto& [key, value] : run["values"].items()) parameters.set_number(key, value.get<double>());
-      const std::string old_key = RunJournal::key_of(loaded.kind, parameters, run["seed"].get<std::uint64_t>());
+      const std::string old_key = RunJournal::key_of(loaded.kind, parameters, run["seed"].get<std::uint64_t>(), &loaded.engine->scene, true);
       ASSERT_NE(old_key, run["key"].get<std::string>()) << "the new key leaves threads out";
       run["key"] = old_key;
       lines.push_back(run.dump());

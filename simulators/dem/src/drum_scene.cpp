@@ -98,6 +98,7 @@ class DrumScene final : public sim::Simulator {
     settings.threads = static_cast<int>(p.integer("threads"));
     settings.sort_every = 10;  // contact partners close in memory
     settings.skin = p.number("skin");
+    settings.air_drag = p.flag("air_drag");
     settings.periodic_y = true;
     settings.period_low_y = -0.5 * width;
     settings.period_high_y = 0.5 * width;
@@ -209,6 +210,8 @@ sim::EngineInfo drum_engine_info() {
       }, "the surface angle and the avalanches"),
       sim::real_field("time_step_fraction", "time step / Rayleigh time of the smallest particle (less where cohesion needs it)").above(0.0).at_most(1.0).def(0.3),
       sim::quantity_field("skin", Dimension::Length, "um", "Verlet skin").above(0.0).def(2e-6),
+      sim::boolean_field("air_drag",
+                         "Schiller-Naumann drag in air turning with the drum (the frame of the run; off: no drag term is evaluated)").def(0.0).added_later(),
       sim::integer_field("threads", "threads").at_least(1).def(1.0).neutral(),
   }, "settings of dem.drum");
   info.responses = {

@@ -176,6 +176,7 @@ class ReposeScene final : public sim::Simulator {
     settings.threads = static_cast<int>(p.integer("threads"));
     settings.sort_every = 10;  // contact partners close in memory
     settings.skin = p.number("skin");
+    settings.air_drag = p.flag("air_drag");
     Engine engine({particle, steel}, {{pp, pw}, {pw, pw}}, settings);
     attach_snapshots(engine, p, context);
     Wall floor = Wall::plane({0, 0, 0}, {0, 0, 1});
@@ -278,6 +279,7 @@ sim::EngineInfo repose_engine_info() {
       }, "when the fill and the heap count as at rest"),
       sim::real_field("time_step_fraction", "time step / Rayleigh time of the smallest particle (less where cohesion needs it)").above(0.0).at_most(1.0).def(0.2),
       sim::quantity_field("skin", Dimension::Length, "um", "Verlet skin").above(0.0).def(2e-6),
+      sim::boolean_field("air_drag", "Schiller-Naumann drag in still air (seed 002's spreading runs have it; off: no drag term is evaluated)").def(0.0).added_later(),
       sim::integer_field("threads", "threads").at_least(1).def(1.0).neutral(),
       sim::object_field("fit", {
           sim::real_field("inner", "fit from this fraction of the heap radius").at_least(0.0).below(1.0).def(0.25),

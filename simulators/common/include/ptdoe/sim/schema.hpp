@@ -93,6 +93,10 @@ struct Field {
   // A setting of how a run is done, not of what it gives (threads, where the engine gives the same
   // bits on any count): a calibration's journal leaves it out of a run's key.
   bool result_neutral = false;
+  // A key added to a scene after runs were kept under keys of its parameters (the journal): at its
+  // default it reproduces the engine as it was without it, so there the journal leaves it out and
+  // a run keeps its older key.
+  bool keyed_only_off_default = false;
 
   // Chainable refinements.
   Field& req() { required = true; return *this; }
@@ -103,6 +107,7 @@ struct Field {
   Field& below(double value) { max = value; max_exclusive = true; return *this; }
   Field& at_most(double value) { max = value; max_exclusive = false; return *this; }
   Field& neutral() { result_neutral = true; return *this; }
+  Field& added_later() { keyed_only_off_default = true; return *this; }
   Field& only_with(std::string sibling, std::vector<std::string> values) {
     only_with_key = std::move(sibling);
     only_with_values = std::move(values);
