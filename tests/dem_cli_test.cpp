@@ -127,6 +127,21 @@ TEST(DemScenes, AirDragReachesTheHeapAndTheDrum) {
       (turned_dragged["responses"]["avalanche_angle"].get<double>() - turned_dragged["diagnostics"]["initial_angle"].get<double>()) * 180.0 / M_PI;
   EXPECT_NEAR(turned, 20.0, 3.0);
   EXPECT_NE(turned_dragged["diagnostics"]["initial_angle"], turned_still["diagnostics"]["initial_angle"]);
+  // The paper's powder (d_min 5 um: 2.87 mm/s in air) under the default rest speed (5 mm/s) would
+  // call a heap at rest while its fines still fall: refused, saying what to set.
+  const ptdoe::testing::TempDir temp("ptdoe_drag_rest");
+  const fs::path scene = temp / "drag.yaml";
+  std::ofstream(scene) << "simulator: dem.repose\nscene:\n  air_drag: true\n";
+  const Result refused = doe("sim " + scene.string());
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_NE(refused.output.find("with air_drag, settle.rest_speed (5 mm/s) must lie below the terminal speed in air of the smallest grains "
+                                "(2.87 mm/s at particles.d_min = 5 um)"),
+            std::string::npos) << refused.output;
+  // ... and the spreading scene's heap, at any fidelity.
+  std::ofstream(scene) << "simulator: dem.spreading\nscene:\n  fidelity: quick\n  air_drag: true\n";
+  const Result spreading = doe("sim " + scene.string());
+  EXPECT_EQ(spreading.status, 1);
+  EXPECT_NE(spreading.output.find("with air_drag, heap.rest_speed (5 mm/s) must lie below"), std::string::npos) << spreading.output;
 }
 
 // dem.repose on a column glued solid (Gamma 50 mJ/m2): when the ring is lifted away the column

@@ -150,6 +150,17 @@ double schiller_naumann_drag(double diameter, double speed, double fluid_density
   return 3.0 * kPi * fluid_viscosity * diameter * speed * (1.0 + 0.15 * std::pow(reynolds, 0.687));
 }
 
+double terminal_speed(double diameter, double density, double gravity, double fluid_density, double fluid_viscosity) {
+  const double weight = density * kPi / 6.0 * diameter * diameter * diameter * gravity;
+  // The drag grows monotonically with speed: bisect from Stokes's speed, an upper bound.
+  double low = 0.0, high = density * gravity * diameter * diameter / (18.0 * fluid_viscosity);
+  for (int i = 0; i < 200 && high - low > 1e-15 * high; ++i) {
+    const double mid = 0.5 * (low + high);
+    (schiller_naumann_drag(diameter, mid, fluid_density, fluid_viscosity) < weight ? low : high) = mid;
+  }
+  return 0.5 * (low + high);
+}
+
 double rayleigh_time(double radius, const Material& m) {
   const double shear = m.youngs_modulus / (2.0 * (1.0 + m.poisson_ratio));
   return kPi * radius / (0.8766 + 0.163 * m.poisson_ratio) * std::sqrt(m.density / shear);

@@ -221,6 +221,7 @@ sim::EngineInfo drum_engine_info() {
   };
   info.check = [](const sim::ParameterSet& p) {
     check_powder(p, "particles");
+    check_rest_speed_in_air(p, "particles", "material");
     check_interaction(p, "contact");
     check_interaction(p, "wall_contact");
   };

@@ -297,6 +297,7 @@ sim::EngineInfo repose_engine_info() {
   info.check = [](const sim::ParameterSet& p) {
     if (p.number("fit.inner") >= p.number("fit.outer")) throw sim::InvalidParameters("fit.inner must be below fit.outer");
     check_powder(p, "particles");
+    check_rest_speed_in_air(p, "particles", "material");
     check_interaction(p, "contact");
     check_interaction(p, "wall_contact");
   };

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "ptdoe/dem/contact.hpp"
 #include "ptdoe/dem/size_distribution.hpp"
 #include "ptdoe/sim/simulator.hpp"
 
@@ -247,6 +248,20 @@ void check_powder(const sim::ParameterSet& p, const std::string& prefix) {
   }
   if (!(p.number(prefix + ".d10") < p.number(prefix + ".d50") && p.number(prefix + ".d50") < p.number(prefix + ".d90"))) {
     throw sim::InvalidParameters("the quantiles must grow: d10 < d50 < d90");
+  }
+}
+
+void check_rest_speed_in_air(const sim::ParameterSet& p, const std::string& powder, const std::string& material, const std::string& rest_key) {
+  if (!p.flag("air_drag")) return;
+  const EngineSettings air;  // (the engine's air and gravity)
+  const double d_min = p.number(powder + ".d_min");
+  const double falling = terminal_speed(d_min, p.number(material + ".density"), std::abs(air.gravity.z), air.air_density, air.air_viscosity);
+  const double rest_speed = p.number(rest_key);
+  if (rest_speed >= falling) {
+    throw sim::InvalidParameters(fmt::format(
+        "with air_drag, {} ({:.3g} mm/s) must lie below the terminal speed in air of the smallest grains ({:.3g} mm/s "
+        "at {}.d_min = {:.3g} um): a grain still falling would count as at rest; set {} to {:.2g} mm/s or less",
+        rest_key, rest_speed * 1e3, falling * 1e3, powder, d_min * 1e6, rest_key, 0.5 * falling * 1e3));
   }
 }
 

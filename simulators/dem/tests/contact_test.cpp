@@ -306,6 +306,13 @@ TEST(Drag, StokesLimitAndTerminalVelocity) {
     v = half + 0.5 * dt * (g - schiller_naumann_drag(d, half + 0.5 * dt * (g - schiller_naumann_drag(d, v, rho_air, mu_air) / m), rho_air, mu_air) / m);
   }
   EXPECT_NEAR(v, balance, 0.01 * balance);
+  // terminal_speed is that steady speed (the integration's, 1 %); for the powder's smallest grain
+  // (5 um, Re about 1e-3, so the correction 0.15 Re^0.687 is 0.13 %) Stokes's within 0.3 %, below it.
+  EXPECT_NEAR(terminal_speed(d, kAlumina.density, g, rho_air, mu_air), v, 0.01 * v);
+  const double stokes = kAlumina.density * g * 25e-12 / (18.0 * mu_air);
+  const double small = terminal_speed(5e-6, kAlumina.density, g, rho_air, mu_air);
+  EXPECT_LT(small, stokes);
+  EXPECT_NEAR(small, stokes, 3e-3 * stokes);
 }
 
 TEST(TimeStep, RayleighTimeOfTheSeed) {

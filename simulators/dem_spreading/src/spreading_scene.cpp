@@ -528,6 +528,7 @@ sim::EngineInfo engine_info() {
   };
   info.check = [](const sim::ParameterSet& p) {
     dem::check_powder(p, "powder");
+    dem::check_rest_speed_in_air(p, "powder", "material", "heap.rest_speed");
     dem::check_interaction(p, "contact");
     dem::check_interaction(p, "wall_contact");
     const double d_max = p.number("powder.d_max");

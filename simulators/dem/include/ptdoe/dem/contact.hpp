@@ -172,6 +172,10 @@ double jkr_force(double overlap, double r_star, double e_star, double work_of_ad
 // F = 3 pi mu d v (1 + 0.15 Re^0.687), Re = rho d v / mu (valid to Re ~ 1000).
 double schiller_naumann_drag(double diameter, double speed, double fluid_density, double fluid_viscosity);
 
+// The speed at which that drag holds a sphere of diameter d and solid density rho up against
+// gravity g (Stokes's rho g d^2 / (18 mu) where Re << 1).
+double terminal_speed(double diameter, double density, double gravity, double fluid_density, double fluid_viscosity);
+
 // Rayleigh time of the smallest particle: pi r / (0.8766 + 0.163 nu) sqrt(rho / G).
 double rayleigh_time(double radius, const Material& material);
 

@@ -31,6 +31,11 @@ std::vector<double> sample_radii(const sim::ParameterSet& p, const std::string& 
 std::vector<double> sample_radii_for_volume(const sim::ParameterSet& p, const std::string& prefix, double volume, std::mt19937_64& random);
 // The check a powder needs beyond per-key ranges (d_min < d_max, d10 < d50 < d90).
 void check_powder(const sim::ParameterSet& p, const std::string& prefix);
+// With `air_drag`, a grain falling through air must not count as at rest: the speed under key
+// `rest_speed` must lie below the terminal speed of the powder's smallest grains (d_min of
+// `powder`, the density of `material`); throws sim::InvalidParameters saying what to set.
+void check_rest_speed_in_air(const sim::ParameterSet& p, const std::string& powder, const std::string& material,
+                             const std::string& rest_speed = "settle.rest_speed");
 
 // The speed below which `fraction` of the particles move (0 when there are none).
 double speed_quantile(const Particles& particles, double fraction);
