@@ -242,3 +242,28 @@ heap_size_points:
 # (rolling_friction set in both contacts; lift_speed 50 mm/s, the default, unless listed.) Without adhesion the powder runs out over the steel floor (heap radius 4.3-4.6 ring radii against
 # 2.2 with it) with either rolling rule at mu_r = 0.05: in this model the heap's slope is cohesion's
 # alone, and cohesion against weight is what a heap's size changes.
+# The lift's speed and the heap's size together, rolling friction with little adhesion, and air
+# drag (2026-12-24, eighteenth session; the binaries of 1b66801, and of 2348cf2 for air_drag, the
+# same bits for these scenes; one core each, the two shared by two such runs and by builds and
+# tests, so wall times are long). Scenes: repose_large.yaml / repose_wide.yaml with the keys listed
+# (lift_speed, rolling_friction and cohesion in both contacts, air_drag); the drum:
+# drum_powder_wide.yaml.
+lift_and_size_points:
+  - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.26, gamma_steel_mJ_m2: 0.01, lift_speed_mm_s: 5, seed: 1, repose_angle: 25.07, repose_angle_sectors: 25.07, sector_sd: 2.29, fit_r2: 0.976, heap_radius_mm: 0.808, particles: 8971, wall_s: 1239}
+  - {ring_mm: 0.6, gamma_particle_mJ_m2: 0.26, gamma_steel_mJ_m2: 0.01, lift_speed_mm_s: 10, seed: 1, repose_angle: 20.39, repose_angle_sectors: 19.23, sector_sd: 2.01, fit_r2: 0.945, heap_radius_mm: 1.182, particles: 30668, wall_s: 3221}
+  - {ring_mm: 0.4, cohesion: none, rolling_friction: 0.4, lift_speed_mm_s: 10, seed: 1, repose_angle: 15.81, repose_angle_sectors: 15.87, sector_sd: 1.66, fit_r2: 0.924, heap_radius_mm: 0.835, particles: 8971, wall_s: 616}
+  - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.16, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.3, lift_speed_mm_s: 10, seed: 1, repose_angle: 31.72, repose_angle_sectors: 31.01, sector_sd: 3.74, fit_r2: 0.917, heap_radius_mm: 0.853, particles: 8971, wall_s: 611}
+  - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.1, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.3, lift_speed_mm_s: 10, seed: 1, repose_angle: 30.91, repose_angle_sectors: 29.16, sector_sd: 1.92, fit_r2: 0.958, heap_radius_mm: 0.879, particles: 8971, wall_s: 395}
+  - {drum_width_mm: 0.3, gamma_particle_mJ_m2: 0.16, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.3, seed: 1, avalanche_angle: 35.31, rest_angle: 30.74, dynamic_angle: 34.16, avalanches: 1, particles: 2936, wall_s: 1392}
+  - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.26, gamma_steel_mJ_m2: 0.01, lift_speed_mm_s: 10, air_drag: true, rest_speed_mm_s: 5, seed: 1, repose_angle: 32.07, repose_angle_sectors: 22.08, sector_sd: 6.31, fit_r2: 0.103, heap_radius_mm: 0.664, particles: 8971, wall_s: 867}
+  - {ring_mm: 0.6, gamma_particle_mJ_m2: 0.26, gamma_steel_mJ_m2: 0.01, lift_speed_mm_s: 10, seed: 2, repose_angle: 16.49, repose_angle_sectors: 17.17, sector_sd: 2.04, fit_r2: 0.965, heap_radius_mm: 1.178, particles: 30745, wall_s: 2861}
+  - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.3, gamma_steel_mJ_m2: 0.017, lift_speed_mm_s: 10, seed: 1, repose_angle: 90.0, repose_angle_sectors: 90.0, sector_sd: 4.91, fit_r2: 0.374, heap_radius_mm: 0.397, particles: 8971, wall_s: 401, stand_in: true}
+  - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.3, gamma_steel_mJ_m2: 0.017, lift_speed_mm_s: 10, seed: 2, repose_angle: 90.0, repose_angle_sectors: 90.0, sector_sd: 3.63, fit_r2: 0.089, heap_radius_mm: 0.397, particles: 8947, wall_s: 382, stand_in: true}
+  - {ring_mm: 0.6, gamma_particle_mJ_m2: 0.26, gamma_steel_mJ_m2: 0.01, lift_speed_mm_s: 10, seed: 3, repose_angle: 18.72, repose_angle_sectors: 18.32, sector_sd: 1.47, fit_r2: 0.991, heap_radius_mm: 1.213, particles: 30706, wall_s: 2899}
+# At 10 mm/s and 0.26 / 0.01: the 0.6 mm heap seeds 1-3 20.39, 16.49, 18.72 (mean 18.53, sd 1.96)
+# against the 0.4 mm heap's 22.40, 23.68, 21.67 (mean 22.58, sd 1.02; heap_size_points): 4.05 deg
+# lower (the difference's standard error 1.28), where at 50 mm/s it was 6.7. At 0.30 / 0.017 both
+# 0.4 mm columns stood at 10 mm/s (stand-ins, 90 deg). At mu_r 0.3 the 0.4 mm heap barely moves
+# with the particles' energy (30.91 at 0.10, 31.72 at 0.16 mJ/m2). The heap in air (air_drag) was
+# measured while its fines still fell (rest speed 5 mm/s above their 2.87 mm/s terminal speed; fit
+# R^2 0.10): not a result, and such a scene is now refused.
