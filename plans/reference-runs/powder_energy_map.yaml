@@ -260,6 +260,7 @@ lift_and_size_points:
   - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.3, gamma_steel_mJ_m2: 0.017, lift_speed_mm_s: 10, seed: 1, repose_angle: 90.0, repose_angle_sectors: 90.0, sector_sd: 4.91, fit_r2: 0.374, heap_radius_mm: 0.397, particles: 8971, wall_s: 401, stand_in: true}
   - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.3, gamma_steel_mJ_m2: 0.017, lift_speed_mm_s: 10, seed: 2, repose_angle: 90.0, repose_angle_sectors: 90.0, sector_sd: 3.63, fit_r2: 0.089, heap_radius_mm: 0.397, particles: 8947, wall_s: 382, stand_in: true}
   - {ring_mm: 0.6, gamma_particle_mJ_m2: 0.26, gamma_steel_mJ_m2: 0.01, lift_speed_mm_s: 10, seed: 3, repose_angle: 18.72, repose_angle_sectors: 18.32, sector_sd: 1.47, fit_r2: 0.991, heap_radius_mm: 1.213, particles: 30706, wall_s: 2899}
+  - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.05, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.15, lift_speed_mm_s: 10, seed: 1, repose_angle: 21.14, repose_angle_sectors: 20.97, fit_r2: 0.992, heap_radius_mm: 0.816, wall_s: 368}  # its JSON lost with the session's machine; figures from its log
 # At 10 mm/s and 0.26 / 0.01: the 0.6 mm heap seeds 1-3 20.39, 16.49, 18.72 (mean 18.53, sd 1.96)
 # against the 0.4 mm heap's 22.40, 23.68, 21.67 (mean 22.58, sd 1.02; heap_size_points): 4.05 deg
 # lower (the difference's standard error 1.28), where at 50 mm/s it was 6.7. At 0.30 / 0.017 both

@@ -85,6 +85,23 @@ SlopeFit heap_slope(const std::vector<Vec3>& centres, const std::vector<double>&
   return top_line_fit(rho, tops, inner, outer, bins);
 }
 
+RestingParticles resting_particles(const std::vector<Vec3>& centres, const std::vector<double>& radii, const std::vector<Vec3>& velocities,
+                                   double speed) {
+  if (centres.size() != radii.size() || centres.size() != velocities.size())
+    throw std::invalid_argument("resting_particles needs one radius and one velocity a centre");
+  RestingParticles out;
+  for (std::size_t i = 0; i < centres.size(); ++i) {
+    const Vec3& v = velocities[i];
+    if (v.x * v.x + v.y * v.y + v.z * v.z < speed * speed) {
+      out.centres.push_back(centres[i]);
+      out.radii.push_back(radii[i]);
+    } else {
+      ++out.left_out;
+    }
+  }
+  return out;
+}
+
 SectorSlopes heap_sector_slopes(const std::vector<Vec3>& centres, const std::vector<double>& radii, double inner, double outer, int bins,
                                 int sectors) {
   if (sectors < 1) throw std::invalid_argument("the sector fits need at least one sector");
@@ -223,13 +240,18 @@ class ReposeScene final : public sim::Simulator {
     for (std::size_t i = 0; i < q.size(); ++i) distance.push_back(std::hypot(q.x[i], q.y[i]));
     std::sort(distance.begin(), distance.end());
     const double extent = distance[static_cast<std::size_t>(0.95 * static_cast<double>(distance.size() - 1))];
-    const SlopeFit fit = heap_slope(centres, rs, p.number("fit.inner") * extent, p.number("fit.outer") * extent, 12);
-    const SectorSlopes sectors = heap_sector_slopes(centres, rs, p.number("fit.inner") * extent, p.number("fit.outer") * extent, 12, 8);
+    std::vector<Vec3> velocities;
+    for (std::size_t i = 0; i < q.size(); ++i) velocities.push_back(q.velocity(i));
+    const RestingParticles surface = resting_particles(centres, rs, velocities, rest_speed);
+    const double inner = p.number("fit.inner") * extent, outer = p.number("fit.outer") * extent;
+    const SlopeFit fit = heap_slope(surface.centres, surface.radii, inner, outer, 12);
+    const SectorSlopes sectors = heap_sector_slopes(surface.centres, surface.radii, inner, outer, 12, 8);
     sim::TrialOutcome out;
     out.responses["repose_angle"] = fit.angle;
     out.responses["repose_angle_sectors"] = sectors.mean;
     out.diagnostics["repose_angle_sector_sd"] = sectors.spread;
     out.diagnostics["sectors_fitted"] = static_cast<double>(sectors.angles.size());
+    out.diagnostics["moving_particles_left_out"] = static_cast<double>(surface.left_out);
     if (extent < 1.05 * radius) {
       // Cohesion held the column up: its flank is the ring's vertical wall, not a slope (and 90 deg
       // keeps the response growing with Gamma, as a calibration needs).

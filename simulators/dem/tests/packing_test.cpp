@@ -64,6 +64,39 @@ TEST(Packing, HeapSlopeOfAKnownCone) {
   EXPECT_THROW(heap_slope(centres, radii, 4e-4, 1e-4, 12), std::invalid_argument);
 }
 
+// The 30-degree cone at rest and one grain falling through the fit's range at 50 mm/s, 1 mm above
+// the surface (as one let go of by the rising cylinder's wall): with every particle its bin's top
+// is the grain's and the envelope's slope is far from 30 deg; the resting particles alone give 30
+// deg again (to 0.1, as above) and the grain is counted as left out. A particle exactly at the rest
+// speed is not at rest (the settling test counts those below it).
+TEST(Packing, AFallingGrainIsNoPartOfTheHeapsFlank) {
+  std::vector<Vec3> centres, velocities;
+  std::vector<double> radii;
+  const double r = 5e-6, height = 3e-4, slope = std::tan(30.0 * kPi / 180.0), rest_speed = 5e-3;
+  for (int k = 0; k < 4000; ++k) {
+    const double rho = 5e-4 * (k + 0.5) / 4000.0, phi = 2.399963 * k;  // golden-angle spiral
+    centres.push_back({rho * std::cos(phi), rho * std::sin(phi), height - slope * rho - r});
+    radii.push_back(r);
+    velocities.push_back({0.0, k % 2 == 0 ? 1e-3 : -2e-3, 0.0});  // creeping, below the rest speed
+  }
+  centres.push_back({3.5e-4, 0.0, height - slope * 3.5e-4 + 1e-3});
+  radii.push_back(r);
+  velocities.push_back({0.0, 0.0, -5e-2});
+  centres.push_back({2e-4, 0.0, height - slope * 2e-4 + 5e-4});
+  radii.push_back(r);
+  velocities.push_back({rest_speed, 0.0, 0.0});
+  EXPECT_GT(std::abs(heap_slope(centres, radii, 1e-4, 4e-4, 12).angle * 180.0 / kPi - 30.0), 5.0);
+  const RestingParticles surface = resting_particles(centres, radii, velocities, rest_speed);
+  EXPECT_EQ(surface.left_out, 2u);
+  EXPECT_EQ(surface.centres.size(), 4000u);
+  EXPECT_EQ(surface.radii.size(), 4000u);
+  const SlopeFit fit = heap_slope(surface.centres, surface.radii, 1e-4, 4e-4, 12);
+  EXPECT_NEAR(fit.angle * 180.0 / kPi, 30.0, 0.1);
+  EXPECT_GT(fit.r2, 0.99);
+  velocities.pop_back();
+  EXPECT_THROW(resting_particles(centres, radii, velocities, rest_speed), std::invalid_argument);
+}
+
 // A lopsided heap: a 30-degree flank where x > 0, a 20-degree one where x < 0 (tops on
 // z = H - tan(angle) rho). The highest tops over every azimuth are the gentler side's (higher at
 // each radius), so heap_slope finds 20 deg; the eight sectors (four on each side, their edges on

@@ -4,6 +4,7 @@
 // x = y = 0) and a rotating drum's surface (bins across the drum, seen in the laboratory frame)
 // both use it; the drum's avalanches are found in the history of its surface angle.
 
+#include <cstddef>
 #include <vector>
 
 #include "ptdoe/dem/vec3.hpp"
@@ -24,6 +25,17 @@ SlopeFit top_line_fit(const std::vector<double>& abscissa, const std::vector<dou
 
 // A heap's flank between the radii `inner` and `outer` (bins in rho = hypot(x, y)).
 SlopeFit heap_slope(const std::vector<Vec3>& centres, const std::vector<double>& radii, double inner, double outer, int bins);
+
+// A heap's surface is that of its particles at rest. A grain still falling (one the cylinder's wall
+// carried up and let go of as it left) is no part of the flank, yet as a bin's highest top it would
+// set the envelope's slope: keeps the particles slower than `speed` (the scene's rest speed).
+struct RestingParticles {
+  std::vector<Vec3> centres;
+  std::vector<double> radii;
+  std::size_t left_out = 0;  // particles at or above `speed`
+};
+RestingParticles resting_particles(const std::vector<Vec3>& centres, const std::vector<double>& radii, const std::vector<Vec3>& velocities,
+                                   double speed);
 
 // The flank fitted in `sectors` equal sectors of azimuth on their own (heap_slope's bins in each):
 // where heap_slope's tops are the highest over every azimuth (the envelope, which leans to the
