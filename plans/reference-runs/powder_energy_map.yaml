@@ -268,3 +268,36 @@ lift_and_size_points:
 # with the particles' energy (30.91 at 0.10, 31.72 at 0.16 mJ/m2). The heap in air (air_drag) was
 # measured while its fines still fell (rest speed 5 mm/s above their 2.87 mm/s terminal speed; fit
 # R^2 0.10): not a result, and such a scene is now refused.
+# Rolling friction 0.2 (both contacts, cdt) with little adhesion (0.07 / 0.01 mJ/m2), the heap's
+# lift at 10 mm/s (2026-12-24, nineteenth session; the binary of 1f06a2b: the heap's flank fitted
+# to the particles at rest, moving_left_out the grains left out; the drum's code is unchanged from
+# 13fd8c8; one core each, the two shared by two or three such runs, so wall times are long).
+# The drum: drum_powder_wide.yaml (0.3 mm slice, 0.3 of a turn) unless its radius is listed.
+rolling_points:
+  - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, lift_speed_mm_s: 10, seed: 1, repose_angle: 26.14, repose_angle_sectors: 24.56, sector_sd: 2.47, fit_r2: 0.975, heap_radius_mm: 0.84, particles: 8971, moving_left_out: 3, wall_s: 352}
+  - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, lift_speed_mm_s: 10, seed: 2, repose_angle: 31.11, repose_angle_sectors: 27.74, sector_sd: 3.16, fit_r2: 0.988, heap_radius_mm: 0.822, particles: 8947, moving_left_out: 9, wall_s: 344}
+  - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, lift_speed_mm_s: 10, seed: 3, repose_angle: 28.66, repose_angle_sectors: 27.12, sector_sd: 2.53, fit_r2: 0.966, heap_radius_mm: 0.846, particles: 8847, moving_left_out: 2, wall_s: 359}
+  - {ring_mm: 0.6, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, lift_speed_mm_s: 10, seed: 2, repose_angle: 22.84, repose_angle_sectors: 22.68, sector_sd: 2.09, fit_r2: 0.991, heap_radius_mm: 1.169, particles: 30745, moving_left_out: 0, wall_s: 2375}
+  - {drum_radius_mm: 0.5, drum_width_mm: 0.3, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, seed: 1, avalanche_angle: 35.18, rest_angle: 31.58, dynamic_angle: 33.3, avalanches: 7, first_avalanche: 36.26, particles: 2936, wall_s: 1058}
+  - {drum_radius_mm: 0.5, drum_width_mm: 0.3, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, seed: 2, avalanche_angle: 43.17, rest_angle: null, dynamic_angle: 38.64, avalanches: 1, first_avalanche: 43.17, particles: 3140, wall_s: 1345}
+  - {drum_radius_mm: 0.5, drum_width_mm: 0.3, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, seed: 3, avalanche_angle: 40.14, rest_angle: 35.32, dynamic_angle: 35.87, avalanches: 11, first_avalanche: 33.57, particles: 2968, wall_s: 905}
+  - {drum_radius_mm: 0.75, drum_width_mm: 0.2, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, seed: 1, avalanche_angle: 34.96, rest_angle: 31.52, dynamic_angle: 33.1, avalanches: 5, first_avalanche: 33.95, particles: 4464, wall_s: 1335}
+  - {drum_radius_mm: 0.75, drum_width_mm: 0.2, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, seed: 2, avalanche_angle: 29.51, rest_angle: 24.93, dynamic_angle: 28.06, avalanches: 6, first_avalanche: 4.26, particles: 4758, wall_s: 1679}
+# (seed 2's first peak, 4.26 deg, is the settled surface dropping 2 deg as the drum starts, counted
+# as an avalanche: the other five average 34.56)
+# The 0.4 mm heap at mu_r 0.3 and 0.10 / 0.01 mJ/m2 (lift_and_size_points) again, the flank fitted
+# to the resting particles: the envelope the same to the last digit, the sectors 29.46 in place of
+# 29.16 (39 grains left out).
+  - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.1, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.3, lift_speed_mm_s: 10, seed: 1, repose_angle: 30.91, repose_angle_sectors: 29.46, sector_sd: 2.28, fit_r2: 0.958, heap_radius_mm: 0.879, particles: 8971, moving_left_out: 39, wall_s: 367}
+# Without adhesion at mu_r 0.4 (cohesion: none in both contacts, lift 10 mm/s), both sizes; the 0.4
+# mm heap again with the flank fitted to the resting particles (the same to the last digit as in
+# lift_and_size_points, 9 grains left out):
+  - {ring_mm: 0.4, cohesion: none, rolling_friction: 0.4, lift_speed_mm_s: 10, seed: 1, repose_angle: 15.81, repose_angle_sectors: 15.87, sector_sd: 1.66, fit_r2: 0.924, heap_radius_mm: 0.835, particles: 8971, moving_left_out: 9, wall_s: 379}
+  - {ring_mm: 0.6, cohesion: none, rolling_friction: 0.4, lift_speed_mm_s: 10, seed: 1, repose_angle: 18.33, repose_angle_sectors: 17.70, sector_sd: 0.95, fit_r2: 0.987, heap_radius_mm: 1.236, particles: 30668, moving_left_out: 28, wall_s: 2160}
+# At mu_r 0.2 and 0.07 / 0.01: the 0.4 mm heap seeds 1-3 26.14, 31.11, 28.66 (mean 28.64, sd 2.49;
+# sectors 24.56, 27.74, 27.12: mean 26.47, sd 1.69) against 25.8 measured; the 0.6 mm heap 22.84
+# (seed 2; seed 1 stopped to take the measurement's fix, not rerun): 5.8 deg lower. The 1 mm drum
+# seeds 1-3 35.18, 43.17, 40.14 (mean 39.50, sd 4.03) against 36.7; the 1.5 mm drum 34.96 and 34.56
+# (seeds 1-2, the second without its settling drop). Without adhesion (mu_r 0.4) the 0.6 mm heap
+# lies 2.5 deg above the 0.4 mm one (18.33 against 15.81): with adhesion the larger heap is the
+# flatter one, by more.
