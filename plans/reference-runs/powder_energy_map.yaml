@@ -301,3 +301,7 @@ rolling_points:
 # (seeds 1-2, the second without its settling drop). Without adhesion (mu_r 0.4) the 0.6 mm heap
 # lies 2.5 deg above the 0.4 mm one (18.33 against 15.81): with adhesion the larger heap is the
 # flatter one, by more.
+# At mu_r 0.2 with less adhesion, 0.05 / 0.01 mJ/m2 (seed 1, the same binary, each alone on a
+# core): the 0.4 mm heap 4.6 deg lower than at 0.07 / 0.01, the drum 0.3 deg higher.
+  - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.05, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, lift_speed_mm_s: 10, seed: 1, repose_angle: 21.5, repose_angle_sectors: 22.54, sector_sd: 2.93, fit_r2: 0.944, heap_radius_mm: 0.795, particles: 8971, moving_left_out: 0, wall_s: 350}
+  - {drum_radius_mm: 0.5, drum_width_mm: 0.3, gamma_particle_mJ_m2: 0.05, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, seed: 1, avalanche_angle: 35.44, rest_angle: 33.0, dynamic_angle: 34.17, avalanches: 6, first_avalanche: 35.96, particles: 2936, wall_s: 877}
