@@ -91,8 +91,7 @@ RestingParticles resting_particles(const std::vector<Vec3>& centres, const std::
     throw std::invalid_argument("resting_particles needs one radius and one velocity a centre");
   RestingParticles out;
   for (std::size_t i = 0; i < centres.size(); ++i) {
-    const Vec3& v = velocities[i];
-    if (v.x * v.x + v.y * v.y + v.z * v.z < speed * speed) {
+    if (velocities[i].dot(velocities[i]) < speed * speed) {
       out.centres.push_back(centres[i]);
       out.radii.push_back(radii[i]);
     } else {
@@ -231,17 +230,17 @@ class ReposeScene final : public sim::Simulator {
     const auto& q = engine.particles();
     std::vector<Vec3> centres;
     std::vector<double> rs;
+    std::vector<Vec3> velocities;
     for (std::size_t i = 0; i < q.size(); ++i) {
       centres.push_back(q.position(i));
       rs.push_back(q.radius[i]);
+      velocities.push_back(q.velocity(i));
     }
     // The heap's radius: 95 % of the particles lie within it (a few strays roll far).
     std::vector<double> distance;
     for (std::size_t i = 0; i < q.size(); ++i) distance.push_back(std::hypot(q.x[i], q.y[i]));
     std::sort(distance.begin(), distance.end());
     const double extent = distance[static_cast<std::size_t>(0.95 * static_cast<double>(distance.size() - 1))];
-    std::vector<Vec3> velocities;
-    for (std::size_t i = 0; i < q.size(); ++i) velocities.push_back(q.velocity(i));
     const RestingParticles surface = resting_particles(centres, rs, velocities, rest_speed);
     const double inner = p.number("fit.inner") * extent, outer = p.number("fit.outer") * extent;
     const SlopeFit fit = heap_slope(surface.centres, surface.radii, inner, outer, 12);
