@@ -135,7 +135,11 @@ SlopeFit drum_surface(const std::vector<Vec3>& centres, const std::vector<double
 
 Avalanches find_avalanches(const std::vector<double>& angles, double drop) {
   Avalanches out;
-  bool falling = false;  // inside an avalanche: looking for its rest angle
+  // The series starts as an avalanche ends: the surface must first rise `drop` above its lowest
+  // angle. A freshly settled bed that slumps as the drum starts was never lifted to failure, and
+  // its drop is no avalanche; the start's low is no rest angle either.
+  bool falling = true;  // inside an avalanche (or the start): looking for the rest angle
+  bool started = false;
   double extreme = angles.empty() ? 0.0 : angles.front();
   for (double a : angles) {
     if (!falling) {
@@ -148,7 +152,8 @@ Avalanches find_avalanches(const std::vector<double>& angles, double drop) {
     } else {
       extreme = std::min(extreme, a);
       if (a > extreme + drop) {
-        out.rests.push_back(extreme);
+        if (started) out.rests.push_back(extreme);
+        started = true;
         falling = false;
         extreme = a;
       }

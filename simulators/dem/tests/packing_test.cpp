@@ -179,6 +179,37 @@ TEST(Packing, AvalanchesOfASawtooth) {
   EXPECT_TRUE(find_avalanches(std::vector<double>(10, 30.0), 2.0).peaks.empty());
 }
 
+// A freshly settled bed that slumps as the drum starts (3.9 to 4.3 deg, then down to 2.2: a drop of
+// 2.1 deg, past the 2 deg threshold) was never lifted to failure. Only the two avalanches after the
+// drum has raised the surface count (36 and 35 deg, falling to 28 and 27); the slump's low is no
+// rest angle. Counting the slump put a 4.3 deg "avalanche" into a 1.5 mm drum's mean (29.5 for 34.6).
+TEST(Packing, ASettlingSlumpAtTheStartIsNoAvalanche) {
+  std::vector<double> angles = {3.9, 4.1, 4.3, 3.6, 2.8, 2.2, 2.4};
+  auto ramp = [&](double from, double to, int n) {
+    for (int k = 0; k < n; ++k) angles.push_back(from + (to - from) * k / n);
+  };
+  ramp(2.4, 36, 60);
+  ramp(36, 28, 5);
+  ramp(28, 35, 30);
+  ramp(35, 27, 6);
+  ramp(27, 30, 10);
+  const Avalanches found = find_avalanches(angles, 2.0);
+  ASSERT_EQ(found.peaks.size(), 2u);
+  ASSERT_EQ(found.rests.size(), 2u);
+  EXPECT_NEAR(found.peaks[0], 36.0, 0.6);
+  EXPECT_NEAR(found.peaks[1], 35.0, 0.3);
+  EXPECT_NEAR(found.rests[0], 28.0, 1e-12);
+  EXPECT_NEAR(found.rests[1], 27.0, 1e-12);
+  // A surface already near its angle when the drum starts: the first failure, before the drum has
+  // lifted it by the drop, is left out too; the next one counts.
+  std::vector<double> steep = {35.0, 35.5, 36.0, 31.0, 29.0};
+  for (int k = 1; k <= 16; ++k) steep.push_back(29.0 + 0.5 * k);
+  for (int k = 1; k <= 8; ++k) steep.push_back(37.0 - k);
+  const Avalanches later = find_avalanches(steep, 2.0);
+  ASSERT_EQ(later.peaks.size(), 1u);
+  EXPECT_NEAR(later.peaks[0], 37.0, 1e-12);
+}
+
 // The spread of a run's avalanches: peaks at 30, 34 and 32 deg (straight ramps, 5 deg falls) have
 // a sample standard deviation of 2 deg (the n - 1 form; n would give 1.63); one peak has none.
 TEST(Packing, AvalanchePeaksSpread) {

@@ -57,7 +57,8 @@ SlopeFit drum_surface(const std::vector<Vec3>& centres, const std::vector<double
 // Avalanches in a history of surface angles: the surface steepens until it fails and falls back.
 // An avalanche is counted when the angle falls `drop` below the highest value since the last one;
 // its peak is that highest value and its rest angle the lowest value before the surface has
-// steepened by `drop` again.
+// steepened by `drop` again. The series is read as starting at rest: nothing counts until the
+// surface has risen `drop` above its lowest angle, so a settling slump at the start is no avalanche.
 struct Avalanches {
   std::vector<double> peaks;  // angle at the onset of each avalanche
   std::vector<double> rests;  // angle after each (one fewer when the series ends inside one)
