@@ -32,4 +32,5 @@ ptdoe_add_test(doe_tests
     tests/response_surface_test.cpp
     tests/result_store_test.cpp
     tests/run_journal_test.cpp
+    tests/artifact_csv_test.cpp
   LIBS ptdoe::doe ptdoe::janssen)

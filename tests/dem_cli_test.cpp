@@ -3,6 +3,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -102,6 +103,48 @@ TEST(DemScenes, GluedBedTurnsWithTheDrum) {
   EXPECT_GT(j["diagnostics"]["particles"].get<double>(), 300.0);
   // The cohesive bound, not the Rayleigh fraction, set the step.
   EXPECT_LT(j["diagnostics"]["time_step_rayleigh_fraction"].get<double>(), 0.29);
+}
+
+// `doe sim --artifacts DIR` keeps the drum's angle history, which the JSON only names: one row a
+// measurement, the same numbers the responses were taken from (the first row's angle is
+// initial_angle and, without an avalanche, the steepest is avalanche_angle, both to the bit), and
+// the last row at the drum's whole turn, 0.05556 of a revolution (20.0 deg), to within one step's
+// turn. A history cut short, shifted a column or rounded would fail one of these.
+TEST(DemScenes, SimKeepsTheDrumsAngleHistory) {
+  const ptdoe::testing::TempDir temp("ptdoe_artifacts");
+  const fs::path scene = temp / "drum.yaml";
+  std::ofstream(scene)
+      << "simulator: dem.drum\nseed: 2\nscene:\n  drum: {radius: 0.25 mm, width: 0.05 mm, sides: 48}\n  fill: 0.2\n"
+         "  particles: {d10: 18 um, d50: 20 um, d90: 22 um, d_min: 15 um, d_max: 25 um}\n  material: {shear_modulus: 1 MPa}\n"
+         "  contact: {friction: 1.0, rolling_friction: 0.5, cohesion: jkr, work_of_adhesion: 0.05 J/m2}\n"
+         "  wall_contact: {friction: 1.0, rolling_friction: 0.5, cohesion: jkr, work_of_adhesion: 0.05 J/m2}\n"
+         "  rotation: {speed: 200 rpm, revolutions: 0.05556}\n  measure: {require_avalanche: false}\n";
+  const fs::path json = temp / "out.json", dir = temp / "arrays";
+  const auto r = ptdoe::testing::run_doe({"sim", scene.string(), "--json", json.string(), "--artifacts", dir.string()});
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream jin(json);
+  const nlohmann::json j = nlohmann::json::parse(jin);
+  std::ifstream csv(dir / "surface_angle.csv");
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));
+  EXPECT_EQ(line, "time [s],drum_angle [rad],surface_angle [rad]");
+  std::vector<std::vector<double>> rows;
+  while (std::getline(csv, line)) {
+    std::vector<double> row;
+    std::stringstream cells(line);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) row.push_back(std::stod(cell));
+    ASSERT_EQ(row.size(), 3u) << line;
+    rows.push_back(row);
+  }
+  ASSERT_EQ(rows.size(), j["artifacts"][0]["shape"][0].get<std::size_t>());
+  EXPECT_EQ(rows.front()[2], j["diagnostics"]["initial_angle"].get<double>());
+  double steepest = rows.front()[2];
+  for (const auto& row : rows) steepest = std::max(steepest, row[2]);
+  EXPECT_EQ(steepest, j["responses"]["avalanche_angle"].get<double>());
+  const double dt = j["diagnostics"]["time_step_s"].get<double>(), omega = 2.0 * M_PI * 200.0 / 60.0;
+  EXPECT_NEAR(rows.back()[1], 2.0 * M_PI * 0.05556, omega * dt);
+  EXPECT_NEAR(rows.back()[1], omega * rows.back()[0], 1e-9);
 }
 
 // air_drag reaches the heap's and the drum's engine (the drag law itself: Engine's

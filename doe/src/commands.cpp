@@ -802,8 +802,40 @@ LoadedScene load_scene(const std::string& scene_path, const std::string& fidelit
   return parse_scene(text.str(), scene_path, fidelity);
 }
 
+void write_artifact_csv(const sim::Artifact& artifact, std::ostream& out) {
+  const std::size_t rows = artifact.shape.empty() ? 0 : artifact.shape.front();
+  const std::size_t columns = rows == 0 ? 0 : artifact.values.size() / rows;
+  auto number = [](double v) { return fmt::format("{}", v); };  // the shortest text that reads back to the same double
+  if (artifact.grid_step > 0.0 && artifact.column_names.empty()) {
+    out << "y/x [m]";
+    for (std::size_t j = 0; j < columns; ++j) out << ',' << number(static_cast<double>(j) * artifact.grid_step);
+    out << '\n';
+  } else {
+    for (std::size_t j = 0; j < columns; ++j) {
+      if (j > 0) out << ',';
+      if (j < artifact.column_names.size()) {
+        out << artifact.column_names[j];
+        const std::string unit = j < artifact.column_units.size() ? artifact.column_units[j] : artifact.unit;
+        if (!unit.empty()) out << " [" << unit << ']';
+      } else {
+        out << "value_" << j + 1;
+        if (!artifact.unit.empty()) out << " [" << artifact.unit << ']';
+      }
+    }
+    out << '\n';
+  }
+  for (std::size_t i = 0; i < rows; ++i) {
+    if (artifact.grid_step > 0.0 && artifact.column_names.empty()) out << number(static_cast<double>(i) * artifact.grid_step) << ',';
+    for (std::size_t j = 0; j < columns; ++j) {
+      if (j > 0) out << ',';
+      out << number(artifact.values[i * columns + j]);
+    }
+    out << '\n';
+  }
+}
+
 int command_sim(const std::string& scene_path, const std::string& json_path, const std::atomic<bool>& stop, std::ostream& out,
-                const std::string& fidelity) {
+                const std::string& fidelity, const std::string& artifacts_dir) {
   const LoadedScene loaded = load_scene(scene_path, fidelity);
   const std::string& kind = loaded.kind;
   const sim::EngineInfo* engine = loaded.engine;
@@ -834,6 +866,17 @@ int command_sim(const std::string& scene_path, const std::string& json_path, con
                            {"diagnostics", outcome.diagnostics}, {"notes", outcome.notes}, {"stand_ins", outcome.stand_ins},
                            {"artifacts", artifacts}};
     write_json(json_path, json);
+  }
+  if (!artifacts_dir.empty()) {
+    std::filesystem::create_directories(artifacts_dir);
+    for (const auto& a : outcome.artifacts) {
+      const std::filesystem::path file = std::filesystem::path(artifacts_dir) / (a.name + ".csv");
+      std::ofstream csv(file, std::ios::binary);
+      write_artifact_csv(a, csv);
+      csv.close();
+      if (!csv) throw std::runtime_error("cannot write " + file.string());
+      out << fmt::format("  artifact {} ({}) -> {}\n", a.name, fmt::join(a.shape, " x "), file.string());
+    }
   }
   return 0;
 }

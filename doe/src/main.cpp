@@ -187,6 +187,8 @@ int run_command(int argc, char** argv) {
   simulate->add_option("SCENE", scene_path, "scene file (YAML: simulator, scene, seed)")->required();
   simulate->add_option("--json", json_path, "also write the responses as JSON");
   simulate->add_option("--fidelity", fidelity, fidelity_help);
+  std::string artifacts_dir;
+  simulate->add_option("--artifacts", artifacts_dir, "also write every array the trial made (an angle history, a height map) as DIR/NAME.csv");
 
   ptdoe::doe::CalibrateOptions calibration;
   auto* calibrate = app.add_subcommand("calibrate", "set scene parameters so that responses reach targets (one, or several by a response surface)");
@@ -323,7 +325,7 @@ int run_command(int argc, char** argv) {
     }
     if (*simulate) {
       install_signal_handlers();
-      return ptdoe::doe::command_sim(scene_path, json_path, g_stop, std::cout, fidelity);
+      return ptdoe::doe::command_sim(scene_path, json_path, g_stop, std::cout, fidelity, artifacts_dir);
     }
     if (*calibrate) {
       install_signal_handlers();

@@ -73,9 +73,16 @@ struct LoadedScene {
 LoadedScene parse_scene(const std::string& text, const std::string& file, const std::string& fidelity = "");
 
 // Runs one scene outside a plan: a YAML file with `simulator:`, `scene:` (the schema a plan's
-// scene: follows) and optionally `seed:`; prints the responses and diagnostics.
+// scene: follows) and optionally `seed:`; prints the responses and diagnostics. With
+// `artifacts_dir`, every array the trial made (the drum's angle history, a layer's height map) is
+// written there as NAME.csv, what a plan's store would keep, so that a long run's record can be
+// read again without running it again.
 int command_sim(const std::string& scene_path, const std::string& json_path, const std::atomic<bool>& stop, std::ostream& out,
-                const std::string& fidelity = "");
+                const std::string& fidelity = "", const std::string& artifacts_dir = "");
+// One artifact as CSV: a table (with column names) under a header of names and units; a map on a
+// grid as a matrix whose first row holds the columns' x and first column the rows' y (metres); any
+// other array as rows of its first dimension (header value_1 ...).
+void write_artifact_csv(const sim::Artifact& artifact, std::ostream& out);
 int command_confirm(const std::string& dir, const std::atomic<bool>& stop, std::ostream& out);
 // Sets scene parameters so that engine responses reach targets (the work of adhesion that
 // reproduces a measured angle of repose; two surface energies against a repose and an avalanche
