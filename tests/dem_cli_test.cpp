@@ -85,18 +85,22 @@ TEST(DemScenes, SmallPouredBedPacksWithoutLosses) {
               1e-9 * d["particle_steps_per_s"].get<double>());
 }
 
+// A drum whose bed is glued solid (Gamma 50 mJ/m2, friction 1, rolling friction 0.5), turned by
+// 0.05556 of a revolution (20 deg) at 200 rpm: it cannot avalanche.
+const std::string kGluedDrum =
+    "simulator: dem.drum\nseed: 2\nscene:\n  drum: {radius: 0.25 mm, width: 0.05 mm, sides: 48}\n  fill: 0.2\n"
+    "  particles: {d10: 18 um, d50: 20 um, d90: 22 um, d_min: 15 um, d_max: 25 um}\n  material: {shear_modulus: 1 MPa}\n"
+    "  contact: {friction: 1.0, rolling_friction: 0.5, cohesion: jkr, work_of_adhesion: 0.05 J/m2}\n"
+    "  wall_contact: {friction: 1.0, rolling_friction: 0.5, cohesion: jkr, work_of_adhesion: 0.05 J/m2}\n"
+    "  rotation: {speed: 200 rpm, revolutions: 0.05556}\n  measure: {require_avalanche: false}\n";
+
 // dem.drum end to end on a bed glued solid (Gamma 50 mJ/m2, friction 1, rolling friction 0.5):
 // it cannot avalanche, so it turns with the drum and its surface, seen from the laboratory, steepens
 // by the drum's turn, 20 degrees. Tolerance 3 degrees: as the bed turns, the fixed laboratory window
 // samples another stretch of a surface that is neither flat nor smooth (particles of 20 um over a
 // 250 um window). A wrong sense of gravity's turn would give -20, a missing turn 0.
 TEST(DemScenes, GluedBedTurnsWithTheDrum) {
-  const nlohmann::json j = run_scene(
-      "simulator: dem.drum\nseed: 2\nscene:\n  drum: {radius: 0.25 mm, width: 0.05 mm, sides: 48}\n  fill: 0.2\n"
-      "  particles: {d10: 18 um, d50: 20 um, d90: 22 um, d_min: 15 um, d_max: 25 um}\n  material: {shear_modulus: 1 MPa}\n"
-      "  contact: {friction: 1.0, rolling_friction: 0.5, cohesion: jkr, work_of_adhesion: 0.05 J/m2}\n"
-      "  wall_contact: {friction: 1.0, rolling_friction: 0.5, cohesion: jkr, work_of_adhesion: 0.05 J/m2}\n"
-      "  rotation: {speed: 200 rpm, revolutions: 0.05556}\n  measure: {require_avalanche: false}\n");
+  const nlohmann::json j = run_scene(kGluedDrum);
   const double turned = (j["responses"]["avalanche_angle"].get<double>() - j["diagnostics"]["initial_angle"].get<double>()) * 180.0 / M_PI;
   EXPECT_NEAR(turned, 20.0, 3.0);
   EXPECT_EQ(j["diagnostics"]["avalanches"].get<double>(), 0.0);
@@ -113,12 +117,7 @@ TEST(DemScenes, GluedBedTurnsWithTheDrum) {
 TEST(DemScenes, SimKeepsTheDrumsAngleHistory) {
   const ptdoe::testing::TempDir temp("ptdoe_artifacts");
   const fs::path scene = temp / "drum.yaml";
-  std::ofstream(scene)
-      << "simulator: dem.drum\nseed: 2\nscene:\n  drum: {radius: 0.25 mm, width: 0.05 mm, sides: 48}\n  fill: 0.2\n"
-         "  particles: {d10: 18 um, d50: 20 um, d90: 22 um, d_min: 15 um, d_max: 25 um}\n  material: {shear_modulus: 1 MPa}\n"
-         "  contact: {friction: 1.0, rolling_friction: 0.5, cohesion: jkr, work_of_adhesion: 0.05 J/m2}\n"
-         "  wall_contact: {friction: 1.0, rolling_friction: 0.5, cohesion: jkr, work_of_adhesion: 0.05 J/m2}\n"
-         "  rotation: {speed: 200 rpm, revolutions: 0.05556}\n  measure: {require_avalanche: false}\n";
+  std::ofstream(scene) << kGluedDrum;
   const fs::path json = temp / "out.json", dir = temp / "arrays";
   const auto r = ptdoe::testing::run_doe({"sim", scene.string(), "--json", json.string(), "--artifacts", dir.string()});
   ASSERT_EQ(r.status, 0) << r.output;
@@ -159,12 +158,7 @@ TEST(DemScenes, AirDragReachesTheHeapAndTheDrum) {
       "  contact: {cohesion: jkr, work_of_adhesion: 0.00001 J/m2}\n  wall_contact: {cohesion: jkr, work_of_adhesion: 0.00001 J/m2}\n";
   const nlohmann::json still = run_scene(heap), dragged = run_scene(heap + "  air_drag: true\n");
   EXPECT_LT(dragged["responses"]["heap_radius"].get<double>(), 0.97 * still["responses"]["heap_radius"].get<double>());
-  const std::string drum =
-      "simulator: dem.drum\nseed: 2\nscene:\n  drum: {radius: 0.25 mm, width: 0.05 mm, sides: 48}\n  fill: 0.2\n"
-      "  particles: {d10: 18 um, d50: 20 um, d90: 22 um, d_min: 15 um, d_max: 25 um}\n  material: {shear_modulus: 1 MPa}\n"
-      "  contact: {friction: 1.0, rolling_friction: 0.5, cohesion: jkr, work_of_adhesion: 0.05 J/m2}\n"
-      "  wall_contact: {friction: 1.0, rolling_friction: 0.5, cohesion: jkr, work_of_adhesion: 0.05 J/m2}\n"
-      "  rotation: {speed: 200 rpm, revolutions: 0.05556}\n  measure: {require_avalanche: false}\n";
+  const std::string drum = kGluedDrum;
   const nlohmann::json turned_still = run_scene(drum), turned_dragged = run_scene(drum + "  air_drag: true\n");
   const double turned =
       (turned_dragged["responses"]["avalanche_angle"].get<double>() - turned_dragged["diagnostics"]["initial_angle"].get<double>()) * 180.0 / M_PI;
