@@ -158,6 +158,15 @@ TEST(DemScenes, AirDragReachesTheHeapAndTheDrum) {
       "  contact: {cohesion: jkr, work_of_adhesion: 0.00001 J/m2}\n  wall_contact: {cohesion: jkr, work_of_adhesion: 0.00001 J/m2}\n";
   const nlohmann::json still = run_scene(heap), dragged = run_scene(heap + "  air_drag: true\n");
   EXPECT_LT(dragged["responses"]["heap_radius"].get<double>(), 0.97 * still["responses"]["heap_radius"].get<double>());
+  // The heap counts as at rest when the 0.99 quantile of its speeds (the sorted speeds' element
+  // floor(0.99 (n - 1))) is below the rest speed, so the fit leaves out at most the n - 1 - that many
+  // above it: 3 of about 200 (a count of the resting ones would be nearly all).
+  for (const nlohmann::json* j : {&still, &dragged}) {
+    const double moving = (*j)["diagnostics"]["moving_particles_left_out"].get<double>();
+    const double n = (*j)["diagnostics"]["particles"].get<double>();
+    EXPECT_GE(moving, 0.0);
+    EXPECT_LE(moving, n - 1.0 - std::floor(0.99 * (n - 1.0)));
+  }
   const std::string drum = kGluedDrum;
   const nlohmann::json turned_still = run_scene(drum), turned_dragged = run_scene(drum + "  air_drag: true\n");
   const double turned =
