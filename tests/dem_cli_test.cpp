@@ -188,6 +188,39 @@ TEST(DemScenes, AirDragReachesTheHeapAndTheDrum) {
   const Result spreading = doe("sim " + scene.string());
   EXPECT_EQ(spreading.status, 1);
   EXPECT_NE(spreading.output.find("with air_drag, heap.rest_speed (5 mm/s) must lie below"), std::string::npos) << spreading.output;
+  // Coarse grains twice the powder's size (d_min 10 um) fall in air at about 11.5 mm/s, 4 times
+  // as fast: the same rest speed passes the check (the run then stops at its 0.1 ms settling limit).
+  std::ofstream(scene) << "simulator: dem.repose\nscene:\n  air_drag: true\n  coarse_grain: 2\n  cylinder: {radius: 0.5 mm, height: 2 mm}\n  settle: {max_time: 0.1 ms}\n";
+  const Result coarse = doe("sim " + scene.string());
+  EXPECT_EQ(coarse.output.find("must lie below the terminal speed"), std::string::npos) << coarse.output;
+  EXPECT_NE(coarse.output.find("had not settled after 0.1 ms"), std::string::npos) << coarse.output;
+}
+
+// `coarse_grain: 2` runs the heap of the powder's grains twice as large with twice the work of
+// adhesion and twice the skin, to the bit: the same responses and diagnostics as the scene written
+// out so (only the wall time differs). A key the scene ignored, or scaled otherwise, would differ.
+// The simplified JKR, which has no such rule, is refused, naming the contact.
+TEST(DemScenes, ACoarseGrainedHeapIsTheScaledPowder) {
+  const std::string ring = "simulator: dem.repose\nseed: 1\nscene:\n  cylinder: {radius: 0.2 mm, height: 1.2 mm}\n  material: {shear_modulus: 1 MPa}\n";
+  const nlohmann::json coarse = run_scene(
+      ring + "  coarse_grain: 2\n  particles: {count: 300, d10: 18 um, d50: 20 um, d90: 22 um, d_min: 15 um, d_max: 25 um}\n"
+             "  contact: {cohesion: jkr, work_of_adhesion: 0.01 mJ/m2}\n  wall_contact: {cohesion: jkr, work_of_adhesion: 0.005 mJ/m2}\n");
+  const nlohmann::json written = run_scene(
+      ring + "  skin: 4 um\n  particles: {count: 300, d10: 36 um, d50: 40 um, d90: 44 um, d_min: 30 um, d_max: 50 um}\n"
+             "  contact: {cohesion: jkr, work_of_adhesion: 0.02 mJ/m2}\n  wall_contact: {cohesion: jkr, work_of_adhesion: 0.01 mJ/m2}\n");
+  EXPECT_EQ(coarse["responses"], written["responses"]);
+  nlohmann::json a = coarse["diagnostics"], b = written["diagnostics"];
+  a.erase("wall_time_s");
+  b.erase("wall_time_s");
+  EXPECT_EQ(a, b);
+  EXPECT_GT(coarse["diagnostics"]["particles"].get<double>(), 200.0);
+  const ptdoe::testing::TempDir temp("ptdoe_coarse_sjkr");
+  const fs::path scene = temp / "sjkr.yaml";
+  std::ofstream(scene) << "simulator: dem.drum\nscene:\n  coarse_grain: 3\n  wall_contact: {cohesion: sjkr, cohesion_energy_density: 1e5 J/m3}\n";
+  const Result refused = doe("sim " + scene.string());
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_NE(refused.output.find("coarse_grain 3 with wall_contact.cohesion sjkr"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find(scene.string()), std::string::npos) << refused.output;
 }
 
 // dem.repose on a column glued solid (Gamma 50 mJ/m2): when the ring is lifted away the column

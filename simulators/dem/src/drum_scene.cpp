@@ -66,7 +66,8 @@ sim::TrialOutcome angles_outcome(const std::vector<double>& angles, const sim::P
 
 class DrumScene final : public sim::Simulator {
  public:
-  sim::TrialOutcome run(const sim::ParameterSet& p, const sim::TrialContext& context) override {
+  sim::TrialOutcome run(const sim::ParameterSet& scene, const sim::TrialContext& context) override {
+    const sim::ParameterSet p = coarse_grained(scene, "particles", {"contact", "wall_contact"});
     const auto start = std::chrono::steady_clock::now();
     const double radius = p.number("drum.radius"), width = p.number("drum.width");
     const int sides = static_cast<int>(p.integer("drum.sides"));
@@ -210,6 +211,7 @@ sim::EngineInfo drum_engine_info() {
       }, "the surface angle and the avalanches"),
       sim::real_field("time_step_fraction", "time step / Rayleigh time of the smallest particle (less where cohesion needs it)").above(0.0).at_most(1.0).def(0.3),
       sim::quantity_field("skin", Dimension::Length, "um", "Verlet skin").above(0.0).def(2e-6),
+      coarse_grain_field(),
       sim::boolean_field("air_drag",
                          "Schiller-Naumann drag in air turning with the drum (the frame of the run; off: no drag term is evaluated)").def(0.0).added_later(),
       sim::integer_field("threads", "threads").at_least(1).def(1.0).neutral(),
@@ -221,7 +223,8 @@ sim::EngineInfo drum_engine_info() {
   };
   info.check = [](const sim::ParameterSet& p) {
     check_powder(p, "particles");
-    check_rest_speed_in_air(p, "particles", "material");
+    // In air the coarse grains fall faster: the rest speed is checked against theirs (and sjkr refused).
+    check_rest_speed_in_air(coarse_grained(p, "particles", {"contact", "wall_contact"}), "particles", "material");
     check_interaction(p, "contact");
     check_interaction(p, "wall_contact");
   };

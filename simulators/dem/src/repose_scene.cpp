@@ -168,7 +168,8 @@ namespace {
 
 class ReposeScene final : public sim::Simulator {
  public:
-  sim::TrialOutcome run(const sim::ParameterSet& p, const sim::TrialContext& context) override {
+  sim::TrialOutcome run(const sim::ParameterSet& scene, const sim::TrialContext& context) override {
+    const sim::ParameterSet p = coarse_grained(scene, "particles", {"contact", "wall_contact"});
     const auto start = std::chrono::steady_clock::now();
     const double radius = p.number("cylinder.radius"), height = p.number("cylinder.height");
     const Material particle = material_of(p, "material");
@@ -305,6 +306,7 @@ sim::EngineInfo repose_engine_info() {
       }, "when the fill and the heap count as at rest"),
       sim::real_field("time_step_fraction", "time step / Rayleigh time of the smallest particle (less where cohesion needs it)").above(0.0).at_most(1.0).def(0.2),
       sim::quantity_field("skin", Dimension::Length, "um", "Verlet skin").above(0.0).def(2e-6),
+      coarse_grain_field(),
       sim::boolean_field("air_drag", "Schiller-Naumann drag in still air (seed 002's spreading runs have it; off: no drag term is evaluated)").def(0.0).added_later(),
       sim::integer_field("threads", "threads").at_least(1).def(1.0).neutral(),
       sim::object_field("fit", {
@@ -323,7 +325,8 @@ sim::EngineInfo repose_engine_info() {
   info.check = [](const sim::ParameterSet& p) {
     if (p.number("fit.inner") >= p.number("fit.outer")) throw sim::InvalidParameters("fit.inner must be below fit.outer");
     check_powder(p, "particles");
-    check_rest_speed_in_air(p, "particles", "material");
+    // In air the coarse grains fall faster: the rest speed is checked against theirs (and sjkr refused).
+    check_rest_speed_in_air(coarse_grained(p, "particles", {"contact", "wall_contact"}), "particles", "material");
     check_interaction(p, "contact");
     check_interaction(p, "wall_contact");
   };

@@ -106,6 +106,36 @@ Interaction interaction_of(const sim::ParameterSet& p, const std::string& prefix
   return i;
 }
 
+sim::Field coarse_grain_field() {
+  return sim::real_field("coarse_grain",
+                         "coarse graining k: grains k times the powder's diameters, the work of adhesion k times (the powder's "
+                         "cohesive strength kept), the skin k times; for a test of the laboratory's size with a small test's particles")
+      .at_least(1.0)
+      .at_most(1000.0)
+      .def(1.0)
+      .added_later();
+}
+
+sim::ParameterSet coarse_grained(const sim::ParameterSet& p, const std::string& powder, const std::vector<std::string>& contacts) {
+  const double k = p.number("coarse_grain");
+  if (k == 1.0) return p;
+  sim::ParameterSet out = p;
+  for (const char* size : {".d10", ".d50", ".d90", ".d_min", ".d_max"}) out.set_number(powder + size, k * p.number(powder + size));
+  out.set_number("skin", k * p.number("skin"));
+  for (const auto& contact : contacts) {
+    // By the model's parameter, so that a cohesion model added to the registry is scaled or refused.
+    const Model& cohesion = model_named(kCohesionModels, p.text(contact + ".cohesion"));
+    const std::string parameter = cohesion.parameter;
+    if (parameter == "work_of_adhesion") {
+      out.set_number(contact + ".work_of_adhesion", k * p.number(contact + ".work_of_adhesion"));
+    } else if (!parameter.empty()) {
+      throw sim::InvalidParameters(fmt::format("coarse_grain {} with {}.cohesion {}: no rule scales its {} for coarse grains; use jkr or dmt, "
+                                               "or coarse_grain: 1", k, contact, cohesion.name, parameter));
+    }
+  }
+  return out;
+}
+
 void check_interaction(const sim::ParameterSet& p, const std::string& prefix) {
   // A chosen cohesion model needs its parameter (a rolling coefficient of 0 is merely no resistance).
   const Model& cohesion = model_named(kCohesionModels, p.text(prefix + ".cohesion"));

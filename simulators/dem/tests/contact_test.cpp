@@ -388,5 +388,52 @@ TEST(ContactLaws, SceneNamesTheJkrLoad) {
   EXPECT_EQ(interaction_of(sim::resolve_parameters(schema, YAML::Load("contact: {}")), "contact").jkr_load, JkrLoad::effective);
 }
 
+// Coarse graining by k = 4: the powder's diameters and the skin grow by 4, the work of adhesion
+// of each JKR or DMT contact by 4, so that a grain's pull-off (1.5 pi R* Gamma) over the area it
+// stands for (d^2) is the powder's, while a grain's Bond number (pull-off / weight) falls by 4;
+// friction, rolling friction and moduli are kept. The simplified JKR has no rule: refused at
+// k != 1, accepted at 1. A rule that scaled Gamma by k^2 (the grain's Bond number kept) would
+// make the strength 4 times the powder's.
+TEST(ContactLaws, CoarseGrainsKeepThePowdersCohesiveStrength) {
+  const sim::Field schema = sim::object_field("scene", {
+      sim::object_field("particles", powder_size_fields(), "powder"),
+      material_fields("material", 3820.0, 1e6, 0.3, "particles"),
+      interaction_fields("contact", 0.5, 0.34, 0.05, "contact", 2e-4),
+      interaction_fields("wall_contact", 0.52, 0.2, 0.05, "wall", 5e-5),
+      sim::quantity_field("skin", sim::Dimension::Length, "um", "skin").above(0.0).def(2e-6),
+      coarse_grain_field(),
+  }, "scene");
+  const sim::ParameterSet powder = sim::resolve_parameters(schema, YAML::Load(
+      "contact: {cohesion: jkr, work_of_adhesion: 0.07 mJ/m2, rolling_friction: 0.2}\n"
+      "wall_contact: {cohesion: dmt, work_of_adhesion: 0.01 mJ/m2}\n"));
+  EXPECT_EQ(coarse_grained(powder, "particles", {"contact", "wall_contact"}).numbers(), powder.numbers());  // k = 1: unchanged
+  sim::ParameterSet coarse_input = powder;
+  coarse_input.set_number("coarse_grain", 4.0);
+  const sim::ParameterSet coarse = coarse_grained(coarse_input, "particles", {"contact", "wall_contact"});
+  for (const char* size : {"particles.d10", "particles.d50", "particles.d90", "particles.d_min", "particles.d_max", "skin"}) {
+    EXPECT_DOUBLE_EQ(coarse.number(size), 4.0 * powder.number(size)) << size;
+  }
+  auto strength = [](const sim::ParameterSet& p) {
+    const double d = p.number("particles.d50");
+    return jkr_pull_off_force(0.25 * d, p.number("contact.work_of_adhesion")) / (d * d);
+  };
+  EXPECT_NEAR(strength(coarse), strength(powder), 1e-12 * strength(powder));
+  EXPECT_DOUBLE_EQ(coarse.number("wall_contact.work_of_adhesion"), 4.0 * 1e-5);
+  auto bond = [](const sim::ParameterSet& p) {
+    const double d = p.number("particles.d50");
+    return jkr_pull_off_force(0.25 * d, p.number("contact.work_of_adhesion")) / (kPi / 6.0 * d * d * d * 3820.0 * 9.81);
+  };
+  EXPECT_NEAR(bond(coarse), 0.25 * bond(powder), 1e-12 * bond(powder));
+  for (const char* kept : {"contact.friction", "contact.rolling_friction", "contact.restitution", "material.shear_modulus", "wall_contact.friction"}) {
+    EXPECT_EQ(coarse.number(kept), powder.number(kept)) << kept;
+  }
+  const sim::ParameterSet sjkr = sim::resolve_parameters(schema, YAML::Load(
+      "contact: {cohesion: sjkr, cohesion_energy_density: 1e5 J/m3}\ncoarse_grain: 2\n"));
+  EXPECT_THROW(coarse_grained(sjkr, "particles", {"contact", "wall_contact"}), sim::InvalidParameters);
+  sim::ParameterSet sjkr_fine = sjkr;
+  sjkr_fine.set_number("coarse_grain", 1.0);
+  EXPECT_NO_THROW(coarse_grained(sjkr_fine, "particles", {"contact", "wall_contact"}));
+}
+
 }  // namespace
 }  // namespace ptdoe::dem

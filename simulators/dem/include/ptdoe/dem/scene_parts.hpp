@@ -64,6 +64,20 @@ Interaction interaction_of(const sim::ParameterSet& p, const std::string& prefix
 // The check a contact needs beyond per-key ranges: at most one cohesion model.
 void check_interaction(const sim::ParameterSet& p, const std::string& prefix);
 
+// Coarse graining (the key `coarse_grain`, k): the powder is simulated with grains k times its own
+// size, so that a test of the laboratory's size needs no more particles than a small one. The
+// powder's diameters and the skin are multiplied by k and the work of adhesion (JKR, DMT) of each
+// contact by k: a contact's pull-off (1.5 or 2 pi R* Gamma) grows by k^2 with the area a grain
+// stands for, so the powder's cohesive strength (pull-off / d^2), which a heap's or a drum's flank
+// feels against the weight of a bed of its height, stays the powder's. Friction, rolling
+// friction, restitution and the moduli stay (JKR's contact radius keeps its share of the grain's).
+// What does not carry over: effects of the grain count (a heap k times larger is also k times more
+// grains tall) and of a grain's own Bond number (pull-off / weight, k times lower). The simplified
+// JKR has no such rule and is refused at k != 1.
+sim::Field coarse_grain_field();
+// The parameters the scene runs with at its `coarse_grain` (themselves at k = 1).
+sim::ParameterSet coarse_grained(const sim::ParameterSet& p, const std::string& powder, const std::vector<std::string>& contacts);
+
 // `output.snapshots`: every scene's snapshots for ParaView (HDF5 files and an XDMF index).
 sim::Field output_fields();
 // Attaches the scene's snapshots, if it asks for them, to the engine that runs: into
