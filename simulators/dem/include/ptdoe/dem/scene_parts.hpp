@@ -71,9 +71,9 @@ void check_interaction(const sim::ParameterSet& p, const std::string& prefix);
 // stands for, so the powder's cohesive strength (pull-off / d^2), which a heap's or a drum's flank
 // feels against the weight of a bed of its height, stays the powder's. Friction, rolling
 // friction, restitution and the moduli stay (JKR's contact radius keeps its share of the grain's).
-// What does not carry over: effects of the grain count (a heap k times larger is also k times more
-// grains tall) and of a grain's own Bond number (pull-off / weight, k times lower). The simplified
-// JKR has no such rule and is refused at k != 1.
+// What does not carry over: effects of the grain count (the coarse test holds as many grains as the
+// small one, the real powder k^3 times more) and of a grain's own Bond number (pull-off / weight, k
+// times lower). A cohesion model without such a rule (the simplified JKR) is refused at k != 1.
 sim::Field coarse_grain_field();
 // The parameters the scene runs with at its `coarse_grain` (themselves at k = 1).
 sim::ParameterSet coarse_grained(const sim::ParameterSet& p, const std::string& powder, const std::vector<std::string>& contacts);
