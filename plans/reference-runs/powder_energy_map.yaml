@@ -305,10 +305,11 @@ rolling_points:
 # core): the 0.4 mm heap 4.6 deg lower than at 0.07 / 0.01, the drum 0.3 deg higher.
   - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.05, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, lift_speed_mm_s: 10, seed: 1, repose_angle: 21.5, repose_angle_sectors: 22.54, sector_sd: 2.93, fit_r2: 0.944, heap_radius_mm: 0.795, particles: 8971, moving_left_out: 0, wall_s: 350}
   - {drum_radius_mm: 0.5, drum_width_mm: 0.3, gamma_particle_mJ_m2: 0.05, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, seed: 1, avalanche_angle: 35.44, rest_angle: 33.0, dynamic_angle: 34.17, avalanches: 6, first_avalanche: 35.96, particles: 2936, wall_s: 877}
-# The 0.6 mm heap (scenes/repose_wide.yaml) at mu_r 0.2 and 0.07 / 0.01 mJ/m2, seed 1 (the run
-# stopped for the fit's fix, made again; 44 min, one core beside two other runs): with seed 2's
-# 22.84, the mean is 24.54.
+# The 0.6 mm heap (scenes/repose_wide.yaml) at mu_r 0.2 and 0.07 / 0.01 mJ/m2, seeds 1 and 3 (seed
+# 1 stopped for the fit's fix before, made again; 42-44 min, one core beside one or two other runs):
+# with seed 2's 22.84, the mean is 24.03 (sd 1.92; sectors 23.21).
   - {ring_mm: 0.6, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, lift_speed_mm_s: 10, seed: 1, repose_angle: 26.24, repose_angle_sectors: 23.86, sector_sd: 1.97, fit_r2: 0.99, heap_radius_mm: 1.181, particles: 30668, moving_left_out: 3, wall_s: 2667}
+  - {ring_mm: 0.6, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, lift_speed_mm_s: 10, seed: 3, repose_angle: 23.0, repose_angle_sectors: 23.08, sector_sd: 1.49, fit_r2: 0.988, heap_radius_mm: 1.165, particles: 30706, moving_left_out: 1, wall_s: 2531}
 # Without adhesion at mu_r 0.2 (cohesion: none in both contacts, lift 10 mm/s), the 0.4 mm heap:
 # the limit the coarse-grained heaps below approach (a cohesionless heap is the same at any scale
 # at the same Froude number; the moduli aside).
