@@ -359,3 +359,14 @@ coarse_grained_points:
   - {coarse_grain: 5, ring_mm: 2, lift_speed_mm_s: 22.3607, seed: 3, repose_angle: 15.48, repose_angle_sectors: 14.78, sector_sd: 1.15, fit_r2: 0.956, heap_radius_mm: 4.243, particles: 8847, moving_left_out: 2, wall_s: 193}
   - {coarse_grain: 10, ring_mm: 4, lift_speed_mm_s: 31.6228, seed: 1, repose_angle: 15.43, repose_angle_sectors: 14.27, sector_sd: 1.45, fit_r2: 0.966, heap_radius_mm: 8.708, particles: 8971, moving_left_out: 0, wall_s: 185}
   - {coarse_grain: 10, ring_mm: 4, lift_speed_mm_s: 31.6228, seed: 2, repose_angle: 14.52, repose_angle_sectors: 13.56, sector_sd: 1.26, fit_r2: 0.977, heap_radius_mm: 8.751, particles: 8947, moving_left_out: 0, wall_s: 183}
+# Coarse-grained drums: the 1 mm drum of scenes/drum_powder_wide.yaml (0.3 mm slice, 30 rpm, 0.3 of
+# a turn) at the same powder, radius, slice and diameters k times, the works of adhesion k times,
+# the rotation rate divided by sqrt(k) and the settling times, rest speed and measuring interval
+# times sqrt(k) (the same Froude number), avalanches counted from the drum's first lift (a5edf16);
+# `doe sim --artifacts` kept each angle history (not committed). k = 1 is rolling_points (seeds 1-3:
+# 35.18, 43.17, 40.14). Means: k 2.5 33.58 (sd 1.04).
+coarse_grained_drums:
+  - {coarse_grain: 2.5, drum_radius_mm: 1.25, drum_width_mm: 0.75, rotation_rpm: 18.97, seed: 1, avalanche_angle: 34.45, rest_angle: 31.24, dynamic_angle: 32.90, avalanches: 3, first_avalanche: 33.36, particles: 2936, wall_s: 686}
+  - {coarse_grain: 2.5, drum_radius_mm: 1.25, drum_width_mm: 0.75, rotation_rpm: 18.97, seed: 2, avalanche_angle: 33.85, rest_angle: null, dynamic_angle: 32.91, avalanches: 1, first_avalanche: 33.85, particles: 3140, wall_s: 725}
+  - {coarse_grain: 2.5, drum_radius_mm: 1.25, drum_width_mm: 0.75, rotation_rpm: 18.97, seed: 3, avalanche_angle: 32.44, rest_angle: 28.56, dynamic_angle: 30.38, avalanches: 2, first_avalanche: 32.45, particles: 2968, wall_s: 652}
+  - {coarse_grain: 5, drum_radius_mm: 2.5, drum_width_mm: 1.5, rotation_rpm: 13.42, seed: 1, avalanches: 0, steepest_angle: 32.4, initial_angle: 2.9, wall_s: 497}  # no avalanche in 0.3 of a turn: the run stopped so (require_avalanche)
