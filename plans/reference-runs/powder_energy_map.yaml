@@ -359,6 +359,12 @@ coarse_grained_points:
   - {coarse_grain: 5, ring_mm: 2, lift_speed_mm_s: 22.3607, seed: 3, repose_angle: 15.48, repose_angle_sectors: 14.78, sector_sd: 1.15, fit_r2: 0.956, heap_radius_mm: 4.243, particles: 8847, moving_left_out: 2, wall_s: 193}
   - {coarse_grain: 10, ring_mm: 4, lift_speed_mm_s: 31.6228, seed: 1, repose_angle: 15.43, repose_angle_sectors: 14.27, sector_sd: 1.45, fit_r2: 0.966, heap_radius_mm: 8.708, particles: 8971, moving_left_out: 0, wall_s: 185}
   - {coarse_grain: 10, ring_mm: 4, lift_speed_mm_s: 31.6228, seed: 2, repose_angle: 14.52, repose_angle_sectors: 13.56, sector_sd: 1.26, fit_r2: 0.977, heap_radius_mm: 8.751, particles: 8947, moving_left_out: 0, wall_s: 183}
+  # k = 10 lifted at 10 mm/s, not the Froude number's 31.6 (a lift 10 times slower in its terms):
+  - {coarse_grain: 10, ring_mm: 4, lift_speed_mm_s: 10, seed: 1, repose_angle: 18.50, repose_angle_sectors: 17.89, sector_sd: 1.51, fit_r2: 0.966, heap_radius_mm: 7.463, particles: 8971, moving_left_out: 0, wall_s: 445}
+# Without adhesion at mu_r 0.2, the 0.6 mm heap (scenes/repose_wide.yaml, lift 10 mm/s, seed 1; 40
+# min on one core beside another run): 1.8 deg above the 0.4 mm heap's 11.73, the grain count's.
+cohesionless_size_points:
+  - {ring_mm: 0.6, cohesion: none, rolling_friction: 0.2, lift_speed_mm_s: 10, seed: 1, repose_angle: 13.54, repose_angle_sectors: 13.04, sector_sd: 0.69, fit_r2: 0.976, heap_radius_mm: 1.338, particles: 30668, moving_left_out: 10, wall_s: 2370}
 # Coarse-grained drums: the 1 mm drum of scenes/drum_powder_wide.yaml (0.3 mm slice, 30 rpm, 0.3 of
 # a turn) at the same powder, radius, slice and diameters k times, the works of adhesion k times,
 # the rotation rate divided by sqrt(k) and the settling times, rest speed and measuring interval
