@@ -365,6 +365,15 @@ coarse_grained_points:
 # min on one core beside another run): 1.8 deg above the 0.4 mm heap's 11.73, the grain count's.
 cohesionless_size_points:
   - {ring_mm: 0.6, cohesion: none, rolling_friction: 0.2, lift_speed_mm_s: 10, seed: 1, repose_angle: 13.54, repose_angle_sectors: 13.04, sector_sd: 0.69, fit_r2: 0.976, heap_radius_mm: 1.338, particles: 30668, moving_left_out: 10, wall_s: 2370}
+# scenes/repose_laboratory.yaml (coarse_grain 25: a 10 mm ring, 40 mm high, the 0.4 mm heap's
+# 12 000 particles; the key itself, binary of 454bdd8 and later), lifted at 10 mm/s (a Froude number
+# 25 times below the 0.4 mm heap's at 10 mm/s) and at 50 mm/s (the same Froude number), and without
+# adhesion at 10 mm/s; 2-8 min a run on one core.
+laboratory_heap_points:
+  - {coarse_grain: 25, ring_mm: 10, lift_speed_mm_s: 50, seed: 1, repose_angle: 13.82, repose_angle_sectors: 12.90, sector_sd: 1.92, fit_r2: 0.979, heap_radius_mm: 22.27, particles: 8971, moving_left_out: 2, wall_s: 128}
+  - {coarse_grain: 25, ring_mm: 10, lift_speed_mm_s: 10, seed: 1, repose_angle: 21.08, repose_angle_sectors: 20.37, sector_sd: 2.79, fit_r2: 0.984, heap_radius_mm: 18.47, particles: 8971, moving_left_out: 2, wall_s: 449}
+  - {coarse_grain: 25, ring_mm: 10, lift_speed_mm_s: 10, seed: 2, repose_angle: 20.23, repose_angle_sectors: 18.72, sector_sd: 1.56, fit_r2: 0.964, heap_radius_mm: 18.65, particles: 8947, moving_left_out: 5, wall_s: 470}
+  - {coarse_grain: 25, ring_mm: 10, cohesion: none, lift_speed_mm_s: 10, seed: 1, repose_angle: 17.64, repose_angle_sectors: 18.02, sector_sd: 1.35, fit_r2: 0.934, heap_radius_mm: 19.04, particles: 8971, moving_left_out: 2, wall_s: 403}
 # Coarse-grained drums: the 1 mm drum of scenes/drum_powder_wide.yaml (0.3 mm slice, 30 rpm, 0.3 of
 # a turn) at the same powder, radius, slice and diameters k times, the works of adhesion k times,
 # the rotation rate divided by sqrt(k) and the settling times, rest speed and measuring interval
