@@ -373,6 +373,9 @@ laboratory_heap_points:
   - {coarse_grain: 25, ring_mm: 10, lift_speed_mm_s: 50, seed: 1, repose_angle: 13.82, repose_angle_sectors: 12.90, sector_sd: 1.92, fit_r2: 0.979, heap_radius_mm: 22.27, particles: 8971, moving_left_out: 2, wall_s: 128}
   - {coarse_grain: 25, ring_mm: 10, lift_speed_mm_s: 10, seed: 1, repose_angle: 21.08, repose_angle_sectors: 20.37, sector_sd: 2.79, fit_r2: 0.984, heap_radius_mm: 18.47, particles: 8971, moving_left_out: 2, wall_s: 449}
   - {coarse_grain: 25, ring_mm: 10, lift_speed_mm_s: 10, seed: 2, repose_angle: 20.23, repose_angle_sectors: 18.72, sector_sd: 1.56, fit_r2: 0.964, heap_radius_mm: 18.65, particles: 8947, moving_left_out: 5, wall_s: 470}
+  - {coarse_grain: 25, ring_mm: 10, lift_speed_mm_s: 10, seed: 3, repose_angle: 21.29, repose_angle_sectors: 20.25, sector_sd: 1.15, fit_r2: 0.963, heap_radius_mm: 18.96, particles: 8847, moving_left_out: 5, wall_s: 416}
+  # rolling friction 0.4 in both contacts in place of 0.2:
+  - {coarse_grain: 25, ring_mm: 10, rolling_friction: 0.4, lift_speed_mm_s: 10, seed: 1, repose_angle: 18.85, repose_angle_sectors: 19.01, sector_sd: 1.66, fit_r2: 0.938, heap_radius_mm: 18.34, particles: 8971, moving_left_out: 4, wall_s: 427}
   - {coarse_grain: 25, ring_mm: 10, cohesion: none, lift_speed_mm_s: 10, seed: 1, repose_angle: 17.64, repose_angle_sectors: 18.02, sector_sd: 1.35, fit_r2: 0.934, heap_radius_mm: 19.04, particles: 8971, moving_left_out: 2, wall_s: 403}
 # Coarse-grained drums: the 1 mm drum of scenes/drum_powder_wide.yaml (0.3 mm slice, 30 rpm, 0.3 of
 # a turn) at the same powder, radius, slice and diameters k times, the works of adhesion k times,
