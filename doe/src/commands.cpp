@@ -806,7 +806,8 @@ void write_artifact_csv(const sim::Artifact& artifact, std::ostream& out) {
   const std::size_t rows = artifact.shape.empty() ? 0 : artifact.shape.front();
   const std::size_t columns = rows == 0 ? 0 : artifact.values.size() / rows;
   auto number = [](double v) { return fmt::format("{}", v); };  // the shortest text that reads back to the same double
-  if (artifact.grid_step > 0.0 && artifact.column_names.empty()) {
+  const bool map = artifact.grid_step > 0.0 && artifact.column_names.empty();  // rows and columns carry coordinates
+  if (map) {
     out << "y/x [m]";
     for (std::size_t j = 0; j < columns; ++j) out << ',' << number(static_cast<double>(j) * artifact.grid_step);
     out << '\n';
@@ -825,7 +826,7 @@ void write_artifact_csv(const sim::Artifact& artifact, std::ostream& out) {
     out << '\n';
   }
   for (std::size_t i = 0; i < rows; ++i) {
-    if (artifact.grid_step > 0.0 && artifact.column_names.empty()) out << number(static_cast<double>(i) * artifact.grid_step) << ',';
+    if (map) out << number(static_cast<double>(i) * artifact.grid_step) << ',';
     for (std::size_t j = 0; j < columns; ++j) {
       if (j > 0) out << ',';
       out << number(artifact.values[i * columns + j]);

@@ -139,7 +139,6 @@ Avalanches find_avalanches(const std::vector<double>& angles, double drop) {
   // angle. A freshly settled bed that slumps as the drum starts was never lifted to failure, and
   // its drop is no avalanche; the start's low is no rest angle either.
   bool falling = true;  // inside an avalanche (or the start): looking for the rest angle
-  bool started = false;
   double extreme = angles.empty() ? 0.0 : angles.front();
   for (double a : angles) {
     if (!falling) {
@@ -152,8 +151,7 @@ Avalanches find_avalanches(const std::vector<double>& angles, double drop) {
     } else {
       extreme = std::min(extreme, a);
       if (a > extreme + drop) {
-        if (started) out.rests.push_back(extreme);
-        started = true;
+        if (!out.peaks.empty()) out.rests.push_back(extreme);  // the first rise ends the start, no avalanche
         falling = false;
         extreme = a;
       }

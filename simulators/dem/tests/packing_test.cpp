@@ -1,5 +1,7 @@
 #include <cmath>
 #include <numbers>
+#include <tuple>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -156,18 +158,17 @@ TEST(Packing, DrumSurfaceSeenFromTheTurnedDrum) {
   EXPECT_NEAR(drum_surface(centres, radii, 0.0, 2.5e-4, 16).angle * 180.0 / kPi, 30.0 - 0.4 * 180.0 / kPi, 0.5);
 }
 
+// n samples of a straight run of the surface angle from `from` towards `to`, every other one raised by
+// `wiggle`.
+void ramp(std::vector<double>& angles, double from, double to, int n, double wiggle = 0.0) {
+  for (int k = 0; k < n; ++k) angles.push_back(from + (to - from) * k / n + (k % 2 ? wiggle : 0.0));
+}
+
 // Avalanches in a sawtooth: rises to 36 and 37 deg, falls to 28 and 27, then rises without failing.
 // Wiggles of 0.5 deg (below the 2 deg drop) are not avalanches.
 TEST(Packing, AvalanchesOfASawtooth) {
   std::vector<double> angles;
-  auto ramp = [&](double from, double to, int n) {
-    for (int k = 0; k < n; ++k) angles.push_back(from + (to - from) * k / n + (k % 2 ? 0.5 : 0.0));
-  };
-  ramp(20, 36, 40);
-  ramp(36, 28, 5);
-  ramp(28, 37, 30);
-  ramp(37, 27, 6);
-  ramp(27, 33, 20);
+  for (const auto& [from, to, n] : {std::tuple{20, 36, 40}, {36, 28, 5}, {28, 37, 30}, {37, 27, 6}, {27, 33, 20}}) ramp(angles, from, to, n, 0.5);
   const Avalanches found = find_avalanches(angles, 2.0);
   ASSERT_EQ(found.peaks.size(), 2u);
   ASSERT_EQ(found.rests.size(), 2u);
@@ -185,14 +186,7 @@ TEST(Packing, AvalanchesOfASawtooth) {
 // rest angle. Counting the slump put a 4.3 deg "avalanche" into a 1.5 mm drum's mean (29.5 for 34.6).
 TEST(Packing, ASettlingSlumpAtTheStartIsNoAvalanche) {
   std::vector<double> angles = {3.9, 4.1, 4.3, 3.6, 2.8, 2.2, 2.4};
-  auto ramp = [&](double from, double to, int n) {
-    for (int k = 0; k < n; ++k) angles.push_back(from + (to - from) * k / n);
-  };
-  ramp(2.4, 36, 60);
-  ramp(36, 28, 5);
-  ramp(28, 35, 30);
-  ramp(35, 27, 6);
-  ramp(27, 30, 10);
+  for (const auto& [from, to, n] : {std::tuple{2.4, 36.0, 60}, {36.0, 28.0, 5}, {28.0, 35.0, 30}, {35.0, 27.0, 6}, {27.0, 30.0, 10}}) ramp(angles, from, to, n);
   const Avalanches found = find_avalanches(angles, 2.0);
   ASSERT_EQ(found.peaks.size(), 2u);
   ASSERT_EQ(found.rests.size(), 2u);
