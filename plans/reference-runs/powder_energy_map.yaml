@@ -323,28 +323,6 @@ rolling_points:
 # `coarse_grain: k` runs the same scene, test ACoarseGrainedHeapIsTheScaledPowder); a seed places
 # the grains as at k = 1, scaled. Binary of d4c3178 / a5edf16 (the same bits for the heap), one
 # core each beside one or two other runs. k = 1 is the rolling_points rows above (seeds 1-3:
-# 26.14, 31.11, 28.66).
-coarse_grained_points:
-  - {coarse_grain: 1.5, ring_mm: 0.6, lift_speed_mm_s: 12.2474, seed: 1, repose_angle: 25.18, repose_angle_sectors: 22.85, sector_sd: 2.53, fit_r2: 0.965, heap_radius_mm: 1.219, particles: 8971, moving_left_out: 0, wall_s: 467}
-  - {coarse_grain: 1.5, ring_mm: 0.6, lift_speed_mm_s: 12.2474, seed: 2, repose_angle: 22.06, repose_angle_sectors: 21.86, sector_sd: 2.01, fit_r2: 0.941, heap_radius_mm: 1.194, particles: 8947, moving_left_out: 1, wall_s: 349}
-  - {coarse_grain: 1.5, ring_mm: 0.6, lift_speed_mm_s: 12.2474, seed: 3, repose_angle: 25.20, repose_angle_sectors: 23.63, sector_sd: 2.14, fit_r2: 0.966, heap_radius_mm: 1.260, particles: 8847, moving_left_out: 0, wall_s: 331}
-  - {coarse_grain: 2.5, ring_mm: 1, lift_speed_mm_s: 15.8114, seed: 1, repose_angle: 19.98, repose_angle_sectors: 19.46, sector_sd: 1.62, fit_r2: 0.966, heap_radius_mm: 2.059, particles: 8971, moving_left_out: 2, wall_s: 300}
-  - {coarse_grain: 2.5, ring_mm: 1, lift_speed_mm_s: 15.8114, seed: 2, repose_angle: 18.37, repose_angle_sectors: 18.06, sector_sd: 2.44, fit_r2: 0.966, heap_radius_mm: 2.051, particles: 8947, moving_left_out: 0, wall_s: 283}
-  - {coarse_grain: 2.5, ring_mm: 1, lift_speed_mm_s: 15.8114, seed: 3, repose_angle: 19.61, repose_angle_sectors: 18.18, sector_sd: 2.15, fit_r2: 0.982, heap_radius_mm: 2.097, particles: 8847, moving_left_out: 0, wall_s: 286}
-  - {coarse_grain: 5, ring_mm: 2, lift_speed_mm_s: 22.3607, seed: 1, repose_angle: 15.63, repose_angle_sectors: 15.16, sector_sd: 1.00, fit_r2: 0.974, heap_radius_mm: 4.298, particles: 8971, moving_left_out: 0, wall_s: 248}
-  - {coarse_grain: 5, ring_mm: 2, lift_speed_mm_s: 22.3607, seed: 2, repose_angle: 17.00, repose_angle_sectors: 15.35, sector_sd: 1.24, fit_r2: 0.960, heap_radius_mm: 4.251, particles: 8947, moving_left_out: 0, wall_s: 209}
-  - {coarse_grain: 5, ring_mm: 2, lift_speed_mm_s: 22.3607, seed: 3, repose_angle: 15.48, repose_angle_sectors: 14.78, sector_sd: 1.15, fit_r2: 0.956, heap_radius_mm: 4.243, particles: 8847, moving_left_out: 2, wall_s: 193}
-  - {coarse_grain: 10, ring_mm: 4, lift_speed_mm_s: 31.6228, seed: 1, repose_angle: 15.43, repose_angle_sectors: 14.27, sector_sd: 1.45, fit_r2: 0.966, heap_radius_mm: 8.708, particles: 8971, moving_left_out: 0, wall_s: 185}
-  - {coarse_grain: 10, ring_mm: 4, lift_speed_mm_s: 31.6228, seed: 2, repose_angle: 14.52, repose_angle_sectors: 13.56, sector_sd: 1.26, fit_r2: 0.977, heap_radius_mm: 8.751, particles: 8947, moving_left_out: 0, wall_s: 183}
-
-# Coarse-grained heaps (issue 21, 2026-12-24): the 0.4 mm heap (scenes/repose_large.yaml, 12 000
-# generated) at mu_r 0.2 in both contacts and the powder's 0.07 / 0.01 mJ/m2, every length of it
-# (ring, diameters, skin) k times and the works of adhesion k times (what `coarse_grain: k` does),
-# with the lift speed, the rest speed (5 mm/s), rest_time (5 ms) and the settling times sqrt(k)
-# times (the same Froude number). The runs wrote the scaled keys out (before the key existed;
-# `coarse_grain: k` runs the same scene, test ACoarseGrainedHeapIsTheScaledPowder); a seed places
-# the grains as at k = 1, scaled. Binary of d4c3178 / a5edf16 (the same bits for the heap), one
-# core each beside one or two other runs. k = 1 is the rolling_points rows above (seeds 1-3:
 # 26.14, 31.11, 28.66). Means (sd): k 1.5 24.15 (1.81), 2.5 19.32 (0.84), 5 16.04 (0.84), 10 14.97
 # (0.64, two seeds); the excess over the cohesionless 11.73 falls as about 16.1 k^-0.74.
 coarse_grained_points:
