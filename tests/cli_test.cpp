@@ -19,6 +19,7 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include "temp_dir.hpp"
 
@@ -150,6 +151,42 @@ TEST_F(Cli, EveryShippedPlanIsValid) {
     ++plans;
   }
   EXPECT_GE(plans, 5);
+}
+
+// Where NODE (and what it holds) has a mapping with a key twice, "LINE: KEY" for each repeat: yaml-cpp
+// keeps both entries and a reader takes either, so a record read twice says two things.
+void repeated_keys(const YAML::Node& node, std::vector<std::string>& out) {
+  if (node.IsSequence()) {
+    for (const auto& item : node) repeated_keys(item, out);
+  } else if (node.IsMap()) {
+    std::vector<std::string> seen;
+    for (const auto& entry : node) {
+      const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "?";
+      if (std::find(seen.begin(), seen.end(), key) != seen.end()) out.push_back(std::to_string(entry.first.Mark().line + 1) + ": " + key);
+      seen.push_back(key);
+      repeated_keys(entry.second, out);
+    }
+  }
+}
+
+// The kept runs (plans/reference-runs) and the shipped scenes parse as YAML and name no key twice
+// in one mapping (one map's block once stood in a reference file twice).
+TEST_F(Cli, ReferenceRunsAndScenesNameEachKeyOnce) {
+  int files = 0;
+  for (const std::string folder : {"plans/reference-runs", "scenes"}) {
+    for (const auto& entry : fs::directory_iterator(source(folder))) {
+      if (entry.path().extension() != ".yaml") continue;
+      std::vector<std::string> repeats;
+      try {
+        repeated_keys(YAML::LoadFile(entry.path().string()), repeats);
+      } catch (const YAML::Exception& error) {
+        ADD_FAILURE() << entry.path() << ": " << error.what();
+      }
+      for (const auto& repeat : repeats) ADD_FAILURE() << entry.path() << ":" << repeat << " is a repeated key";
+      ++files;
+    }
+  }
+  EXPECT_GE(files, 10);
 }
 
 TEST_F(Cli, BadPlanFailsWithFileLineAndKey) {
