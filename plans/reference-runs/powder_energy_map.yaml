@@ -366,3 +366,30 @@ coarse_grained_drums:
   - {coarse_grain: 2.5, drum_radius_mm: 1.25, drum_width_mm: 0.75, rotation_rpm: 18.97, seed: 2, avalanche_angle: 33.85, rest_angle: null, dynamic_angle: 32.91, avalanches: 1, first_avalanche: 33.85, particles: 3140, wall_s: 725}
   - {coarse_grain: 2.5, drum_radius_mm: 1.25, drum_width_mm: 0.75, rotation_rpm: 18.97, seed: 3, avalanche_angle: 32.44, rest_angle: 28.56, dynamic_angle: 30.38, avalanches: 2, first_avalanche: 32.45, particles: 2968, wall_s: 652}
   - {coarse_grain: 5, drum_radius_mm: 2.5, drum_width_mm: 1.5, rotation_rpm: 13.42, seed: 1, avalanches: 0, steepest_angle: 32.4, initial_angle: 2.9, wall_s: 497}  # no avalanche in 0.3 of a turn: the run stopped so (require_avalanche)
+# The shear modulus (issue 21's suspect: the calibration at G = 1 MPa, the paper's trials at 10 MPa),
+# 2026-12-25, the binary of 050a16e (the engine unchanged to 89fd26e), one core each beside one
+# other run. The 0.4 mm heap (scenes/repose_large.yaml, lift 10 mm/s) at G = 10 MPa in place of 1
+# (step 3.3 times shorter: about 2 million steps, 18-21 min a run); k = 1 rows of `rolling_points`
+# are the same scene at 1 MPa (seeds 1-2: 26.14, 31.11). At the same energies the stiffer grains'
+# heap lies 3.3 and 5.3 deg flatter (seeds 1-2, paired; mean 24.3 against 28.6); the energies times
+# 10^0.4 = 2.51 (the rule that keeps JKR's work of separation, Gamma^(5/3) R^(4/3) / E*^(2/3)) put
+# it 10 deg above the 1 MPa heap (36.34): the angle at 10 MPa follows neither the same energies nor
+# that rule, so the standard preset's powder needs its own calibration at its own G.
+shear_modulus_points:
+  - {shear_modulus_MPa: 10, ring_mm: 0.4, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, lift_speed_mm_s: 10.0, seed: 1, repose_angle: 22.85, repose_angle_sectors: 22.64, sector_sd: 3.43, fit_r2: 0.943, heap_radius_mm: 0.841, particles: 8971, moving_left_out: 6, wall_s: 1262}
+  - {shear_modulus_MPa: 10, ring_mm: 0.4, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, lift_speed_mm_s: 10.0, seed: 2, repose_angle: 25.82, repose_angle_sectors: 24.56, sector_sd: 1.64, fit_r2: 0.967, heap_radius_mm: 0.852, particles: 8947, moving_left_out: 12, wall_s: 1146}
+  - {shear_modulus_MPa: 10, ring_mm: 0.4, gamma_particle_mJ_m2: 0.1758, gamma_steel_mJ_m2: 0.0251, rolling_friction: 0.2, lift_speed_mm_s: 10.0, seed: 1, repose_angle: 36.34, repose_angle_sectors: 33.63, sector_sd: 4.14, fit_r2: 0.929, heap_radius_mm: 0.867, particles: 8971, moving_left_out: 86, wall_s: 1241}
+  # The paper's fixed friction (cdt mu_r 0.05 in both contacts, 0.34 / 0.2) at 0.2 / 0.027 mJ/m2,
+  # both moduli, lift 10 mm/s, seed 1: 2.0 deg flatter at 10 MPa.
+  - {shear_modulus_MPa: 1, ring_mm: 0.4, gamma_particle_mJ_m2: 0.2, gamma_steel_mJ_m2: 0.027, rolling_friction: 0.05, lift_speed_mm_s: 10.0, seed: 1, repose_angle: 21.31, repose_angle_sectors: 22.08, sector_sd: 3.11, fit_r2: 0.959, heap_radius_mm: 0.85, particles: 8971, moving_left_out: 52, wall_s: 409}
+  - {shear_modulus_MPa: 10, ring_mm: 0.4, gamma_particle_mJ_m2: 0.2, gamma_steel_mJ_m2: 0.027, rolling_friction: 0.05, lift_speed_mm_s: 10.0, seed: 1, repose_angle: 19.28, repose_angle_sectors: 19.26, sector_sd: 1.13, fit_r2: 0.951, heap_radius_mm: 0.959, particles: 8971, moving_left_out: 76, wall_s: 1106}
+# The laboratory heap (scenes/repose_laboratory.yaml, coarse_grain 25, lift 10 mm/s) at the paper's
+# fixed friction (mu_r 0.05) and 0.2 / 0.027 mJ/m2 (times 25 by the key), seed 1: 18.28 deg, where
+# the 0.4 mm heap at that set lies at 21.3 (above): the paper's set too falls short of 25.8 at the
+# laboratory's size. Sliding friction 0.5 in both contacts stopped twice with two grains pressed
+# half a radius into each other (at step fractions 0.3 and 0.15, t = 0.07 and 0.02 s): at k = 25 and
+# G = 1 MPa the weight of the fill (a ring 40 mm high) on the small grains' force chains (a 0.13 mm grain under a
+# few mN) is near that overlap by Hertz alone, so the laboratory heap's G should grow with k
+# (k times keeps the overlaps' share of a grain) before friction is tried there.
+laboratory_paper_friction_points:
+  - {coarse_grain: 25, ring_mm: 10.0, gamma_particle_mJ_m2: 0.2, gamma_steel_mJ_m2: 0.027, rolling_friction: 0.05, lift_speed_mm_s: 10.0, seed: 1, repose_angle: 18.28, repose_angle_sectors: 18.76, sector_sd: 1.77, fit_r2: 0.956, heap_radius_mm: 20.27, particles: 8971, moving_left_out: 0, wall_s: 447}

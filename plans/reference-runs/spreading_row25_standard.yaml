@@ -1,0 +1,31 @@
+# Table 6 row 25 (0.1 m/s, 2000 Hz, 1 um, 5 deg) at the standard preset (the paper's 1 x 1 mm scene,
+# G = 10 MPa, step 33 ns), seed 1, the default powder (0.2 / 0.05 mJ/m2, cdt mu_r 0.05):
+# `doe sim` of scenes/spreading_trial9.yaml with u_tr 0.1 m/s and A_vib 1 um, one thread, 2026-12-25,
+# the binary of 050a16e (the engine unchanged to 89fd26e), on one of the machine's 2 cores
+# beside one other run: 19.9 min (heap 15.0, blade 4.9).
+# Its heap is row 9's (spreading_trial9_standard.yaml, seed 1: the same 15 843 particles and
+# 980 357 steps of the fall). The height map's ten bands along x (the pass's start first; covered
+# share / mean height) say where the layer is missing.
+commit: 050a16e
+table6_row25: {LTD_um: -40.2, SCR_pct: 97.3, Sq_um: 21.3, PD_tr_pct: 67.3, Sa_um: 17.0, Ssk: -0.622, Sku: 3.169}
+row25:
+  - {run: row25_std_s1, LTD_um: -58.25, SCR_pct: 71.77, Sq_um: 33.61, PD_tr_pct: 68.11, Sa_um: 29.08, Ssk: 0.157, Sku: 1.805, particles_in_layer: 2143, particles_crushed: 6, particles_above_gap: 41, heap_s: 898, blade_s: 294, x_bands_cover_pct_height_um: "56%/24 35%/14 34%/13 55%/25 76%/38 89%/52 94%/62 97%/71 93%/66 84%/49"}
+# Row 9 (seed 1, from spreading_trial9_standard.yaml) against row 25 on the same heap, and Table 6:
+# row 25 - row 9: |LTD| +23.6 um (Table 6 +18.7), SCR -22.9 points (-2.0), Sq +8.1 um (+4.9).
+row_difference_25_minus_9: {absLTD_um: 23.6, SCR_pct: -22.9, Sq_um: 8.1, table6: {absLTD_um: 18.7, SCR_pct: -2.0, Sq_um: 4.9}}
+# What leaves row 25's layer thin: the same scene at G = 1 MPa (3.2 times the step: 6 min a run),
+# seed 1, one change a row, and the quick strip (`--fidelity quick`) for comparison. The missing
+# layer lies in the first 0.4 mm of the pass (cover 16-61 %); past 0.5 mm every variant covers 88-99
+# % at 52-70 um, near Table 6's fast rows (97 %, about 60 um). Neither the shear modulus, nor the
+# adhesion (none at all leaves the start barer), nor the steel's friction (0.34 for 0.2, the
+# substrate included), nor the blade's length (0.25 mm for 1) removes that start; the quick strip
+# (0.4 x 0.2 mm, periodic) has none. Row 9 at G = 1 MPa has only a slight one (81-88 % in the first
+# 0.2 mm).
+diagnostics_g1:
+  - {run: row9_std_g1_s1, LTD_um: -36.88, SCR_pct: 92.68, Sq_um: 26.76, PD_tr_pct: 67.24, Sa_um: 21.57, Ssk: -0.863, Sku: 3.010, particles_in_layer: 2715, particles_crushed: 23, particles_above_gap: 16, heap_s: 252, blade_s: 999, x_bands_cover_pct_height_um: "81%/48 88%/56 92%/61 91%/56 91%/61 96%/69 95%/66 97%/73 97%/69 91%/66"}
+  - {run: row25_std_g1_s1, LTD_um: -52.17, SCR_pct: 78.73, Sq_um: 31.89, PD_tr_pct: 66.33, Sa_um: 27.25, Ssk: -0.220, Sku: 1.843, particles_in_layer: 2234, particles_crushed: 45, particles_above_gap: 31, heap_s: 251, blade_s: 113, x_bands_cover_pct_height_um: "61%/28 37%/15 55%/25 81%/45 89%/55 88%/52 93%/62 94%/66 96%/68 88%/58"}
+  - {run: row25_std_g1_nocoh_s1, LTD_um: -58.87, SCR_pct: 72.39, Sq_um: 32.63, PD_tr_pct: 73.19, Sa_um: 28.62, Ssk: 0.075, Sku: 1.675, particles_in_layer: 2781, particles_crushed: 57, particles_above_gap: 12, heap_s: 378, blade_s: 74, x_bands_cover_pct_height_um: "52%/14 16%/4 22%/8 54%/20 90%/45 98%/60 98%/67 99%/70 98%/68 91%/51"}
+  - {run: row25_std_g1_r02_s1, LTD_um: -61.20, SCR_pct: 66.72, Sq_um: 33.58, PD_tr_pct: 68.65, Sa_um: 29.88, Ssk: 0.170, Sku: 1.614, particles_in_layer: 2085, particles_crushed: 70, particles_above_gap: 15, heap_s: 268, blade_s: 98, x_bands_cover_pct_height_um: "48%/18 25%/8 9%/2 36%/15 78%/39 94%/57 95%/63 97%/69 96%/63 86%/51"}
+  - {run: row25_std_g1_wmu034_s1, LTD_um: -56.03, SCR_pct: 76.02, Sq_um: 31.90, PD_tr_pct: 66.30, Sa_um: 27.47, Ssk: -0.027, Sku: 1.816, particles_in_layer: 2064, particles_crushed: 70, particles_above_gap: 38, heap_s: 270, blade_s: 106, x_bands_cover_pct_height_um: "61%/28 43%/16 51%/23 69%/33 77%/43 90%/54 95%/62 92%/60 93%/64 84%/54"}
+  - {run: row25_std_g1_blade025_s1, LTD_um: -51.78, SCR_pct: 78.38, Sq_um: 32.41, PD_tr_pct: 66.30, Sa_um: 27.76, Ssk: -0.210, Sku: 1.830, particles_in_layer: 2241, particles_crushed: 53, particles_above_gap: 38, heap_s: 249, blade_s: 101, x_bands_cover_pct_height_um: "61%/28 37%/16 55%/25 81%/44 88%/55 88%/53 94%/63 95%/67 96%/69 84%/58"}
+  - {run: row25_quick_s1, LTD_um: -37.36, SCR_pct: 92.13, Sq_um: 26.29, PD_tr_pct: 68.34, Sa_um: 20.57, Ssk: -0.877, Sku: 3.211, particles_in_layer: 231, particles_crushed: 8, particles_above_gap: 3, heap_s: 10, blade_s: 2, x_bands_cover_pct_height_um: "87%/51 92%/62 92%/59 92%/61 89%/59 94%/68 92%/61 98%/73 93%/61 88%/64"}
