@@ -20,7 +20,11 @@ row_difference_25_minus_9: {absLTD_um: 23.6, SCR_pct: -22.9, Sq_um: 8.1, table6:
 # adhesion (none at all leaves the start barer), nor the steel's friction (0.34 for 0.2, the
 # substrate included), nor the blade's length (0.25 mm for 1) removes that start; the quick strip
 # (0.4 x 0.2 mm, periodic) has none. Row 9 at G = 1 MPa has only a slight one (81-88 % in the first
-# 0.2 mm).
+# 0.2 mm). Periodic in y for the side plates keeps the start; the quick strip's bed (250 um from a
+# 0.6 mm box) thins it (49-77 % in the first half); the square 0.4 mm long (the 1 mm width, the
+# plates, the standard's bed) has none (85-95 % in every band but the last): the start's gap grows
+# with the length of bed the blade meets. The compact build (the powder generated from the substrate
+# up, a short fall) keeps the start as the fall's heap does.
 diagnostics_g1:
   - {run: row9_std_g1_s1, LTD_um: -36.88, SCR_pct: 92.68, Sq_um: 26.76, PD_tr_pct: 67.24, Sa_um: 21.57, Ssk: -0.863, Sku: 3.010, particles_in_layer: 2715, particles_crushed: 23, particles_above_gap: 16, heap_s: 252, blade_s: 999, x_bands_cover_pct_height_um: "81%/48 88%/56 92%/61 91%/56 91%/61 96%/69 95%/66 97%/73 97%/69 91%/66"}
   - {run: row25_std_g1_s1, LTD_um: -52.17, SCR_pct: 78.73, Sq_um: 31.89, PD_tr_pct: 66.33, Sa_um: 27.25, Ssk: -0.220, Sku: 1.843, particles_in_layer: 2234, particles_crushed: 45, particles_above_gap: 31, heap_s: 251, blade_s: 113, x_bands_cover_pct_height_um: "61%/28 37%/15 55%/25 81%/45 89%/55 88%/52 93%/62 94%/66 96%/68 88%/58"}
@@ -29,3 +33,7 @@ diagnostics_g1:
   - {run: row25_std_g1_wmu034_s1, LTD_um: -56.03, SCR_pct: 76.02, Sq_um: 31.90, PD_tr_pct: 66.30, Sa_um: 27.47, Ssk: -0.027, Sku: 1.816, particles_in_layer: 2064, particles_crushed: 70, particles_above_gap: 38, heap_s: 270, blade_s: 106, x_bands_cover_pct_height_um: "61%/28 43%/16 51%/23 69%/33 77%/43 90%/54 95%/62 92%/60 93%/64 84%/54"}
   - {run: row25_std_g1_blade025_s1, LTD_um: -51.78, SCR_pct: 78.38, Sq_um: 32.41, PD_tr_pct: 66.30, Sa_um: 27.76, Ssk: -0.210, Sku: 1.830, particles_in_layer: 2241, particles_crushed: 53, particles_above_gap: 38, heap_s: 249, blade_s: 101, x_bands_cover_pct_height_um: "61%/28 37%/16 55%/25 81%/44 88%/55 88%/53 94%/63 95%/67 96%/69 84%/58"}
   - {run: row25_quick_s1, LTD_um: -37.36, SCR_pct: 92.13, Sq_um: 26.29, PD_tr_pct: 68.34, Sa_um: 20.57, Ssk: -0.877, Sku: 3.211, particles_in_layer: 231, particles_crushed: 8, particles_above_gap: 3, heap_s: 10, blade_s: 2, x_bands_cover_pct_height_um: "87%/51 92%/62 92%/59 92%/61 89%/59 94%/68 92%/61 98%/73 93%/61 88%/64"}
+  - {run: row25_std_g1_periodic_s1, LTD_um: -54.70, SCR_pct: 77.63, Sq_um: 31.28, PD_tr_pct: 67.28, Sa_um: 26.70, Ssk: -0.134, Sku: 1.828, particles_in_layer: 2126, particles_crushed: 34, particles_above_gap: 26, heap_s: 237, blade_s: 107, x_bands_cover_pct_height_um: "60%/29 37%/14 56%/29 75%/38 87%/51 89%/52 93%/57 95%/64 96%/66 85%/51"}
+  - {run: row25_std_g1_quickbed_s1, LTD_um: -54.02, SCR_pct: 77.58, Sq_um: 31.98, PD_tr_pct: 66.57, Sa_um: 27.17, Ssk: -0.089, Sku: 1.896, particles_in_layer: 2054, particles_crushed: 41, particles_above_gap: 38, heap_s: 172, blade_s: 100, x_bands_cover_pct_height_um: "59%/28 49%/24 75%/38 77%/41 71%/35 82%/46 93%/59 97%/71 95%/69 72%/45"}
+  - {run: row25_std_g1_len04_s1, LTD_um: -41.25, SCR_pct: 89.44, Sq_um: 29.44, PD_tr_pct: 65.93, Sa_um: 24.22, Ssk: -0.550, Sku: 2.421, particles_in_layer: 1053, particles_crushed: 30, particles_above_gap: 32, heap_s: 96, blade_s: 21, x_bands_cover_pct_height_um: "85%/52 92%/58 94%/61 93%/63 95%/69 94%/65 94%/63 86%/51 84%/56 66%/39"}
+  - {run: row25_std_g1_compact_s1, LTD_um: -53.25, SCR_pct: 77.30, Sq_um: 32.81, PD_tr_pct: 66.44, Sa_um: 28.13, Ssk: -0.086, Sku: 1.849, particles_in_layer: 2135, particles_crushed: 52, particles_above_gap: 39, heap_s: 325, blade_s: 111, x_bands_cover_pct_height_um: "63%/31 39%/16 46%/21 81%/42 87%/49 92%/60 94%/63 96%/73 92%/65 78%/45"}
