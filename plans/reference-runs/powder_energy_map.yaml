@@ -379,6 +379,10 @@ shear_modulus_points:
   - {shear_modulus_MPa: 10, ring_mm: 0.4, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, lift_speed_mm_s: 10.0, seed: 1, repose_angle: 22.85, repose_angle_sectors: 22.64, sector_sd: 3.43, fit_r2: 0.943, heap_radius_mm: 0.841, particles: 8971, moving_left_out: 6, wall_s: 1262}
   - {shear_modulus_MPa: 10, ring_mm: 0.4, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, lift_speed_mm_s: 10.0, seed: 2, repose_angle: 25.82, repose_angle_sectors: 24.56, sector_sd: 1.64, fit_r2: 0.967, heap_radius_mm: 0.852, particles: 8947, moving_left_out: 12, wall_s: 1146}
   - {shear_modulus_MPa: 10, ring_mm: 0.4, gamma_particle_mJ_m2: 0.1758, gamma_steel_mJ_m2: 0.0251, rolling_friction: 0.2, lift_speed_mm_s: 10.0, seed: 1, repose_angle: 36.34, repose_angle_sectors: 33.63, sector_sd: 4.14, fit_r2: 0.929, heap_radius_mm: 0.867, particles: 8971, moving_left_out: 86, wall_s: 1241}
+  # The 1 mm drum (scenes/drum_powder_wide.yaml, 0.3 mm slice, 0.3 of a turn) at 10 MPa, seed 1 (45
+  # min on one core): 1.8 deg above the 1 MPa drum's 35.18 at seed 1, within the drum's seed scatter
+  # there (sd 4.0): the stiffness moves the heap, hardly the drum.
+  - {shear_modulus_MPa: 10, drum_radius_mm: 0.5, drum_width_mm: 0.3, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, seed: 1, avalanche_angle: 36.98, rest_angle: 32.67, dynamic_angle: 36.11, avalanches: 5, first_avalanche: 36.51, particles: 2936, wall_s: 2682}
   # The paper's fixed friction (cdt mu_r 0.05 in both contacts, 0.34 / 0.2) at 0.2 / 0.027 mJ/m2,
   # both moduli, lift 10 mm/s, seed 1: 2.0 deg flatter at 10 MPa.
   - {shear_modulus_MPa: 1, ring_mm: 0.4, gamma_particle_mJ_m2: 0.2, gamma_steel_mJ_m2: 0.027, rolling_friction: 0.05, lift_speed_mm_s: 10.0, seed: 1, repose_angle: 21.31, repose_angle_sectors: 22.08, sector_sd: 3.11, fit_r2: 0.959, heap_radius_mm: 0.85, particles: 8971, moving_left_out: 52, wall_s: 409}
