@@ -1,5 +1,5 @@
 # Table 6 row 25 (0.1 m/s, 2000 Hz, 1 um, 5 deg) at the standard preset (the paper's 1 x 1 mm scene,
-# G = 10 MPa, step 33 ns), seed 1, the default powder (0.2 / 0.05 mJ/m2, cdt mu_r 0.05):
+# G = 10 MPa, step 33 ns), seeds 1 and 2 (two heaps), the default powder (0.2 / 0.05 mJ/m2, cdt mu_r 0.05):
 # `doe sim` of scenes/spreading_trial9.yaml with u_tr 0.1 m/s and A_vib 1 um, one thread, 2026-12-25,
 # the binary of 050a16e (the engine unchanged to 89fd26e), on one of the machine's 2 cores
 # beside one other run: 19.9 min (heap 15.0, blade 4.9).
@@ -10,6 +10,9 @@ commit: 050a16e
 table6_row25: {LTD_um: -40.2, SCR_pct: 97.3, Sq_um: 21.3, PD_tr_pct: 67.3, Sa_um: 17.0, Ssk: -0.622, Sku: 3.169}
 row25:
   - {run: row25_std_s1, LTD_um: -58.25, SCR_pct: 71.77, Sq_um: 33.61, PD_tr_pct: 68.11, Sa_um: 29.08, Ssk: 0.157, Sku: 1.805, particles_in_layer: 2143, particles_crushed: 6, particles_above_gap: 41, heap_s: 898, blade_s: 294, x_bands_cover_pct_height_um: "56%/24 35%/14 34%/13 55%/25 76%/38 89%/52 94%/62 97%/71 93%/66 84%/49"}
+# Seed 2 (15 869 particles; 22.0 min on one core, beside the test suite for 5 of them): its start
+# bare as seed 1's. Over the two heaps: LTD -57.2 um (sd 1.5), SCR 73.7 % (sd 2.8), Sq 33.3 um (sd 0.5).
+  - {run: row25_std_s2, LTD_um: -56.06, SCR_pct: 75.68, Sq_um: 32.92, PD_tr_pct: 67.62, Sa_um: 28.13, Ssk: 0.082, Sku: 1.875, particles_in_layer: 2312, particles_crushed: 8, particles_above_gap: 51, heap_s: 894, blade_s: 424, x_bands_cover_pct_height_um: "51%/23 35%/14 61%/27 70%/32 85%/46 93%/58 96%/66 97%/73 91%/59 74%/38"}
 # Row 9 (seed 1, from spreading_trial9_standard.yaml) against row 25 on the same heap, and Table 6:
 # row 25 - row 9: |LTD| +23.6 um (Table 6 +18.7), SCR -22.9 points (-2.0), Sq +8.1 um (+4.9).
 row_difference_25_minus_9: {absLTD_um: 23.6, SCR_pct: -22.9, Sq_um: 8.1, table6: {absLTD_um: 18.7, SCR_pct: -2.0, Sq_um: 4.9}}
