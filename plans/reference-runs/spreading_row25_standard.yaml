@@ -18,8 +18,8 @@ row25:
 row_difference_25_minus_9: {absLTD_um: 23.6, SCR_pct: -22.9, Sq_um: 8.1, table6: {absLTD_um: 18.7, SCR_pct: -2.0, Sq_um: 4.9}}
 # What leaves row 25's layer thin: the same scene at G = 1 MPa (3.2 times the step: 6 min a run),
 # seed 1, one change a row, and the quick strip (`--fidelity quick`) for comparison. The missing
-# layer lies in the first 0.4 mm of the pass (cover 16-61 %); past 0.5 mm every variant covers 88-99
-# % at 52-70 um, near Table 6's fast rows (97 %, about 60 um). Neither the shear modulus, nor the
+# layer lies in the first 0.4 mm of the pass (cover 16-61 %); from 0.5 to 0.9 mm every variant
+# covers 82-99 % at 46-73 um, near Table 6's fast rows (97 %, about 60 um). Neither the shear modulus, nor the
 # adhesion (none at all leaves the start barer), nor the steel's friction (0.34 for 0.2, the
 # substrate included), nor the blade's length (0.25 mm for 1) removes that start; the quick strip
 # (0.4 x 0.2 mm, periodic) has none. Row 9 at G = 1 MPa has only a slight one (81-88 % in the first
