@@ -27,7 +27,9 @@ row_difference_25_minus_9: {absLTD_um: 23.6, SCR_pct: -22.9, Sq_um: 8.1, table6:
 # 0.6 mm box) thins it (49-77 % in the first half); the square 0.4 mm long (the 1 mm width, the
 # plates, the standard's bed) has none (85-95 % in every band but the last): the start's gap grows
 # with the length of bed the blade meets. The compact build (the powder generated from the substrate
-# up, a short fall) keeps the start as the fall's heap does.
+# up, a short fall) keeps the start as the fall's heap does. By length (the bands a tenth of it):
+# 0.4, 0.6, 0.8 and 1 mm give SCR 89.4, 85.6, 77.5 and 78.7 % and LTD -41.3, -45.1, -52.1 and
+# -52.2 um; the bare start appears at 0.6 mm (65-70 % over its first 0.12 mm) and is whole at 0.8.
 diagnostics_g1:
   - {run: row9_std_g1_s1, LTD_um: -36.88, SCR_pct: 92.68, Sq_um: 26.76, PD_tr_pct: 67.24, Sa_um: 21.57, Ssk: -0.863, Sku: 3.010, particles_in_layer: 2715, particles_crushed: 23, particles_above_gap: 16, heap_s: 252, blade_s: 999, x_bands_cover_pct_height_um: "81%/48 88%/56 92%/61 91%/56 91%/61 96%/69 95%/66 97%/73 97%/69 91%/66"}
   - {run: row25_std_g1_s1, LTD_um: -52.17, SCR_pct: 78.73, Sq_um: 31.89, PD_tr_pct: 66.33, Sa_um: 27.25, Ssk: -0.220, Sku: 1.843, particles_in_layer: 2234, particles_crushed: 45, particles_above_gap: 31, heap_s: 251, blade_s: 113, x_bands_cover_pct_height_um: "61%/28 37%/15 55%/25 81%/45 89%/55 88%/52 93%/62 94%/66 96%/68 88%/58"}
@@ -40,3 +42,5 @@ diagnostics_g1:
   - {run: row25_std_g1_quickbed_s1, LTD_um: -54.02, SCR_pct: 77.58, Sq_um: 31.98, PD_tr_pct: 66.57, Sa_um: 27.17, Ssk: -0.089, Sku: 1.896, particles_in_layer: 2054, particles_crushed: 41, particles_above_gap: 38, heap_s: 172, blade_s: 100, x_bands_cover_pct_height_um: "59%/28 49%/24 75%/38 77%/41 71%/35 82%/46 93%/59 97%/71 95%/69 72%/45"}
   - {run: row25_std_g1_len04_s1, LTD_um: -41.25, SCR_pct: 89.44, Sq_um: 29.44, PD_tr_pct: 65.93, Sa_um: 24.22, Ssk: -0.550, Sku: 2.421, particles_in_layer: 1053, particles_crushed: 30, particles_above_gap: 32, heap_s: 96, blade_s: 21, x_bands_cover_pct_height_um: "85%/52 92%/58 94%/61 93%/63 95%/69 94%/65 94%/63 86%/51 84%/56 66%/39"}
   - {run: row25_std_g1_compact_s1, LTD_um: -53.25, SCR_pct: 77.30, Sq_um: 32.81, PD_tr_pct: 66.44, Sa_um: 28.13, Ssk: -0.086, Sku: 1.849, particles_in_layer: 2135, particles_crushed: 52, particles_above_gap: 39, heap_s: 325, blade_s: 111, x_bands_cover_pct_height_um: "63%/31 39%/16 46%/21 81%/42 87%/49 92%/60 94%/63 96%/73 92%/65 78%/45"}
+  - {run: row25_std_g1_len06_s1, LTD_um: -45.05, SCR_pct: 85.64, Sq_um: 31.45, PD_tr_pct: 66.22, Sa_um: 26.32, Ssk: -0.367, Sku: 2.117, particles_in_layer: 1466, particles_crushed: 38, particles_above_gap: 39, heap_s: 157, blade_s: 42, x_bands_cover_pct_height_um: "70%/34 65%/32 78%/49 93%/59 96%/67 95%/66 96%/69 90%/63 87%/56 80%/50"}
+  - {run: row25_std_g1_len08_s1, LTD_um: -52.10, SCR_pct: 77.45, Sq_um: 32.76, PD_tr_pct: 66.28, Sa_um: 28.19, Ssk: -0.208, Sku: 1.771, particles_in_layer: 1813, particles_crushed: 43, particles_above_gap: 26, heap_s: 199, blade_s: 71, x_bands_cover_pct_height_um: "48%/22 28%/11 53%/26 83%/51 90%/55 94%/63 96%/65 95%/62 94%/64 87%/57"}
