@@ -4,8 +4,8 @@
 # cohesive strength kept), lifted at 10 mm/s. The rest speed and the times are the 0.4 mm heap's
 # times 5 (sqrt 25), so that the coarse grains count as at rest as the fine ones do there. At the
 # sub-millimetre heaps' best pair (mu_r 0.2, 0.07 / 0.01 mJ/m2) the angle falls with the heap's
-# size toward that of the heap without adhesion; this heap gave 21.08 and 20.23 deg (seeds 1-2;
-# 17.64 without adhesion, 13.82 lifted at 50 mm/s), 2-8 min a run on one core (DEM page,
+# size toward that of the heap without adhesion; this heap gave 21.08, 20.23 and 21.29 deg (seeds
+# 1-3; 17.64 without adhesion, 13.82 lifted at 50 mm/s), 2-8 min a run on one core (DEM page,
 # "Coarse-grained heaps"; `plans/reference-runs/powder_energy_map.yaml`, `laboratory_heap_points`).
 simulator: dem.repose
 seed: 1

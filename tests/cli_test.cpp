@@ -14,6 +14,7 @@
 #include <tuple>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <vector>
 #include <thread>
@@ -159,11 +160,10 @@ void repeated_keys(const YAML::Node& node, std::vector<std::string>& out) {
   if (node.IsSequence()) {
     for (const auto& item : node) repeated_keys(item, out);
   } else if (node.IsMap()) {
-    std::vector<std::string> seen;
+    std::set<std::string> seen;
     for (const auto& entry : node) {
       const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : "?";
-      if (std::find(seen.begin(), seen.end(), key) != seen.end()) out.push_back(std::to_string(entry.first.Mark().line + 1) + ": " + key);
-      seen.push_back(key);
+      if (!seen.insert(key).second) out.push_back(std::to_string(entry.first.Mark().line + 1) + ": " + key);
       repeated_keys(entry.second, out);
     }
   }

@@ -387,13 +387,14 @@ shear_modulus_points:
   # both moduli, lift 10 mm/s, seed 1: 2.0 deg flatter at 10 MPa.
   - {shear_modulus_MPa: 1, ring_mm: 0.4, gamma_particle_mJ_m2: 0.2, gamma_steel_mJ_m2: 0.027, rolling_friction: 0.05, lift_speed_mm_s: 10.0, seed: 1, repose_angle: 21.31, repose_angle_sectors: 22.08, sector_sd: 3.11, fit_r2: 0.959, heap_radius_mm: 0.85, particles: 8971, moving_left_out: 52, wall_s: 409}
   - {shear_modulus_MPa: 10, ring_mm: 0.4, gamma_particle_mJ_m2: 0.2, gamma_steel_mJ_m2: 0.027, rolling_friction: 0.05, lift_speed_mm_s: 10.0, seed: 1, repose_angle: 19.28, repose_angle_sectors: 19.26, sector_sd: 1.13, fit_r2: 0.951, heap_radius_mm: 0.959, particles: 8971, moving_left_out: 76, wall_s: 1106}
-# The laboratory heap (scenes/repose_laboratory.yaml, coarse_grain 25, lift 10 mm/s) at the paper's
-# fixed friction (mu_r 0.05) and 0.2 / 0.027 mJ/m2 (times 25 by the key), seed 1: 18.28 deg, where
-# the 0.4 mm heap at that set lies at 21.3 (above): the paper's set too falls short of 25.8 at the
-# laboratory's size. Sliding friction 0.5 in both contacts stopped twice with two grains pressed
-# half a radius into each other (at step fractions 0.3 and 0.15, t = 0.07 and 0.02 s): at k = 25 and
-# G = 1 MPa the weight of the fill (a ring 40 mm high) on the small grains' force chains (a 0.13 mm grain under a
-# few mN) is near that overlap by Hertz alone, so the laboratory heap's G should grow with k
-# (k times keeps the overlaps' share of a grain) before friction is tried there.
+# The laboratory heap (scenes/repose_laboratory.yaml, coarse_grain 25, lift 10 mm/s) at the
+# paper's fixed friction (mu_r 0.05) and 0.2 / 0.027 mJ/m2 (times 25 by the key), seed 1: 18.28
+# deg, where the 0.4 mm heap at that set lies at 21.3 (above): the paper's set too falls short of
+# 25.8 at the laboratory's size. Sliding friction 0.5 in both contacts stopped twice with two
+# grains pressed half a radius into each other (at step fractions 0.3 and 0.15, t = 0.07 and 0.02
+# s): at k = 25 and G = 1 MPa the weight of the fill (a ring 40 mm high) on the small grains'
+# force chains (a 0.13 mm grain under a few mN) is near that overlap by Hertz alone, so the
+# laboratory heap's G should grow with k (k times keeps the overlaps' share of a grain) before
+# friction is tried there.
 laboratory_paper_friction_points:
   - {coarse_grain: 25, ring_mm: 10.0, gamma_particle_mJ_m2: 0.2, gamma_steel_mJ_m2: 0.027, rolling_friction: 0.05, lift_speed_mm_s: 10.0, seed: 1, repose_angle: 18.28, repose_angle_sectors: 18.76, sector_sd: 1.77, fit_r2: 0.956, heap_radius_mm: 20.27, particles: 8971, moving_left_out: 0, wall_s: 447}
