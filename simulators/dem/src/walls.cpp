@@ -10,13 +10,15 @@ namespace ptdoe::dem {
 
 Vec3 WallMotion::offset(double t) const {
   const double s = std::max(0.0, t - start);
-  return velocity * s + amplitude * std::sin(2.0 * std::numbers::pi * frequency * s + phase);
+  const double travelled = s < ramp ? 0.5 * s * s / ramp : s - 0.5 * ramp;  // s itself without a ramp
+  return velocity * travelled + amplitude * std::sin(2.0 * std::numbers::pi * frequency * s + phase);
 }
 
 Vec3 WallMotion::speed(double t) const {
   if (t < start) return {};
   const double w = 2.0 * std::numbers::pi * frequency;
-  return velocity + amplitude * (w * std::cos(w * (t - start) + phase));
+  const double s = t - start;
+  return velocity * (s < ramp ? s / ramp : 1.0) + amplitude * (w * std::cos(w * s + phase));
 }
 
 Wall Wall::plane(Vec3 point, Vec3 normal) {

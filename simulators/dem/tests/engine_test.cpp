@@ -396,6 +396,35 @@ TEST(Engine, MovingWallVelocityEntersTheContact) {
   EXPECT_NEAR(engine.particles().vz[0], 1.52 * 0.2, 0.01 * 1.52 * 0.2);
 }
 
+// A ramped translation: from rest at a constant acceleration v / T over the ramp time T, then at v;
+// the oscillation is added as without a ramp. Offset and speed by their closed forms, the speed the
+// offset's derivative (central differences, exact for a quadratic; the oscillation's error ~1e-9),
+// both continuous where the ramp ends, and nothing moves before the start.
+TEST(Walls, RampedMotionSpeedsUpFromRest) {
+  WallMotion m;
+  m.velocity = {0.1, 0.0, 0.0};
+  m.amplitude = {0.0, 0.0, 2e-6};
+  m.frequency = 1000.0;
+  m.start = 1e-3;
+  m.ramp = 2e-3;
+  const double v = 0.1, ramp = 2e-3, w = 2.0 * std::numbers::pi * 1000.0;
+  EXPECT_EQ(m.offset(0.5e-3).x, 0.0);
+  EXPECT_EQ(m.speed(0.5e-3).x, 0.0);
+  for (const double s : {0.0, 0.5e-3, 1e-3, 2e-3, 3e-3}) {
+    const double t = 1e-3 + s;
+    const double x = s < ramp ? 0.5 * v * s * s / ramp : v * (s - 0.5 * ramp);
+    EXPECT_NEAR(m.offset(t).x, x, 1e-18) << s;
+    EXPECT_NEAR(m.offset(t).z, 2e-6 * std::sin(w * s), 1e-18) << s;
+    EXPECT_NEAR(m.speed(t).x, v * std::min(1.0, s / ramp), 1e-15) << s;
+    if (s > 0.0 && s != ramp) {  // (at the ramp's end the offset has a kink in its second derivative)
+      const double h = 1e-7;
+      EXPECT_NEAR((m.offset(t + h).x - m.offset(t - h).x) / (2 * h), m.speed(t).x, 1e-9) << s;
+      EXPECT_NEAR((m.offset(t + h).z - m.offset(t - h).z) / (2 * h), m.speed(t).z, 1e-6) << s;
+    }
+  }
+  EXPECT_NEAR(m.offset(1e-3 + ramp).x, 0.5 * v * ramp, 1e-18);  // half the distance of full speed
+}
+
 TEST(Engine, CohesiveContactStaysStableAndBound) {
   // Two cohesive spheres touching without gravity settle at the zero-force JKR approach; a third
   // slides over a cohesive wall. Nothing turns NaN, the pair stays bound.

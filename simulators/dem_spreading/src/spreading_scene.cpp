@@ -59,8 +59,8 @@ namespace {
 // Keys that only the blade's run depends on: a heap built for one trial serves every trial that
 // differs in these alone.
 bool blade_only(const std::string& key) {
-  static const char* const prefixes[] = {"u_tr", "f_vib", "A_vib", "theta_rel", "blade.flat", "relax_time", "skip.freeze", "skip.check_interval", "measure.",
-                                         "fidelity"};
+  static const char* const prefixes[] = {"u_tr",       "f_vib",      "A_vib",       "theta_rel",           "blade.flat", "blade.ramp",
+                                         "relax_time", "skip.freeze", "skip.check_interval", "measure.", "fidelity"};
   for (const char* p : prefixes) {
     if (key.rfind(p, 0) == 0) return true;
   }
@@ -100,6 +100,7 @@ Wall trial_blade(const sim::ParameterSet& p, double start) {
   blade.motion().velocity = {p.number("u_tr"), 0.0, 0.0};
   blade.motion().frequency = p.number("f_vib");
   blade.motion().start = start;
+  blade.motion().ramp = 2.0 * p.number("blade.ramp") / p.number("u_tr");  // the time to cover the ramp's distance from rest
   return blade;
 }
 
@@ -242,11 +243,10 @@ std::string heap_key(const sim::ParameterSet& p, std::uint64_t seed) {
 // settled particles far from the blade (ahead of its front or behind its rear) rest until touched.
 // Returns the mean share of particles resting at the checks.
 double spread(dem::Engine& engine, const sim::ParameterSet& p, const Geometry& g, long steps, const sim::TrialContext& context) {
-  const double u = p.number("u_tr"), dt = engine.settings().time_step;
+  const double dt = engine.settings().time_step;
   const bool freeze = p.flag("skip.freeze");
   const double freeze_distance = p.number("skip.freeze_distance"), freeze_speed = p.number("skip.freeze_speed");
   const long check = std::max(1L, std::lround(p.number("skip.check_interval") / dt));
-  const double t0 = engine.time();
   double frozen_sum = 0.0;
   long frozen_checks = 0;
   std::vector<unsigned char> frozen;
@@ -255,7 +255,9 @@ double spread(dem::Engine& engine, const sim::ParameterSet& p, const Geometry& g
       context.throw_if_cancelled();
       if (freeze) {
         const auto& q = engine.particles();
-        const double front = g.x_start() + u * (engine.time() - t0), rear = front - g.blade_length;
+        // The blade's front where its motion (ramped or not) has taken it.
+        const double front = g.x_start() + engine.walls()[kBladeWall].motion().offset(engine.time()).x;
+        const double rear = front - g.blade_length;
         frozen.assign(q.size(), 0);
         for (std::size_t i = 0; i < q.size(); ++i) {
           const double away = q.x[i] > front ? q.x[i] - front : (q.x[i] < rear ? rear - q.x[i] : 0.0);
@@ -300,8 +302,19 @@ class SpreadingScene final : public sim::Simulator {
     engine.replace_wall(kBladeWall, trial_blade(p, engine.time()));
     const double dt = engine.settings().time_step;
     const double travel = g.length + g.blade_length;  // until the rear has passed the far end
-    const double duration = travel / u + p.number("relax_time");
+    // A ramp from rest costs the time of half its distance at u_tr.
+    const double duration = (travel + p.number("blade.ramp")) / u + p.number("relax_time");
     const long steps = std::lround(duration / dt);
+    // The grains resting on the substrate over the sample as the blade starts (within 5 % of their
+    // radius of it), to say afterwards how far the bed's bottom slid.
+    std::vector<SubstrateGrain> on_substrate;
+    {
+      const auto& q = engine.particles();
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        const bool over = std::abs(q.x[i]) <= 0.5 * g.length && std::abs(q.y[i]) <= 0.5 * g.width;
+        if (over && q.z[i] < 1.05 * q.radius[i]) on_substrate.push_back({static_cast<std::int64_t>(q.id[i]), q.x[i]});
+      }
+    }
     const double frozen_fraction = spread(engine, p, g, steps, context);
 
     // The layer: every particle whose centre lies over the sample rectangle.
@@ -361,6 +374,15 @@ class SpreadingScene final : public sim::Simulator {
                         dem::cohesive_time_step(r_min, particle, steel, dem::interaction_of(p, "wall_contact")));
     }
     out.diagnostics["frozen_fraction"] = frozen_fraction;
+    {
+      std::vector<SubstrateGrain> end;
+      end.reserve(q.size());
+      for (std::size_t i = 0; i < q.size(); ++i) end.push_back({static_cast<std::int64_t>(q.id[i]), q.x[i]});
+      // A grain counts as slid once it has moved a median diameter along the spreading direction.
+      const SubstrateSlide slide = substrate_slide(on_substrate, end, 0.5 * g.length, p.number("powder.d50"));
+      out.diagnostics["substrate_slide"] = slide.median;
+      out.diagnostics["substrate_slid_fraction"] = slide.slid_fraction;
+    }
     out.diagnostics["max_overlap_ratio"] = d.max_overlap_ratio;
     out.diagnostics["neighbour_builds"] = static_cast<double>(d.neighbour_builds);
     out.diagnostics["particles_crushed"] = static_cast<double>(d.crushed);
@@ -416,6 +438,33 @@ const std::vector<sim::ScenePreset>& presets() {
 
 }  // namespace
 
+SubstrateSlide substrate_slide(const std::vector<SubstrateGrain>& before, const std::vector<SubstrateGrain>& after, double far_end,
+                               double threshold) {
+  std::vector<SubstrateGrain> end = after;
+  std::sort(end.begin(), end.end(), [](const SubstrateGrain& a, const SubstrateGrain& b) { return a.id < b.id; });
+  std::vector<double> moved;
+  moved.reserve(before.size());
+  std::size_t slid = 0;
+  for (const SubstrateGrain& g : before) {
+    const auto at = std::lower_bound(end.begin(), end.end(), g.id, [](const SubstrateGrain& a, std::int64_t id) { return a.id < id; });
+    const bool kept = at != end.end() && at->id == g.id;
+    const double dx = (kept ? at->x : std::max(far_end, g.x)) - g.x;
+    slid += !kept || dx > threshold;
+    moved.push_back(dx);
+  }
+  SubstrateSlide out;
+  out.grains = before.size();
+  if (moved.empty()) return out;
+  // The median of an even count: the mean of the middle two.
+  const std::size_t half = moved.size() / 2;
+  std::nth_element(moved.begin(), moved.begin() + static_cast<std::ptrdiff_t>(half), moved.end());
+  double median = moved[half];
+  if (moved.size() % 2 == 0) median = 0.5 * (median + *std::max_element(moved.begin(), moved.begin() + static_cast<std::ptrdiff_t>(half)));
+  out.median = median;
+  out.slid_fraction = static_cast<double>(slid) / static_cast<double>(moved.size());
+  return out;
+}
+
 double spreading_cost(const sim::ParameterSet& p) {
   double particles = static_cast<double>(p.integer("powder.count"));
   if (particles <= 0.0) {
@@ -428,7 +477,8 @@ double spreading_cost(const sim::ParameterSet& p) {
     for (const double r : dem::sample_radii(sample, "powder", random)) volume += 4.0 / 3.0 * kPi * r * r * r;
     particles = p.number("sample.length") * p.number("sample.width") * p.number("powder.dose") / (volume / 4000.0);
   }
-  const double travel_time = (p.number("sample.length") + p.number("blade.length")) / p.number("u_tr") + p.number("relax_time");
+  const double travel_time =
+      (p.number("sample.length") + p.number("blade.length") + p.number("blade.ramp")) / p.number("u_tr") + p.number("relax_time");
   const double time_step = p.number("time_step_fraction") * dem::rayleigh_time(0.5 * p.number("powder.d_min"), dem::material_of(p, "material"));
   return particles * travel_time / time_step;
 }
@@ -464,6 +514,9 @@ sim::EngineInfo engine_info() {
           sim::quantity_field("length", Dimension::Length, "mm", "blade length along x").above(0.0).def(1e-3),
           sim::quantity_field("height", Dimension::Length, "mm", "blade height").above(0.0).def(1e-3),
           sim::quantity_field("flat", Dimension::Length, "um", "flat strip behind the front before the relief face").above(0.0).def(100e-6),
+          sim::quantity_field("ramp", Dimension::Length, "mm",
+                              "distance over which the blade speeds up from rest to u_tr at a constant acceleration (0: at u_tr from the start, the paper's)")
+              .at_least(0.0).def(0.0),
       }, "the doctor blade (steel), front face over the start end of the sample"),
       dem::powder_fields("powder", 0.0, 0.0, "particles generated (0: as many as the dose asks)",
                          {sim::quantity_field("dose", Dimension::Length, "um",

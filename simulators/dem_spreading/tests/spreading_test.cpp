@@ -155,6 +155,32 @@ TEST(Blade, TheTrialsBladeOscillatesInsideTheEngine) {
   EXPECT_NEAR(highest, h + a, 1e-3 * a);  // sampled every 50 steps of 5000 per period: the crest within 1e-3 of A
 }
 
+// With `blade.ramp` the blade speeds up from rest at a constant acceleration: over 20 um at 0.1 m/s
+// it takes T = 2 x 20 um / 0.1 m/s = 0.4 ms, its front at u s^2 / 2T before and u (s - T/2) after,
+// its speed u s / T then u. Checked on the front face's position, as a particle ahead of it sees it.
+TEST(Blade, RampsUpFromRestOverItsDistance) {
+  const sim::EngineInfo info = engine_info();
+  const sim::ParameterSet p = tiny_scene(info, "u_tr: 0.1\nblade: {length: 0.15e-3, ramp: 20e-6}\n");
+  const double u = 0.1, ramp_time = 0.4e-3, x_start = -0.5 * p.number("sample.length"), h = p.number("h_th");
+  const double start = 2e-3;
+  const dem::Wall wall = trial_blade(p, start);
+  for (const double s : {0.0, 0.1e-3, 0.2e-3, 0.4e-3, 0.7e-3, 2e-3}) {
+    const double moved = s < ramp_time ? 0.5 * u * s * s / ramp_time : u * (s - 0.5 * ramp_time);
+    const double front = x_start + moved, radius = 50e-6;
+    const dem::Vec3 ahead{front + 30e-6, 0.0, h + 200e-6};
+    const auto face = wall.touch(ahead, radius, start + s);
+    ASSERT_TRUE(face) << "s = " << s;
+    EXPECT_NEAR(ahead.x - (radius - face->overlap), front, 1e-12) << "s = " << s;
+    EXPECT_NEAR(wall.motion().speed(start + s).x, u * std::min(1.0, s / ramp_time), 1e-12) << "s = " << s;
+  }
+  EXPECT_NEAR(wall.motion().offset(start + ramp_time).x, 20e-6, 1e-15);  // the ramp's distance, covered in T
+  // Without a ramp the blade is at u_tr from the start, to the bit as before the ramp existed.
+  const dem::Wall sudden = trial_blade(tiny_scene(info, "u_tr: 0.1\n"), start);
+  EXPECT_EQ(sudden.motion().speed(start).x, u);
+  const double later = start + 1e-4;
+  EXPECT_EQ(sudden.motion().offset(later).x, u * (later - start));
+}
+
 TEST(SpreadingScene, SpreadsALayerUnderTheGap) {
   const sim::EngineInfo info = engine_info();
   const sim::ParameterSet p = tiny_scene(info);
@@ -213,6 +239,35 @@ TEST(SpreadingScene, SpreadsALayerUnderTheGap) {
   // changes only the rounding; a blade that missed the powder would leave most of it above.
   EXPECT_LE(d.at("particles_above_gap"), 0.25 * d.at("particles_in_layer"));
   EXPECT_EQ(out.artifacts[0].name, "height_map");
+  // The bed's bottom: a share, and a median slide no longer than the sample (a grain cannot slide
+  // past the far end and stay, and one removed counts as reaching it).
+  EXPECT_GE(d.at("substrate_slid_fraction"), 0.0);
+  EXPECT_LE(d.at("substrate_slid_fraction"), 1.0);
+  EXPECT_LE(std::abs(d.at("substrate_slide")), length);
+}
+
+// The slide of the bed's bottom, by hand: five grains at x = 0..4 um; after the pass grain 1 stayed,
+// grain 2 moved back 1 um, grain 3 forward 30 um, grain 4 forward 10 um and grain 5 was removed
+// (counted as reaching the far end at 50 um, 46 um from where it lay). Sorted displacements -1, 0,
+// 10, 30, 46: the median 10 um; over a 20 um threshold grains 3 and 5 slid (2 of 5). One grain
+// fewer gives an even count, whose median is the middle pair's mean. A grain beyond the far end
+// when the pass starts cannot move back to it by being removed (0, not negative).
+TEST(SubstrateSlide, MedianAndSlidShareOfTheBottomGrains) {
+  const std::vector<SubstrateGrain> before = {{11, 0.0}, {12, 1e-6}, {13, 2e-6}, {14, 3e-6}, {15, 4e-6}};
+  const std::vector<SubstrateGrain> after = {{14, 13e-6}, {99, 0.0}, {12, 0.0}, {11, 0.0}, {13, 32e-6}};  // any order, others among them
+  const SubstrateSlide s = substrate_slide(before, after, 50e-6, 20e-6);
+  EXPECT_EQ(s.grains, 5u);
+  EXPECT_NEAR(s.median, 10e-6, 1e-18);
+  EXPECT_DOUBLE_EQ(s.slid_fraction, 0.4);
+  const SubstrateSlide even = substrate_slide({before.begin(), before.end() - 1}, after, 50e-6, 20e-6);  // -1, 0, 10, 30
+  EXPECT_NEAR(even.median, 5e-6, 1e-18);
+  EXPECT_DOUBLE_EQ(even.slid_fraction, 0.25);
+  const SubstrateSlide beyond = substrate_slide({{7, 60e-6}}, {}, 50e-6, 20e-6);
+  EXPECT_EQ(beyond.median, 0.0);
+  EXPECT_DOUBLE_EQ(beyond.slid_fraction, 1.0);  // it left
+  const SubstrateSlide none = substrate_slide({}, after, 50e-6, 20e-6);
+  EXPECT_EQ(none.grains, 0u);
+  EXPECT_EQ(none.slid_fraction, 0.0);
 }
 
 // A shared heap is a copy of the one the trial would build itself: the same bits either way. By

@@ -1,7 +1,8 @@
 #pragma once
 // Walls: an infinite plane, or a finite convex prism (a convex polygon extruded along an axis over
 // a finite length: a box, a plate, a blade profile). Both move rigidly with a prescribed
-// translation plus a sinusoidal oscillation, and their velocity enters the contact.
+// translation (from rest, or ramped up) plus a sinusoidal oscillation, and their velocity enters
+// the contact.
 
 #include <optional>
 #include <vector>
@@ -17,6 +18,9 @@ struct WallMotion {
   double frequency = 0.0;
   double phase = 0.0;
   double start = 0.0;  // the wall rests (at its offset for s = 0) until this time
+  // The translation grows from rest at a constant acceleration over this time, then goes on at
+  // `velocity` (v s^2 / 2 ramp, then v (s - ramp / 2)); 0: at full velocity from the start.
+  double ramp = 0.0;
   Vec3 offset(double t) const;
   Vec3 speed(double t) const;
 };

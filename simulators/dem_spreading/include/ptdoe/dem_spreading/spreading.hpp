@@ -3,6 +3,7 @@
 // heap of powder on a sample rectangle between four border plates, spread by a vibrating doctor
 // blade; the layer left in the rectangle is measured with the surface metrics.
 
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -19,13 +20,32 @@ std::vector<std::pair<double, double>> blade_profile(double length, double heigh
 
 // The blade of one trial, as the scene hands it to the engine: its front face over the start end of
 // the sample, moving along +x at u_tr from `start` on while its bottom oscillates between h_th and
-// h_th + A_vib (A_vib peak to peak) at f_vib, starting at h_th.
+// h_th + A_vib (A_vib peak to peak) at f_vib, starting at h_th; with `blade.ramp` it speeds up from
+// rest to u_tr over that distance first.
 dem::Wall trial_blade(const sim::ParameterSet& p, double start);
 
 // A trial's cost, for scheduling and estimates: the particle-steps of its blade phase, the particles
 // (`powder.count`, or the dose over the sample divided by the distribution's mean particle volume)
-// times the steps ((sample + blade length) / u_tr + relax_time, over the time step).
+// times the steps ((sample + blade length + ramp) / u_tr + relax_time, over the time step).
 double spreading_cost(const sim::ParameterSet& p);
+
+// How far the bed's bottom slid along the substrate during the pass. `before`: the grains resting on
+// the substrate over the sample when the blade starts (id, x); `after`: every particle left at the
+// end. A grain no longer there (removed beyond the far plate) counts as having reached `far_end`
+// (the sample's far end: at least that far) and as slid. The median of the displacements along x,
+// and the share of grains that moved more than `threshold` along +x or left. The fast blade on the paper's square moves the whole bed's bottom ahead of it,
+// which is what leaves the pass's start bare (README of dem_spreading).
+struct SubstrateGrain {
+  std::int64_t id;
+  double x;
+};
+struct SubstrateSlide {
+  double median = 0.0;         // m, signed (+x is the spreading direction)
+  double slid_fraction = 0.0;  // moved more than the threshold along +x, or left
+  std::size_t grains = 0;
+};
+SubstrateSlide substrate_slide(const std::vector<SubstrateGrain>& before, const std::vector<SubstrateGrain>& after, double far_end,
+                               double threshold);
 
 sim::EngineInfo engine_info();
 
