@@ -246,12 +246,12 @@ TEST(SpreadingScene, SpreadsALayerUnderTheGap) {
   EXPECT_LE(std::abs(d.at("substrate_slide")), length);
 }
 
-// The slide of the bed's bottom, by hand: five grains at x = 0..4 um; after the pass grain 1 stayed,
-// grain 2 moved back 1 um, grain 3 forward 30 um, grain 4 forward 10 um and grain 5 was removed
-// (counted as reaching the far end at 50 um, 46 um from where it lay). Sorted displacements -1, 0,
-// 10, 30, 46: the median 10 um; over a 20 um threshold grains 3 and 5 slid (2 of 5). One grain
-// fewer gives an even count, whose median is the middle pair's mean. A grain beyond the far end
-// when the pass starts cannot move back to it by being removed (0, not negative).
+// The slide of the bed's bottom, by hand: five grains at x = 0..4 um; after the pass grain 1
+// stayed, grain 2 moved back 1 um, grain 3 forward 30 um, grain 4 forward 10 um and grain 5 was
+// removed (counted as reaching the far end at 50 um, 46 um from where it lay). Sorted displacements
+// -1, 0, 10, 30, 46: the median 10 um; over a 20 um threshold the third and the fifth slid (2 of
+// 5). One grain fewer gives an even count, whose median is the middle pair's mean. A grain beyond
+// the far end when the pass starts cannot move back to it by being removed (0, not negative).
 TEST(SubstrateSlide, MedianAndSlidShareOfTheBottomGrains) {
   const std::vector<SubstrateGrain> before = {{11, 0.0}, {12, 1e-6}, {13, 2e-6}, {14, 3e-6}, {15, 4e-6}};
   const std::vector<SubstrateGrain> after = {{14, 13e-6}, {99, 0.0}, {12, 0.0}, {11, 0.0}, {13, 32e-6}};  // any order, others among them

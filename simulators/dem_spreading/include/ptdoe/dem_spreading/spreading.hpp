@@ -33,8 +33,9 @@ double spreading_cost(const sim::ParameterSet& p);
 // the substrate over the sample when the blade starts (id, x); `after`: every particle left at the
 // end. A grain no longer there (removed beyond the far plate) counts as having reached `far_end`
 // (the sample's far end: at least that far) and as slid. The median of the displacements along x,
-// and the share of grains that moved more than `threshold` along +x or left. The fast blade on the paper's square moves the whole bed's bottom ahead of it,
-// which is what leaves the pass's start bare (README of dem_spreading).
+// and the share of grains that moved more than `threshold` along +x or left. On the paper's square
+// the fast blade moves the whole bed's bottom ahead of it: what leaves the pass's start bare
+// (dem_spreading's README, "The paper's scale").
 struct SubstrateGrain {
   std::int64_t id;
   double x;
