@@ -53,7 +53,9 @@ diagnostics_g1:
 # 24889e4): half a millisecond in, with the blade 50 um on, the bed from 0.1 to 0.9 mm ahead of it
 # moves at 10-80 mm/s, its bottom grains sliding on the steel (their contact points slip at 70-100 %
 # of their speed), and the grains below the gap over the square's second to fifth tenths end 220-260
-# um further on (median). Runs without the slide fields are of that older binary. One or two runs at a
+# um further on (median); those that lay on the steel stay in the layer (5 of 713 removed), pushed
+# together toward the far plate (those of the second to sixth tenths 170-220 um on, of the first and
+# last tenths none). Runs without the slide fields are of that older binary. One or two runs at a
 # time on the 2 cores; heap_s and blade_s are their wall times.
 substrate_slide_g1:
   # by seed (0.1 m/s, the 1 mm square), and seed 1 at the standard preset's G = 10 MPa
