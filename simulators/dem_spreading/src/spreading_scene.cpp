@@ -139,20 +139,10 @@ Heap build_heap(const sim::ParameterSet& p, std::uint64_t seed, const sim::Trial
   }
   double solid = 0.0;
   for (double r : radii) solid += 4.0 / 3.0 * kPi * r * r * r;
-  const Vec3 low{-0.5 * g.length, -0.5 * g.width, 0.0};
-  Vec3 high{0.5 * g.length, 0.5 * g.width, 0.0};
-  Vec3 from = low;
-  if (p.text("heap.build") == "fall") {
-    // The paper's factory: a box above the sample from the plates' top, `factory_height` tall.
-    from.z = g.h_th;
-    high.z = g.h_th + p.number("heap.factory_height");
-  } else {
-    // Compact: from the substrate, as tall as the fill fraction asks, so the fall is short.
-    high.z = solid / (p.number("heap.fill_fraction") * g.length * g.width);
-  }
+  const GenerationBox box = generation_box(p, solid);
   std::vector<dem::Placement> placed;
   try {
-    placed = dem::insert_without_overlap(radii, from, high, random, 2000, g.periodic);
+    placed = dem::insert_without_overlap(radii, box.low, box.high, random, 2000, g.periodic);
   } catch (const std::runtime_error& error) {
     throw sim::InvalidParameters(fmt::format("the powder does not fit its generation region ({}); lower powder.dose, raise "
                                              "heap.factory_height or lower heap.fill_fraction",
@@ -183,7 +173,7 @@ Heap build_heap(const sim::ParameterSet& p, std::uint64_t seed, const sim::Trial
   // beyond it, as far as the blade goes, without skip.remove_spilled).
   const double far_end = p.flag("skip.remove_spilled") ? 0.5 * g.length + g.plate + d_max : 0.5 * g.length + g.plate + g.blade_length + 2e-3;
   settings.domain_high = {far_end, g.periodic ? 1.0 : 0.5 * g.width + g.plate + 1e-3,
-                          high.z + g.blade_height + 1e-3};
+                          box.high.z + g.blade_height + 1e-3};
   const dem::Interaction pp = dem::interaction_of(p, "contact"), pw = dem::interaction_of(p, "wall_contact");
   Heap heap{dem::Engine({particle, steel}, {{pp, pw}, {pw, pw}}, settings)};
   dem::Engine& engine = heap.engine;
@@ -438,6 +428,24 @@ const std::vector<sim::ScenePreset>& presets() {
 
 }  // namespace
 
+GenerationBox generation_box(const sim::ParameterSet& p, double solid_volume) {
+  const Geometry g = geometry_of(p);
+  GenerationBox box{{-0.5 * g.length, -0.5 * g.width, 0.0}, {0.5 * g.length, 0.5 * g.width, 0.0}};
+  // The box covers `heap.footprint` of the sample's length from its start end (the blade's side);
+  // all of it by default, as the paper's factory cube does.
+  const double footprint = p.number("heap.footprint");
+  if (footprint < 1.0) box.high.x = box.low.x + footprint * g.length;
+  if (p.text("heap.build") == "fall") {
+    // The paper's factory: a box above the sample from the plates' top, `factory_height` tall.
+    box.low.z = g.h_th;
+    box.high.z = g.h_th + p.number("heap.factory_height");
+  } else {
+    // Compact: from the substrate, as tall as the fill fraction asks, so the fall is short.
+    box.high.z = solid_volume / (p.number("heap.fill_fraction") * (box.high.x - box.low.x) * g.width);
+  }
+  return box;
+}
+
 SubstrateSlide substrate_slide(const std::vector<SubstrateGrain>& before, const std::vector<SubstrateGrain>& after, double far_end,
                                double threshold) {
   std::vector<SubstrateGrain> end = after;
@@ -529,6 +537,11 @@ sim::EngineInfo engine_info() {
                             "from the substrate up at the fill fraction, so the fall is short")
               .def(std::string("fall")),
           sim::quantity_field("factory_height", Dimension::Length, "mm", "height of the generation box for fall").above(0.0).def(1e-3),
+          sim::real_field("footprint", "share of the sample's length, from its start end, over which the powder is generated (1: all of it, "
+                                       "the paper's factory cube; less: a heap in front of the blade on a bare far part)")
+              .above(0.0)
+              .at_most(1.0)
+              .def(1.0),
           sim::real_field("fill_fraction", "solid fraction of the generation box for compact").above(0.0).at_most(0.45).def(0.3),
           sim::quantity_field("rest_speed", Dimension::Velocity, "mm/s", "the heap is settled when 99 % of the particles are slower").above(0.0).def(5e-3),
           sim::quantity_field("min_settle_time", Dimension::Time, "ms", "settle at least this long").at_least(0.0).def(1e-3),

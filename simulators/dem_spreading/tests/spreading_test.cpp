@@ -181,6 +181,30 @@ TEST(Blade, RampsUpFromRestOverItsDistance) {
   EXPECT_EQ(sudden.motion().offset(later).x, u * (later - start));
 }
 
+// Where the powder is generated, by hand, on the tiny scene's 0.3 x 0.16 mm sample (h_th 100 um;
+// the quick preset's 0.6 mm factory): by default over the whole sample from the end plates' top to
+// 0.6 mm above it; with footprint 0.5 over its first half along x only (the start end, -0.15 to 0
+// mm), the width whole; the compact build as tall as 1e-12 m3 of solid at fill 0.3 needs over
+// that half: 1e-12 / (0.3 x 0.15 mm x 0.16 mm) = 0.1389 mm.
+TEST(SpreadingScene, GenerationBoxCoversTheFootprintFromTheStartEnd) {
+  const sim::EngineInfo info = engine_info();
+  const GenerationBox whole = generation_box(tiny_scene(info), 1e-12);
+  EXPECT_DOUBLE_EQ(whole.low.x, -0.15e-3);
+  EXPECT_DOUBLE_EQ(whole.high.x, 0.15e-3);
+  EXPECT_DOUBLE_EQ(whole.low.y, -0.08e-3);
+  EXPECT_DOUBLE_EQ(whole.high.y, 0.08e-3);
+  EXPECT_DOUBLE_EQ(whole.low.z, 100e-6);
+  EXPECT_DOUBLE_EQ(whole.high.z, 100e-6 + 0.6e-3);
+  const GenerationBox half = generation_box(tiny_scene(info, "heap: {footprint: 0.5}\n"), 1e-12);
+  EXPECT_DOUBLE_EQ(half.low.x, -0.15e-3);
+  EXPECT_NEAR(half.high.x, 0.0, 1e-18);
+  EXPECT_DOUBLE_EQ(half.high.y, 0.08e-3);
+  EXPECT_DOUBLE_EQ(half.high.z, 100e-6 + 0.6e-3);
+  const GenerationBox compact = generation_box(tiny_scene(info, "heap: {build: compact, footprint: 0.5}\n"), 1e-12);
+  EXPECT_EQ(compact.low.z, 0.0);
+  EXPECT_NEAR(compact.high.z, 1e-12 / (0.3 * 0.15e-3 * 0.16e-3), 1e-12 * compact.high.z);
+}
+
 TEST(SpreadingScene, SpreadsALayerUnderTheGap) {
   const sim::EngineInfo info = engine_info();
   const sim::ParameterSet p = tiny_scene(info);

@@ -29,6 +29,15 @@ dem::Wall trial_blade(const sim::ParameterSet& p, double start);
 // times the steps ((sample + blade length + ramp) / u_tr + relax_time, over the time step).
 double spreading_cost(const sim::ParameterSet& p);
 
+// Where the powder is generated before it settles into the heap: over `heap.footprint` of the
+// sample's length from its start end and its whole width; for `fall` from the end plates' top
+// (h_th) to `heap.factory_height` above it, for `compact` from the substrate up to the height at
+// which `solid_volume` fills the box at `heap.fill_fraction`.
+struct GenerationBox {
+  dem::Vec3 low, high;
+};
+GenerationBox generation_box(const sim::ParameterSet& p, double solid_volume);
+
 // How far the bed's bottom slid along the substrate during the pass. `before`: the grains resting on
 // the substrate over the sample when the blade starts (id, x); `after`: every particle left at the
 // end. A grain no longer there (removed beyond the far plate) counts as having reached `far_end`
