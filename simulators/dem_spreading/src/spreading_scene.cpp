@@ -16,6 +16,7 @@
 #include <numbers>
 #include <random>
 #include <sstream>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -72,6 +73,7 @@ struct Geometry {
   bool periodic;
   double blade_length, blade_height;
   double x_start() const { return -0.5 * length; }  // the blade's front face before it moves
+  bool over_sample(double x, double y) const { return std::abs(x) <= 0.5 * length && std::abs(y) <= 0.5 * width; }
 };
 
 Geometry geometry_of(const sim::ParameterSet& p) {
@@ -301,8 +303,7 @@ class SpreadingScene final : public sim::Simulator {
     {
       const auto& q = engine.particles();
       for (std::size_t i = 0; i < q.size(); ++i) {
-        const bool over = std::abs(q.x[i]) <= 0.5 * g.length && std::abs(q.y[i]) <= 0.5 * g.width;
-        if (over && q.z[i] < 1.05 * q.radius[i]) on_substrate.push_back({static_cast<std::int64_t>(q.id[i]), q.x[i]});
+        if (g.over_sample(q.x[i], q.y[i]) && q.z[i] < 1.05 * q.radius[i]) on_substrate.push_back({static_cast<std::int64_t>(q.id[i]), q.x[i]});
       }
     }
     const double frozen_fraction = spread(engine, p, g, steps, context);
@@ -312,7 +313,7 @@ class SpreadingScene final : public sim::Simulator {
     std::vector<LayerParticle> layer;
     std::vector<double> table;
     for (std::size_t i = 0; i < q.size(); ++i) {
-      if (std::abs(q.x[i]) > 0.5 * g.length || std::abs(q.y[i]) > 0.5 * g.width) continue;
+      if (!g.over_sample(q.x[i], q.y[i])) continue;
       layer.push_back({2.0 * q.radius[i], q.x[i], q.y[i], q.z[i]});
       table.insert(table.end(), {static_cast<double>(q.id[i]), 2.0 * q.radius[i], q.x[i], q.y[i], q.z[i]});
     }
@@ -369,7 +370,7 @@ class SpreadingScene final : public sim::Simulator {
       end.reserve(q.size());
       for (std::size_t i = 0; i < q.size(); ++i) end.push_back({static_cast<std::int64_t>(q.id[i]), q.x[i]});
       // A grain counts as slid once it has moved a median diameter along the spreading direction.
-      const SubstrateSlide slide = substrate_slide(on_substrate, end, 0.5 * g.length, p.number("powder.d50"));
+      const SubstrateSlide slide = substrate_slide(on_substrate, std::move(end), 0.5 * g.length, p.number("powder.d50"));
       out.diagnostics["substrate_slide"] = slide.median;
       out.diagnostics["substrate_slid_fraction"] = slide.slid_fraction;
     }
@@ -446,9 +447,8 @@ GenerationBox generation_box(const sim::ParameterSet& p, double solid_volume) {
   return box;
 }
 
-SubstrateSlide substrate_slide(const std::vector<SubstrateGrain>& before, const std::vector<SubstrateGrain>& after, double far_end,
+SubstrateSlide substrate_slide(const std::vector<SubstrateGrain>& before, std::vector<SubstrateGrain> end, double far_end,
                                double threshold) {
-  std::vector<SubstrateGrain> end = after;
   std::sort(end.begin(), end.end(), [](const SubstrateGrain& a, const SubstrateGrain& b) { return a.id < b.id; });
   std::vector<double> moved;
   moved.reserve(before.size());

@@ -54,7 +54,7 @@ struct SubstrateSlide {
   double slid_fraction = 0.0;  // moved more than the threshold along +x, or left
   std::size_t grains = 0;
 };
-SubstrateSlide substrate_slide(const std::vector<SubstrateGrain>& before, const std::vector<SubstrateGrain>& after, double far_end,
+SubstrateSlide substrate_slide(const std::vector<SubstrateGrain>& before, std::vector<SubstrateGrain> after, double far_end,
                                double threshold);
 
 sim::EngineInfo engine_info();
