@@ -411,6 +411,18 @@ TEST(SpreadingScene, RemovingTheSpillRemovesOnlyWhatLeftTheSample) {
   EXPECT_GT(heap_with - with.diagnostics.at("particles_left"), 0.25 * heap_with);
   EXPECT_LE(heap_without - without.diagnostics.at("particles_left"), 0.01 * heap_without);
   expect_same_layer_within_a_quarter_diameter(with, without);
+  // The spill kept on the substrate just beyond a thin far plate (10 um: from 0.16 mm on, below the
+  // blade's gap, so the blade leaves it there) is not the layer: every particle of the layer's table
+  // lies over the 0.3 x 0.16 mm sample, though some are left within 0.03 mm of its far end.
+  const sim::TrialOutcome thin =
+      run_scene(tiny_scene(info, "heap: {seed: 11}\nskip: {remove_spilled: false}\nplates: {thickness: 10e-6}\n"), 1);
+  const auto& table = thin.artifacts[1];
+  ASSERT_EQ(table.name, "layer");
+  EXPECT_GT(thin.diagnostics.at("particles_left"), thin.diagnostics.at("particles_in_layer") + 10);
+  for (std::size_t k = 0; k < table.shape[0]; ++k) {
+    EXPECT_LE(std::abs(table.values[5 * k + 2]), 0.5 * 0.3e-3) << "particle " << k;
+    EXPECT_LE(std::abs(table.values[5 * k + 3]), 0.5 * 0.16e-3) << "particle " << k;
+  }
 }
 
 }  // namespace
