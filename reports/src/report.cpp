@@ -354,7 +354,7 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
     const double grand = std::accumulate(r.values.begin(), r.values.end(), 0.0) / static_cast<double>(r.values.size());
     if (r.regression) {
       const auto& g = *r.regression;
-      doc.heading(3, std::string("Regression ANOVA (") + (g.coded ? "coded" : "uncoded") + " predictors)");
+      doc.heading(3, stats::regression_heading(r));
       std::vector<std::vector<std::string>> rows;
       auto add = [&](const stats::AnovaRow& x, bool tested, const stats::Interval& share) {
         rows.push_back({x.name, std::to_string(x.dof), num(x.seq_ss, 6), fmt::format("{:.2f}%", x.contribution_pct),
@@ -371,6 +371,7 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
       doc.table({"Source", "DF", "Seq SS", "Contribution", "Adj SS", "Adj MS", "F", "P", "Contribution, 95 % interval"}, rows);
       doc.paragraph(fmt::format("Regression equation: {}.  S = {}, R-sq = {:.2f}%, R-sq(adj) = {:.2f}%.", r.equation, num(g.s),
                                 100.0 * g.r2, 100.0 * g.r2_adj));
+      if (r.replicates) doc.paragraph(stats::replicate_scatter_text(*r.replicates, r.unit));
       // Contribution bars.
       {
         const std::string path = plot.begin(r.name + "_contributions", 760, 320);

@@ -5,6 +5,7 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <utility>
 
 #include <boost/math/distributions/fisher_f.hpp>
 #include <fmt/format.h>
@@ -44,6 +45,122 @@ std::vector<std::vector<double>> by_row(const AnalysisInput& in, const std::vect
     if (r.empty()) return {};
   }
   return rows;
+}
+
+// Which observations each array row holds (a row not run holds none).
+std::vector<std::vector<std::size_t>> observations_of_rows(const AnalysisInput& in) {
+  std::vector<std::vector<std::size_t>> rows(in.array_levels.size());
+  for (std::size_t i = 0; i < in.row.size(); ++i) rows[static_cast<std::size_t>(in.row[i])].push_back(i);
+  return rows;
+}
+
+// What the regression fits: every observation, or (regression_on_row_means) one point per observed
+// array row, its factor values and the mean of its replicates.
+struct RegressionData {
+  Eigen::MatrixXd factors;
+  Eigen::VectorXd y;
+};
+
+RegressionData regression_data(const AnalysisInput& in, const std::vector<double>& values,
+                               const std::vector<std::vector<std::size_t>>& rows) {
+  if (!in.regression_on_row_means) {
+    return {in.factor_values, Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()))};
+  }
+  const auto observed = static_cast<Eigen::Index>(std::count_if(rows.begin(), rows.end(), [](const auto& r) { return !r.empty(); }));
+  RegressionData d{Eigen::MatrixXd(observed, in.factor_values.cols()), Eigen::VectorXd(observed)};
+  Eigen::Index k = 0;
+  for (const auto& members : rows) {
+    if (members.empty()) continue;
+    d.factors.row(k) = in.factor_values.row(static_cast<Eigen::Index>(members.front()));
+    double sum = 0.0;
+    for (std::size_t i : members) sum += values[i];
+    d.y(k++) = sum / static_cast<double>(members.size());
+  }
+  return d;
+}
+
+// The residual sum of squares of y on indicators of the observations' rows and (with more than one)
+// their replicates, and its degrees of freedom: n - the rank of that model.
+std::pair<double, int> residual_of_rows_and_replicates(const AnalysisInput& in, const std::vector<double>& values,
+                                                       const std::vector<int>& replicate_index, int replicates) {
+  const auto n = static_cast<Eigen::Index>(values.size());
+  const auto rows = static_cast<Eigen::Index>(in.array_levels.size());
+  Eigen::MatrixXd design = Eigen::MatrixXd::Zero(n, rows + std::max(0, replicates - 1));
+  for (Eigen::Index i = 0; i < n; ++i) {
+    design(i, in.row[static_cast<std::size_t>(i)]) = 1.0;
+    const int b = replicate_index[static_cast<std::size_t>(i)];
+    if (b > 0) design(i, rows + b - 1) = 1.0;
+  }
+  const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(values.data(), n);
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(design);
+  qr.setThreshold(1e-9);
+  const Eigen::VectorXd residual = y - design * qr.solve(y);
+  return {residual.squaredNorm(), static_cast<int>(n) - static_cast<int>(qr.rank())};
+}
+
+// The replicates' scatter: the pure error (observations about their row's mean, less the offset
+// each replicate shares, since its trials share its seed) and the lack of fit (the regression's
+// residual beyond that and the replicates' offsets), in single observations' units. A regression
+// on balanced row means of n replicates has n times its residual SS as the lack of fit: the same
+// F as the regression on every observation.
+std::optional<ReplicateScatter> replicate_scatter(const AnalysisInput& in, const std::vector<double>& values,
+                                                  const std::vector<std::vector<std::size_t>>& rows,
+                                                  const std::optional<RegressionResult>& regression) {
+  ReplicateScatter out;
+  out.regression_on_row_means = in.regression_on_row_means;
+  double within_rows = 0.0;
+  int observations = 0;
+  for (const auto& members : rows) {
+    if (members.empty()) continue;
+    const int n = static_cast<int>(members.size());
+    out.min_per_row = out.rows == 0 ? n : std::min(out.min_per_row, n);
+    out.max_per_row = std::max(out.max_per_row, n);
+    ++out.rows;
+    observations += n;
+    double mean = 0.0;
+    for (std::size_t i : members) mean += values[i];
+    mean /= n;
+    for (std::size_t i : members) within_rows += (values[i] - mean) * (values[i] - mean);
+  }
+  if (out.max_per_row < 2) return std::nullopt;
+  std::map<int, int> block_of;
+  for (int r : in.replicate) block_of.emplace(r, static_cast<int>(block_of.size()));
+  std::vector<int> replicate_index(values.size(), 0);
+  for (std::size_t i = 0; i < in.replicate.size() && i < values.size(); ++i) replicate_index[i] = block_of.at(in.replicate[i]);
+  out.blocks = std::max<int>(1, static_cast<int>(block_of.size()));
+  const auto [pure, pure_dof] = residual_of_rows_and_replicates(in, values, replicate_index, out.blocks);
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  const double grand = std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
+  double total = 0.0;
+  for (double v : values) total += (v - grand) * (v - grand);
+  const auto share = [total](double part) { return total > 0.0 ? 100.0 * part / total : 0.0; };
+  const int block_dof = observations - out.rows - pure_dof;
+  const double block_ss = std::max(0.0, within_rows - pure);
+  out.between_blocks = {"Replicates", block_dof, block_ss, share(block_ss), block_ss, block_dof > 0 ? block_ss / block_dof : nan, nan, nan};
+  if (pure_dof < 1) return std::nullopt;
+  out.pure_error = {"Pure error", pure_dof, pure, share(pure), pure, pure / pure_dof, nan, nan};
+  out.s = std::sqrt(out.pure_error.adj_ms);
+  const bool balanced = out.min_per_row == out.max_per_row;
+  if (balanced) out.standard_error_of_row_mean = out.s / std::sqrt(static_cast<double>(out.max_per_row));
+  out.lack_of_fit = {"Lack of fit", 0, nan, 0.0, nan, nan, nan, nan};
+  if (!regression) return out;
+  if (in.regression_on_row_means) {
+    if (!balanced) return out;
+    out.lack_of_fit.dof = regression->error.dof;
+    out.lack_of_fit.adj_ss = out.max_per_row * regression->error.seq_ss;
+  } else {
+    out.lack_of_fit.dof = regression->error.dof - pure_dof - block_dof;
+    out.lack_of_fit.adj_ss = regression->error.seq_ss - pure - block_ss;
+  }
+  out.lack_of_fit.seq_ss = out.lack_of_fit.adj_ss;
+  out.lack_of_fit.contribution_pct = share(out.lack_of_fit.adj_ss);
+  if (out.lack_of_fit.dof < 1) return out;
+  out.lack_of_fit.adj_ms = out.lack_of_fit.adj_ss / out.lack_of_fit.dof;
+  if (out.pure_error.adj_ms > 0.0) {
+    out.lack_of_fit.f = out.lack_of_fit.adj_ms / out.pure_error.adj_ms;
+    out.lack_of_fit.p = f_upper_tail(out.lack_of_fit.f, out.lack_of_fit.dof, out.pure_error.dof);
+  }
+  return out;
 }
 
 std::vector<Source> sources_of(const AnalysisInput& in) {
@@ -186,6 +303,37 @@ const ResponseAnalysis* Analysis::response(const std::string& name) const {
   return nullptr;
 }
 
+std::string regression_heading(const ResponseAnalysis& r) {
+  const std::string predictors = r.regression && r.regression->coded ? "coded" : "uncoded";
+  if (!r.replicates || !r.replicates->regression_on_row_means) return "Regression ANOVA (" + predictors + " predictors)";
+  const auto& x = *r.replicates;
+  const std::string replicates = x.min_per_row == x.max_per_row ? std::to_string(x.max_per_row)
+                                                                 : fmt::format("{} to {}", x.min_per_row, x.max_per_row);
+  return fmt::format("Regression ANOVA on the {} row means of {} replicates ({} predictors)", x.rows, replicates, predictors);
+}
+
+std::string replicate_scatter_text(const ReplicateScatter& x, const std::string& unit) {
+  const std::string u = unit.empty() || unit == "-" ? "" : " " + unit;
+  std::string out = x.min_per_row == x.max_per_row ? fmt::format("Replicates: {} in each of {} rows", x.max_per_row, x.rows)
+                                                   : fmt::format("Replicates: {} to {} in each of {} rows", x.min_per_row, x.max_per_row, x.rows);
+  if (x.blocks > 1) {
+    out += fmt::format("; the replicates' offsets (a replicate's trials share its seed: blocks) {:.1f} % of the observations' variation",
+                       x.between_blocks.contribution_pct);
+  }
+  out += fmt::format("; their scatter about the row means{} (pure error) S = {:.4g}{} on {} DF, {:.1f} %", x.blocks > 1 ? " less those offsets" : "",
+                     x.s, u, x.pure_error.dof, x.pure_error.contribution_pct);
+  if (std::isfinite(x.standard_error_of_row_mean)) out += fmt::format("; a row mean's standard error {:.4g}{}", x.standard_error_of_row_mean, u);
+  if (std::isfinite(x.lack_of_fit.f)) {
+    out += fmt::format(". Lack of fit: F = {:.3g} on {} and {} DF, p = {:.3g} ({})", x.lack_of_fit.f, x.lack_of_fit.dof, x.pure_error.dof,
+                       x.lack_of_fit.p,
+                       x.lack_of_fit.p < 0.05 ? "the model leaves out more than the replicates' scatter"
+                                              : "what the model leaves out is within the replicates' scatter");
+  } else {
+    out += ". No lack-of-fit test";
+  }
+  return out + ".";
+}
+
 std::string regression_equation(const std::string& response, const RegressionResult& r) {
   std::string out = response + " = " + significant(r.coefficients[0]);
   for (std::size_t t = 1; t < r.coefficients.size(); ++t) {
@@ -245,7 +393,8 @@ Analysis analyse(const AnalysisInput& in) {
       out.responses.push_back(std::move(ra));
       continue;
     }
-    const Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(response.values.data(), static_cast<Eigen::Index>(response.values.size()));
+    const auto row_members = observations_of_rows(in);
+    const RegressionData fitted = regression_data(in, response.values, row_members);
     try {
       std::vector<Term> terms, left_out;
       for (const auto& t : response.terms) {
@@ -258,11 +407,18 @@ Analysis analyse(const AnalysisInput& in) {
         ra.warnings.push_back(fmt::format("{}: regression without {} (not estimable from these observations)", response.name, fmt::join(names, ", ")));
       }
       if (terms.empty()) throw SingularModel("no model term is estimable from these observations");
-      ra.regression = regression_anova(in.factor_values, y, terms, in.coded);
+      ra.regression = regression_anova(fitted.factors, fitted.y, terms, in.coded);
       ra.equation = regression_equation(response.name, *ra.regression);
       for (const auto& w : ra.regression->warnings) ra.warnings.push_back(response.name + ": " + w);
     } catch (const std::exception& error) {
       ra.warnings.push_back(fmt::format("{}: no regression: {}", response.name, error.what()));
+    }
+    ra.replicates = replicate_scatter(in, response.values, row_members, ra.regression);
+    if (in.regression_on_row_means && ra.replicates && ra.replicates->min_per_row != ra.replicates->max_per_row) {
+      ra.warnings.push_back(fmt::format(
+          "{}: the array rows hold {} to {} replicates, so their means are not equally precise; the regression on the row means "
+          "weighs them alike and has no lack-of-fit test",
+          response.name, ra.replicates->min_per_row, ra.replicates->max_per_row));
     }
     ra.means = response_table(in.factor_names, in.level_values, levels, response.values, design.estimable);
     const double grand = mean_of(response.values);
@@ -450,8 +606,22 @@ nlohmann::json to_json(const Analysis& a) {
           {"r2", number(g.r2)},
           {"r2_adj", number(g.r2_adj)},
           {"s", number(g.s)}};
+      j["regression"]["on_row_means"] = r.replicates && r.replicates->regression_on_row_means;
     } else {
       j["regression"] = nullptr;
+    }
+    if (r.replicates) {
+      const auto& x = *r.replicates;
+      const auto row = [](const AnovaRow& a) {
+        return nlohmann::json{{"dof", a.dof}, {"ss", number(a.adj_ss)}, {"ms", number(a.adj_ms)}, {"contribution_pct", number(a.contribution_pct)},
+                              {"f", number(a.f)}, {"p", number(a.p)}};
+      };
+      j["replicates"] = {{"rows", x.rows}, {"min_per_row", x.min_per_row}, {"max_per_row", x.max_per_row}, {"blocks", x.blocks},
+                         {"between_blocks", row(x.between_blocks)},
+                         {"pure_error", row(x.pure_error)}, {"s", number(x.s)},
+                         {"standard_error_of_row_mean", number(x.standard_error_of_row_mean)}, {"lack_of_fit", row(x.lack_of_fit)}};
+    } else {
+      j["replicates"] = nullptr;
     }
     nlohmann::json taguchi = {{"means", level_tables(r.means)}};
     taguchi["sn_type"] = r.sn_type.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.sn_type);
@@ -540,7 +710,7 @@ void print_analysis(std::ostream& out, const Analysis& a) {
     }
     if (r.regression) {
       const auto& g = *r.regression;
-      out << fmt::format("Regression ANOVA ({} predictors)\n", g.coded ? "coded" : "uncoded");
+      out << regression_heading(r) << '\n';
       std::vector<std::vector<std::string>> rows = {{"Source", "DF", "Seq SS", "Contribution", "Adj SS", "Adj MS", "F-Value", "P-Value"}};
       auto row = [&](const AnovaRow& x, bool tested) {
         rows.push_back({x.name, std::to_string(x.dof), cell(x.seq_ss, 6), fmt::format("{:.2f}%", x.contribution_pct),
@@ -561,6 +731,7 @@ void print_analysis(std::ostream& out, const Analysis& a) {
       if (!intervals.empty()) out << "  Contributions, 95 % intervals (residual bootstrap): " << fmt::format("{}", fmt::join(intervals, ", ")) << '\n';
       out << "  " << r.equation << '\n';
     }
+    if (r.replicates) out << "  " << replicate_scatter_text(*r.replicates, r.unit) << '\n';
     print_level_table(out, "Response table for means", r.means);
     if (!r.sn.empty()) print_level_table(out, fmt::format("Response table for S/N ratios ({} is better)", r.sn_type), r.sn);
     if (r.anova_means) {

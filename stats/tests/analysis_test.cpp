@@ -2,10 +2,13 @@
 // do not determine, rather than rank, fit or predict from it.
 
 #include <cmath>
+#include <map>
+#include <string>
 
 #include <gtest/gtest.h>
 
 #include "ptdoe/stats/analysis.hpp"
+#include "ptdoe/stats/csv.hpp"
 
 namespace ptdoe::stats {
 namespace {
@@ -93,6 +96,120 @@ TEST(Analysis, ValuesBeyondSumsOfSquaresAreRefusedByTrial) {
   EXPECT_TRUE(std::isfinite(a.responses[1].regression->s));
   values[4] = 1e-200;  // its square underflows to zero
   EXPECT_TRUE(analyse(l9_input({0, 1, 2, 3, 4, 5, 6, 7, 8}, values)).responses[0].skipped);
+}
+
+// Three replicates of every L9 row (stats/tests/golden/replicates.csv), a response curved in C so
+// that the linear model has a lack of fit and an offset per replicate (a block), against R's lm()
+// and anova() (make_replicates_golden.R). Relative 1e-6, as the other R goldens: both are QR least
+// squares in double precision.
+AnalysisInput replicated_input(bool on_row_means, bool with_replicates = true) {
+  const CsvTable t = read_csv(std::string(PTDOE_SOURCE_DIR) + "/stats/tests/golden/replicates.csv");
+  std::vector<int> rows, replicates;
+  std::vector<double> y;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    rows.push_back(static_cast<int>(t.number(r, t.column("row"))));
+    replicates.push_back(static_cast<int>(t.number(r, t.column("replicate"))));
+    y.push_back(t.number(r, t.column("y")));
+  }
+  AnalysisInput in = l9_input(rows, y);
+  if (with_replicates) in.replicate = replicates;
+  in.regression_on_row_means = on_row_means;
+  return in;
+}
+
+std::map<std::string, double> replicates_golden() {
+  const CsvTable t = read_csv(std::string(PTDOE_SOURCE_DIR) + "/stats/tests/golden/replicates_golden.csv");
+  std::map<std::string, double> out;
+  for (const auto& row : t.rows) out[row[0]] = std::stod(row[1]);
+  return out;
+}
+
+void expect_relative(double ours, double reference, const std::string& what) {
+  EXPECT_NEAR(ours, reference, 1e-6 * std::abs(reference)) << what;
+}
+
+TEST(Replicates, EveryObservationSplitsTheErrorIntoPureErrorAndLackOfFit) {
+  const auto g = replicates_golden();
+  const ResponseAnalysis y = analyse(replicated_input(false)).responses.front();
+  ASSERT_TRUE(y.regression && y.replicates);
+  EXPECT_EQ(y.regression->total.dof, 26);
+  expect_relative(y.regression->error.seq_ss, g.at("observations_error_ss"), "error SS");
+  const ReplicateScatter& x = *y.replicates;
+  EXPECT_FALSE(x.regression_on_row_means);
+  EXPECT_EQ(x.rows, 9);
+  EXPECT_EQ(x.min_per_row, 3);
+  EXPECT_EQ(x.max_per_row, 3);
+  EXPECT_EQ(x.blocks, 3);
+  EXPECT_EQ(x.between_blocks.dof, 2);
+  expect_relative(x.between_blocks.adj_ss, g.at("between_replicates_ss"), "the replicates' offsets");
+  EXPECT_EQ(x.pure_error.dof, static_cast<int>(g.at("pure_error_dof")));
+  expect_relative(x.pure_error.adj_ss, g.at("pure_error_ss"), "pure error SS");
+  expect_relative(x.s, std::sqrt(g.at("pure_error_ss") / g.at("pure_error_dof")), "S");
+  expect_relative(x.standard_error_of_row_mean, std::sqrt(g.at("pure_error_ss") / g.at("pure_error_dof") / 3.0), "a mean's SE");
+  EXPECT_EQ(x.lack_of_fit.dof, static_cast<int>(g.at("lack_of_fit_dof")));
+  expect_relative(x.lack_of_fit.adj_ss, g.at("lack_of_fit_ss"), "lack-of-fit SS");
+  expect_relative(x.lack_of_fit.f, g.at("lack_of_fit_f"), "lack-of-fit F");
+  expect_relative(x.lack_of_fit.p, g.at("lack_of_fit_p"), "lack-of-fit p");
+  // The three parts are shares of the observations' total SS, adding up to the error's.
+  EXPECT_NEAR(x.between_blocks.contribution_pct + x.pure_error.contribution_pct + x.lack_of_fit.contribution_pct,
+              y.regression->error.contribution_pct, 1e-9);
+  EXPECT_NE(replicate_scatter_text(x, "-").find("the model leaves out more than the replicates' scatter"), std::string::npos);
+}
+
+TEST(Replicates, TheRowMeansRegressionIsRsOnTheAggregatedMeans) {
+  const auto g = replicates_golden();
+  const ResponseAnalysis y = analyse(replicated_input(true)).responses.front();
+  ASSERT_TRUE(y.regression && y.replicates);
+  const RegressionResult& r = *y.regression;
+  EXPECT_EQ(r.total.dof, 8);  // nine row means, not 27 observations
+  ASSERT_EQ(r.terms.size(), 4u);
+  for (const auto& t : r.terms) expect_relative(t.seq_ss, g.at("means_seq_ss_" + t.name), "seq SS of " + t.name);
+  expect_relative(r.error.seq_ss, g.at("means_error_ss"), "error SS of the means");
+  EXPECT_EQ(r.error.dof, static_cast<int>(g.at("means_error_dof")));
+  for (std::size_t c = 0; c < r.coefficients.size(); ++c) {
+    expect_relative(r.coefficients[c], g.at("means_coefficient_" + r.coefficient_names[c]), r.coefficient_names[c]);
+  }
+  // The lack of fit is three times the means' residual: the same test as on every observation.
+  const ReplicateScatter& x = *y.replicates;
+  EXPECT_TRUE(x.regression_on_row_means);
+  expect_relative(x.lack_of_fit.adj_ss, g.at("lack_of_fit_ss"), "lack-of-fit SS");
+  expect_relative(x.lack_of_fit.f, g.at("lack_of_fit_f"), "lack-of-fit F");
+  expect_relative(x.lack_of_fit.p, g.at("lack_of_fit_p"), "lack-of-fit p");
+  expect_relative(x.pure_error.adj_ss, g.at("pure_error_ss"), "pure error SS");
+  EXPECT_EQ(regression_heading(y), "Regression ANOVA on the 9 row means of 3 replicates (uncoded predictors)");
+}
+
+// Without the replicates' numbers (one block) the pure error is the scatter about the row means,
+// offsets included: R's residual of y ~ factor(row).
+TEST(Replicates, WithoutReplicateNumbersThePureErrorHoldsTheOffsets) {
+  const auto g = replicates_golden();
+  const ResponseAnalysis y = analyse(replicated_input(false, false)).responses.front();
+  ASSERT_TRUE(y.replicates);
+  EXPECT_EQ(y.replicates->blocks, 1);
+  EXPECT_EQ(y.replicates->pure_error.dof, 18);
+  expect_relative(y.replicates->pure_error.adj_ss, g.at("within_rows_ss"), "within-row SS");
+}
+
+// Rows replicated unequally (one replicate lost): the means regression still runs, says its means
+// are unequally precise and tests no lack of fit; a table without replicates reports none.
+TEST(Replicates, UnequalReplicatesAreSaidAndUnreplicatedRowsReportNone) {
+  AnalysisInput in = replicated_input(true);
+  // Drop the last observation (row 8's third replicate).
+  in.trial.pop_back();
+  in.row.pop_back();
+  in.replicate.pop_back();
+  in.factor_values.conservativeResize(in.factor_values.rows() - 1, Eigen::NoChange);
+  in.responses.front().values.pop_back();
+  const ResponseAnalysis y = analyse(in).responses.front();
+  ASSERT_TRUE(y.replicates);
+  EXPECT_EQ(y.replicates->min_per_row, 2);
+  EXPECT_EQ(y.replicates->pure_error.dof, 26 - 9 - 2);  // 26 observations less 9 rows and 2 offsets
+  EXPECT_TRUE(std::isnan(y.replicates->lack_of_fit.f));
+  EXPECT_TRUE(std::isnan(y.replicates->standard_error_of_row_mean));
+  bool warned = false;
+  for (const auto& w : y.warnings) warned |= w.find("hold 2 to 3 replicates") != std::string::npos;
+  EXPECT_TRUE(warned) << ::testing::PrintToString(y.warnings);
+  EXPECT_FALSE(analyse(l9_input({0, 1, 2, 3, 4, 5, 6, 7, 8})).responses.front().replicates.has_value());
 }
 
 }  // namespace

@@ -37,6 +37,9 @@ struct AnalysisInput {
   // Observations: one per trial, with the array row it ran and its factor values.
   std::vector<int> trial;
   std::vector<int> row;           // 0-based array row
+  // The replicate (block) of each observation; empty: one block. A replicate's trials share its
+  // seed (for the spreading engine its heap), so its offset is a block effect, not error.
+  std::vector<int> replicate;
   Eigen::MatrixXd factor_values;  // observations x factors, in the factors' units
   struct Response {
     std::string name;
@@ -53,6 +56,10 @@ struct AnalysisInput {
   };
   std::vector<Response> responses;
   bool coded = false;
+  // The regression ANOVA fits each array row's mean of its replicates instead of every observation:
+  // its shares are then those of the factors in the means' variation, the replicates' own scatter
+  // (the pure error) reported beside it.
+  bool regression_on_row_means = false;
   std::vector<std::string> pool;  // sources pooled into the error of the categorical ANOVA
   struct WeightedMean {
     std::vector<std::string> criteria;  // expressions over response names
@@ -79,12 +86,34 @@ struct Optimum {
   Interval regression_interval;
 };
 
+// The scatter of replicates about their array row's mean (the pure error) and the regression's
+// residual beyond it (the lack of fit), both in the units of single observations. Present where
+// some row holds two or more observations.
+struct ReplicateScatter {
+  int rows = 0;             // array rows observed
+  int min_per_row = 0;      // observations in the least and the most replicated row
+  int max_per_row = 0;
+  bool regression_on_row_means = false;
+  int blocks = 1;           // replicates seen
+  AnovaRow between_blocks;  // the replicates' offsets (SS, dof, share), where blocks > 1
+  // SS of the observations about a row-plus-replicate model (with one block: about the row means),
+  // its dof (observations - rank of that model) and MS
+  AnovaRow pure_error;
+  double s = 0.0;           // sqrt of the pure error's MS: one observation's scatter
+  // s / sqrt(replicates) where every row holds as many; NaN otherwise.
+  double standard_error_of_row_mean = std::numeric_limits<double>::quiet_NaN();
+  // SS, dof, MS, F against the pure error and p; F and p NaN where untestable (no dof left, or
+  // a regression on unequally replicated row means).
+  AnovaRow lack_of_fit;
+};
+
 struct ResponseAnalysis {
   std::string name;
   std::string unit;
   std::string goal;
   std::vector<double> values;  // per observation
   std::optional<RegressionResult> regression;
+  std::optional<ReplicateScatter> replicates;
   std::string equation;  // "absLTD = 23.1 + 143 u_tr ..."
   std::vector<LevelTable> means;
   std::string sn_type;  // smaller | larger | nominal | "" when none
@@ -131,6 +160,13 @@ void print_analysis(std::ostream& out, const Analysis& analysis);
 
 // "u_tr = 0.01 m/s" (no unit shown for a pure number); "u_tr not estimable" for NaN.
 std::string with_unit(const std::string& name, double value, const std::string& unit);
+
+// "Regression ANOVA (uncoded predictors)", or "... on the 27 row means of 3 replicates ...".
+std::string regression_heading(const ResponseAnalysis& response);
+
+// One paragraph on the replicates: their scatter (pure error), a row mean's standard error and
+// the lack-of-fit test; the unit is the response's.
+std::string replicate_scatter_text(const ReplicateScatter& scatter, const std::string& unit);
 
 // "y = 1.2 + 3.4 a - 5.6 a*b" with 4 significant digits.
 std::string regression_equation(const std::string& response, const RegressionResult& regression);
