@@ -20,6 +20,7 @@
 #include <thread>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "temp_dir.hpp"
@@ -613,6 +614,50 @@ namespace {
 // The Monte Carlo plan runs end to end (fewer walks than the committed plan, same factors), its
 // stored plan reads back with the nested scene, the analysis runs on it unchanged, and the
 // curves are kept in the store.
+// --replicates on the command line: three runs of each L9 row, each replicate its own seed; the
+// analysis reports the replicates (three blocks, 27 - 9 - 2 pure-error DF), the regression on every
+// observation by default and on the nine row means with `analysis: {replicates: mean}` in a revised
+// plan, which keeps the run's replicates; the resume hint and the hash know the count.
+TEST_F(Cli, ReplicatesFromTheCommandLineAreAnalysedAsBlocks) {
+  std::string plan = seeded_plan();
+  ASSERT_FALSE(plan.empty());
+  plan = plan.substr(0, plan.rfind("replicates: 3\n"));
+  const fs::path file = write("mc.yaml", plan);
+  const Result design = doe("plan " + file.string() + " --replicates 3 --csv");
+  ASSERT_EQ(design.status, 0) << design.output;
+  EXPECT_EQ(column(design.output, "trial").size(), 27u);
+  const fs::path out = dir_ / "run";
+  const Result run = doe("run " + file.string() + " -o " + out.string() + " --replicates 3 -q");
+  ASSERT_EQ(run.status, 0) << run.output;
+  // The stored plan holds the count: resuming without it is another plan.
+  const Result other = doe("run " + file.string() + " -o " + out.string() + " --resume -q");
+  EXPECT_NE(other.status, 0);
+  EXPECT_NE(other.output.find("different plan"), std::string::npos) << other.output;
+  const fs::path json = dir_ / "a.json";
+  const Result analysis = doe("analyze " + out.string() + " --json " + json.string());
+  ASSERT_EQ(analysis.status, 0) << analysis.output;
+  EXPECT_NE(analysis.output.find("Replicates: 3 in each of 9 rows; the replicates' offsets"), std::string::npos) << analysis.output;
+  const auto a = nlohmann::json::parse(std::ifstream(json));
+  const auto& bottom = a["responses"]["bottom_fraction"];
+  EXPECT_EQ(bottom["replicates"]["blocks"], 3);
+  EXPECT_EQ(bottom["replicates"]["pure_error"]["dof"], 16);
+  EXPECT_EQ(bottom["regression"]["total"]["dof"], 26);
+  EXPECT_FALSE(bottom["regression"]["on_row_means"].get<bool>());
+  // Each replicate drew its own walks: the pure error is not zero.
+  EXPECT_GT(bottom["replicates"]["s"].get<double>(), 0.0);
+
+  const fs::path revised = write("mc_means.yaml", plan + "  replicates: mean\n");
+  const Result means = doe("analyze " + out.string() + " --plan " + revised.string() + " --json " + json.string());
+  ASSERT_EQ(means.status, 0) << means.output;
+  EXPECT_NE(means.output.find("Regression ANOVA on the 9 row means of 3 replicates"), std::string::npos) << means.output;
+  const auto m = nlohmann::json::parse(std::ifstream(json));
+  EXPECT_EQ(m["responses"]["bottom_fraction"]["regression"]["total"]["dof"], 8);
+  EXPECT_TRUE(m["responses"]["bottom_fraction"]["regression"]["on_row_means"].get<bool>());
+  // The lack of fit is the same test either way (balanced rows).
+  EXPECT_NEAR(m["responses"]["bottom_fraction"]["replicates"]["lack_of_fit"]["f"].get<double>(),
+              bottom["replicates"]["lack_of_fit"]["f"].get<double>(), 1e-9 * bottom["replicates"]["lack_of_fit"]["f"].get<double>());
+}
+
 TEST_F(Cli, MonteCarloPlanRunsAndAnalyses) {
   std::ifstream in(source("plans/compaction_mc_l9.yaml"));
   std::stringstream text;

@@ -40,6 +40,7 @@ stats::AnalysisInput skeleton(const Plan& plan) {
     }
   }
   in.coded = plan.analysis.coded;
+  in.regression_on_row_means = plan.analysis.regression_on_row_means;
   in.pool = plan.analysis.pool;
   if (plan.analysis.weighted_mean) {
     in.weighted_mean = stats::AnalysisInput::WeightedMean{plan.analysis.criteria, plan.analysis.against, plan.analysis.step,
@@ -48,10 +49,11 @@ stats::AnalysisInput skeleton(const Plan& plan) {
   return in;
 }
 
-void add_observation(stats::AnalysisInput& in, int trial, int row, const std::vector<double>& values,
+void add_observation(stats::AnalysisInput& in, int trial, int row, int replicate, const std::vector<double>& values,
                      const std::map<std::string, double>& responses) {
   in.trial.push_back(trial);
   in.row.push_back(row);
+  in.replicate.push_back(replicate);
   const auto n = static_cast<Eigen::Index>(in.trial.size());
   in.factor_values.conservativeResize(n, static_cast<Eigen::Index>(values.size()));
   for (std::size_t f = 0; f < values.size(); ++f) in.factor_values(n - 1, static_cast<Eigen::Index>(f)) = values[f];
@@ -97,7 +99,7 @@ stats::AnalysisInput analysis_input(const Plan& plan, const ResultStore& store) 
     } else {
       for (const auto& r : plan.responses) values[r.name] = std::nan("");
     }
-    add_observation(in, number, trial.row - 1, trial.values, values);
+    add_observation(in, number, trial.row - 1, trial.replicate, trial.values, values);
   }
   return in;
 }
@@ -175,7 +177,8 @@ stats::AnalysisInput analysis_input(const Plan& plan, const stats::CsvTable& tab
       // Missing cells are allowed (the analysis reports them); anything else must be a number.
       si[name] = table.empty_cell(r, c) ? std::nan("") : table.number(r, c) * plan.response(name)->to_si;
     }
-    add_observation(in, trial_number, row - 1, values, plan.response_values(si, values));
+    add_observation(in, trial_number, row - 1, trials[static_cast<std::size_t>(trial_number - 1)].replicate, values,
+                    plan.response_values(si, values));
   }
   if (table.rows.empty()) throw stats::CsvError(table.file + ": no data rows");
   return in;

@@ -118,8 +118,8 @@ void print_table(std::ostream& out, const std::vector<std::vector<std::string>>&
   }
 }
 
-int command_plan(const std::string& plan_path, bool csv, std::ostream& out, const std::string& fidelity) {
-  const Plan plan = load_plan(plan_path, fidelity);
+int command_plan(const std::string& plan_path, bool csv, std::ostream& out, const std::string& fidelity, int replicates) {
+  const Plan plan = load_plan(plan_path, fidelity, replicates);
   const auto trials = plan.trials();
   if (csv) {
     std::vector<std::string> header = {"trial"};
@@ -178,8 +178,8 @@ int command_plan(const std::string& plan_path, bool csv, std::ostream& out, cons
 }
 
 int command_estimate(const std::string& plan_path, const std::string& from_dir, int jobs, bool csv, std::ostream& out,
-                     const std::string& fidelity) {
-  const Plan plan = load_plan(plan_path, fidelity);
+                     const std::string& fidelity, int replicates) {
+  const Plan plan = load_plan(plan_path, fidelity, replicates);
   const auto trials = plan.trials();
   std::vector<double> cost;
   for (const auto& t : trials) cost.push_back(trial_request(plan, t).cost);
@@ -246,8 +246,9 @@ int command_estimate(const std::string& plan_path, const std::string& from_dir, 
 }
 
 int command_run(const std::string& plan_path, const std::string& dir, const RunOptions& options,
-                const std::atomic<bool>& stop, std::ostream& out, const std::string& fidelity, const ShardChoice& part) {
-  const Plan plan = load_plan(plan_path, fidelity);
+                const std::atomic<bool>& stop, std::ostream& out, const std::string& fidelity, const ShardChoice& part,
+                int replicates) {
+  const Plan plan = load_plan(plan_path, fidelity, replicates);
   RunOptions run_options = options;
   std::string store_dir = dir;
   std::string part_flag;  // as the resume hint repeats it
@@ -278,8 +279,9 @@ int command_run(const std::string& plan_path, const std::string& dir, const RunO
                      (std::filesystem::path(store_dir) / ResultStore::kFileName).string(), summary.done, summary.total,
                      summary.failed, summary.pending, summary.ran, summary.wall_time_s);
   if (summary.interrupted) {
-    out << fmt::format("interrupted: finish with  doe run {} -o {}{} --resume{}\n", shell_word(plan_path), shell_word(dir), part_flag,
-                       fidelity.empty() ? "" : " --fidelity " + shell_word(fidelity));
+    out << fmt::format("interrupted: finish with  doe run {} -o {}{} --resume{}{}\n", shell_word(plan_path), shell_word(dir), part_flag,
+                       fidelity.empty() ? "" : " --fidelity " + shell_word(fidelity),
+                       replicates > 0 ? fmt::format(" --replicates {}", replicates) : "");
     return kExitInterrupted;
   }
   if (summary.failed > 0) {
@@ -512,9 +514,10 @@ LoadedAnalysis load_analysis(const AnalysisSourceOptions& options) {
   // responses or weights), provided its trials are the ones that ran.
   Plan plan = stored_plan(store);
   if (!options.plan.empty()) {
-    // The run's fidelity carries over to a revised plan (it may have been chosen on the command line).
+    // The run's fidelity and replicates carry over to a revised plan (either may have been chosen
+    // on the command line).
     const YAML::Node fidelity = plan.scene["fidelity"];
-    plan = load_plan(options.plan, fidelity.IsDefined() && fidelity.IsScalar() ? fidelity.Scalar() : "");
+    plan = load_plan(options.plan, fidelity.IsDefined() && fidelity.IsScalar() ? fidelity.Scalar() : "", plan.replicates);
   }
   if (plan.hash != store.plan().hash) {
     throw std::runtime_error(fmt::format("{} describes other trials than those in {} (hash {} against {})", options.plan,

@@ -121,11 +121,14 @@ int run_command(int argc, char** argv) {
   bool quiet = false;
   std::string fidelity;
   const std::string fidelity_help = "fidelity preset of the engine (quick, standard, fine, ...), replacing the scene's";
+  int replicates = 0;
+  const std::string replicates_help = "runs of every array row, each with its own seed, replacing the plan's replicates";
 
   auto* plan = app.add_subcommand("plan", "print the design matrix: trial, each factor's level and value");
   plan->add_option("PLAN", plan_path, "plan file (YAML)")->required();
   plan->add_flag("--csv", csv, "comma-separated output");
   plan->add_option("--fidelity", fidelity, fidelity_help);
+  plan->add_option("--replicates", replicates, replicates_help)->check(whole_number(1, 1000));
   bool estimate = false;
   std::string estimate_from;
   int estimate_jobs = 0;
@@ -141,6 +144,7 @@ int run_command(int argc, char** argv) {
   run->add_flag("--retry-failed", options.retry_failed, "with --resume: run failed trials again");
   run->add_flag("-q,--quiet", quiet, "no progress line");
   run->add_option("--fidelity", fidelity, fidelity_help);
+  run->add_option("--replicates", replicates, replicates_help)->check(whole_number(1, 1000));
   ptdoe::doe::ShardChoice part;
   auto* shard_option = run->add_option("--shard", part.shard, "run only shard K of N (K/N) into DIR/shards/K-of-N, for an array job; then doe merge DIR");
   run->add_option("--trials", part.trials, "run only these trials (1-9,12) into DIR/shards/trials-LIST; then doe merge DIR")->excludes(shard_option);
@@ -288,8 +292,8 @@ int run_command(int argc, char** argv) {
 
   try {
     if (*plan) {
-      if (estimate) return ptdoe::doe::command_estimate(plan_path, estimate_from, estimate_jobs, csv, std::cout, fidelity);
-      return ptdoe::doe::command_plan(plan_path, csv, std::cout, fidelity);
+      if (estimate) return ptdoe::doe::command_estimate(plan_path, estimate_from, estimate_jobs, csv, std::cout, fidelity, replicates);
+      return ptdoe::doe::command_plan(plan_path, csv, std::cout, fidelity, replicates);
     }
     if (*run) {
       if (options.retry_failed && !options.resume) {
@@ -301,7 +305,7 @@ int run_command(int argc, char** argv) {
         options.progress = &std::cerr;
         options.progress_in_place = isatty(STDERR_FILENO) != 0;
       }
-      return ptdoe::doe::command_run(plan_path, dir, options, g_stop, std::cout, fidelity, part);
+      return ptdoe::doe::command_run(plan_path, dir, options, g_stop, std::cout, fidelity, part, replicates);
     }
     if (*status) return ptdoe::doe::command_status(dir, std::cout);
     if (*merge) return ptdoe::doe::command_merge(dir, std::cout);

@@ -56,6 +56,11 @@ const Field& plan_schema() {
                           "regression model terms; default: every factor and every requested interaction"),
           sim::any_field("response_terms", "per-response models: a mapping from response name to its list of terms"),
           sim::boolean_field("coded", "regression on coded predictors (-1..1) instead of the factor values").def(0.0),
+          sim::choice_field("replicates", {"observations", "mean"},
+                            "what the regression ANOVA fits where rows are replicated: every observation (its error holds "
+                            "the replicates' scatter), or each row's mean of its replicates (shares of the means' variation); "
+                            "either way the pure error and the lack of fit are reported")
+              .def(std::string("observations")),
           sim::list_field("pool", sim::string_field("source", "a factor or interaction (a*b)"),
                           "sources pooled into the error of the Taguchi (categorical) ANOVA"),
           sim::object_field("weighted_mean", {
@@ -476,6 +481,7 @@ void read_analysis(const YAML::Node& node, Plan& plan, const DeclaredNames& decl
     }
   }
   if (node["coded"].IsDefined()) a.coded = node["coded"].as<bool>();
+  if (node["replicates"].IsDefined()) a.regression_on_row_means = node["replicates"].Scalar() == "mean";
   std::vector<std::string> sources = factor_names;
   for (const auto& i : plan.interactions) sources.push_back(i.first + "*" + i.second);
   a.pool = string_list(node["pool"]);
@@ -743,6 +749,8 @@ std::string resolve_text(const Plan& plan, bool trials_only) {
     out << YAML::EndMap;
   }
   out << YAML::Key << "coded" << YAML::Value << a.coded;
+  // Written only where set, so that the resolved plan of an earlier study is unchanged.
+  if (a.regression_on_row_means) out << YAML::Key << "replicates" << YAML::Value << "mean";
   if (!a.pool.empty()) out << YAML::Key << "pool" << YAML::Value << YAML::Flow << a.pool;
   if (a.weighted_mean) {
     out << YAML::Key << "weighted_mean" << YAML::Value << YAML::BeginMap << YAML::Key << "criteria" << YAML::Value << YAML::Flow
@@ -798,17 +806,17 @@ std::string resolve_text(const Plan& plan, bool trials_only) {
 
 namespace {
 
-Plan parse_plan_checked(const std::string& text, const std::string& file, const std::string& fidelity);
+Plan parse_plan_checked(const std::string& text, const std::string& file, const std::string& fidelity, int replicates);
 
 }  // namespace
 
-Plan parse_plan(const std::string& text, const std::string& file, const std::string& fidelity) {
-  return sim::locating_yaml_errors(file, "plan", [&] { return parse_plan_checked(text, file, fidelity); });
+Plan parse_plan(const std::string& text, const std::string& file, const std::string& fidelity, int replicates) {
+  return sim::locating_yaml_errors(file, "plan", [&] { return parse_plan_checked(text, file, fidelity, replicates); });
 }
 
 namespace {
 
-Plan parse_plan_checked(const std::string& text, const std::string& file, const std::string& fidelity) {
+Plan parse_plan_checked(const std::string& text, const std::string& file, const std::string& fidelity, int replicates) {
   Diagnostics d;
   if (const auto bad = stats::first_invalid_utf8(text)) {
     d.add(SourceMark{bad->line, bad->column}, "", stats::describe_invalid_utf8(text, *bad));
@@ -846,6 +854,7 @@ Plan parse_plan_checked(const std::string& text, const std::string& file, const 
   }
   if (sound("seed")) plan.seed = root["seed"].IsDefined() ? static_cast<std::uint64_t>(number_of(root["seed"])) : 1;
   if (sound("replicates")) plan.replicates = root["replicates"].IsDefined() ? static_cast<int>(number_of(root["replicates"])) : 1;
+  if (replicates > 0) plan.replicates = replicates;  // the command line's
 
   if (plan.engine != nullptr) {
     plan.scene = root["scene"].IsDefined() && sound("scene") ? root["scene"] : YAML::Node(YAML::NodeType::Map);
@@ -923,7 +932,7 @@ Plan parse_plan_checked(const std::string& text, const std::string& file, const 
 
 }  // namespace
 
-Plan load_plan(const std::string& path, const std::string& fidelity) {
+Plan load_plan(const std::string& path, const std::string& fidelity, int replicates) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     Diagnostics d;
@@ -932,7 +941,7 @@ Plan load_plan(const std::string& path, const std::string& fidelity) {
   }
   std::stringstream buffer;
   buffer << in.rdbuf();
-  return parse_plan(buffer.str(), path, fidelity);
+  return parse_plan(buffer.str(), path, fidelity, replicates);
 }
 
 }  // namespace ptdoe::doe

@@ -26,8 +26,9 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// `fidelity` (empty: the plan's own) selects an engine's fidelity preset in plan, run, sim and calibrate.
-int command_plan(const std::string& plan_path, bool csv, std::ostream& out, const std::string& fidelity = "");
+// `fidelity` (empty: the plan's own) selects an engine's fidelity preset in plan, run, sim and calibrate;
+// `replicates` (0: the plan's own) the number of replicates in plan and run.
+int command_plan(const std::string& plan_path, bool csv, std::ostream& out, const std::string& fidelity = "", int replicates = 0);
 // A part of a plan run on its own (an array task of a batch scheduler): `shard` "K/N" or `trials`
 // "1-9,12" (at most one), written to its own store under DIR/shards/ that `doe merge DIR` gathers.
 struct ShardChoice {
@@ -38,9 +39,10 @@ struct ShardChoice {
 // engine's measured rate, or with `from_dir` the rate of that run's finished trials: wall time over
 // cost), their total, and the wall time on `jobs` workers handed the most costly trial first.
 int command_estimate(const std::string& plan_path, const std::string& from_dir, int jobs, bool csv, std::ostream& out,
-                     const std::string& fidelity = "");
+                     const std::string& fidelity = "", int replicates = 0);
 int command_run(const std::string& plan_path, const std::string& dir, const RunOptions& options,
-                const std::atomic<bool>& stop, std::ostream& out, const std::string& fidelity = "", const ShardChoice& part = {});
+                const std::atomic<bool>& stop, std::ostream& out, const std::string& fidelity = "", const ShardChoice& part = {},
+                int replicates = 0);
 // Gathers the shard stores under DIR/shards/ into DIR/results.h5: refuses shards of another plan
 // (hash) before writing anything, takes every trial not yet done in the store (a done record over a
 // failed one), reports what is failed or missing with the commands that finish it; running it

@@ -51,6 +51,7 @@ struct AnalysisSettings {
   std::vector<std::string> terms;  // default regression model
   std::map<std::string, std::vector<std::string>> response_terms;  // per-response models
   bool coded = false;
+  bool regression_on_row_means = false;  // analysis.replicates: mean
   std::vector<std::string> pool;
   bool weighted_mean = false;
   std::vector<std::string> criteria;
@@ -114,11 +115,12 @@ struct Plan {
 const sim::Field& plan_schema();
 
 // Reads and validates a plan file; throws sim::ValidationError naming file, line and key.
-// `fidelity`, when not empty, replaces the scene's `fidelity` (for engines with presets).
-Plan load_plan(const std::string& path, const std::string& fidelity = "");
+// `fidelity`, when not empty, replaces the scene's `fidelity` (for engines with presets);
+// `replicates`, when positive, the plan's `replicates`.
+Plan load_plan(const std::string& path, const std::string& fidelity = "", int replicates = 0);
 
 // The same from text; `file` is used in messages.
-Plan parse_plan(const std::string& text, const std::string& file, const std::string& fidelity = "");
+Plan parse_plan(const std::string& text, const std::string& file, const std::string& fidelity = "", int replicates = 0);
 
 // 64-bit FNV-1a of a text, as 16 hex digits (a change detector, not a cryptographic hash).
 std::string text_hash(const std::string& text);
