@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The README's first command: installs what is missing, builds in Release, runs the main job
-# (the paper's powder-spreading L27 at the quick fidelity), analyses it and writes its report.
+# (the paper's powder-spreading L27 at the quick fidelity, every row on four heaps), analyses it
+# and writes its report.
 set -euo pipefail
 cd "$(dirname "$0")"
 scripts/dependencies.sh
@@ -9,9 +10,9 @@ plan=plans/spreading_l27.yaml
 out=runs/spreading_l27_quick
 rm -rf "$out"  # the main job always starts fresh; your own runs are never touched
 echo
-build/doe/doe plan "$plan" --fidelity quick
+build/doe/doe plan "$plan" --fidelity quick   # the design; the run spreads every row on four heaps
 echo
-build/doe/doe run "$plan" -o "$out" --fidelity quick
+build/doe/doe run "$plan" -o "$out" --fidelity quick --replicates 4
 echo
 build/doe/doe status "$out"
 echo

@@ -48,6 +48,10 @@ analysis:
     Ssk: [u_tr, f_vib, A_vib, theta_rel, u_tr*f_vib, u_tr*A_vib, A_vib*theta_rel]
     absSsk: [u_tr, f_vib, A_vib, theta_rel, u_tr*f_vib, u_tr*A_vib, A_vib*theta_rel]
     Sku: [u_tr, f_vib, A_vib, theta_rel, u_tr*f_vib, u_tr*A_vib, A_vib*theta_rel]
+  # Run with --replicates N (the main job: 4 at the quick fidelity), the regression fits each row's
+  # mean of its N heaps, as if each trial had spread N times the powder; one replicate (the paper's
+  # study) is unaffected.
+  replicates: mean
   weighted_mean:
     criteria: [absLTD, 100 - SCR, Sq]
     against: [Ssk, Sku]

@@ -4,25 +4,36 @@
 // heap-to-heap scatter at both speeds is compared with the reference measurement the README's noise
 // table is taken from (plans/reference-runs/spreading_noise.yaml, `spreading_bench --noise 8`).
 // Minutes of trials: CTest label `physics`, outside the default suite.
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <future>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include <filesystem>
+#include <fstream>
 
 #include <boost/math/distributions/fisher_f.hpp>
 #include <boost/math/distributions/students_t.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "process.hpp"
 #include "ptdoe/doe/plan.hpp"
+#include "temp_dir.hpp"
 
 namespace ptdoe {
 namespace {
 
 const std::string kPlan = std::string(PTDOE_SOURCE_DIR) + "/plans/spreading_l27.yaml";
 const std::string kReference = std::string(PTDOE_SOURCE_DIR) + "/plans/reference-runs/spreading_noise.yaml";
+const std::string kReplicated = std::string(PTDOE_SOURCE_DIR) + "/plans/reference-runs/main_job_replicates.yaml";
 
 struct Sample {
   double mean = 0.0, variance = 0.0;
@@ -102,6 +113,56 @@ TEST(MainJobNoise, IsWhatTheReadmeStates) {
       EXPECT_GT(ratio, boost::math::quantile(f_dist, 0.5 - 0.5 * level)) << name << " at the " << at << " blade: less scatter";
       EXPECT_LT(ratio, boost::math::quantile(f_dist, 0.5 + 0.5 * level)) << name << " at the " << at << " blade: more scatter";
     }
+  }
+}
+
+// The replicates' scatter the README states: the pure error at the fastest blade (where |LTD| and Sq
+// scatter most) lay in a range over the four replicated main jobs of the reference
+// (plans/reference-runs/main_job_replicates.yaml), since the heaps decide it too (one trial in 36
+// can read 15 um off its row). The main job's fastest-blade rows, each on four heaps of another plan
+// seed (102: heaps the reference did not use), run by `doe run --replicates 4 --trials ...` and
+// analysed by `doe analyze`; each response's pure error (24 DF: 36 trials less 9 row and 3
+// replicate means) must lie in that range widened by the two-sided 99 % F bounds for 24 and 24 DF
+// (a factor 0.59 below and 1.72 above in S): a scatter doubled (trials that lost their heap) or
+// collapsed (replicates sharing one) fails. About a minute and a half on two cores.
+TEST(MainJobNoise, ReplicateScatterIsWhatTheReadmeStates) {
+  const YAML::Node reference = YAML::LoadFile(kReplicated)["pure_error_at_the_fastest_blade"];
+  ASSERT_TRUE(reference && reference.size() == 4) << kReplicated << " has not the four runs' pure error at 0.1 m/s";
+  testing::TempDir dir("ptdoe_replicate_noise");
+  std::ifstream in(kPlan);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string plan = text.str();
+  const auto at = plan.find("\nseed: 2\n");
+  ASSERT_NE(at, std::string::npos);
+  plan.replace(at, 9, "\nseed: 102\n");
+  const auto plan_file = dir / "plan.yaml";
+  std::ofstream(plan_file) << plan;
+  // The fastest blade is the third level of u_tr: rows 19-27 of each replicate's 27.
+  const testing::ProcessResult run = testing::run_doe({"run", plan_file.string(), "-o", (dir / "run").string(), "--fidelity", "quick",
+                                                       "--replicates", "4", "--trials", "19-27,46-54,73-81,100-108", "-q"});
+  ASSERT_EQ(run.status, 0) << run.output;
+  const auto shard = dir / "run" / "shards" / "trials-19-27_46-54_73-81_100-108";
+  const auto json = dir / "analysis.json";
+  const testing::ProcessResult analysis = testing::run_doe({"analyze", shard.string(), "--json", json.string()});
+  ASSERT_EQ(analysis.status, 0) << analysis.output;
+  const auto a = nlohmann::json::parse(std::ifstream(json));
+  const boost::math::fisher_f f_dist(24.0, 24.0);
+  const double below = std::sqrt(boost::math::quantile(f_dist, 0.005)), above = std::sqrt(boost::math::quantile(f_dist, 0.995));
+  for (const char* name : {"absLTD", "SCR", "Sq"}) {
+    const auto& replicates = a["responses"][name]["replicates"];
+    ASSERT_TRUE(replicates.is_object()) << name;
+    EXPECT_EQ(replicates["pure_error"]["dof"].get<int>(), 24) << name;
+    double low = 1e300, high = 0.0;
+    for (const auto& run_entry : reference) {
+      low = std::min(low, run_entry.second[name].as<double>());
+      high = std::max(high, run_entry.second[name].as<double>());
+    }
+    const double s = replicates["s"].get<double>();
+    std::cout << name << ": pure error S " << s << " against the reference's " << low << " to " << high << " (accepted "
+              << below * low << " to " << above * high << ")\n";
+    EXPECT_GT(s, below * low) << name << ": less scatter than the README states";
+    EXPECT_LT(s, above * high) << name << ": more scatter than the README states";
   }
 }
 
