@@ -71,6 +71,26 @@ TEST(Plan, ReplicatesRepeatEveryRowWithOwnSeeds) {
   EXPECT_NE(trials[9].seed, trials[0].seed);
 }
 
+// How the analysis treats replicates: `mean` sets the regression on row means and is written to the
+// resolved plan (so a stored run analyses as it was planned); the default is left out of it (the
+// resolved plans of earlier stores are unchanged); a misspelt choice names its line and the choices;
+// a count from the command line replaces the plan's.
+TEST(Plan, AnalysisReplicatesChoosesTheRegressionOnRowMeans) {
+  const Plan plain = parse_plan(kJanssen + "replicates: 2\n", "p.yaml");
+  EXPECT_FALSE(plain.analysis.regression_on_row_means);
+  EXPECT_EQ(plain.resolved_text.find("replicates: mean"), std::string::npos);
+  const Plan means = parse_plan(kJanssen + "replicates: 2\nanalysis: {replicates: mean}\n", "m.yaml");
+  EXPECT_TRUE(means.analysis.regression_on_row_means);
+  EXPECT_TRUE(parse_plan(means.resolved_text, "resolved.yaml").analysis.regression_on_row_means);
+  EXPECT_EQ(means.hash, plain.hash);  // an analysis setting: the same trials
+  const auto d = first_error(kJanssen + "analysis:\n  replicates: means\n");
+  EXPECT_EQ(d.path, "analysis.replicates");
+  EXPECT_NE(d.message.find("did you mean 'mean'"), std::string::npos) << d.message;
+  const Plan counted = parse_plan(kJanssen + "replicates: 2\n", "c.yaml", "", 5);
+  EXPECT_EQ(counted.trial_count(), 45);
+  EXPECT_NE(counted.hash, plain.hash);
+}
+
 TEST(Plan, UnknownKeyNamesLineAndSuggests) {
   const auto d = first_error(replace(kJanssen, "array: L9", "arrya: L9"));
   EXPECT_EQ(d.mark.line, 2);
