@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <tuple>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -23,6 +24,7 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include "ptdoe/doe/result_store.hpp"
 #include "temp_dir.hpp"
 
 extern char** environ;
@@ -656,6 +658,42 @@ TEST_F(Cli, ReplicatesFromTheCommandLineAreAnalysedAsBlocks) {
   // The lack of fit is the same test either way (balanced rows).
   EXPECT_NEAR(m["responses"]["bottom_fraction"]["replicates"]["lack_of_fit"]["f"].get<double>(),
               bottom["replicates"]["lack_of_fit"]["f"].get<double>(), 1e-9 * bottom["replicates"]["lack_of_fit"]["f"].get<double>());
+}
+
+// `doe confirm` on a replicated run: each point once per replicate (the replicate's own seed), every
+// run stored, and the table shows the mean of the runs, which the regression on row means predicts.
+TEST_F(Cli, ConfirmRunsEachPointOncePerReplicate) {
+  std::string plan = seeded_plan();
+  ASSERT_FALSE(plan.empty());
+  const fs::path file = write("mc.yaml", plan);  // replicates: 3
+  const fs::path out = dir_ / "run";
+  ASSERT_EQ(doe("run " + file.string() + " -o " + out.string() + " -q").status, 0);
+  const Result confirm = doe("confirm " + out.string());
+  ASSERT_EQ(confirm.status, 0) << confirm.output;
+  EXPECT_NE(confirm.output.find("simulated (mean of 3)"), std::string::npos) << confirm.output;
+  const auto records = ptdoe::doe::ResultStore::open(out.string()).confirmations();
+  std::map<std::string, std::vector<const ptdoe::doe::ConfirmationRecord*>> by_point;
+  for (const auto& r : records) by_point[r.label].push_back(&r);
+  ASSERT_FALSE(by_point.empty());
+  for (const auto& [label, runs] : by_point) {
+    SCOPED_TRACE(label);
+    ASSERT_EQ(runs.size(), 3u);
+    std::set<int> replicates;
+    double sum = 0.0;
+    for (const auto* r : runs) {
+      replicates.insert(r->run.replicate);
+      sum += r->run.responses.at("bottom_fraction");
+    }
+    EXPECT_EQ(replicates, (std::set<int>{1, 2, 3}));
+    EXPECT_NE(runs[0]->run.responses.at("bottom_fraction"), runs[1]->run.responses.at("bottom_fraction"));  // their own walks
+    // The printed mean, to its five significant digits.
+    char mean[32];
+    std::snprintf(mean, sizeof mean, "%.5g", sum / 3.0);
+    EXPECT_NE(confirm.output.find(mean), std::string::npos) << confirm.output << " mean " << mean;
+  }
+  const Result report = doe("report " + out.string() + " -o " + (dir_ / "report").string());
+  ASSERT_EQ(report.status, 0) << report.output;
+  EXPECT_NE(read_text(dir_ / "report" / "report.md").find("(mean of 3)"), std::string::npos);
 }
 
 TEST_F(Cli, MonteCarloPlanRunsAndAnalyses) {

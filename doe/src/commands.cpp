@@ -551,18 +551,32 @@ int command_analyze(const AnalysisSourceOptions& source, const std::string& json
 namespace ptdoe::doe {
 namespace {
 
+// One entry per point, in the order stored: a replicated plan's point holds a run per replicate
+// (records of the same label), and its responses are the mean of the runs done, what the
+// regression on row means predicts.
 std::vector<reports::Confirmation> report_confirmations(const Plan& plan, const std::vector<ConfirmationRecord>& records) {
   std::vector<reports::Confirmation> out;
+  std::map<std::string, std::size_t> index;
+  std::map<std::string, std::map<std::string, double>> sums;
   for (const auto& c : records) {
-    reports::Confirmation r;
-    r.label = c.label;
-    for (const auto& f : plan.factors) r.factor_values.push_back(c.run.factors.at(f.name));
-    r.predicted = c.predicted;
-    r.status = c.run.status == "done" ? "done" : "failed: " + c.run.message;
-    if (c.run.status == "done") {
-      for (const auto& [name, value] : plan.response_values(c.run.responses, r.factor_values)) r.simulated[name] = value;
+    const auto [at, fresh] = index.emplace(c.label, out.size());
+    if (fresh) {
+      reports::Confirmation r;
+      r.label = c.label;
+      for (const auto& f : plan.factors) r.factor_values.push_back(c.run.factors.at(f.name));
+      r.predicted = c.predicted;
+      r.status = "failed: " + c.run.message;
+      r.runs = 0;
+      out.push_back(std::move(r));
     }
-    out.push_back(std::move(r));
+    reports::Confirmation& r = out[at->second];
+    if (c.run.status != "done") continue;
+    r.status = "done";
+    ++r.runs;
+    for (const auto& [name, value] : plan.response_values(c.run.responses, r.factor_values)) sums[c.label][name] += value;
+  }
+  for (auto& r : out) {
+    for (const auto& [name, sum] : sums[r.label]) r.simulated[name] = sum / r.runs;
   }
   return out;
 }
@@ -682,14 +696,19 @@ int command_confirm(const std::string& dir, const std::atomic<bool>& stop, std::
     out << "nothing to confirm: no response has a goal and the plan lists no confirmation points\n";
     return 0;
   }
-  // Every point at once on the evaluator (threads), each with the seed of the trial number it takes.
+  // Every point at once on the evaluator (threads), each with the seed of the trial number it takes;
+  // a replicated plan's point once per replicate (the replicate's own shared seed: its heap), so that
+  // the mean of its runs meets what the regression on row means predicts.
   std::vector<Trial> trials;
+  std::vector<std::size_t> point_of;
   std::vector<evaluation::Request> requests;
-  for (std::size_t k = 0; k < points.size(); ++k) {
+  const int replicates = std::max(1, plan.replicates);
+  for (std::size_t j = 0; j < points.size() * static_cast<std::size_t>(replicates); ++j) {
+    const std::size_t k = j / static_cast<std::size_t>(replicates);
     Trial trial;
-    trial.number = plan.trial_count() + static_cast<int>(k) + 1;
+    trial.number = plan.trial_count() + static_cast<int>(j) + 1;
     trial.row = 0;
-    trial.replicate = 1;
+    trial.replicate = static_cast<int>(j % static_cast<std::size_t>(replicates)) + 1;
     trial.values = points[k].second;
     trial.seed = sim::trial_seed(plan.seed, trial.number);
     for (std::size_t f = 0; f < plan.factors.size(); ++f) {
@@ -699,26 +718,30 @@ int command_confirm(const std::string& dir, const std::atomic<bool>& stop, std::
     }
     // Files a confirmation run writes (DEM snapshots) go beside the run's, numbered after its trials.
     evaluation::Request request = trial_request(plan, trial, dir);
-    request.id = k;
+    request.id = j;
     requests.push_back(std::move(request));
     trials.push_back(std::move(trial));
+    point_of.push_back(k);
   }
-  auto evaluator = evaluation::make_evaluator(std::min<int>(evaluation::resolve_jobs(0), static_cast<int>(points.size())));
+  auto evaluator = evaluation::make_evaluator(std::min<int>(evaluation::resolve_jobs(0), static_cast<int>(trials.size())));
   evaluator->map(std::move(requests));
   std::vector<ConfirmationRecord> records;
   for (auto& result : evaluator->synchronize(&stop)) {
     if (result.status == "cancelled") continue;
-    const std::size_t k = result.id;
+    const std::size_t j = result.id;
     ConfirmationRecord record;
-    record.label = points[k].first;
-    record.run = trial_record(plan, trials[k], std::move(result));
+    record.label = points[point_of[j]].first;
+    record.run = trial_record(plan, trials[j], std::move(result));
     for (const auto& r : analysis.responses) {
-      if (r.regression) record.predicted[r.name] = r.regression->predict(trials[k].values);
+      if (r.regression) record.predicted[r.name] = r.regression->predict(trials[j].values);
     }
     records.push_back(std::move(record));
   }
+  // Stored in trial order (the evaluator returns them as they finish).
+  std::sort(records.begin(), records.end(), [](const ConfirmationRecord& a, const ConfirmationRecord& b) { return a.run.trial < b.run.trial; });
   store.replace_confirmations(records);
-  std::vector<std::vector<std::string>> rows = {{"point", "response", "predicted", "simulated", "deviation"}};
+  std::vector<std::vector<std::string>> rows = {
+      {"point", "response", "predicted", replicates > 1 ? fmt::format("simulated (mean of {})", replicates) : "simulated", "deviation"}};
   for (const auto& c : report_confirmations(plan, records)) {
     if (c.simulated.empty()) rows.push_back({c.label, "", "", c.status, ""});
     for (const auto& [name, value] : c.simulated) {

@@ -281,14 +281,15 @@ ReportFiles write_report(const ReportInput& input, const fs::path& out_dir) {
 
   if (!input.confirmations.empty()) {
     doc.heading(2, "Confirmation runs");
-    doc.paragraph("The engine run at each point; deviation = (simulated - predicted) / predicted, with the regression prediction.");
+    doc.paragraph("The engine run at each point (a replicated plan's once per replicate, on that replicate's seed, the mean of the runs "
+                  "shown); deviation = (simulated - predicted) / predicted, with the regression prediction.");
     std::vector<std::string> header = {"point"};
     for (const auto& name : in.factor_names) header.push_back(name);
     for (const char* name : {"response", "predicted", "simulated", "deviation"}) header.push_back(name);
     std::vector<std::vector<std::string>> rows;
     for (const auto& c : input.confirmations) {
       for (const auto& [name, simulated] : c.simulated) {
-        std::vector<std::string> row = {c.label};
+        std::vector<std::string> row = {c.runs > 1 ? fmt::format("{} (mean of {})", c.label, c.runs) : c.label};
         for (double v : c.factor_values) row.push_back(num(v));
         const auto p = c.predicted.find(name);
         row.push_back(name);

@@ -16,9 +16,10 @@ namespace ptdoe::reports {
 struct Confirmation {
   std::string label;                 // "optimum for SCR", "no vibration"
   std::vector<double> factor_values;  // in the factors' units
-  std::map<std::string, double> simulated;  // response -> value (plan units)
+  std::map<std::string, double> simulated;  // response -> value (plan units); the mean of the runs done
   std::map<std::string, double> predicted;  // response -> regression prediction
-  std::string status;  // done | failed: message
+  std::string status;  // done | failed: message (when no run of the point is done)
+  int runs = 1;        // the point's runs done (one per replicate of a replicated plan)
 };
 
 // A layer's height field (a trial's `height_map` artifact), drawn as an image.
