@@ -22,4 +22,4 @@ build/doe/doe analyze "$out" --json "$out/analysis.json"
 build/doe/doe report "$out" -o "$out/report"
 echo
 echo "Report: $out/report/report.html (and report.md); analysis as JSON: $out/analysis.json"
-echo "The paper's confirmation runs (optima, no vibration): build/doe/doe confirm $out  (a few minutes)"
+echo "The paper's confirmation runs (optima, no vibration): build/doe/doe confirm $out  (about 2 minutes: each point on the four heaps)"

@@ -77,3 +77,6 @@ pure_error_at_the_fastest_blade:  # S (24 DF) of the 9 rows at 0.1 m/s x 4 heaps
   plan_seed_3: {absLTD: 2.6, SCR: 2.677, Sq: 3.03}
   plan_seed_4: {absLTD: 3.45, SCR: 2.47, Sq: 4.959}
   plan_seed_2_rounding: {absLTD: 2.775, SCR: 2.773, Sq: 3.735}
+confirmation:  # doe confirm on the main job (plan seed 2): 5 points x 4 heaps, 125 s on 2 cores; predicted (regression on row means) and the mean of the four runs
+  optimum_absLTD: {u_tr: 0.01, f_vib: 2000, A_vib: 5, theta_rel: 0, absLTD: [35.43, 32.04], SCR: [93.45, 94.01], Sq: [25.65, 25.70]}
+  optimum_SCR: {u_tr: 0.01, f_vib: 2000, A_vib: 5, theta_rel: 10, absLTD: [36.45, 35.04], SCR: [93.16, 92.77], Sq: [25.75, 26.57]}
