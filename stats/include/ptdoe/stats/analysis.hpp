@@ -86,9 +86,9 @@ struct Optimum {
   Interval regression_interval;
 };
 
-// The scatter of replicates about their array row's mean (the pure error) and the regression's
-// residual beyond it (the lack of fit), both in the units of single observations. Present where
-// some row holds two or more observations.
+// The scatter of replicates about their array row's mean less their replicate's offset (the pure
+// error), the offsets (blocks), and the regression's residual beyond both (the lack of fit), in the
+// units of single observations. Present where some row holds two or more observations.
 struct ReplicateScatter {
   int rows = 0;             // array rows observed
   int min_per_row = 0;      // observations in the least and the most replicated row
