@@ -92,3 +92,6 @@ substrate_slide_g1:
   # slower than 13 mm/s), the second's settled in 44 ms (settle_time 100 ms)
   - {run: r25g1_foot05_s1, LTD_um: -56.25, SCR_pct: 74.32, Sq_um: 32.49, PD_tr_pct: 66.52, Sa_um: 28.03, Ssk: -0.018, Sku: 1.783, particles_in_layer: 1942, particles_crushed: 54, particles_above_gap: 22, substrate_slide_um: 150.2, substrate_slid_pct: 76.9, heap_s: 462, blade_s: 147, x_bands_cover_pct_height_um: "57%/26 40%/18 55%/23 61%/31 83%/48 87%/53 93%/59 95%/67 92%/61 76%/48"}
   - {run: r25g1_foot05s_s1, LTD_um: -53.37, SCR_pct: 76.60, Sq_um: 33.07, PD_tr_pct: 66.80, Sa_um: 28.42, Ssk: -0.092, Sku: 1.794, particles_in_layer: 2031, particles_crushed: 57, particles_above_gap: 52, substrate_slide_um: 140.0, substrate_slid_pct: 76.8, heap_s: 522, blade_s: 166, x_bands_cover_pct_height_um: "56%/25 42%/18 57%/25 65%/31 83%/51 93%/59 94%/64 97%/74 94%/67 80%/49"}
+  # half the time step (time_step_fraction 0.1 for the preset's 0.2; the engine of c234556, run
+  # 2026-12-25, 739 s on one core): the slide is not the integration's
+  - {run: r25g1_dt01_s1, LTD_um: -54.96, SCR_pct: 76.56, Sq_um: 31.90, PD_tr_pct: 67.02, particles_in_layer: 2174, particles_crushed: 39, particles_above_gap: 30, substrate_slide_um: 157.2, substrate_slid_pct: 80.6, heap_s: 539, blade_s: 200}
