@@ -95,3 +95,7 @@ substrate_slide_g1:
   # half the time step (time_step_fraction 0.1 for the preset's 0.2; the engine of c234556, run
   # 2026-12-25, 739 s on one core): the slide is not the integration's
   - {run: r25g1_dt01_s1, LTD_um: -54.96, SCR_pct: 76.56, Sq_um: 31.90, PD_tr_pct: 67.02, particles_in_layer: 2174, particles_crushed: 39, particles_above_gap: 30, substrate_slide_um: 157.2, substrate_slid_pct: 80.6, heap_s: 539, blade_s: 200}
+  # Schiller-Naumann drag in still air (air_drag true, heap.rest_speed 2 mm/s as the drag requires; the
+  # heap had reached 99 % slower than 5.65 mm/s by the 40 ms limit; 643 s on one core): the air does
+  # not hold the bed either
+  - {run: r25g1_drag_s1, LTD_um: -53.57, SCR_pct: 77.29, Sq_um: 31.98, PD_tr_pct: 66.84, particles_in_layer: 1902, particles_crushed: 55, particles_above_gap: 23, substrate_slide_um: 150.3, substrate_slid_pct: 79.9, heap_s: 500, blade_s: 143}
