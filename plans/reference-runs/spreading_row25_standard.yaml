@@ -99,3 +99,8 @@ substrate_slide_g1:
   # heap had reached 99 % slower than 5.65 mm/s by the 40 ms limit; 643 s on one core): the air does
   # not hold the bed either
   - {run: r25g1_drag_s1, LTD_um: -53.57, SCR_pct: 77.29, Sq_um: 31.98, PD_tr_pct: 66.84, particles_in_layer: 1902, particles_crushed: 55, particles_above_gap: 23, substrate_slide_um: 150.3, substrate_slid_pct: 79.9, heap_s: 500, blade_s: 143}
+  # the steel contact at extremes (2026-12-25, one core each): a work of adhesion to steel of 2 mJ/m2
+  # (40 times) holds the bottom (30 um) and leaves the layer as thin, its start better covered and its
+  # middle thinner; friction 5 on steel still slides 101 um
+  - {run: r25g1_wgam2_s1, LTD_um: -55.76, SCR_pct: 81.17, Sq_um: 30.62, PD_tr_pct: 67.43, particles_in_layer: 2114, particles_crushed: 89, particles_above_gap: 27, substrate_slide_um: 29.6, substrate_slid_pct: 56.2, heap_s: 291, blade_s: 130, x_bands_cover_pct_height_um: "76%/41 65%/26 72%/31 77%/37 78%/37 78%/34 85%/43 86%/51 95%/66 94%/72"}
+  - {run: r25g1_wmu5_s1, LTD_um: -57.52, SCR_pct: 75.27, Sq_um: 31.75, PD_tr_pct: 66.99, particles_in_layer: 2017, particles_crushed: 313, particles_above_gap: 30, substrate_slide_um: 100.8, substrate_slid_pct: 75.6, heap_s: 251, blade_s: 103}
