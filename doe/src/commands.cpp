@@ -700,7 +700,6 @@ int command_confirm(const std::string& dir, const std::atomic<bool>& stop, std::
   // a replicated plan's point once per replicate (the replicate's own shared seed: its heap), so that
   // the mean of its runs meets what the regression on row means predicts.
   std::vector<Trial> trials;
-  std::vector<std::size_t> point_of;
   std::vector<evaluation::Request> requests;
   const int replicates = std::max(1, plan.replicates);
   for (std::size_t j = 0; j < points.size() * static_cast<std::size_t>(replicates); ++j) {
@@ -721,7 +720,6 @@ int command_confirm(const std::string& dir, const std::atomic<bool>& stop, std::
     request.id = j;
     requests.push_back(std::move(request));
     trials.push_back(std::move(trial));
-    point_of.push_back(k);
   }
   auto evaluator = evaluation::make_evaluator(std::min<int>(evaluation::resolve_jobs(0), static_cast<int>(trials.size())));
   evaluator->map(std::move(requests));
@@ -730,7 +728,7 @@ int command_confirm(const std::string& dir, const std::atomic<bool>& stop, std::
     if (result.status == "cancelled") continue;
     const std::size_t j = result.id;
     ConfirmationRecord record;
-    record.label = points[point_of[j]].first;
+    record.label = points[j / static_cast<std::size_t>(replicates)].first;
     record.run = trial_record(plan, trials[j], std::move(result));
     for (const auto& r : analysis.responses) {
       if (r.regression) record.predicted[r.name] = r.regression->predict(trials[j].values);

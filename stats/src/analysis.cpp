@@ -37,20 +37,21 @@ std::vector<std::vector<int>> observation_levels(const AnalysisInput& in) {
   return levels;
 }
 
-// Observations grouped by array row; empty when some row has none.
-std::vector<std::vector<double>> by_row(const AnalysisInput& in, const std::vector<double>& values) {
-  std::vector<std::vector<double>> rows(in.array_levels.size());
-  for (std::size_t i = 0; i < values.size(); ++i) rows[static_cast<std::size_t>(in.row[i])].push_back(values[i]);
-  for (const auto& r : rows) {
-    if (r.empty()) return {};
-  }
-  return rows;
-}
-
 // Which observations each array row holds (a row not run holds none).
 std::vector<std::vector<std::size_t>> observations_of_rows(const AnalysisInput& in) {
   std::vector<std::vector<std::size_t>> rows(in.array_levels.size());
   for (std::size_t i = 0; i < in.row.size(); ++i) rows[static_cast<std::size_t>(in.row[i])].push_back(i);
+  return rows;
+}
+
+// The values grouped by array row (`row_members` from observations_of_rows); empty when some row has none.
+std::vector<std::vector<double>> by_row(const std::vector<std::vector<std::size_t>>& row_members, const std::vector<double>& values) {
+  std::vector<std::vector<double>> rows;
+  for (const auto& members : row_members) {
+    if (members.empty()) return {};
+    rows.emplace_back();
+    for (std::size_t i : members) rows.back().push_back(values[i]);
+  }
   return rows;
 }
 
@@ -353,6 +354,7 @@ Analysis analyse(const AnalysisInput& in) {
   auto estimable_term = [&](const Term& term) {
     return std::all_of(term.factors.begin(), term.factors.end(), [&](int f) { return design.estimable[static_cast<std::size_t>(f)]; });
   };
+  const auto row_members = observations_of_rows(in);
   for (const auto& response : in.responses) {
     ResponseAnalysis ra;
     ra.name = response.name;
@@ -393,7 +395,6 @@ Analysis analyse(const AnalysisInput& in) {
       out.responses.push_back(std::move(ra));
       continue;
     }
-    const auto row_members = observations_of_rows(in);
     const RegressionData fitted = regression_data(in, response.values, row_members);
     try {
       std::vector<Term> terms, left_out;
@@ -422,7 +423,7 @@ Analysis analyse(const AnalysisInput& in) {
     }
     ra.means = response_table(in.factor_names, in.level_values, levels, response.values, design.estimable);
     const double grand = mean_of(response.values);
-    const auto rows = by_row(in, response.values);
+    const auto rows = by_row(row_members, response.values);
     std::vector<double> row_means;
     for (const auto& r : rows) row_means.push_back(mean_of(r));
     if (rows.empty()) {
