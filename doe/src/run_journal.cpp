@@ -120,12 +120,16 @@ std::string RunJournal::key_of(const std::string& kind, const sim::ParameterSet&
     const sim::Field* field = scene != nullptr ? sim::find_parameter(*scene, key) : nullptr;
     return field != nullptr && field->keyed_only_off_default && field->default_number && *field->default_number == value;
   };
+  auto at_old_default_text = [&](const std::string& key, const std::string& value) {
+    const sim::Field* field = scene != nullptr ? sim::find_parameter(*scene, key) : nullptr;
+    return field != nullptr && field->keyed_only_off_default && field->default_text && *field->default_text == value;
+  };
   std::string text = fmt::format("{}\nseed {}\n", kind, seed);
   for (const auto& [key, value] : parameters.numbers()) {
     if (decides(key) && !at_old_default(key, value)) text += fmt::format("{} {:a}\n", key, value);  // hex float: every bit
   }
   for (const auto& [key, value] : parameters.texts()) {
-    if (decides(key)) text += fmt::format("{} '{}'\n", key, value);
+    if (decides(key) && !at_old_default_text(key, value)) text += fmt::format("{} '{}'\n", key, value);
   }
   for (const auto& [key, values] : parameters.lists()) {
     if (!decides(key)) continue;

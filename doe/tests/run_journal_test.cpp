@@ -54,6 +54,12 @@ TEST(RunJournal, ThreadsLeaveTheKeyWhereTheEngineSaysTheyChangeNothing) {
   dragged.set_number("air_drag", 1.0);
   EXPECT_NE(RunJournal::key_of(loaded.kind, loaded.parameters, 1, schema), RunJournal::key_of(loaded.kind, dragged, 1, schema));
   EXPECT_NE(RunJournal::key_of(loaded.kind, loaded.parameters, 1, schema, true), RunJournal::key_of(loaded.kind, dragged, 1, schema, true));
+  // So is a choice added later (a JKR contact's jkr_stiffness): its default is not in the key
+  // (the powder journal's keys, below, are found), EDEM's overlap is.
+  ASSERT_EQ(loaded.parameters.text("contact.jkr_stiffness"), "contact_radius");
+  ptdoe::sim::ParameterSet edem = loaded.parameters;
+  edem.set_text("contact.jkr_stiffness", "overlap");
+  EXPECT_NE(RunJournal::key_of(loaded.kind, loaded.parameters, 1, schema), RunJournal::key_of(loaded.kind, edem, 1, schema));
 }
 
 // Every run of the powder's journal (written with the old key, threads in it, and before the

@@ -33,6 +33,7 @@ Engine::Engine(std::vector<Material> materials, std::vector<std::vector<Interact
       m.rolling = i.rolling == Rolling::none ? 0.0 : i.rolling_friction;
       m.rolling_model = i.rolling;
       m.jkr_load = i.jkr_load;
+      m.jkr_stiffness = i.jkr_stiffness;
       edem_rolling_any_ = edem_rolling_any_ || i.rolling == Rolling::edem;
       spring_rolling_any_ = spring_rolling_any_ || i.rolling == Rolling::epsd2;
       m.gamma = i.work_of_adhesion;

@@ -538,11 +538,13 @@ void Engine::solve_jkr_batch(PairBatch& b, const PairModel* uniform) {
     const PairModel& m = *uniform;
     const double gamma = m.gamma;
     const JkrLoad load = m.jkr_load;
+    const JkrStiffness stiffness = m.jkr_stiffness;
     const double e_star = m.e_star;
 #pragma omp simd
     for (int n = 0; n < count; ++n) {
       const double r_star = jb.r_star[n];
-      store_normal(b, n, m, r_star, jkr_normal_of(JkrContact{jb.s[n], jb.root[n]}, jkr_pull_off_force(r_star, gamma), load, e_star, r_star));
+      store_normal(b, n, m, r_star,
+                   jkr_normal_of(JkrContact{jb.s[n], jb.root[n]}, jkr_pull_off_force(r_star, gamma), load, e_star, r_star, stiffness, jb.overlap[n]));
     }
     return;
   }
@@ -551,7 +553,8 @@ void Engine::solve_jkr_batch(PairBatch& b, const PairModel* uniform) {
     const PairModel& m = models_[static_cast<std::size_t>(jb.model[n])];
     const double r_star = jb.r_star[n];
     store_normal(b, jb.slot[n], m, r_star,
-                 jkr_normal_of(JkrContact{jb.s[n], jb.root[n]}, jkr_pull_off_force(r_star, m.gamma), m.jkr_load, m.e_star, r_star));
+                 jkr_normal_of(JkrContact{jb.s[n], jb.root[n]}, jkr_pull_off_force(r_star, m.gamma), m.jkr_load, m.e_star, r_star, m.jkr_stiffness,
+                               jb.overlap[n]));
   }
 }
 

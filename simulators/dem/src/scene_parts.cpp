@@ -55,6 +55,14 @@ const Model kJkrLoads[] = {
     {static_cast<int>(JkrLoad::hertzian), "hertzian",
      "the JKR force's repulsive term 4 E* a^3 / (3 R*), 4 F_po at zero applied load, EDEM's reading", ""},
 };
+// The radius of JKR's stiffnesses and dampings (JkrStiffness), chosen the same way.
+const Model kJkrStiffnesses[] = {
+    {static_cast<int>(JkrStiffness::contact_radius), "contact_radius",
+     "the JKR contact radius a: the adhesive contact's own stiffness, held in tension down to the tear-off", ""},
+    {static_cast<int>(JkrStiffness::overlap), "overlap",
+     "Hertz-Mindlin's from the overlap, 8 G* sqrt(R* delta) tangentially: 1/sqrt(3) of the other at zero applied load, none "
+     "where the contact is stretched beyond touching (EDEM's Hertz-Mindlin with JKR)", ""},
+};
 
 template <std::size_t N>
 const Model& model_named(const Model (&models)[N], const std::string& name) {
@@ -99,6 +107,7 @@ Interaction interaction_of(const sim::ParameterSet& p, const std::string& prefix
   i.cohesion = static_cast<Cohesion>(cohesion.id);
   i.rolling = static_cast<Rolling>(rolling.id);
   i.jkr_load = static_cast<JkrLoad>(model_named(kJkrLoads, p.text(prefix + ".jkr_load")).id);
+  i.jkr_stiffness = static_cast<JkrStiffness>(model_named(kJkrStiffnesses, p.text(prefix + ".jkr_stiffness")).id);
   // Only the chosen models' parameters reach the engine (the others keep their schema defaults).
   if (std::string(cohesion.parameter) == "work_of_adhesion") i.work_of_adhesion = p.number(prefix + ".work_of_adhesion");
   if (std::string(cohesion.parameter) == "cohesion_energy_density") i.cohesion_energy_density = p.number(prefix + ".cohesion_energy_density");
@@ -163,6 +172,11 @@ sim::Field interaction_fields(const std::string& name, double restitution, doubl
       sim::choice_field("jkr_load", names_of(kJkrLoads), documentation("the load JKR's Coulomb and rolling limits see", kJkrLoads))
           .def(std::string("effective"))
           .only_with("cohesion", {"jkr"}),
+      sim::choice_field("jkr_stiffness", names_of(kJkrStiffnesses),
+                        documentation("the radius that gives JKR's normal and tangential stiffness and so their damping", kJkrStiffnesses))
+          .def(std::string("contact_radius"))
+          .only_with("cohesion", {"jkr"})
+          .added_later(),
       sim::choice_field("rolling", names_of(kRollingModels),
                         documentation("rolling resistance model (cdt and edem capped so that they cannot reverse a rotation within a step)", kRollingModels))
           .def(std::string("cdt")),

@@ -155,7 +155,8 @@ int Engine::gather_wall_contacts(std::size_t w, long& next, long last) {
       if (slot < 0) continue;
       const PairModel& m = models_[static_cast<std::size_t>(jb.model[n])];
       const NormalForce normal =
-          jkr_normal_of(JkrContact{jb.s[n], jb.root[n]}, jkr_pull_off_force(jb.r_star[n], m.gamma), m.jkr_load, m.e_star, jb.r_star[n]);
+          jkr_normal_of(JkrContact{jb.s[n], jb.root[n]}, jkr_pull_off_force(jb.r_star[n], m.gamma), m.jkr_load, m.e_star, jb.r_star[n],
+                        m.jkr_stiffness, jb.overlap[n]);
       b.elastic[slot] = normal.elastic; b.contact_radius[slot] = normal.contact_radius; b.load[slot] = normal.load;
     }
   }

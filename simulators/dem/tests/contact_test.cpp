@@ -232,6 +232,31 @@ TEST(ContactLaws, JkrHertzianLoadIsTheForcesRepulsiveTerm) {
   EXPECT_NEAR(jkr_normal(a0 * a0 / (3.0 * r), r, JkrConstants(e, gamma), pull_off, radius, JkrLoad::repulsive).load, 0.0, 1e-9 * pull_off);
 }
 
+// EDEM's stiffness radius: Hertz-Mindlin's sqrt(R* delta) from the overlap. At the zero-load
+// approach a0^2 / (3 R*) that is a0 / sqrt(3), where the JKR contact radius is a0; stretched beyond
+// touching (delta = -tear-off / 2, still held) it is 0, where the JKR contact radius stays finite.
+// The force, its load and the radius the history carries are the same either way.
+TEST(ContactLaws, JkrStiffnessFromTheOverlapIsHertzMindlins) {
+  const double e = 1e6, r = 1e-5, gamma = 2e-4;
+  const double a0 = std::cbrt(9.0 * kPi * gamma * r * r / (2.0 * e));
+  const double pull_off = jkr_pull_off_force(r, gamma);
+  const JkrConstants constants(e, gamma);
+  for (const double overlap : {a0 * a0 / (3.0 * r), -0.5 * jkr_tear_off_distance(r, e, gamma)}) {
+    double own = a0, hertzian = a0;
+    const NormalForce a = jkr_normal(overlap, r, constants, pull_off, own, JkrLoad::effective, JkrStiffness::contact_radius);
+    const NormalForce b = jkr_normal(overlap, r, constants, pull_off, hertzian, JkrLoad::effective, JkrStiffness::overlap);
+    EXPECT_EQ(a.elastic, b.elastic);
+    EXPECT_EQ(a.load, b.load);
+    EXPECT_EQ(own, hertzian);  // the JKR radius for the next step's solve
+    EXPECT_EQ(a.contact_radius, own);
+    if (overlap > 0.0) EXPECT_NEAR(b.contact_radius, a0 / std::sqrt(3.0), 1e-9 * a0);
+    else {
+      EXPECT_GT(a.contact_radius, 0.3 * a0);
+      EXPECT_EQ(b.contact_radius, 0.0);
+    }
+  }
+}
+
 TEST(ContactLaws, SimplifiedJkrAttractsWithoutChangingTheLoad) {
   const double e = 1e7, r = 1e-5, d = 1e-7, k = 5e4, area = 2e-12;
   NormalForce n = hertz_normal(e, r, d);
@@ -386,6 +411,15 @@ TEST(ContactLaws, SceneNamesTheJkrLoad) {
     EXPECT_EQ(interaction_of(sim::resolve_parameters(schema, node), "contact").jkr_load, load) << name;
   }
   EXPECT_EQ(interaction_of(sim::resolve_parameters(schema, YAML::Load("contact: {}")), "contact").jkr_load, JkrLoad::effective);
+}
+
+// And `jkr_stiffness`, both and the default.
+TEST(ContactLaws, SceneNamesTheJkrStiffness) {
+  const sim::Field schema = sim::object_field("scene", {interaction_fields("contact", 0.5, 0.34, 0.05, "contact", 2e-4)}, "scene");
+  auto named = [&](const char* text) { return interaction_of(sim::resolve_parameters(schema, YAML::Load(text)), "contact").jkr_stiffness; };
+  EXPECT_EQ(named("contact: {jkr_stiffness: overlap}"), JkrStiffness::overlap);
+  EXPECT_EQ(named("contact: {jkr_stiffness: contact_radius}"), JkrStiffness::contact_radius);
+  EXPECT_EQ(named("contact: {}"), JkrStiffness::contact_radius);
 }
 
 // Coarse graining by k = 4: the powder's diameters and the skin grow by 4, the work of adhesion

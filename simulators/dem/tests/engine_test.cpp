@@ -781,6 +781,53 @@ TEST(Engine, JkrSphereSlidesOnTheEffectiveLoad) {
   }
 }
 
+// The radius of JKR's stiffnesses: a sphere held to a floor by adhesion alone (no gravity, at the
+// zero-load approach a0^2 / (3 R*)) nudged sideways rocks on its tangential spring, the contact
+// point's displacement u obeying u'' = -3.5 k_t u / m (the spring at the bottom turns the sphere too:
+// 1 / m + r^2 / I = 3.5 / m), k_t = 8 G* rho, while its centre rolls on. With the JKR contact radius (rho = a0) and with
+// Hertz-Mindlin's from the overlap (rho = sqrt(R* delta) = a0 / sqrt(3), EDEM's), the periods
+// (from the zero crossings of the velocity over three periods) are each within 2 % of their closed
+// form (the damping at restitution 0.9 lengthens them by 0.1 %), and their ratio 3^(1/4) within 1 %.
+TEST(Engine, JkrStiffnessRadiusSetsTheTangentialRocking) {
+  const double r = 10e-6, gamma = 2e-4, v0 = 1e-5;
+  const double m = mass_of(r);
+  const double e_star = hand_effective_modulus(kAlumina, kSteel), g_star = effective_shear_modulus(kAlumina, kSteel);
+  const double a0 = std::cbrt(9.0 * kPi * gamma * r * r / (2.0 * e_star));
+  const double rest = jkr_zero_load_approach(r, e_star, gamma);
+  EngineSettings settings = weightless(0.05 * rayleigh_time(r, kAlumina));
+  double period[2] = {0.0, 0.0};
+  for (const JkrStiffness stiffness : {JkrStiffness::contact_radius, JkrStiffness::overlap}) {
+    SCOPED_TRACE(stiffness == JkrStiffness::overlap ? "overlap" : "contact_radius");
+    Interaction contact = jkr_interaction(0.9, 0.34, 0.0, gamma);
+    contact.jkr_stiffness = stiffness;
+    Engine engine({kAlumina, kSteel}, {{contact, contact}, {contact, contact}}, settings);
+    Wall floor = Wall::plane({0, 0, 0}, {0, 0, 1});
+    floor.material = 1;
+    engine.add_wall(floor);
+    engine.add_particle({0, 0, r - rest}, r, 0, {v0, 0, 0});
+    const double rho = stiffness == JkrStiffness::overlap ? a0 / std::sqrt(3.0) : a0;
+    const double expected = 2.0 * kPi / std::sqrt(3.5 * 8.0 * g_star * rho / m);
+    ASSERT_GT(expected, 40.0 * settings.time_step);
+    // The times at which the contact point's velocity (vx - z wy: the sphere rolls on as it rocks)
+    // falls through zero, linearly interpolated between steps.
+    auto slip = [&] { return engine.particles().vx[0] - engine.particles().z[0] * engine.particles().wy[0]; };
+    std::vector<double> crossings;
+    double before = slip();
+    while (crossings.size() < 4 && engine.time() < 10.0 * expected) {
+      engine.step();
+      const double now = slip();
+      if (before > 0.0 && now <= 0.0) crossings.push_back(engine.time() - settings.time_step * now / (now - before));
+      before = now;
+    }
+    ASSERT_EQ(crossings.size(), 4u);
+    const double measured = (crossings[3] - crossings[0]) / 3.0;
+    EXPECT_NEAR(measured, expected, 0.02 * expected);
+    EXPECT_NEAR(r - engine.particles().z[0], rest, 0.01 * rest);  // it rocks without sliding or lifting
+    period[stiffness == JkrStiffness::overlap ? 1 : 0] = measured;
+  }
+  EXPECT_NEAR(period[1] / period[0], std::pow(3.0, 0.25), 0.01 * std::pow(3.0, 0.25));
+}
+
 // Rolling friction between two particles: a JKR pair at rest (no gravity) spun in opposite senses
 // about the same axis, so that the surfaces roll on each other without slipping. The constant
 // rolling torque mu_r R* L (R* = r / 2, L = 2 F_po = 3 pi R* Gamma) spins each down at

@@ -40,6 +40,12 @@ enum class Rolling {
 // settles); hertzian, the repulsive term 4 E* a^3 / (3 R*) of the JKR force, 4 F_po at zero applied
 // load (EDEM's manual: its friction "depends on the positive repulsive part" of the JKR force).
 enum class JkrLoad { effective, repulsive, hertzian };
+// Which radius gives a JKR contact's normal and tangential stiffness (and so its damping):
+// contact_radius, the JKR contact radius a (the adhesive contact's own elastic response, finite in
+// tension down to the tear-off); overlap, Hertz-Mindlin's sqrt(R* delta) from the overlap, none
+// where the contact is stretched beyond touching (EDEM's "Hertz-Mindlin with JKR", whose manual
+// computes the tangential elastic force and both dampings as Hertz-Mindlin does).
+enum class JkrStiffness { contact_radius, overlap };
 
 // What a pair of materials shares in contact. A cohesion model's parameter must be zero unless that
 // model is chosen (the engine refuses it otherwise).
@@ -55,6 +61,7 @@ struct Interaction {
   Cohesion cohesion = Cohesion::none;
   Rolling rolling = Rolling::cdt;
   JkrLoad jkr_load = JkrLoad::effective;
+  JkrStiffness jkr_stiffness = JkrStiffness::contact_radius;
 };
 
 // Interactions for C++ callers, each naming its cohesion model (rolling: cdt).

@@ -192,6 +192,7 @@ class Engine {
     Cohesion cohesion = Cohesion::none;  // the cohesion slot's model (contact_laws.hpp)
     Rolling rolling_model = Rolling::cdt;  // the rolling slot's model (none: rolling is 0)
     JkrLoad jkr_load = JkrLoad::effective;  // the load JKR's limits see
+    JkrStiffness jkr_stiffness = JkrStiffness::contact_radius;  // the radius of JKR's stiffnesses
   };
   // A listed pair as the first pass of the pair loop reads it every step: its ends and what it
   // must know before it knows whether the pair touches (12 bytes). What the pair remembers

@@ -30,16 +30,26 @@ inline double jkr_limit_load(const JkrContact& jkr, double pull_off, JkrLoad loa
   return hertzian;
 }
 
-// JKR in place of Hertz, on the stable branch: what the normal slot gives for a solved contact.
-inline NormalForce jkr_normal_of(const JkrContact& jkr, double pull_off, JkrLoad load, double e_star, double r_star) {
-  return {jkr.force, jkr.radius, jkr_limit_load(jkr, pull_off, load, e_star, r_star)};
+// The radius the stiffnesses take (JkrStiffness): the JKR contact radius, or Hertz-Mindlin's
+// sqrt(R* delta), zero at and beyond touching.
+inline double jkr_stiffness_radius(const JkrContact& jkr, JkrStiffness stiffness, double overlap, double r_star) {
+  const double hertzian = std::sqrt(r_star * std::max(overlap, 0.0));
+  return stiffness == JkrStiffness::overlap ? hertzian : jkr.radius;
 }
-// The same, solved from the contact radius of the last step (`radius`, updated).
+
+// JKR in place of Hertz, on the stable branch: what the normal slot gives for a solved contact at
+// `overlap` (its stiffnesses' radius as `stiffness` says).
+inline NormalForce jkr_normal_of(const JkrContact& jkr, double pull_off, JkrLoad load, double e_star, double r_star,
+                                 JkrStiffness stiffness, double overlap) {
+  return {jkr.force, jkr_stiffness_radius(jkr, stiffness, overlap, r_star), jkr_limit_load(jkr, pull_off, load, e_star, r_star)};
+}
+// The same, solved from the contact radius of the last step (`radius`, updated to the JKR contact
+// radius whichever radius the stiffnesses take).
 inline NormalForce jkr_normal(double overlap, double r_star, const JkrConstants& constants, double pull_off, double& radius,
-                              JkrLoad load = JkrLoad::effective) {
+                              JkrLoad load = JkrLoad::effective, JkrStiffness stiffness = JkrStiffness::contact_radius) {
   const JkrContact jkr = jkr_contact_fast(overlap, r_star, constants, radius);
   radius = jkr.radius;
-  return jkr_normal_of(jkr, pull_off, load, constants.e_star, r_star);
+  return jkr_normal_of(jkr, pull_off, load, constants.e_star, r_star, stiffness, overlap);
 }
 
 }  // namespace ptdoe::dem
