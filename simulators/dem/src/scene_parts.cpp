@@ -108,10 +108,12 @@ Interaction interaction_of(const sim::ParameterSet& p, const std::string& prefix
   i.rolling = static_cast<Rolling>(rolling.id);
   i.jkr_load = static_cast<JkrLoad>(model_named(kJkrLoads, p.text(prefix + ".jkr_load")).id);
   i.jkr_stiffness = static_cast<JkrStiffness>(model_named(kJkrStiffnesses, p.text(prefix + ".jkr_stiffness")).id);
-  // Only the chosen models' parameters reach the engine (the others keep their schema defaults).
-  if (std::string(cohesion.parameter) == "work_of_adhesion") i.work_of_adhesion = p.number(prefix + ".work_of_adhesion");
-  if (std::string(cohesion.parameter) == "cohesion_energy_density") i.cohesion_energy_density = p.number(prefix + ".cohesion_energy_density");
-  if (std::string(rolling.parameter) == "rolling_friction") i.rolling_friction = p.number(prefix + ".rolling_friction");
+  // Only the chosen models' parameters reach the engine, the others none (not Interaction's
+  // defaults: rolling: none with its 0.05 was refused as a rolling friction without a model).
+  i.work_of_adhesion = std::string(cohesion.parameter) == "work_of_adhesion" ? p.number(prefix + ".work_of_adhesion") : 0.0;
+  i.cohesion_energy_density =
+      std::string(cohesion.parameter) == "cohesion_energy_density" ? p.number(prefix + ".cohesion_energy_density") : 0.0;
+  i.rolling_friction = std::string(rolling.parameter) == "rolling_friction" ? p.number(prefix + ".rolling_friction") : 0.0;
   return i;
 }
 

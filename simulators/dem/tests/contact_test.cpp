@@ -9,6 +9,7 @@
 
 #include "ptdoe/dem/contact.hpp"
 #include "ptdoe/dem/contact_laws.hpp"
+#include "ptdoe/dem/engine.hpp"
 #include "ptdoe/dem/scene_parts.hpp"
 #include "ptdoe/sim/schema.hpp"
 
@@ -411,6 +412,18 @@ TEST(ContactLaws, SceneNamesTheJkrLoad) {
     EXPECT_EQ(interaction_of(sim::resolve_parameters(schema, node), "contact").jkr_load, load) << name;
   }
   EXPECT_EQ(interaction_of(sim::resolve_parameters(schema, YAML::Load("contact: {}")), "contact").jkr_load, JkrLoad::effective);
+}
+
+// A scene without rolling resistance (`rolling: none`) or without cohesion gives the engine no
+// parameter of the model it left out: the engine accepts it (it refused rolling: none, whose
+// rolling_friction stayed at Interaction's 0.05).
+TEST(ContactLaws, SceneWithoutAModelGivesNoneOfItsParameter) {
+  const sim::Field schema = sim::object_field("scene", {interaction_fields("contact", 0.5, 0.34, 0.05, "contact", 2e-4)}, "scene");
+  const Interaction plain = interaction_of(sim::resolve_parameters(schema, YAML::Load("contact: {rolling: none, cohesion: none}")), "contact");
+  EXPECT_EQ(plain.rolling, Rolling::none);
+  EXPECT_EQ(plain.rolling_friction, 0.0);
+  EXPECT_EQ(plain.work_of_adhesion, 0.0);
+  EXPECT_NO_THROW(Engine({Material{3820.0, 2.6e7, 0.3}}, {{plain}}, EngineSettings{}));
 }
 
 // And `jkr_stiffness`, both and the default.
