@@ -40,3 +40,19 @@ rerun:
   responses_equal_above: true
   heap_wall_time_s: 1403.5       # with pauses
   blade_wall_time_s: 2306.6      # with pauses; split: contacts 1510.1, integration 436.4, walls 312.0, neighbour 30.3
+
+# A second heap (seed 2: 15 869 particles generated, 14 231 in the heap), the same scene and powder,
+# `threads: 1`, the binary of 7943a48 (the engine unchanged since 050a16e for this scene), 2026-12-25,
+# on one of the machine's 2 cores beside other runs and builds: 70.5 min (user 3954 s; heap 14.8
+# min for 1.06 million steps, blade 55.7 min for 6.06 million). The two heaps agree within a few per
+# cent, so the gap to Table 6 is not the heap's: over seeds 1 and 2, LTD -34.4 um (Table 6 -21.5),
+# SCR 94.8 % (99.3), Sq 25.2 um (16.4), PD_tr 67.2 % (67.8).
+second_heap:
+  seed: 2
+  running_min: 70.5        # one core, shared
+  user_cpu_s: 3954.1
+  responses: {LTD: -3.41749e-05, SCR: 0.948067, Sq: 2.49454e-05, PD_tr: 0.674275, Sa: 1.99315e-05, Ssk: -1.01196, Sku: 3.43563}
+  diagnostics: {particles_generated: 15869, particles_in_layer: 3062, particles_above_gap: 5, particles_crushed: 4,
+                heap_steps: 1061326, blade_steps: 6059279, substrate_slide_um: 34.8, substrate_slid_pct: 63.1}
+  x_bands_cover_pct_height_um: "86%/58 92%/61 94%/65 94%/62 95%/65 96%/66 96%/64 96%/68 98%/71 93%/72"
+  time_split_s: {heap: 890.2, blade: 3341.7, contacts: 2267.0, walls: 537.3, integration: 478.7, neighbour: 44.0}
