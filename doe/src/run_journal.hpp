@@ -25,8 +25,9 @@ class RunJournal {
   // What decides a run: the engine's kind, every resolved parameter (numbers to the bit) but those
   // `scene` declares result-neutral (sim::Field::result_neutral: threads) and those it declares
   // added later while at their default (sim::Field::keyed_only_off_default: air_drag of the heap
-  // and the drum, a JKR contact's jkr_stiffness), and the seed, as a 64-bit hash. With `with_neutral`, the result-neutral ones too:
-  // the key journals written before 2026-12-24 hold. Without `scene`, every parameter.
+  // and the drum, a JKR contact's jkr_stiffness), and the seed, as a 64-bit hash. With
+  // `with_neutral`, the result-neutral ones too: the key journals written before 2026-12-24 hold.
+  // Without `scene`, every parameter.
   static std::string key_of(const std::string& kind, const sim::ParameterSet& parameters, std::uint64_t seed,
                             const sim::Field* scene = nullptr, bool with_neutral = false);
 

@@ -782,12 +782,13 @@ TEST(Engine, JkrSphereSlidesOnTheEffectiveLoad) {
 }
 
 // The radius of JKR's stiffnesses: a sphere held to a floor by adhesion alone (no gravity, at the
-// zero-load approach a0^2 / (3 R*)) nudged sideways rocks on its tangential spring, the contact
-// point's displacement u obeying u'' = -3.5 k_t u / m (the spring at the bottom turns the sphere too:
-// 1 / m + r^2 / I = 3.5 / m), k_t = 8 G* rho, while its centre rolls on. With the JKR contact radius (rho = a0) and with
-// Hertz-Mindlin's from the overlap (rho = sqrt(R* delta) = a0 / sqrt(3), EDEM's), the periods
-// (from the zero crossings of the velocity over three periods) are each within 2 % of their closed
-// form (the damping at restitution 0.9 lengthens them by 0.1 %), and their ratio 3^(1/4) within 1 %.
+// zero-load approach a0^2 / (3 R*)) nudged sideways rocks on its tangential spring while its centre
+// rolls on, the contact point's displacement u obeying u'' = -3.5 k_t u / m (the spring at the
+// bottom turns the sphere too: 1 / m + r^2 / I = 3.5 / m), k_t = 8 G* rho. With the JKR contact
+// radius (rho = a0) and with Hertz-Mindlin's from the overlap (rho = sqrt(R* delta) = a0 / sqrt(3),
+// EDEM's), the periods (from the zero crossings of the contact point's velocity over three periods)
+// are each within 2 % of their closed form (the damping at restitution 0.9 lengthens them by well
+// under 1 %, alike for both), and their ratio 3^(1/4) within 1 %.
 TEST(Engine, JkrStiffnessRadiusSetsTheTangentialRocking) {
   const double r = 10e-6, gamma = 2e-4, v0 = 1e-5;
   const double m = mass_of(r);
