@@ -344,6 +344,16 @@ TEST_F(Cli, SpreadingBenchmarkScriptPrintsItsSection) {
   }
   const std::string unknown = "'" + source("scripts/bench_spreading.sh") + "' nonsense > /dev/null 2>&1";
   EXPECT_NE(std::system(unknown.c_str()), 0);
+  // A candidate whose scene the schema refuses stops the study before its first heap, naming it.
+  const fs::path refused = dir_ / "refused.txt";
+  const std::string bad = "'" + source("scripts/bench_spreading.sh") +
+                          "' noise --noise 6 --candidate 'fine=fidelity: quick' --candidate 'typo=contact: {rolling: none, rolling_friction: 0}' > '" +
+                          refused.string() + "' 2>&1";
+  EXPECT_NE(std::system(bad.c_str()), 0);
+  const std::string said = read_text(refused);
+  EXPECT_NE(said.find("candidate 'typo'"), std::string::npos) << said;
+  EXPECT_NE(said.find("rolling_friction"), std::string::npos) << said;
+  EXPECT_EQ(said.find("heap 1"), std::string::npos) << said;  // no run was made
 }
 
 // The script behind the DEM page's speed table, on a few steps (LIGGGHTS is not installed by the

@@ -23,7 +23,8 @@
 // standard deviation at both speeds, the scatter of a trial about its heap (what the main job's
 // regression sees), the effect of the speed in units of each, the blade speed's share of the main
 // job's regression that such a ratio alone predicts, and what a main job on the candidate costs; it writes OUT_DIR/noise.yaml (the reference file the noise test
-// reads: plans/reference-runs/spreading_noise.yaml).
+// reads: plans/reference-runs/spreading_noise.yaml). A candidate whose scene is refused stops it
+// before the first heap (exit status 1, the candidate named).
 // Writes OUT_DIR/report.md, report.html and the plot; two runs at a time (one per core).
 #include <algorithm>
 #include <atomic>
@@ -72,8 +73,10 @@ struct Run {
   std::string error;
 };
 
-Run run_one(const std::string& preset, const std::string& geometry, const std::string& extra, int seed) {
-  const sim::EngineInfo info = dem_spreading::engine_info();
+// The scene of one run (trial 9 at `preset`, with `extra`'s keys over it), resolved and checked:
+// throws what the schema or the engine's check refuses.
+sim::ParameterSet bench_scene(const sim::EngineInfo& info, const std::string& preset, const std::string& geometry, const std::string& extra,
+                              int seed) {
   std::string text = fmt::format("u_tr: 0.01\nf_vib: 2000\nA_vib: 5.0e-6\ntheta_rel: {:.17g}\n", 5.0 * M_PI / 180.0);
   if (geometry == "strip" && preset != "quick") {
     // The quick preset's geometry and heap, so that only the stiffness and the step differ.
@@ -97,6 +100,12 @@ Run run_one(const std::string& preset, const std::string& geometry, const std::s
   if (!d.empty()) throw std::runtime_error(d.format("bench scene"));
   const sim::ParameterSet p = sim::resolve_parameters(info.scene, scene);
   info.check(p);
+  return p;
+}
+
+Run run_one(const std::string& preset, const std::string& geometry, const std::string& extra, int seed) {
+  const sim::EngineInfo info = dem_spreading::engine_info();
+  const sim::ParameterSet p = bench_scene(info, preset, geometry, extra, seed);
   Run run;
   static sim::SharedCache heaps;  // runs on one heap share it, as a plan's trials do
   sim::TrialContext context;
@@ -194,6 +203,16 @@ void noise_study(reports::Document& doc, const fs::path& dir, std::vector<std::p
     for (int seed = 1; seed <= heaps; ++seed) {
       jobs.emplace_back("", base + fmt::format("u_tr: {}\n", slow), seed);
       jobs.emplace_back("", base + fmt::format("u_tr: {}\n", fast), seed);
+    }
+  }
+  // Every candidate's scene checked before the first heap, so that a key the schema refuses stops
+  // the study at once instead of failing each of its runs in turn.
+  const sim::EngineInfo info = dem_spreading::engine_info();
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    try {
+      bench_scene(info, "", "paper", std::get<1>(jobs[2 * c * static_cast<std::size_t>(heaps)]), 1);
+    } catch (const std::exception& error) {
+      throw std::runtime_error(fmt::format("candidate '{}': {}", candidates[c].first, error.what()));
     }
   }
   const std::vector<Run> runs = run_queue(jobs, "paper");
@@ -314,7 +333,14 @@ int main(int argc, char** argv) {
   doc.heading(1, "dem.spreading: run time against error");
   std::vector<std::string> errors;
   const std::vector<std::string> shown_names = {"absLTD", "SCR", "Sq", "PD_tr", "Ssk", "Sku"};
-  if (noise > 0) noise_study(doc, dir, candidates, noise, errors);
+  if (noise > 0) {
+    try {
+      noise_study(doc, dir, candidates, noise, errors);
+    } catch (const std::exception& error) {
+      std::cerr << "spreading_bench: " << error.what() << "\n";
+      return 1;
+    }
+  }
   if (!presets.empty()) {
     doc.paragraph(fmt::format("The paper's trial 9 (u_tr 0.01 m/s, f_vib 2000 Hz, A_vib 5 um, theta_rel 5 deg) at each preset over {} heap "
                               "seeds; geometry: {}. Two runs at a time on this machine (one per core), so a run's wall time is that of one "
