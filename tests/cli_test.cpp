@@ -26,6 +26,7 @@
 
 #include "ptdoe/doe/result_store.hpp"
 #include "temp_dir.hpp"
+#include "text_file.hpp"
 
 extern char** environ;
 
@@ -66,12 +67,7 @@ pid_t spawn_doe(const std::vector<std::string>& arguments, const fs::path& log) 
 
 std::string source(const std::string& relative) { return std::string(PTDOE_SOURCE_DIR) + "/" + relative; }
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using ptdoe::testing::read_text;
 
 // The documentation's pages: the README, the changelog, the module pages and each engine's.
 std::vector<fs::path> documentation_pages() {
@@ -477,10 +473,7 @@ std::string without_wall_time(const std::string& csv) {
 // numbers depend on its own seed, so a resumed run that mixed up seeds, ran a trial twice or lost
 // one would not export the same table.
 std::string seeded_plan() {
-  std::ifstream in(source("plans/compaction_mc_l9.yaml"));
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string plan = text.str();
+  std::string plan = read_text(source("plans/compaction_mc_l9.yaml"));
   const auto at = plan.find("walks: 20000");
   if (at == std::string::npos) return "";
   plan.replace(at, 12, "walks: 400");
@@ -707,10 +700,7 @@ TEST_F(Cli, ConfirmRunsEachPointOncePerReplicate) {
 }
 
 TEST_F(Cli, MonteCarloPlanRunsAndAnalyses) {
-  std::ifstream in(source("plans/compaction_mc_l9.yaml"));
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string plan = text.str();
+  std::string plan = read_text(source("plans/compaction_mc_l9.yaml"));
   const auto at = plan.find("walks: 20000");
   ASSERT_NE(at, std::string::npos);
   plan.replace(at, 12, "walks: 300");

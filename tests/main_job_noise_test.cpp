@@ -27,6 +27,7 @@
 #include "process.hpp"
 #include "ptdoe/doe/plan.hpp"
 #include "temp_dir.hpp"
+#include "text_file.hpp"
 
 namespace ptdoe {
 namespace {
@@ -129,10 +130,7 @@ TEST(MainJobNoise, ReplicateScatterIsWhatTheReadmeStates) {
   const YAML::Node reference = YAML::LoadFile(kReplicated)["pure_error_at_the_fastest_blade"];
   ASSERT_TRUE(reference && reference.size() == 4) << kReplicated << " has not the four runs' pure error at 0.1 m/s";
   testing::TempDir dir("ptdoe_replicate_noise");
-  std::ifstream in(kPlan);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string plan = text.str();
+  std::string plan = testing::read_text(kPlan);
   const auto at = plan.find("\nseed: 2\n");
   ASSERT_NE(at, std::string::npos);
   plan.replace(at, 9, "\nseed: 102\n");

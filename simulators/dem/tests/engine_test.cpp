@@ -34,6 +34,16 @@ EngineSettings weightless(double time_step) {
   return settings;
 }
 
+// Alumina over a steel floor at z = 0 (material 1), one interaction for every pair: the scene of
+// the single-sphere contact tests; the caller adds the particles.
+Engine on_steel_floor(const Interaction& contact, const EngineSettings& settings) {
+  Engine engine({kAlumina, kSteel}, {{contact, contact}, {contact, contact}}, settings);
+  Wall floor = Wall::plane({0, 0, 0}, {0, 0, 1});
+  floor.material = 1;
+  engine.add_wall(floor);
+  return engine;
+}
+
 TEST(Engine, MultiLevelGridFindsExactlyTheBruteForcePairs) {
   EngineSettings settings;
   settings.gravity = {};
@@ -611,10 +621,7 @@ TEST(Engine, SjkrSlidingSphereFeelsTheHertzLoad) {
   settings.time_step = 0.05 * rayleigh_time(r, kAlumina);
   settings.diagnostics_every = 0;
   const Interaction contact = sjkr_interaction(0.5, mu, 0.0, k);
-  Engine engine({kAlumina, kSteel}, {{contact, contact}, {contact, contact}}, settings);
-  Wall floor = Wall::plane({0, 0, 0}, {0, 0, 1});
-  floor.material = 1;
-  engine.add_wall(floor);
+  Engine engine = on_steel_floor(contact, settings);
   engine.add_particle({0, 0, r - lo}, r, 0, {v0, 0, 0});
   const double slide_time = v0 / (3.5 * mu * press / m);
   engine.run(static_cast<long>(0.5 * slide_time / settings.time_step));
@@ -726,10 +733,7 @@ TEST(Engine, MoreFloorContactsThanABatchEachRestAtTheirClosedForm) {
     SCOPED_TRACE(jkr ? "jkr" : "dmt");
     EngineSettings settings = weightless(0.1 * rayleigh_time(r_min, kAlumina));
     const Interaction contact = jkr ? jkr_interaction(0.5, 0.34, 0.05, gamma) : dmt_interaction(0.5, 0.34, 0.05, gamma);
-    Engine engine({kAlumina, kSteel}, {{contact, contact}, {contact, contact}}, settings);
-    Wall floor = Wall::plane({0, 0, 0}, {0, 0, 1});
-    floor.material = 1;
-    engine.add_wall(floor);
+    Engine engine = on_steel_floor(contact, settings);
     std::vector<double> radius(count);
     for (int k = 0; k < count; ++k) {
       radius[k] = r_min * (1.0 + 0.5 * k / count);
@@ -766,10 +770,7 @@ TEST(Engine, JkrSphereSlidesOnTheEffectiveLoad) {
   for (const JkrLoad model : {JkrLoad::effective, JkrLoad::repulsive, JkrLoad::hertzian}) {
     Interaction contact = jkr_interaction(0.5, mu, 0.0, gamma);
     contact.jkr_load = model;
-    Engine engine({kAlumina, kSteel}, {{contact, contact}, {contact, contact}}, settings);
-    Wall floor = Wall::plane({0, 0, 0}, {0, 0, 1});
-    floor.material = 1;
-    engine.add_wall(floor);
+    Engine engine = on_steel_floor(contact, settings);
     engine.add_particle({0, 0, r - rest}, r, 0, {v0, 0, 0});
     const double load_factor = model == JkrLoad::hertzian ? 2.0 : 1.0;  // the hertzian slide is half as long
     engine.run(static_cast<long>(0.5 * slide_time / load_factor / settings.time_step));
@@ -801,10 +802,7 @@ TEST(Engine, JkrStiffnessRadiusSetsTheTangentialRocking) {
     SCOPED_TRACE(stiffness == JkrStiffness::overlap ? "overlap" : "contact_radius");
     Interaction contact = jkr_interaction(0.9, 0.34, 0.0, gamma);
     contact.jkr_stiffness = stiffness;
-    Engine engine({kAlumina, kSteel}, {{contact, contact}, {contact, contact}}, settings);
-    Wall floor = Wall::plane({0, 0, 0}, {0, 0, 1});
-    floor.material = 1;
-    engine.add_wall(floor);
+    Engine engine = on_steel_floor(contact, settings);
     engine.add_particle({0, 0, r - rest}, r, 0, {v0, 0, 0});
     const double rho = stiffness == JkrStiffness::overlap ? a0 / std::sqrt(3.0) : a0;
     const double expected = 2.0 * kPi / std::sqrt(3.5 * 8.0 * g_star * rho / m);
@@ -974,10 +972,7 @@ TEST(Engine, RollingSpringActsAgainstAWallAndIgnoresTwist) {
     settings.gravity = {0, 0, -g};
     Interaction contact = hertz_interaction(0.5, 0.0, mu_r);
     contact.rolling = Rolling::epsd2;
-    Engine engine({kAlumina, kSteel}, {{contact, contact}, {contact, contact}}, settings);
-    Wall floor = Wall::plane({0, 0, 0}, {0, 0, 1});
-    floor.material = 1;
-    engine.add_wall(floor);
+    Engine engine = on_steel_floor(contact, settings);
     engine.add_particle({0, 0, r - overlap}, r, 0, {}, {0, spin, 0});
     engine.run(std::lround(half_period / settings.time_step));
     EXPECT_NEAR(engine.particles().wy[0], -spin, 0.01 * spin);
