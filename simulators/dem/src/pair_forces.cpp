@@ -72,6 +72,22 @@ void store_normal(PairBatch& b, int slot, const Model& m, double r_star, const N
   b.rolling_limit[slot] = rolling_torque_limit(m.rolling, r_star, normal.load);
 }
 
+// The normal slots of a batch's solved JKR contacts, each in its own place, under one pair model
+// `m`: a function of its own with the stiffness's radius fixed at compile time, so that the loop
+// vectorises and the default radius costs no square root of the overlap.
+template <JkrStiffness kStiffness, class Model>
+void jkr_normal_lanes(PairBatch& b, const JkrBatch& jb, const Model& m) {
+  const int count = jb.count;
+  const double gamma = m.gamma, e_star = m.e_star;
+  const JkrLoad load = m.jkr_load;
+#pragma omp simd
+  for (int n = 0; n < count; ++n) {
+    const double r_star = jb.r_star[n];
+    store_normal(b, n, m, r_star,
+                 jkr_normal_of(JkrContact{jb.s[n], jb.root[n]}, jkr_pull_off_force(r_star, gamma), load, e_star, r_star, kStiffness, jb.overlap[n]));
+  }
+}
+
 // The loop of plain_normals, returning the batch's worst overlap ratio: a function of its own, so
 // that the model's numbers are its locals (captured by reference in a lambda they may alias the
 // batch's stores, which reloads them for every pair and keeps the loop scalar).
@@ -535,17 +551,8 @@ void Engine::solve_jkr_batch(PairBatch& b, const PairModel* uniform) {
     in_place &= jb.slot[n] == n;
   }
   if (in_place) {
-    const PairModel& m = *uniform;
-    const double gamma = m.gamma;
-    const JkrLoad load = m.jkr_load;
-    const JkrStiffness stiffness = m.jkr_stiffness;
-    const double e_star = m.e_star;
-#pragma omp simd
-    for (int n = 0; n < count; ++n) {
-      const double r_star = jb.r_star[n];
-      store_normal(b, n, m, r_star,
-                   jkr_normal_of(JkrContact{jb.s[n], jb.root[n]}, jkr_pull_off_force(r_star, gamma), load, e_star, r_star, stiffness, jb.overlap[n]));
-    }
+    if (uniform->jkr_stiffness == JkrStiffness::overlap) jkr_normal_lanes<JkrStiffness::overlap>(b, jb, *uniform);
+    else jkr_normal_lanes<JkrStiffness::contact_radius>(b, jb, *uniform);
     return;
   }
   for (int n = 0; n < count; ++n) {

@@ -33,8 +33,8 @@ inline double jkr_limit_load(const JkrContact& jkr, double pull_off, JkrLoad loa
 // The radius the stiffnesses take (JkrStiffness): the JKR contact radius, or Hertz-Mindlin's
 // sqrt(R* delta), zero at and beyond touching.
 inline double jkr_stiffness_radius(const JkrContact& jkr, JkrStiffness stiffness, double overlap, double r_star) {
-  const double hertzian = std::sqrt(r_star * std::max(overlap, 0.0));
-  return stiffness == JkrStiffness::overlap ? hertzian : jkr.radius;
+  if (stiffness == JkrStiffness::contact_radius) return jkr.radius;  // (no square root where it is not asked for)
+  return std::sqrt(r_star * std::max(overlap, 0.0));
 }
 
 // JKR in place of Hertz, on the stable branch: what the normal slot gives for a solved contact at
