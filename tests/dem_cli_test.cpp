@@ -196,6 +196,27 @@ TEST(DemScenes, AirDragReachesTheHeapAndTheDrum) {
   EXPECT_NE(coarse.output.find("had not settled after 0.1 ms"), std::string::npos) << coarse.output;
 }
 
+// `floor: powder` rests the heap on a plane of the particles' own material and contact law. With
+// the steel given the particles' material and contact, the two floors are the same floor: the same
+// bits (the third material plumbed as the second). With the powder's friction 0.6 against steel's
+// 0.1 (no cohesion) the base grips the powder floor and the heap runs out less far: its radius
+// 0.39 mm against 0.45 on steel here, so at least 5 % smaller. A floor left on the steel's contact
+// would give steel's radius to the bit.
+TEST(DemScenes, AHeapOnAPowderFloorRestsOnTheParticlesContact) {
+  const std::string heap =
+      "simulator: dem.repose\nseed: 1\nscene:\n  cylinder: {radius: 0.1 mm, height: 0.6 mm}\n"
+      "  particles: {count: 600, d10: 18 um, d50: 20 um, d90: 22 um, d_min: 15 um, d_max: 25 um}\n  material: {shear_modulus: 1 MPa}\n";
+  const std::string alike = heap + "  wall_material: {density: 3820 kg/m3, shear_modulus: 1 MPa, poisson_ratio: 0.3}\n"
+                                   "  contact: {cohesion: jkr, work_of_adhesion: 0.01 mJ/m2}\n  wall_contact: {restitution: 0.5, friction: 0.34, "
+                                   "cohesion: jkr, work_of_adhesion: 0.01 mJ/m2}\n";
+  const nlohmann::json same_steel = run_scene(alike), same_powder = run_scene(alike + "  floor: powder\n");
+  EXPECT_EQ(same_steel["responses"], same_powder["responses"]);
+  const std::string grips = heap + "  contact: {friction: 0.6}\n  wall_contact: {friction: 0.1}\n";
+  const nlohmann::json steel = run_scene(grips), powder = run_scene(grips + "  floor: powder\n");
+  EXPECT_LT(powder["responses"]["heap_radius"].get<double>(), 0.95 * steel["responses"]["heap_radius"].get<double>());
+  EXPECT_GT(powder["responses"]["repose_angle"].get<double>(), steel["responses"]["repose_angle"].get<double>());
+}
+
 // `coarse_grain: 2` runs the heap of the powder's grains twice as large with twice the work of
 // adhesion and twice the skin, to the bit: the same responses and diagnostics as the scene written
 // out so (only the wall time differs). A key the scene ignored, or scaled otherwise, would differ.

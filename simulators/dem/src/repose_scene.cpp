@@ -174,6 +174,8 @@ class ReposeScene final : public sim::Simulator {
     const Material steel = material_of(p, "wall_material");
     const Interaction pp = interaction_of(p, "contact");
     const Interaction pw = interaction_of(p, "wall_contact");
+    // On `floor: powder` the heap rests on a plane of its own material and contact (material 2).
+    const bool powder_floor = p.text("floor") == "powder";
     std::mt19937_64 random(context.seed);
     const std::vector<double> radii = sample_radii(p, "particles", random);
     // Fill the square around the cylinder's section loosely (30 % solid, which random insertion
@@ -197,10 +199,13 @@ class ReposeScene final : public sim::Simulator {
     settings.sort_every = 10;  // contact partners close in memory
     settings.skin = p.number("skin");
     settings.air_drag = p.flag("air_drag");
-    Engine engine({particle, steel}, {{pp, pw}, {pw, pw}}, settings);
+    // The powder floor's cohesive step is the particles' own against a plane, which
+    // scene_time_step already takes (cohesive_time_step's radius is a sphere's on a plane).
+    Engine engine = powder_floor ? Engine({particle, steel, particle}, {{pp, pw, pp}, {pw, pw, pw}, {pp, pw, pw}}, settings)
+                                 : Engine({particle, steel}, {{pp, pw}, {pw, pw}}, settings);
     attach_snapshots(engine, p, context);
     Wall floor = Wall::plane({0, 0, 0}, {0, 0, 1});
-    floor.material = 1;
+    floor.material = powder_floor ? 2 : 1;
     engine.add_wall(floor);
     // The cylinder: thin plates round the circle in (x, y), extruded along y x x = -z from -1.5
     // height to 0, i.e. z from 0 to 1.5 height.
@@ -295,6 +300,12 @@ sim::EngineInfo repose_engine_info() {
       material_fields("wall_material", 8000.0, 193e9 / (2.0 * 1.275), 0.275, "cylinder and substrate (steel 304: E = 193 GPa)"),
       interaction_fields("contact", 0.5, 0.34, 0.05, "particle-particle contact"),
       interaction_fields("wall_contact", 0.52, 0.2, 0.05, "particle-steel contact"),
+      sim::choice_field("floor", {"steel", "powder"},
+                        "what the heap rests on: steel (the substrate, a smooth plate with wall_contact's law, on which a heap's "
+                        "base can slide out) or powder (a plane of the particles' own material and contact law, as a base covered "
+                        "with the powder, its roughness left out)")
+          .def(std::string("steel"))
+          .added_later(),
       sim::quantity_field("lift_speed", Dimension::Velocity, "mm/s", "speed at which the cylinder rises once the fill has settled").above(0.0).def(0.05),
       sim::quantity_field("rest_time", Dimension::Time, "ms", "least time after the lift before the heap counts as at rest").at_least(0.0).def(5e-3),
       sim::object_field("settle", {
