@@ -56,3 +56,25 @@ runs:
       absLTD: {u_tr_pct: 74.4, error_pct: 24.2, optimum_u_tr: 0.01, pure_error_s: 3.91, lack_of_fit_p: 5.4e-07, u_tr_level_means: [34.07, 47.96, 49.81]}
       SCR: {u_tr_pct: 94.4, error_pct: 2.9, optimum_u_tr: 0.01, pure_error_s: 2.65, lack_of_fit_p: 0.95, u_tr_level_means: [96.36, 90.90, 85.20]}
       Sq: {u_tr_pct: 77.0, error_pct: 10.5, optimum_u_tr: 0.01, pure_error_s: 4.09, lack_of_fit_p: 0.86, u_tr_level_means: [22.36, 25.01, 31.39]}
+  # The two-angle pair with the paper's friction (0.27 / 0.017 mJ/m2, spreading_layer_sensitivity.yaml),
+  # 2026-12-25, the binary of 19c3c3f, one core each (two such runs side by side): no nearer the bar
+  # than the default powder (seed 2: 72.7 / 65.6 / 30.3 % against 81.5 / 71.4 / 36.5; seed 3: 47.8 /
+  # 56.6 / 39.2 against 52.3 / 63.1 / 46.7), its slowest blade's layer barer (SCR 90.6 and 88.4 %
+  # over the nine slowest rows, where the default powder's trial 9 covers 92.7 % over its four
+  # heaps); seed 4 not run.
+  - configuration: quick, 4 replicates, the two-angle pair (0.27 / 0.017 mJ/m2)
+    command: "the plan's seed 2"
+    plan_seed: 2
+    run_s: 774
+    responses:
+      absLTD: {u_tr_pct: 72.7, error_pct: 12.7, optimum_u_tr: 0.01, pure_error_s: 3.7, lack_of_fit_p: 0.94, u_tr_level_means: [38.43, 42.87, 45.13]}
+      SCR: {u_tr_pct: 65.6, error_pct: 7.9, optimum_u_tr: 0.01, pure_error_s: 2.65, lack_of_fit_p: 1, u_tr_level_means: [90.58, 88.59, 86.37]}
+      Sq: {u_tr_pct: 30.3, error_pct: 21.4, optimum_u_tr: 0.01, pure_error_s: 1.62, lack_of_fit_p: 0.74, u_tr_level_means: [28.03, 28.29, 29.72]}
+  - configuration: quick, 4 replicates, the two-angle pair (0.27 / 0.017 mJ/m2)
+    command: "the plan's seed 3"
+    plan_seed: 3
+    run_s: 742
+    responses:
+      absLTD: {u_tr_pct: 47.8, error_pct: 28.8, optimum_u_tr: 0.01, pure_error_s: 3.22, lack_of_fit_p: 0.13, u_tr_level_means: [43.00, 45.57, 48.12]}
+      SCR: {u_tr_pct: 56.6, error_pct: 28.2, optimum_u_tr: 0.01, pure_error_s: 2.43, lack_of_fit_p: 0.19, u_tr_level_means: [88.39, 87.19, 84.36]}
+      Sq: {u_tr_pct: 39.2, error_pct: 29.7, optimum_u_tr: 0.01, pure_error_s: 1.65, lack_of_fit_p: 0.15, u_tr_level_means: [27.97, 28.14, 30.22]}

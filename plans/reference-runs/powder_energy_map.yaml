@@ -398,3 +398,50 @@ shear_modulus_points:
 # friction is tried there.
 laboratory_paper_friction_points:
   - {coarse_grain: 25, ring_mm: 10.0, gamma_particle_mJ_m2: 0.2, gamma_steel_mJ_m2: 0.027, rolling_friction: 0.05, lift_speed_mm_s: 10.0, seed: 1, repose_angle: 18.28, repose_angle_sectors: 18.76, sector_sd: 1.77, fit_r2: 0.956, heap_radius_mm: 20.27, particles: 8971, moving_left_out: 0, wall_s: 447}
+# The two-angle pair of the calibration's six points (0.27 / 0.017 mJ/m2: its drum reaches 36.7 at
+# the steel's 0.017, its heap 25.8 near 0.27; interpolated, not fitted), the paper's friction, the
+# 0.4 mm heap at 50 mm/s as in the calibration (2026-12-25, the binary of 19c3c3f, one core each
+# beside another run): 29.30 and 17.39 deg at seeds 1-2 (sectors 26.60 and 22.83, the second heap
+# lopsided: sector sd 6.9): near the energies at which the columns stand the heap scatters by 12 deg.
+two_angle_pair_points:
+  - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.27, gamma_steel_mJ_m2: 0.017, rolling_friction: 0.05, lift_speed_mm_s: 50, floor: steel, seed: 1, repose_angle: 29.30, repose_angle_sectors: 26.60, sector_sd: 4.60, fit_r2: 0.956, heap_radius_mm: 0.786, particles: 8971, moving_left_out: 88, wall_s: 282}
+  - {ring_mm: 0.4, gamma_particle_mJ_m2: 0.27, gamma_steel_mJ_m2: 0.017, rolling_friction: 0.05, lift_speed_mm_s: 50, floor: steel, seed: 2, repose_angle: 17.39, repose_angle_sectors: 22.83, sector_sd: 6.85, fit_r2: 0.917, heap_radius_mm: 0.754, particles: 8947, moving_left_out: 88, wall_s: 396}
+# The heap's base (2026-12-25, twenty-fifth session; the binaries of 19c3c3f and, for floor:
+# powder, c801fe1, which gives the steel floor's bits unchanged: the 0.4 mm heap at 0.2 / 0.027
+# mJ/m2, seed 1, 24.68 / 23.43 deg as in heap_estimator_points; one core each beside one to three
+# other runs). steel_friction is wall_contact.friction (the floor's and the cylinder's); floor:
+# powder rests the heap on a plane with the particles' own material and contact law. The coarse
+# heaps are coarse_grained_points' scene (k = 2.5: ring 1 mm, lift, rest speed and times sqrt(k)).
+# Cohesionless at mu_r 0.2 (lift 10 mm/s): 11.73 on the steel's 0.2 (rolling_points), 10.89 with
+# epsd2's spring, 12.23 with the grains' friction 0.5, 19.47 with the steel's 0.5, 17.61 on the
+# powder. At 0.07 / 0.01 mJ/m2, mu_r 0.2, the 0.4 mm heap against its copy 2.5 times larger
+# (seeds 1-2): on the steel's 0.2 28.6 against 19.2 (rolling_points, coarse_grained_points: 9.4
+# apart), on the steel's 0.5 33.05 against 28.21 (4.9), on the powder 31.33 against 30.81 (0.5;
+# sectors 31.32 against 29.97). On the powder, one seed: 0.035 / 0.005 mJ/m2 at mu_r 0.2 29.06
+# against 25.83, at mu_r 0.1 23.19 against 19.29; the paper's mu_r 0.05 at 0.1 / 0.025 mJ/m2 25.69
+# against 17.85. The laboratory heap (k = 25, 10 mm/s) on the powder at 0.07 / 0.01: 22.93 (20.9 on
+# steel over three seeds).
+floor_points:
+  - {ring_mm: 0.4, cohesion: none, rolling: epsd2, rolling_friction: 0.2, lift_speed_mm_s: 10, floor: steel, seed: 1, repose_angle: 10.89, repose_angle_sectors: 11.34, sector_sd: 0.96, fit_r2: 0.961, heap_radius_mm: 0.900, particles: 8971, moving_left_out: 2, wall_s: 536}
+  - {ring_mm: 0.4, cohesion: none, rolling_friction: 0.2, friction: 0.5, lift_speed_mm_s: 10, floor: steel, seed: 1, repose_angle: 12.23, repose_angle_sectors: 12.54, sector_sd: 0.90, fit_r2: 0.993, heap_radius_mm: 0.888, particles: 8971, moving_left_out: 4, wall_s: 473}
+  - {ring_mm: 0.4, cohesion: none, rolling_friction: 0.2, steel_friction: 0.5, lift_speed_mm_s: 10, floor: steel, seed: 1, repose_angle: 19.47, repose_angle_sectors: 18.66, sector_sd: 3.11, fit_r2: 0.954, heap_radius_mm: 0.724, particles: 8971, moving_left_out: 1, wall_s: 393}
+  - {coarse_grain: 1, ring_mm: 0.4, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, steel_friction: 0.5, lift_speed_mm_s: 10, floor: steel, seed: 1, repose_angle: 33.54, repose_angle_sectors: 31.02, sector_sd: 2.94, fit_r2: 0.984, heap_radius_mm: 0.766, particles: 8971, moving_left_out: 6, wall_s: 363}
+  - {coarse_grain: 2.5, ring_mm: 1, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, steel_friction: 0.5, lift_speed_mm_s: 15.8114, floor: steel, seed: 1, repose_angle: 30.36, repose_angle_sectors: 27.29, sector_sd: 2.64, fit_r2: 0.982, heap_radius_mm: 1.835, particles: 8971, moving_left_out: 0, wall_s: 252}
+  - {coarse_grain: 1, ring_mm: 0.4, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, steel_friction: 0.5, lift_speed_mm_s: 10, floor: steel, seed: 2, repose_angle: 32.56, repose_angle_sectors: 31.53, sector_sd: 3.02, fit_r2: 0.990, heap_radius_mm: 0.767, particles: 8947, moving_left_out: 23, wall_s: 399}
+  - {coarse_grain: 2.5, ring_mm: 1, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, steel_friction: 0.5, lift_speed_mm_s: 15.8114, floor: steel, seed: 2, repose_angle: 26.05, repose_angle_sectors: 25.53, sector_sd: 2.97, fit_r2: 0.973, heap_radius_mm: 1.861, particles: 8947, moving_left_out: 8, wall_s: 276}
+  - {coarse_grain: 1, ring_mm: 0.4, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, lift_speed_mm_s: 10, floor: powder, seed: 1, repose_angle: 29.46, repose_angle_sectors: 30.01, sector_sd: 3.40, fit_r2: 0.984, heap_radius_mm: 0.744, particles: 8971, moving_left_out: 13, wall_s: 351}
+  - {coarse_grain: 2.5, ring_mm: 1, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, lift_speed_mm_s: 15.8114, floor: powder, seed: 1, repose_angle: 31.01, repose_angle_sectors: 29.83, sector_sd: 2.08, fit_r2: 0.976, heap_radius_mm: 1.796, particles: 8971, moving_left_out: 3, wall_s: 250}
+  - {coarse_grain: 1, ring_mm: 0.4, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, lift_speed_mm_s: 10, floor: powder, seed: 2, repose_angle: 33.20, repose_angle_sectors: 32.63, sector_sd: 2.31, fit_r2: 0.989, heap_radius_mm: 0.751, particles: 8947, moving_left_out: 1, wall_s: 392}
+  - {coarse_grain: 2.5, ring_mm: 1, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, lift_speed_mm_s: 15.8114, floor: powder, seed: 2, repose_angle: 30.61, repose_angle_sectors: 30.11, sector_sd: 2.40, fit_r2: 0.965, heap_radius_mm: 1.757, particles: 8947, moving_left_out: 7, wall_s: 255}
+  - {coarse_grain: 25, ring_mm: 10, gamma_particle_mJ_m2: 0.07, gamma_steel_mJ_m2: 0.01, rolling_friction: 0.2, lift_speed_mm_s: 10, floor: powder, shear_modulus_MPa: 1, seed: 1, repose_angle: 22.93, repose_angle_sectors: 24.93, sector_sd: 2.09, fit_r2: 0.977, heap_radius_mm: 15.522, particles: 8971, moving_left_out: 5, wall_s: 453}
+  - {coarse_grain: 1, ring_mm: 0.4, gamma_particle_mJ_m2: 0.1, gamma_steel_mJ_m2: 0.025, rolling_friction: 0.05, lift_speed_mm_s: 10, floor: powder, seed: 1, repose_angle: 25.69, repose_angle_sectors: 24.44, sector_sd: 1.93, fit_r2: 0.989, heap_radius_mm: 0.777, particles: 8971, moving_left_out: 2, wall_s: 523}
+  - {coarse_grain: 1, ring_mm: 0.4, cohesion: none, rolling_friction: 0.2, lift_speed_mm_s: 10, floor: powder, seed: 1, repose_angle: 17.61, repose_angle_sectors: 16.79, sector_sd: 2.37, fit_r2: 0.967, heap_radius_mm: 0.752, particles: 8971, moving_left_out: 4, wall_s: 538}
+  - {coarse_grain: 1, ring_mm: 0.4, gamma_particle_mJ_m2: 0.035, gamma_steel_mJ_m2: 0.005, rolling_friction: 0.2, lift_speed_mm_s: 10, floor: powder, seed: 1, repose_angle: 29.06, repose_angle_sectors: 27.84, sector_sd: 1.55, fit_r2: 0.993, heap_radius_mm: 0.724, particles: 8971, moving_left_out: 3, wall_s: 394}
+  - {coarse_grain: 2.5, ring_mm: 1, gamma_particle_mJ_m2: 0.035, gamma_steel_mJ_m2: 0.005, rolling_friction: 0.2, lift_speed_mm_s: 15.8114, floor: powder, seed: 1, repose_angle: 25.83, repose_angle_sectors: 24.44, sector_sd: 1.73, fit_r2: 0.955, heap_radius_mm: 1.775, particles: 8971, moving_left_out: 4, wall_s: 257}
+  - {coarse_grain: 1, ring_mm: 0.4, gamma_particle_mJ_m2: 0.035, gamma_steel_mJ_m2: 0.005, rolling_friction: 0.1, lift_speed_mm_s: 10, floor: powder, seed: 1, repose_angle: 23.19, repose_angle_sectors: 21.57, sector_sd: 2.12, fit_r2: 0.952, heap_radius_mm: 0.741, particles: 8971, moving_left_out: 3, wall_s: 402}
+  - {coarse_grain: 2.5, ring_mm: 1, gamma_particle_mJ_m2: 0.035, gamma_steel_mJ_m2: 0.005, rolling_friction: 0.1, lift_speed_mm_s: 15.8114, floor: powder, seed: 1, repose_angle: 19.29, repose_angle_sectors: 19.30, sector_sd: 1.75, fit_r2: 0.969, heap_radius_mm: 1.888, particles: 8971, moving_left_out: 1, wall_s: 406}
+  - {coarse_grain: 2.5, ring_mm: 1, gamma_particle_mJ_m2: 0.1, gamma_steel_mJ_m2: 0.025, rolling_friction: 0.05, lift_speed_mm_s: 15.8114, floor: powder, seed: 1, repose_angle: 17.85, repose_angle_sectors: 18.33, sector_sd: 2.47, fit_r2: 0.965, heap_radius_mm: 1.924, particles: 8971, moving_left_out: 1, wall_s: 390}
+# The 1 mm drum (drum_powder_wide.yaml, steel wall) at 0.035 / 0.005 mJ/m2 and mu_r 0.2, seed 1:
+# 34.36 deg (6.4 % under 36.7; at 0.07 / 0.01 the same seed gave 35.18, the three seeds' mean 39.5).
+floor_drum_points:
+  - {drum_radius_mm: 0.5, drum_width_mm: 0.3, gamma_particle_mJ_m2: 0.035, gamma_steel_mJ_m2: 0.005, rolling_friction: 0.2, seed: 1, avalanche_angle: 34.36, rest_angle: 31.39, dynamic_angle: 32.90, avalanches: 6, first_avalanche: 33.37, particles: 2936, wall_s: 940}

@@ -249,6 +249,95 @@ candidates:
       fast: [24.64, 24.76, 31.49, 34.89, 27.32, 25.26]
       r: 1.35
       within_heap_sd: 2.52
+  # 2026-12-25 (twenty-fifth session), the binary of 19c3c3f, one core each beside one other run:
+  # the sub-millimetre tests' best pair at rolling friction 0.2 (0.07 / 0.01 mJ/m2: 0.4 mm heap 28.6,
+  # 1 mm drum 39.5 deg over three seeds; powder_energy_map.yaml's rolling_points), the pair that the
+  # two-energy calibration's six points put at both angles with the paper's friction (0.27 / 0.017
+  # mJ/m2: its drum reaches 36.7 at the steel's 0.017, its heap 25.8 near 0.27; interpolated, not
+  # fitted), and that pair's steel energy alone. Neither brings the layer toward Table 6: the layer
+  # of the two-angle pair lies as far from it as the default's (SCR 92.8 / 87.3 %, Sq 26.4 / 28.9 um).
+  rolling 0.2 little adhesion:
+    scene: "fidelity: quick\ncontact: {work_of_adhesion: 7e-5, rolling_friction: 0.2}\nwall_contact: {work_of_adhesion: 1e-5, rolling_friction: 0.2}"
+    particles_in_layer: 232.9
+    blade_core_s: {slow: 26.0, fast: 3.2}
+    absLTD:
+      slow: [33.32, 35.97, 35.35, 36.30, 34.88, 33.36]
+      fast: [46.46, 42.14, 41.29, 42.98, 54.32, 41.10]
+      r: 2.65
+      within_heap_sd: 3.82
+    SCR:
+      slow: [94.47, 94.23, 92.80, 91.46, 94.22, 95.78]
+      fast: [86.94, 91.32, 91.04, 91.61, 82.95, 91.10]
+      r: 1.73
+      within_heap_sd: 2.94
+    Sq:
+      slow: [23.89, 24.30, 26.60, 27.01, 26.17, 24.48]
+      fast: [29.41, 25.79, 28.73, 25.44, 28.02, 27.04]
+      r: 1.35
+      within_heap_sd: 1.60
+  two-angle pair 0.27 / 0.017:
+    scene: "fidelity: quick\ncontact: {work_of_adhesion: 2.7e-4}\nwall_contact: {work_of_adhesion: 1.7e-5}"
+    particles_in_layer: 211.0
+    blade_core_s: {slow: 27.2, fast: 3.7}
+    absLTD:
+      slow: [33.96, 36.16, 36.17, 34.08, 38.31, 36.57]
+      fast: [40.14, 42.86, 47.00, 42.77, 52.68, 44.34]
+      r: 2.74
+      within_heap_sd: 2.17
+    SCR:
+      slow: [91.87, 92.94, 93.49, 93.25, 92.23, 93.27]
+      fast: [89.79, 89.80, 84.56, 89.31, 82.30, 88.00]
+      r: 2.44
+      within_heap_sd: 2.26
+    Sq:
+      slow: [27.38, 25.34, 26.06, 26.49, 26.83, 26.10]
+      fast: [29.10, 26.77, 30.71, 27.47, 29.65, 29.93]
+      r: 2.18
+      within_heap_sd: 1.03
+  steel 0.017:
+    scene: "fidelity: quick\nwall_contact: {work_of_adhesion: 1.7e-5}"
+    particles_in_layer: 218.1
+    blade_core_s: {slow: 27.2, fast: 3.6}
+    absLTD:
+      slow: [34.76, 32.92, 38.47, 34.66, 37.30, 34.94]
+      fast: [39.56, 42.07, 45.04, 42.53, 53.28, 40.74]
+      r: 2.21
+      within_heap_sd: 2.86
+    SCR:
+      slow: [92.67, 94.00, 92.47, 92.61, 93.24, 94.46]
+      fast: [93.13, 89.87, 89.11, 86.84, 79.58, 90.65]
+      r: 1.50
+      within_heap_sd: 3.32
+    Sq:
+      slow: [26.76, 25.23, 25.65, 26.80, 27.40, 24.49]
+      fast: [24.90, 27.25, 27.69, 30.84, 30.96, 27.47]
+      r: 1.17
+      within_heap_sd: 1.49
+  # The same day, the binary of c801fe1: rolling friction 0.15 with a sixth of the default's
+  # adhesion (0.035 / 0.005 mJ/m2), between the two sets that on a base of the powder (`floor:
+  # powder`) put the 0.4 mm heap at 23.2 and 29.1 deg (mu_r 0.1 and 0.2; powder_energy_map.yaml's
+  # floor_points): the speed's effect on SCR and Sq three heap sds each, a larger Sq effect than
+  # any candidate above but the powder without adhesion (6.1), the slow layer 95.0 % covered at Sq
+  # 24.2 um.
+  rolling 0.15, 0.035 / 0.005:
+    scene: "fidelity: quick\ncontact: {work_of_adhesion: 3.5e-5, rolling_friction: 0.15}\nwall_contact: {work_of_adhesion: 5e-6, rolling_friction: 0.15}"
+    particles_in_layer: 251.2
+    blade_core_s: {slow: 28.7, fast: 3.0}
+    absLTD:
+      slow: [27.21, 31.87, 27.58, 30.49, 40.93, 30.96]
+      fast: [38.81, 42.91, 52.49, 49.09, 51.84, 42.32]
+      r: 2.76
+      within_heap_sd: 4.10
+    SCR:
+      slow: [96.00, 94.70, 94.93, 95.27, 93.24, 95.86]
+      fast: [90.43, 90.39, 88.63, 86.13, 87.88, 93.07]
+      r: 3.02
+      within_heap_sd: 1.51
+    Sq:
+      slow: [23.55, 24.12, 25.08, 23.97, 25.54, 23.00]
+      fast: [29.33, 27.47, 26.50, 28.06, 27.10, 25.97]
+      r: 2.97
+      within_heap_sd: 1.16
 # The blade's own contact (a scratch build, not kept: the blade given a third material whose
 # interaction with the powder is the steel's but for the two values named; the default gave the
 # engine's bits): Table 6's rows 9 (0.01 m/s, 2000 Hz, 5 um, 5 deg) and 25 (0.1 m/s, 2000 Hz,
