@@ -78,3 +78,41 @@ runs:
       absLTD: {u_tr_pct: 47.8, error_pct: 28.8, optimum_u_tr: 0.01, pure_error_s: 3.22, lack_of_fit_p: 0.13, u_tr_level_means: [43.00, 45.57, 48.12]}
       SCR: {u_tr_pct: 56.6, error_pct: 28.2, optimum_u_tr: 0.01, pure_error_s: 2.43, lack_of_fit_p: 0.19, u_tr_level_means: [88.39, 87.19, 84.36]}
       Sq: {u_tr_pct: 39.2, error_pct: 29.7, optimum_u_tr: 0.01, pure_error_s: 1.65, lack_of_fit_p: 0.15, u_tr_level_means: [27.97, 28.14, 30.22]}
+  # Rolling friction 0.15 in both contacts with 0.035 / 0.005 mJ/m2 (between the sets that put the
+  # 0.4 mm heap on a base of its powder at 23.2 and 29.1 deg; powder_energy_map.yaml's floor_points;
+  # not calibrated), 2026-12-25, the binary of c801fe1, one core each (two side by side): issue 19's
+  # bar met at seeds 2 and 3 and after the rounding change, missed at seed 4 by Sq (46.8 %); u_tr
+  # first and every optimum 0.01 m/s at all four; |LTD|'s mean stops growing past 0.05 m/s at seed 2
+  # (lack of fit p 4e-7), as without adhesion.
+  - configuration: quick, 4 replicates, rolling friction 0.15, 0.035 / 0.005 mJ/m2
+    command: "the plan's seed 2"
+    plan_seed: 2
+    run_s: 802
+    responses:
+      absLTD: {u_tr_pct: 74.3, error_pct: 22.2, optimum_u_tr: 0.01, pure_error_s: 3.6, lack_of_fit_p: 4.4e-07, u_tr_level_means: [32.89, 46.22, 48.10]}
+      SCR: {u_tr_pct: 85.1, error_pct: 9.7, optimum_u_tr: 0.01, pure_error_s: 2.04, lack_of_fit_p: 0.18, u_tr_level_means: [94.58, 89.85, 87.29]}
+      Sq: {u_tr_pct: 74.0, error_pct: 15.7, optimum_u_tr: 0.01, pure_error_s: 1.65, lack_of_fit_p: 0.57, u_tr_level_means: [24.99, 26.10, 28.47]}
+  - configuration: quick, 4 replicates, rolling friction 0.15, 0.035 / 0.005 mJ/m2
+    command: "the plan's seed 3"
+    plan_seed: 3
+    run_s: 793
+    responses:
+      absLTD: {u_tr_pct: 81.1, error_pct: 12.4, optimum_u_tr: 0.01, pure_error_s: 3.04, lack_of_fit_p: 0.00083, u_tr_level_means: [36.21, 45.78, 49.75]}
+      SCR: {u_tr_pct: 89.4, error_pct: 5.0, optimum_u_tr: 0.01, pure_error_s: 2.04, lack_of_fit_p: 0.9, u_tr_level_means: [93.82, 90.61, 87.00]}
+      Sq: {u_tr_pct: 68.9, error_pct: 18.4, optimum_u_tr: 0.01, pure_error_s: 1.42, lack_of_fit_p: 0.48, u_tr_level_means: [25.01, 25.59, 27.76]}
+  - configuration: quick, 4 replicates, rolling friction 0.15, 0.035 / 0.005 mJ/m2
+    command: "the plan's seed 4"
+    plan_seed: 4
+    run_s: 768
+    responses:
+      absLTD: {u_tr_pct: 84.0, error_pct: 13.8, optimum_u_tr: 0.01, pure_error_s: 3.72, lack_of_fit_p: 0.03, u_tr_level_means: [32.80, 42.72, 45.93]}
+      SCR: {u_tr_pct: 81.5, error_pct: 10.3, optimum_u_tr: 0.01, pure_error_s: 1.9, lack_of_fit_p: 0.62, u_tr_level_means: [95.11, 91.88, 89.95]}
+      Sq: {u_tr_pct: 46.8, error_pct: 20.1, optimum_u_tr: 0.01, pure_error_s: 1.94, lack_of_fit_p: 0.75, u_tr_level_means: [24.17, 25.24, 26.79]}
+  - configuration: quick, 4 replicates, rolling friction 0.15, 0.035 / 0.005 mJ/m2, step fraction 0.3000003 (moves only rounding)
+    command: "the plan's seed 2, scene time_step_fraction: 0.3000003"
+    plan_seed: 2
+    run_s: 745
+    responses:
+      absLTD: {u_tr_pct: 75.2, error_pct: 20.5, optimum_u_tr: 0.01, pure_error_s: 3.9, lack_of_fit_p: 7.1e-05, u_tr_level_means: [33.82, 45.87, 48.35]}
+      SCR: {u_tr_pct: 79.2, error_pct: 12.3, optimum_u_tr: 0.01, pure_error_s: 2.81, lack_of_fit_p: 0.29, u_tr_level_means: [94.04, 90.06, 86.04]}
+      Sq: {u_tr_pct: 61.5, error_pct: 19.0, optimum_u_tr: 0.01, pure_error_s: 2.62, lack_of_fit_p: 0.75, u_tr_level_means: [25.39, 26.06, 29.51]}
