@@ -313,7 +313,7 @@ candidates:
       fast: [24.90, 27.25, 27.69, 30.84, 30.96, 27.47]
       r: 1.17
       within_heap_sd: 1.49
-  # The same day, the binary of c801fe1: rolling friction 0.15 with a sixth of the default's
+  # The same day, the binary of c801fe1: rolling friction 0.15 with a sixth and a tenth of the default's
   # adhesion (0.035 / 0.005 mJ/m2), between the two sets that on a base of the powder (`floor:
   # powder`) put the 0.4 mm heap at 23.2 and 29.1 deg (mu_r 0.1 and 0.2; powder_energy_map.yaml's
   # floor_points): the speed's effect on SCR and Sq three heap sds each, a larger Sq effect than
