@@ -441,6 +441,9 @@ floor_points:
   - {coarse_grain: 1, ring_mm: 0.4, gamma_particle_mJ_m2: 0.035, gamma_steel_mJ_m2: 0.005, rolling_friction: 0.1, lift_speed_mm_s: 10, floor: powder, seed: 1, repose_angle: 23.19, repose_angle_sectors: 21.57, sector_sd: 2.12, fit_r2: 0.952, heap_radius_mm: 0.741, particles: 8971, moving_left_out: 3, wall_s: 402}
   - {coarse_grain: 2.5, ring_mm: 1, gamma_particle_mJ_m2: 0.035, gamma_steel_mJ_m2: 0.005, rolling_friction: 0.1, lift_speed_mm_s: 15.8114, floor: powder, seed: 1, repose_angle: 19.29, repose_angle_sectors: 19.30, sector_sd: 1.75, fit_r2: 0.969, heap_radius_mm: 1.888, particles: 8971, moving_left_out: 1, wall_s: 406}
   - {coarse_grain: 2.5, ring_mm: 1, gamma_particle_mJ_m2: 0.1, gamma_steel_mJ_m2: 0.025, rolling_friction: 0.05, lift_speed_mm_s: 15.8114, floor: powder, seed: 1, repose_angle: 17.85, repose_angle_sectors: 18.33, sector_sd: 2.47, fit_r2: 0.965, heap_radius_mm: 1.924, particles: 8971, moving_left_out: 1, wall_s: 390}
+  # The main job's mu_r 0.15 powder (main_job_powder.yaml) on the powder, seed 1: 26.65 against 20.48.
+  - {coarse_grain: 1, ring_mm: 0.4, gamma_particle_mJ_m2: 0.035, gamma_steel_mJ_m2: 0.005, rolling_friction: 0.15, lift_speed_mm_s: 10, floor: powder, seed: 1, repose_angle: 26.65, repose_angle_sectors: 26.02, sector_sd: 1.33, fit_r2: 0.930, heap_radius_mm: 0.733, particles: 8971, moving_left_out: 3, wall_s: 367}
+  - {coarse_grain: 2.5, ring_mm: 1, gamma_particle_mJ_m2: 0.035, gamma_steel_mJ_m2: 0.005, rolling_friction: 0.15, lift_speed_mm_s: 15.8114, floor: powder, seed: 1, repose_angle: 20.48, repose_angle_sectors: 21.06, sector_sd: 1.97, fit_r2: 0.982, heap_radius_mm: 1.826, particles: 8971, moving_left_out: 8, wall_s: 257}
 # The 1 mm drum (drum_powder_wide.yaml, steel wall) at 0.035 / 0.005 mJ/m2 and mu_r 0.2, seed 1:
 # 34.36 deg (6.4 % under 36.7; at 0.07 / 0.01 the same seed gave 35.18, the three seeds' mean 39.5).
 floor_drum_points:
