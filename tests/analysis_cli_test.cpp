@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include "temp_dir.hpp"
+#include "text_file.hpp"
 #include <nlohmann/json.hpp>
 
 #include "ptdoe/janssen/janssen.hpp"
@@ -58,12 +59,7 @@ class Analysis : public ::testing::Test {
     std::ofstream(dir_ / name) << text;
     return (dir_ / name).string();
   }
-  std::string read(const fs::path& path) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
+  std::string read(const fs::path& path) { return ptdoe::testing::read_text(path); }
   // `doe sim` of a lattice.shear scene whose keys under `scene:` are `body`, its JSON as NAME.json:
   // the run, and the JSON it wrote (null where it failed).
   struct SimRun {

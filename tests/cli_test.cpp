@@ -121,12 +121,10 @@ std::vector<std::string> column(const std::string& csv, const std::string& name)
 TEST_F(Cli, PlanCsvReproducesTable6FactorColumns) {
   const Result plan = doe("plan " + source("plans/spreading_l27.yaml") + " --csv");
   ASSERT_EQ(plan.status, 0) << plan.output;
-  std::ifstream in(std::string(PTDOE_SHARED_DIR) + "/reference/spreading_l27_table6.csv");
-  std::stringstream table;
-  table << in.rdbuf();
+  const std::string table = read_text(std::string(PTDOE_SHARED_DIR) + "/reference/spreading_l27_table6.csv");
   for (const std::string factor : {"u_tr", "f_vib", "A_vib", "theta_rel"}) {
     const auto ours = column(plan.output, factor);
-    const auto paper = column(table.str(), factor);
+    const auto paper = column(table, factor);
     ASSERT_EQ(ours.size(), 27u);
     ASSERT_EQ(paper.size(), 27u);
     for (std::size_t i = 0; i < 27; ++i) EXPECT_EQ(std::stod(ours[i]), std::stod(paper[i])) << factor << " trial " << i + 1;

@@ -16,6 +16,7 @@
 
 #include "doe_sim.hpp"
 #include "temp_dir.hpp"
+#include "text_file.hpp"
 #include <nlohmann/json.hpp>
 
 namespace {
@@ -320,10 +321,7 @@ TEST(DemScenes, MetricsCommandOnALatticeLayer) {
   }
   const Result r = doe("metrics " + layer.string() + " --json " + json.string());
   ASSERT_EQ(r.status, 0) << r.output;
-  std::ifstream in(json);
-  std::stringstream body;
-  body << in.rdbuf();
-  const nlohmann::json j = nlohmann::json::parse(body.str());
+  const nlohmann::json j = nlohmann::json::parse(ptdoe::testing::read_text(json));
   for (const char* key : {"mean_height_um", "LTD_um", "SCR_pct", "Sq_um", "Sa_um", "Ssk", "Sku", "PD_tr_pct"}) EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_NEAR(j["SCR_pct"].get<double>(), 25.0 * 3.14159265358979, 0.4);
   EXPECT_NEAR(j["PD_tr_pct"].get<double>(), 80.0, 0.4);
@@ -353,10 +351,7 @@ TEST(DemScenes, SnapshotsFromASceneAndFromAPlan) {
   EXPECT_EQ(j["diagnostics"]["snapshots"].get<double>(), 5);  // at 0 (one step in), 0.25, 0.5, 0.75 and 1 ms
   const fs::path index = folder / "trial_0001.xmf";
   EXPECT_EQ(j["notes"]["snapshots"].get<std::string>(), index.string());
-  std::ifstream in(index);
-  std::stringstream xmf;
-  xmf << in.rdbuf();
-  const std::string text = xmf.str();
+  const std::string text = ptdoe::testing::read_text(index);
   std::vector<double> times;
   for (auto at = text.find("<Time Value=\""); at != std::string::npos; at = text.find("<Time Value=\"", at + 1)) {
     times.push_back(std::stod(text.substr(at + 13)));

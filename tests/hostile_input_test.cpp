@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "temp_dir.hpp"
+#include "text_file.hpp"
 #include <nlohmann/json.hpp>
 
 #include "support/process.hpp"
@@ -25,12 +26,7 @@ class Hostile : public ::testing::Test {
     std::ofstream(dir_ / name, std::ios::binary) << text;
     return dir_ / name;
   }
-  static std::string read(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
+  static std::string read(const fs::path& path) { return ptdoe::testing::read_text(path); }
   // A shell command that leaves a marker file if anything ever runs it.
   std::string touch(const std::string& marker) const { return "touch " + (dir_ / "markers" / marker).string(); }
   std::vector<std::string> markers() const {

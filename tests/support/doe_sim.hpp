@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -12,6 +11,7 @@
 
 #include "process.hpp"
 #include "temp_dir.hpp"
+#include "text_file.hpp"
 
 namespace ptdoe::testing {
 
@@ -21,10 +21,7 @@ inline nlohmann::json simulate(const std::filesystem::path& scene) {
   const std::filesystem::path json = temp / "out.json";
   const ProcessResult r = run_doe({"sim", scene.string(), "--json", json.string()});
   EXPECT_EQ(r.status, 0) << r.output;
-  std::ifstream in(json);
-  std::stringstream body;
-  body << in.rdbuf();
-  return nlohmann::json::parse(body.str());
+  return nlohmann::json::parse(read_text(json));
 }
 
 // A scene given as text, written to a file first.

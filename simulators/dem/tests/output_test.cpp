@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "temp_dir.hpp"
+#include "text_file.hpp"
 #include <omp.h>
 
 #include "ptdoe/dem/engine.hpp"
@@ -644,10 +645,7 @@ TEST(Snapshots, HdfAndXdmfDescribeEverySnapshot) {
   ASSERT_EQ(positions.size(), 3 * engine.particles().size());
   EXPECT_EQ(positions[3 * 7 + 2], engine.particles().z[7]);
   EXPECT_EQ(h5::read_doubles(file.get(), "radius")[7], engine.particles().radius[7]);
-  std::ifstream in(series.index());
-  std::stringstream xmf;
-  xmf << in.rdbuf();
-  const std::string text = xmf.str();
+  const std::string text = ptdoe::testing::read_text(series.index());
   EXPECT_NE(text.find("CollectionType=\"Temporal\""), std::string::npos);
   EXPECT_NE(text.find("cloud_00001.h5:/position"), std::string::npos);
   EXPECT_NE(text.find("Attribute Name=\"force\" AttributeType=\"Vector\""), std::string::npos);
@@ -665,11 +663,9 @@ TEST(Snapshots, NamesAreEscapedInTheIndexAndMustBePlainFileNames) {
   SnapshotSeries series(dir, "a&b<\"c'>");
   series.write(engine);
   EXPECT_TRUE(fs::exists(dir / "a&b<\"c'>_00000.h5"));
-  std::ifstream in(series.index());
-  std::stringstream xmf;
-  xmf << in.rdbuf();
-  EXPECT_NE(xmf.str().find("Name=\"a&amp;b&lt;&quot;c&apos;&gt;_00000.h5\""), std::string::npos) << xmf.str();
-  EXPECT_NE(xmf.str().find(">a&amp;b&lt;&quot;c&apos;&gt;_00000.h5:/position<"), std::string::npos);
+  const std::string xmf = ptdoe::testing::read_text(series.index());
+  EXPECT_NE(xmf.find("Name=\"a&amp;b&lt;&quot;c&apos;&gt;_00000.h5\""), std::string::npos) << xmf;
+  EXPECT_NE(xmf.find(">a&amp;b&lt;&quot;c&apos;&gt;_00000.h5:/position<"), std::string::npos);
   EXPECT_THROW(SnapshotSeries(dir, "../up"), std::invalid_argument);
   EXPECT_THROW(SnapshotSeries(dir, "a\nb"), std::invalid_argument);
   EXPECT_THROW(SnapshotSeries(dir, ""), std::invalid_argument);
