@@ -197,9 +197,11 @@ void noise_study(reports::Document& doc, const fs::path& dir, std::vector<std::p
   if (candidates.empty()) candidates = {{"quick", ""}, {"quick, twice as wide", "sample: {width: 0.4e-3}\n"}};
   const double slow = 0.01, fast = 0.1;
   std::vector<std::tuple<std::string, std::string, int>> jobs;
+  std::vector<std::string> bases;  // each candidate's scene keys
   for (const auto& [name, extra] : candidates) {
     std::string base = (extra.find("fidelity") == std::string::npos ? "fidelity: quick\n" : "") + extra;
     if (base.back() != '\n') base += '\n';
+    bases.push_back(base);
     for (int seed = 1; seed <= heaps; ++seed) {
       jobs.emplace_back("", base + fmt::format("u_tr: {}\n", slow), seed);
       jobs.emplace_back("", base + fmt::format("u_tr: {}\n", fast), seed);
@@ -210,7 +212,7 @@ void noise_study(reports::Document& doc, const fs::path& dir, std::vector<std::p
   const sim::EngineInfo info = dem_spreading::engine_info();
   for (std::size_t c = 0; c < candidates.size(); ++c) {
     try {
-      bench_scene(info, "", "paper", std::get<1>(jobs[2 * c * static_cast<std::size_t>(heaps)]), 1);
+      bench_scene(info, "", "paper", bases[c] + fmt::format("u_tr: {}\n", slow), 1);
     } catch (const std::exception& error) {
       throw std::runtime_error(fmt::format("candidate '{}': {}", candidates[c].first, error.what()));
     }
