@@ -1156,6 +1156,50 @@ double janssen_bottom_fraction(double mu, double mu_i, double height_over_diamet
   return std::exp(-4.0 * mu * unckel_beta(mu, mu_i) * height_over_diameter);
 }
 
+// A parameter that moves other keys with it (one powder's rolling friction in both its contacts,
+// the wall's surface energy a fixed fraction of the particles'): here the internal friction tied
+// to three times the wall friction. The target is the closed form's at mu = 0.2, mu_i = 0.6; with
+// the tie ignored (mu_i the scene's 0.45) the bracket would end elsewhere (the same target needs mu
+// = 0.1751 there), so a tolerance of 1e-6 on the answer tells the two apart. The journal writes
+// the tied key's value beside the parameter's.
+TEST_F(Analysis, CalibrateMovesTiedKeysWithTheParameter) {
+  const std::string scene = write("janssen_tied.yaml",
+                                  "simulator: compaction.janssen\nscene:\n  height: 10 mm\n  diameter: 20 mm\n  internal_friction: 0.45\n");
+  const std::string json_path = (dir_ / "tied.json").string();
+  const fs::path journal = dir_ / "tied.jsonl";
+  const Result r = doe(fmt::format("calibrate {} --parameter wall_friction,internal_friction*3 --response bottom_fraction --target {:.17g} "
+                                   "--low 0.1 --high 0.3 --tolerance 1e-9 --json {} --journal {}",
+                                   scene, janssen_bottom_fraction(0.2, 0.6, 0.5), json_path, journal.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json result = nlohmann::json::parse(read(json_path));
+  EXPECT_NEAR(result["value"].get<double>(), 0.2, 1e-6);
+  EXPECT_EQ(result["parameter"].get<std::string>(), "wall_friction,internal_friction*3");
+  std::ifstream lines(journal);
+  int runs = 0;
+  for (std::string line; std::getline(lines, line);) {
+    const nlohmann::json run = nlohmann::json::parse(line);
+    EXPECT_DOUBLE_EQ(run["values"]["internal_friction"].get<double>(), 3.0 * run["values"]["wall_friction"].get<double>()) << line;
+    ++runs;
+  }
+  EXPECT_GE(runs, 3);
+
+  // Mistakes: a tie of another kind, a factor on the parameter itself, one that is not positive, a
+  // key set twice, a tied value out of its key's range.
+  const std::string tail = " --response bottom_fraction --target 0.8 --low 0.1 --high 0.3";
+  const std::vector<std::pair<std::string, std::string>> mistakes = {
+      {"wall_friction,height", "not of wall_friction's kind"},
+      {"wall_friction*2", "the first key is the parameter itself"},
+      {"wall_friction,internal_friction*-1", "not a positive factor"},
+      {"wall_friction,wall_friction", "'wall_friction' is set twice"},
+      {"wall_friction,internal_friction*100", "the tied internal_friction"},
+      {"wall_friction,internal_frction", "did you mean 'internal_friction'"}};
+  for (const auto& [parameter, message] : mistakes) {
+    const Result bad = doe("calibrate " + scene + " --parameter " + parameter + tail);
+    EXPECT_EQ(bad.status, 2) << parameter << "\n" << bad.output;
+    EXPECT_NE(bad.output.find(message), std::string::npos) << parameter << "\n" << bad.output;
+  }
+}
+
 // Two parameters against two targets: the targets are the closed form's at mu = 0.18, mu_i = 0.55
 // (H/D = 0.5), and the response-surface calibration must find that point. After four rounds the
 // last box is an eighth of the first, in which a quadratic leaves errors of order 1e-8 in mu and

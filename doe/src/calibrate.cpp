@@ -37,13 +37,44 @@ double value_of(const sim::Field& field, const std::string& text, const std::str
   return *number.value;
 }
 
-// A parameter of the calibration: its key, set in every scene, and its bounds.
+// A parameter of the calibration: its key, set in every scene, and its bounds. Keys tied to it
+// ("contact.rolling_friction,wall_contact.rolling_friction": one powder's rolling friction in both
+// its contacts; "KEY*0.15": a fixed fraction of the value) move with it.
 struct Parameter {
   std::string key;
+  std::string label;  // as given on the command line: the key and its ties
+  struct Tie {
+    std::string key;
+    double factor = 1.0;
+  };
+  std::vector<Tie> ties;
   sim::Field field;  // the first scene's (every scene's has the same dimension), shown in the unit --low was written in
   bool found = false;
   double low = 0.0, high = 0.0, tolerance = 0.0;
+  // Sets the parameter and its ties to x.
+  void set(sim::ParameterSet& parameters, double x) const {
+    parameters.set_number(key, x);
+    for (const Tie& tie : ties) parameters.set_number(tie.key, tie.factor * x);
+  }
 };
+
+// "KEY" or "KEY*FACTOR" (a tied key).
+Parameter::Tie read_tie(const std::string& text, const std::string& whole) {
+  Parameter::Tie tie;
+  const auto star = text.find('*');
+  tie.key = text.substr(0, star);
+  if (star != std::string::npos) {
+    const std::string number = text.substr(star + 1);
+    char* end = nullptr;
+    tie.factor = std::strtod(number.c_str(), &end);
+    if (number.empty() || *end != '\0' || !std::isfinite(tie.factor) || !(tie.factor > 0.0)) {
+      throw UsageError(fmt::format("--parameter '{}': '{}' is not a positive factor (KEY*FACTOR, e.g. wall_contact.work_of_adhesion*0.15)",
+                                   whole, number));
+    }
+  }
+  if (tie.key.empty()) throw UsageError(fmt::format("--parameter '{}': an empty key", whole));
+  return tie;
+}
 
 // A response of the calibration: which scene gives it, and its target.
 struct Response {
@@ -144,18 +175,37 @@ Problem read_problem(const CalibrateOptions& options) {
     problem.scenes.push_back(load_scene(path, options.fidelity));
     problem.scene_names.push_back(path);
   }
+  std::set<std::string> keys_set;
   for (std::size_t i = 0; i < k; ++i) {
     Parameter p;
-    p.key = options.parameters[i];
-    for (std::size_t s = 0; s < problem.scenes.size(); ++s) {
-      const sim::EngineInfo& engine = *problem.scenes[s].engine;
-      const sim::Field* field = sim::find_parameter(engine.scene, p.key);
-      if (field == nullptr || !sim::is_numeric(*field)) {
-        throw UsageError(fmt::format("--parameter '{}' is not a numeric parameter of {}{}{}", p.key, problem.scenes[s].kind,
-                                     problem.scenes.size() > 1 ? " (" + problem.scene_names[s] + ")" : std::string(),
-                                     sim::did_you_mean(p.key, sim::numeric_parameter_keys(engine.scene))));
+    p.label = options.parameters[i];
+    std::vector<Parameter::Tie> keys;
+    for (std::size_t at = 0;;) {
+      const auto comma = p.label.find(',', at);
+      keys.push_back(read_tie(p.label.substr(at, comma == std::string::npos ? std::string::npos : comma - at), p.label));
+      if (comma == std::string::npos) break;
+      at = comma + 1;
+    }
+    if (keys.front().factor != 1.0) {
+      throw UsageError(fmt::format("--parameter '{}': the first key is the parameter itself; a factor goes on a tied key", p.label));
+    }
+    p.key = keys.front().key;
+    p.ties.assign(keys.begin() + 1, keys.end());
+    for (const Parameter::Tie& tie : keys) {
+      if (!keys_set.insert(tie.key).second) throw UsageError(fmt::format("--parameter: '{}' is set twice", tie.key));
+      for (std::size_t s = 0; s < problem.scenes.size(); ++s) {
+        const sim::EngineInfo& engine = *problem.scenes[s].engine;
+        const sim::Field* field = sim::find_parameter(engine.scene, tie.key);
+        if (field == nullptr || !sim::is_numeric(*field)) {
+          throw UsageError(fmt::format("--parameter '{}' is not a numeric parameter of {}{}{}", tie.key, problem.scenes[s].kind,
+                                       problem.scenes.size() > 1 ? " (" + problem.scene_names[s] + ")" : std::string(),
+                                       sim::did_you_mean(tie.key, sim::numeric_parameter_keys(engine.scene))));
+        }
+        if (!p.found) p.field = *field, p.found = true;
+        if (field->type != p.field.type || field->dimension != p.field.dimension) {
+          throw UsageError(fmt::format("--parameter '{}': {} is not of {}'s kind (a tied key takes the parameter's unit)", p.label, tie.key, p.key));
+        }
       }
-      if (!p.found) p.field = *field, p.found = true;
     }
     p.low = value_of(p.field, options.lows[i], "--low");
     p.high = value_of(p.field, options.highs[i], "--high");
@@ -166,6 +216,13 @@ Problem read_problem(const CalibrateOptions& options) {
     for (const double v : {p.low, p.high}) {
       const std::string problem_text = sim::range_violation(p.field, v);
       if (!problem_text.empty()) throw UsageError(fmt::format("--low/--high: {} = {}: {}", p.key, sim::show_value(p.field, v), problem_text));
+      for (const Parameter::Tie& tie : p.ties) {
+        const sim::Field& tied = *sim::find_parameter(problem.scenes.front().engine->scene, tie.key);
+        const std::string tied_problem = sim::range_violation(tied, tie.factor * v);
+        if (!tied_problem.empty()) {
+          throw UsageError(fmt::format("--low/--high: the tied {} = {}: {}", tie.key, sim::show_value(p.field, tie.factor * v), tied_problem));
+        }
+      }
     }
     p.tolerance = options.tolerances.empty() ? 1e-3 * (p.high - p.low) : value_of(p.field, options.tolerances[i], "--tolerance");
     if (!(p.tolerance > 0.0)) throw UsageError("--tolerance must be positive");
@@ -286,7 +343,7 @@ class PointRunner {
       request.id = t;
       request.engine = loaded.engine;
       request.parameters = loaded.parameters;
-      for (std::size_t i = 0; i < xs[point].size(); ++i) request.parameters.set_number(problem_.parameters[i].key, xs[point][i]);
+      for (std::size_t i = 0; i < xs[point].size(); ++i) problem_.parameters[i].set(request.parameters, xs[point][i]);
       if (loaded.engine->check) loaded.engine->check(request.parameters);
       request.trial = static_cast<int>(first + point) + 1;
       request.seed = loaded.seed + seed;
@@ -414,7 +471,10 @@ class PointRunner {
   // What a journal line says of its run for a reader.
   nlohmann::json about(const std::vector<double>& x, std::size_t scene, std::size_t seed, const sim::TrialOutcome& outcome) const {
     nlohmann::json values = nlohmann::json::object();
-    for (std::size_t i = 0; i < x.size(); ++i) values[problem_.parameters[i].key] = x[i];
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      values[problem_.parameters[i].key] = x[i];
+      for (const Parameter::Tie& tie : problem_.parameters[i].ties) values[tie.key] = tie.factor * x[i];
+    }
     nlohmann::json json = {{"scene", problem_.scene_names[scene]}, {"simulator", problem_.scenes[scene].kind}, {"values", values},
                            {"seed", problem_.scenes[scene].seed + seed}};
     nlohmann::json diagnostics = nlohmann::json::object();  // (finite ones: JSON has no NaN)
@@ -473,7 +533,7 @@ class PointRunner {
   std::string describe(const std::vector<double>& x) const {
     std::string text;
     for (std::size_t i = 0; i < x.size(); ++i) {
-      text += fmt::format("{}{} = {}", i ? ", " : "", problem_.parameters[i].key, sim::show_value(problem_.parameters[i].field, x[i]));
+      text += fmt::format("{}{} = {}", i ? ", " : "", problem_.parameters[i].label, sim::show_value(problem_.parameters[i].field, x[i]));
     }
     return text;
   }
@@ -521,7 +581,7 @@ int calibrate_bracket(const Problem& problem, const CalibrateOptions& options, P
     const Point& p = evaluator.points()[evaluator.run({{x}}).front()];
     return End{p.mean.front() - target, p.measured(0)};
   };
-  out << fmt::format("calibrating {} of {} so that {} = {:.6g}{}\n", parameter.key, simulators_of(problem), response.name,
+  out << fmt::format("calibrating {} of {} so that {} = {:.6g}{}\n", parameter.label, simulators_of(problem), response.name,
                      response.shown(target), response.unit);
   double low = parameter.low, high = parameter.high;
   End at_low = evaluate(low);
@@ -575,7 +635,7 @@ int calibrate_bracket(const Problem& problem, const CalibrateOptions& options, P
                                            : "no uncertainty from the scatter is given; narrow --low/--high or add seeds");
   }
   const sim::Field& field = parameter.field;
-  out << fmt::format("{} = {}{}  (bracket {} .. {}, {} runs of {})\n", parameter.key, sim::show_value(field, result),
+  out << fmt::format("{} = {}{}  (bracket {} .. {}, {} runs of {})\n", parameter.label, sim::show_value(field, result),
                      std::isfinite(uncertainty) ? " +- " + sim::show_value(field, uncertainty) + " from the response's scatter" : std::string(),
                      sim::show_value(field, low), sim::show_value(field, high), evaluator.points().size(), evaluator.seeds_text());
   if (!options.json_path.empty()) {
@@ -583,7 +643,7 @@ int calibrate_bracket(const Problem& problem, const CalibrateOptions& options, P
     for (const auto& e : evaluator.points()) {
       runs.push_back({{"value", e.x[0]}, {"response", e.mean[0]}, {"spread", e.spread[0]}, {"stand_ins", e.stand_ins[0]}});
     }
-    nlohmann::json json = {{"simulator", simulators_of(problem)}, {"parameter", parameter.key}, {"response", response.name},
+    nlohmann::json json = {{"simulator", simulators_of(problem)}, {"parameter", parameter.label}, {"response", response.name},
                            {"target", target}, {"value", result}, {"bracket", {low, high}}, {"runs", runs}};
     if (std::isfinite(uncertainty)) json["uncertainty"] = uncertainty;
     json["estimate"] = ends_measured ? "interpolated" : "bracket middle";
@@ -609,7 +669,7 @@ int calibrate_surface(const Problem& problem, const CalibrateOptions& options, P
   std::vector<std::string> goal;
   for (const auto& r : problem.responses) goal.push_back(fmt::format("{} = {:.6g}{}", r.name, r.shown(r.target), r.unit));
   std::vector<std::string> keys;
-  for (const auto& p : problem.parameters) keys.push_back(p.key);
+  for (const auto& p : problem.parameters) keys.push_back(p.label);
   out << fmt::format("calibrating {} of {} so that {}\n", fmt::join(keys, ", "), simulators_of(problem), fmt::join(goal, ", "));
 
   std::vector<double> box_low = low, box_high = high;
@@ -766,7 +826,7 @@ int check_surface_answer(const Problem& problem, const CalibrateOptions& options
     rows.push_back(fmt::format("{} {:.6g} against {:.6g}{}{}", response.name, response.shown(check.mean[r]), response.shown(targets[r]), response.unit,
                                check.measured(r) ? "" : fmt::format(" ({} of the seeds a stand-in)", check.stand_ins[r])));
   }
-  for (std::size_t i = 0; i < k; ++i) out << fmt::format("{} = {}\n", problem.parameters[i].key, answer[i]);
+  for (std::size_t i = 0; i < k; ++i) out << fmt::format("{} = {}\n", problem.parameters[i].label, answer[i]);
   out << fmt::format("  {}; {} runs of {}{}\n", fmt::join(rows, ", "), evaluator.points().size(), evaluator.seeds_text(),
                      scattered ? " (+- from the responses' scatter)" : "");
   if (!reached) {
@@ -776,7 +836,11 @@ int check_surface_answer(const Problem& problem, const CalibrateOptions& options
   }
   if (!options.json_path.empty()) {
     nlohmann::json parameters = nlohmann::json::array(), responses = nlohmann::json::array(), runs = nlohmann::json::array();
-    for (const auto& p : problem.parameters) parameters.push_back({{"key", p.key}, {"low", p.low}, {"high", p.high}});
+    for (const auto& p : problem.parameters) {
+      nlohmann::json parameter = {{"key", p.key}, {"low", p.low}, {"high", p.high}};
+      for (const Parameter::Tie& tie : p.ties) parameter["tied"].push_back({{"key", tie.key}, {"factor", tie.factor}});
+      parameters.push_back(parameter);
+    }
     for (std::size_t r = 0; r < m; ++r) {
       responses.push_back({{"name", problem.responses[r].name}, {"scene", problem.scene_names[problem.responses[r].scene]},
                            {"target", targets[r]}, {"check", check.mean[r]}, {"standard_error", noise[r]}});

@@ -200,7 +200,7 @@ int run_command(int argc, char** argv) {
   // Each of these takes one value and may repeat; the i-th --low and --high go with the i-th
   // --parameter, the i-th --target with the i-th --response.
   auto repeatable = [](CLI::Option* option) { return option->allow_extra_args(false); };
-  repeatable(calibrate->add_option("--parameter", calibration.parameters, "numeric scene key, e.g. contact.work_of_adhesion (repeat for several)"))->required();
+  repeatable(calibrate->add_option("--parameter", calibration.parameters, "numeric scene key, e.g. contact.work_of_adhesion (repeat for several); KEY,KEY2,KEY3*F sets KEY2 to it and KEY3 to F times it"))->required();
   repeatable(calibrate->add_option("--response", calibration.responses, "engine response to match, FILE:NAME where several scenes give NAME (repeat)"))->required();
   repeatable(calibrate->add_option("--target", calibration.targets, "target value, with a unit where it has one (\"25.8 deg\"), one per --response"))->required();
   repeatable(calibrate->add_option("--low", calibration.lows, "lower end of the bracket or box (parameter value, unit allowed), one per --parameter"))->required();
