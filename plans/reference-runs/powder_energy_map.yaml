@@ -448,3 +448,31 @@ floor_points:
 # 34.36 deg (6.4 % under 36.7; at 0.07 / 0.01 the same seed gave 35.18, the three seeds' mean 39.5).
 floor_drum_points:
   - {drum_radius_mm: 0.5, drum_width_mm: 0.3, gamma_particle_mJ_m2: 0.035, gamma_steel_mJ_m2: 0.005, rolling_friction: 0.2, seed: 1, avalanche_angle: 34.36, rest_angle: 31.39, dynamic_angle: 32.90, avalanches: 6, first_avalanche: 33.37, particles: 2936, wall_s: 940}
+# The heap on its powder at two real sizes, and a powder near both angles (2026-12-25, twenty-sixth
+# session; the binary of ca86953, one core each, two or three runs on the 2 cores). Rolling friction
+# 0.15 in both contacts (cdt), 0.035 / 0.005 mJ/m2 (particles / steel), lift 10 mm/s; the 0.4 mm
+# heap is scenes/repose_powder_floor.yaml, the 0.6 mm one scenes/repose_wide.yaml with the same keys
+# (3.4 times the particles), the coarse copy k = 1.5 the 0.4 mm heap scaled as in
+# coarse_grained_points (ring, lift, rest speed and times by sqrt(k)). Seed 1 of the 0.4 mm heap is
+# floor_points' 26.65.
+powder_floor_points:
+  - {ring_mm: 0.6, gamma_particle_mJ_m2: 0.035, gamma_steel_mJ_m2: 0.005, rolling_friction: 0.15, lift_speed_mm_s: 10, floor: powder, seed: 1, repose_angle: 27.25, repose_angle_sectors: 26.06, sector_sd: 1.51, fit_r2: 0.991, heap_radius_mm: 1.038, particles: 30668, moving_left_out: 3, wall_s: 2418}
+  - {coarse_grain: 1, ring_mm: 0.4, gamma_particle_mJ_m2: 0.035, gamma_steel_mJ_m2: 0.005, rolling_friction: 0.15, lift_speed_mm_s: 10, floor: powder, seed: 2, repose_angle: 27.36, repose_angle_sectors: 28.39, sector_sd: 3.19, fit_r2: 0.967, heap_radius_mm: 0.716, particles: 8947, moving_left_out: 3, wall_s: 449}
+  - {coarse_grain: 1, ring_mm: 0.4, gamma_particle_mJ_m2: 0.035, gamma_steel_mJ_m2: 0.005, rolling_friction: 0.15, lift_speed_mm_s: 10, floor: powder, seed: 3, repose_angle: 27.51, repose_angle_sectors: 27.50, sector_sd: 1.91, fit_r2: 0.977, heap_radius_mm: 0.719, particles: 8847, moving_left_out: 2, wall_s: 413}
+  - {coarse_grain: 1.5, ring_mm: 0.6, gamma_particle_mJ_m2: 0.035, gamma_steel_mJ_m2: 0.005, rolling_friction: 0.15, lift_speed_mm_s: 12.2474, floor: powder, seed: 1, repose_angle: 24.71, repose_angle_sectors: 25.31, sector_sd: 1.95, fit_r2: 0.970, heap_radius_mm: 1.084, particles: 8971, moving_left_out: 1, wall_s: 364}
+# The rolling friction (both contacts, tied) calibrated against 25.8 deg on this 0.4 mm heap, three
+# seeds a point (`doe calibrate` as in the scene's header; its journal
+# plans/reference-runs/powder_floor_calibration.jsonl, 9 runs, commit ca86953 plus the calibration's
+# ties, 51 min on the 2 cores beside a drum): mu_r 0.10 gave 23.93 deg (sd 0.93; 23.19, 23.62,
+# 24.98), 0.15 gave 27.17 (the runs above, the same bits), 0.1288 gave 26.12 (sd 1.15; 25.80, 25.18,
+# 27.40); the answer 0.1245 +- 0.0079 from the seeds' scatter. Sectors: 22.99, 27.30, 24.74.
+# The drums (scenes/drum_powder_wide.yaml, steel wall, with the keys listed; the 1.5 mm drum its
+# radius 0.75 mm and slice 0.2 mm as in rolling_points) and one drum lined with the powder (its wall
+# given the particles' material, G 1 MPa, and contact law: friction 0.34, restitution 0.5, 0.035
+# mJ/m2): the bed turned with the wall.
+powder_floor_drum_points:
+  - {drum_radius_mm: 0.5, drum_width_mm: 0.3, wall: steel, gamma_particle_mJ_m2: 0.035, gamma_steel_mJ_m2: 0.005, rolling_friction: 0.15, seed: 1, avalanche_angle: 35.87, rest_angle: 30.58, dynamic_angle: 34.80, avalanches: 4, first_avalanche: 34.69, particles: 2936, wall_s: 1032}
+  - {drum_radius_mm: 0.5, drum_width_mm: 0.3, wall: steel, gamma_particle_mJ_m2: 0.035, gamma_steel_mJ_m2: 0.005, rolling_friction: 0.15, seed: 2, avalanche_angle: 36.31, rest_angle: 33.16, dynamic_angle: 34.81, avalanches: 6, first_avalanche: 36.16, particles: 3140, wall_s: 1315}
+  - {drum_radius_mm: 0.5, drum_width_mm: 0.3, wall: steel, gamma_particle_mJ_m2: 0.035, gamma_steel_mJ_m2: 0.005, rolling_friction: 0.15, seed: 3, avalanche_angle: 31.32, rest_angle: 27.82, dynamic_angle: 29.60, avalanches: 6, first_avalanche: 31.10, particles: 2968, wall_s: 1253}
+  - {drum_radius_mm: 0.75, drum_width_mm: 0.2, wall: steel, gamma_particle_mJ_m2: 0.035, gamma_steel_mJ_m2: 0.005, rolling_friction: 0.15, seed: 1, avalanche_angle: 33.80, rest_angle: 30.50, dynamic_angle: 32.37, avalanches: 5, first_avalanche: 32.87, particles: 4464, wall_s: 1625}
+  - {drum_radius_mm: 0.5, drum_width_mm: 0.3, wall: powder, gamma_particle_mJ_m2: 0.035, rolling_friction: 0.15, seed: 1, avalanche_angle: 55.33, rest_angle: 49.57, dynamic_angle: 55.92, avalanches: 9, first_avalanche: 50.08, particles: 2936, wall_s: 1077}
