@@ -479,3 +479,9 @@ powder_floor_drum_points:
 # At the heap's calibrated rolling friction (0.125, both contacts), the 1 mm drum, seeds 1-2:
   - {drum_radius_mm: 0.5, drum_width_mm: 0.3, wall: steel, gamma_particle_mJ_m2: 0.035, gamma_steel_mJ_m2: 0.005, rolling_friction: 0.125, seed: 1, avalanche_angle: 32.36, rest_angle: 29.22, dynamic_angle: 30.72, avalanches: 6, first_avalanche: 31.48, particles: 2936, wall_s: 1177}
   - {drum_radius_mm: 0.5, drum_width_mm: 0.3, wall: steel, gamma_particle_mJ_m2: 0.035, gamma_steel_mJ_m2: 0.005, rolling_friction: 0.125, seed: 2, avalanche_angle: 33.80, rest_angle: 30.57, dynamic_angle: 32.44, avalanches: 5, first_avalanche: 33.27, particles: 3140, wall_s: 1247}
+# The paper's rolling friction 0.05 with half the default energies (0.1 / 0.025 mJ/m2) on the powder:
+# the 0.4 mm heap, seeds 2-3 (seed 1, 25.69, in floor_points), and the 1 mm drum (steel wall), seed 1.
+paper_rolling_powder_floor_points:
+  - {coarse_grain: 1, ring_mm: 0.4, gamma_particle_mJ_m2: 0.1, gamma_steel_mJ_m2: 0.025, rolling_friction: 0.05, lift_speed_mm_s: 10, floor: powder, seed: 2, repose_angle: 23.06, repose_angle_sectors: 23.08, sector_sd: 2.64, fit_r2: 0.979, heap_radius_mm: 0.783, particles: 8947, moving_left_out: 6, wall_s: 361}
+  - {coarse_grain: 1, ring_mm: 0.4, gamma_particle_mJ_m2: 0.1, gamma_steel_mJ_m2: 0.025, rolling_friction: 0.05, lift_speed_mm_s: 10, floor: powder, seed: 3, repose_angle: 26.67, repose_angle_sectors: 24.62, sector_sd: 2.22, fit_r2: 0.983, heap_radius_mm: 0.814, particles: 8847, moving_left_out: 0, wall_s: 407}
+  - {drum_radius_mm: 0.5, drum_width_mm: 0.3, wall: steel, gamma_particle_mJ_m2: 0.1, gamma_steel_mJ_m2: 0.025, rolling_friction: 0.05, seed: 1, avalanche_angle: 39.01, rest_angle: 33.78, dynamic_angle: 36.60, avalanches: 7, first_avalanche: 39.38, particles: 2936, wall_s: 936}
