@@ -46,6 +46,7 @@ struct Parameter {
   struct Tie {
     std::string key;
     double factor = 1.0;
+    sim::Field field;  // the first scene's: the range its values must keep
   };
   std::vector<Tie> ties;
   sim::Field field;  // the first scene's (every scene's has the same dimension), shown in the unit --low was written in
@@ -190,8 +191,7 @@ Problem read_problem(const CalibrateOptions& options) {
       throw UsageError(fmt::format("--parameter '{}': the first key is the parameter itself; a factor goes on a tied key", p.label));
     }
     p.key = keys.front().key;
-    p.ties.assign(keys.begin() + 1, keys.end());
-    for (const Parameter::Tie& tie : keys) {
+    for (Parameter::Tie& tie : keys) {
       if (!keys_set.insert(tie.key).second) throw UsageError(fmt::format("--parameter: '{}' is set twice", tie.key));
       for (std::size_t s = 0; s < problem.scenes.size(); ++s) {
         const sim::EngineInfo& engine = *problem.scenes[s].engine;
@@ -202,11 +202,13 @@ Problem read_problem(const CalibrateOptions& options) {
                                        sim::did_you_mean(tie.key, sim::numeric_parameter_keys(engine.scene))));
         }
         if (!p.found) p.field = *field, p.found = true;
+        if (s == 0) tie.field = *field;
         if (field->type != p.field.type || field->dimension != p.field.dimension) {
           throw UsageError(fmt::format("--parameter '{}': {} is not of {}'s kind (a tied key takes the parameter's unit)", p.label, tie.key, p.key));
         }
       }
     }
+    p.ties.assign(keys.begin() + 1, keys.end());
     p.low = value_of(p.field, options.lows[i], "--low");
     p.high = value_of(p.field, options.highs[i], "--high");
     if (p.field.type == sim::FieldType::Quantity) {
@@ -217,8 +219,7 @@ Problem read_problem(const CalibrateOptions& options) {
       const std::string problem_text = sim::range_violation(p.field, v);
       if (!problem_text.empty()) throw UsageError(fmt::format("--low/--high: {} = {}: {}", p.key, sim::show_value(p.field, v), problem_text));
       for (const Parameter::Tie& tie : p.ties) {
-        const sim::Field& tied = *sim::find_parameter(problem.scenes.front().engine->scene, tie.key);
-        const std::string tied_problem = sim::range_violation(tied, tie.factor * v);
+        const std::string tied_problem = sim::range_violation(tie.field, tie.factor * v);
         if (!tied_problem.empty()) {
           throw UsageError(fmt::format("--low/--high: the tied {} = {}: {}", tie.key, sim::show_value(p.field, tie.factor * v), tied_problem));
         }
